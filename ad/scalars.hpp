@@ -1,0 +1,58 @@
+// The one list of scalars holzer is instantiated for (a leaf header: Eigen only).
+//
+//   double  - values.
+//   Dual    - forward-mode dual number with a derivative vector of at most kMaxDerivatives
+//             entries, stored inline (no heap allocation per temporary). Gradients with more
+//             directions are computed in chunks of kMaxDerivatives.
+//
+// Measured (tests/bench): one 4x4 Euler-Bernoulli dynamic stiffness costs ~2-4x the double
+// evaluation with Dual, against 8-13x for Eigen's heap-allocated VectorXd derivatives.
+#pragma once
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+namespace holzer {
+
+/// Largest number of derivative directions carried by one Dual evaluation.
+inline constexpr int kMaxDerivatives = 16;
+
+/// Derivative vector of a Dual: dynamic size, fixed maximum, stored inline.
+using DualVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDerivatives, 1>;
+
+/// Forward-mode dual number (value + up to kMaxDerivatives partial derivatives).
+using Dual = Eigen::AutoDiffScalar<DualVector>;
+
+/// Value part of any supported scalar.
+inline double Value(double x) { return x; }
+inline double Value(const Dual& x) { return x.value(); }
+
+/// A Dual with value v and no derivatives (n directions, all zero).
+inline Dual MakeConstant(double v, int n) { return Dual(v, DualVector::Zero(n)); }
+
+/// A Dual with value v seeded in direction k of n.
+inline Dual MakeVariable(double v, int n, int k) { return Dual(v, n, k); }
+
+/// Casts a scalar to another supported scalar (values only; derivatives are dropped when the
+/// target is double and set to empty when the source is double).
+template <class To>
+To ScalarCast(double x) {
+  return To(x);
+}
+template <class To>
+To ScalarCast(const Dual& x);
+template <>
+inline double ScalarCast<double>(const Dual& x) {
+  return x.value();
+}
+template <>
+inline Dual ScalarCast<Dual>(const Dual& x) {
+  return x;
+}
+
+}  // namespace holzer
+
+/// Expands MACRO(T) once for every scalar in the list (explicit instantiation).
+#define HOLZER_FOR_EACH_SCALAR(MACRO) \
+  MACRO(double)                      \
+  MACRO(::holzer::Dual)

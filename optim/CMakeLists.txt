@@ -1,0 +1,1 @@
+# holzer::optim (written by the optim work package)

@@ -1,0 +1,21 @@
+# holzer_add_test(NAME SOURCES a.cpp ... LIBS lib ...): a GoogleTest executable built with
+# warnings as errors and registered with ctest through gtest_discover_tests.
+function(holzer_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main holzer_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE -Werror)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(ad)
+add_subdirectory(optim)
+if(HOLZER_BUILD_STUDIES)
+  add_subdirectory(studies)
+endif()
+if(HOLZER_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
