@@ -1,0 +1,157 @@
+#include "optim/detail/evaluation.hpp"
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <new>
+#include <sstream>
+
+namespace holzer::optim::detail {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Number(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+bool ReadLayout(const LeastSquaresProblem& problem, ProblemLayout* layout, std::string* error) {
+  if (!ValidateProblem(problem, error)) return false;
+  try {
+    const std::vector<Parameter>& parameters = problem.parameters();
+    layout->n = static_cast<int>(parameters.size());
+    layout->m = problem.NumResiduals();
+    layout->lower.resize(layout->n);
+    layout->upper.resize(layout->n);
+    layout->scale.resize(layout->n);
+    for (int j = 0; j < layout->n; ++j) {
+      layout->lower(j) = parameters[j].lower;
+      layout->upper(j) = parameters[j].upper;
+      layout->scale(j) = parameters[j].scale;
+    }
+    layout->initial = InitialPoint(problem);
+  } catch (const std::exception& e) {
+    if (error != nullptr) *error = std::string("problem description threw: ") + e.what();
+    return false;
+  } catch (...) {
+    if (error != nullptr) *error = "problem description threw an unknown exception";
+    return false;
+  }
+  return true;
+}
+
+bool GuardedEvaluator::Failure(std::string message) {
+  ++failures_;
+  last_error_ = std::move(message);
+  return false;
+}
+
+bool GuardedEvaluator::Check(const char* what, int count, bool ok, const std::string& message,
+                             const Eigen::VectorXd& x, const Eigen::VectorXd& r,
+                             const Eigen::MatrixXd* J) {
+  const std::string where = std::string(what) + " (evaluation " + std::to_string(count) + ")";
+  if (!ok) {
+    return Failure(where + " failed: " + (message.empty() ? "no message" : message));
+  }
+  if (r.size() != m_) {
+    return Failure(where + ": expected " + std::to_string(m_) + " residuals, got " +
+                   std::to_string(r.size()));
+  }
+  for (int i = 0; i < m_; ++i) {
+    if (!std::isfinite(r(i))) {
+      return Failure(where + ": non-finite residual r(" + std::to_string(i) +
+                     ") = " + Number(r(i)));
+    }
+  }
+  if (J != nullptr) {
+    if (J->rows() != m_ || J->cols() != n_) {
+      return Failure(where + ": expected a " + std::to_string(m_) + " x " + std::to_string(n_) +
+                     " Jacobian, got " + std::to_string(J->rows()) + " x " +
+                     std::to_string(J->cols()));
+    }
+    if (!J->allFinite()) return Failure(where + ": non-finite Jacobian entries");
+  }
+  const double cost = Cost(r);
+  if (!has_best_ || cost < best_cost_) {
+    has_best_ = true;
+    best_cost_ = cost;
+    best_x_ = x;
+  }
+  return true;
+}
+
+bool GuardedEvaluator::Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+  const int count = ++residual_evaluations_;
+  std::string message;
+  bool ok = false;
+  try {
+    ok = problem_.Residuals(x, r, &message);
+  } catch (const std::exception& e) {
+    return Failure("Residuals (evaluation " + std::to_string(count) + ") threw: " + e.what());
+  } catch (...) {
+    return Failure("Residuals (evaluation " + std::to_string(count) +
+                   ") threw an unknown exception");
+  }
+  return Check("Residuals", count, ok, message, x, r, nullptr);
+}
+
+bool GuardedEvaluator::Jacobian(const Eigen::VectorXd& x, Eigen::VectorXd& r,
+                                Eigen::MatrixXd& J) {
+  const int count = ++jacobian_evaluations_;
+  std::string message;
+  bool ok = false;
+  try {
+    ok = problem_.Jacobian(x, r, J, &message);
+  } catch (const std::exception& e) {
+    return Failure("Jacobian (evaluation " + std::to_string(count) + ") threw: " + e.what());
+  } catch (...) {
+    return Failure("Jacobian (evaluation " + std::to_string(count) +
+                   ") threw an unknown exception");
+  }
+  return Check("Jacobian", count, ok, message, x, r, &J);
+}
+
+void AppendMessage(std::string* message, const std::string& note) {
+  if (note.empty()) return;
+  if (!message->empty()) *message += "; ";
+  *message += note;
+}
+
+void AttachCovariance(const Eigen::MatrixXd* J, double cost, const CovarianceOptions& options,
+                      Estimate* estimate) {
+  const Eigen::Index n = estimate->x.size();
+  if (J == nullptr) {
+    estimate->covariance = Eigen::MatrixXd::Constant(n, n, kNaN);
+    estimate->standard_deviation = Eigen::VectorXd::Constant(n, kNaN);
+    estimate->covariance_status = CovarianceStatus::kNotComputed;
+    return;
+  }
+  CovarianceResult result = CovarianceFromJacobian(*J, options, cost);
+  estimate->covariance = std::move(result.covariance);
+  estimate->standard_deviation = std::move(result.standard_deviation);
+  estimate->covariance_status = result.status;
+  if (result.status != CovarianceStatus::kOk) {
+    AppendMessage(&estimate->report.message, "covariance " +
+                                                 std::string(ToString(result.status)) + ": " +
+                                                 result.message);
+  }
+}
+
+Estimate EarlyExit(std::string solver, SolveStatus status, std::string message,
+                   const Eigen::VectorXd& x, double seconds) {
+  Estimate estimate;
+  estimate.x = x;
+  estimate.report.solver = std::move(solver);
+  estimate.report.status = status;
+  estimate.report.message = std::move(message);
+  estimate.report.seconds = seconds;
+  AttachCovariance(nullptr, kNaN, CovarianceOptions{}, &estimate);
+  return estimate;
+}
+
+}  // namespace holzer::optim::detail

@@ -1,0 +1,113 @@
+// Internal helpers shared by the solver adapters (compiled into holzer_optim, not installed).
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "optim/problem.hpp"
+#include "optim/report.hpp"
+
+namespace holzer::optim::detail {
+
+/// A problem's description read once and checked (user units).
+struct ProblemLayout {
+  int n = 0;                ///< Number of parameters.
+  int m = 0;                ///< Number of residuals.
+  Eigen::VectorXd lower;    ///< Lower bounds (-inf: none).
+  Eigen::VectorXd upper;    ///< Upper bounds (+inf: none).
+  Eigen::VectorXd scale;    ///< Typical magnitudes: z = x / scale.
+  Eigen::VectorXd initial;  ///< Start clamped into the bounds.
+};
+
+/// Reads and validates a problem; false and a message when it is invalid.
+bool ReadLayout(const LeastSquaresProblem& problem, ProblemLayout* layout, std::string* error);
+
+/// Wall-clock time since construction.
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  /// Elapsed time [s].
+  double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Calls into a problem that never throw: counts evaluations, catches every exception, checks
+/// sizes and finiteness, keeps the last error message and the best point evaluated.
+class GuardedEvaluator {
+ public:
+  GuardedEvaluator(const LeastSquaresProblem& problem, int num_parameters, int num_residuals)
+      : problem_(problem), n_(num_parameters), m_(num_residuals) {}
+
+  /// r (m) at x (n, user units); false on any failure (see last_error()).
+  bool Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r);
+  /// r (m) and J (m x n) at x; false on any failure.
+  bool Jacobian(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd& J);
+
+  int residual_evaluations() const { return residual_evaluations_; }
+  int jacobian_evaluations() const { return jacobian_evaluations_; }
+  /// Number of failed evaluations.
+  int failures() const { return failures_; }
+  /// Message of the most recent failure ("" if none).
+  const std::string& last_error() const { return last_error_; }
+
+  /// True once an evaluation succeeded.
+  bool has_best() const { return has_best_; }
+  /// Point of lowest cost among successful evaluations (user units).
+  const Eigen::VectorXd& best_x() const { return best_x_; }
+  /// Its cost 0.5 |r|^2.
+  double best_cost() const { return best_cost_; }
+
+ private:
+  bool Check(const char* what, int count, bool ok, const std::string& message,
+             const Eigen::VectorXd& x, const Eigen::VectorXd& r, const Eigen::MatrixXd* J);
+  bool Failure(std::string message);
+
+  const LeastSquaresProblem& problem_;
+  int n_;
+  int m_;
+  int residual_evaluations_ = 0;
+  int jacobian_evaluations_ = 0;
+  int failures_ = 0;
+  std::string last_error_;
+  bool has_best_ = false;
+  Eigen::VectorXd best_x_;
+  double best_cost_ = 0.0;
+};
+
+/// Cost 0.5 |r|^2.
+inline double Cost(const Eigen::VectorXd& r) { return 0.5 * r.squaredNorm(); }
+
+/// Clamps z into [lower, upper] componentwise.
+inline Eigen::VectorXd Clamp(const Eigen::VectorXd& z, const Eigen::VectorXd& lower,
+                             const Eigen::VectorXd& upper) {
+  return z.cwiseMax(lower).cwiseMin(upper);
+}
+
+/// Infinity norm of the projected gradient z - P(z - g): zero at a bound-constrained
+/// stationary point.
+inline double ProjectedGradientNorm(const Eigen::VectorXd& z, const Eigen::VectorXd& g,
+                                    const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  if (z.size() == 0) return 0.0;
+  return (z - Clamp(z - g, lower, upper)).cwiseAbs().maxCoeff();
+}
+
+/// Appends note to message, separated by "; ".
+void AppendMessage(std::string* message, const std::string& note);
+
+/// Sets estimate->covariance, standard_deviation and covariance_status from the Jacobian J at
+/// estimate->x (NaN and kNotComputed when J is null); notes a defect in the report message.
+void AttachCovariance(const Eigen::MatrixXd* J, double cost, const CovarianceOptions& options,
+                      Estimate* estimate);
+
+/// An estimate for a solve that ended before any progress: x = start (or empty), NaN
+/// covariance, the given status and message.
+Estimate EarlyExit(std::string solver, SolveStatus status, std::string message,
+                   const Eigen::VectorXd& x, double seconds);
+
+}  // namespace holzer::optim::detail
