@@ -1,6 +1,7 @@
 #include "optim/nlopt_solver.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <new>
 #include <stdexcept>
@@ -59,7 +60,7 @@ void ValidateOptions(const NloptOptions& o) {
   require(o.absolute_f_tolerance >= 0.0, "absolute_f_tolerance >= 0", o.absolute_f_tolerance);
   require(o.initial_step >= 0.0 && std::isfinite(o.initial_step), "finite initial_step >= 0",
           o.initial_step);
-  require(o.gradient_tolerance >= 0.0, "gradient_tolerance >= 0", o.gradient_tolerance);
+  require(o.roundoff_tolerance >= 0.0, "roundoff_tolerance >= 0", o.roundoff_tolerance);
 }
 
 /// What the objective callback needs and what it leaves behind.
@@ -239,14 +240,16 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
   }
   if (roundoff_limited) {
     if (have_jacobian) {
-      const Eigen::VectorXd z = x.cwiseQuotient(layout.scale);
-      const Eigen::VectorXd g = layout.scale.cwiseProduct(J.transpose() * r);
-      const double projected_gradient = detail::ProjectedGradientNorm(z, g, lz, uz);
-      const bool accepted = projected_gradient <= options.gradient_tolerance;
+      const double distance = detail::GaussNewtonStepInSigmas(
+          J * layout.scale.asDiagonal(), r, x.cwiseQuotient(layout.scale), lz, uz);
+      const bool accepted = distance <= options.roundoff_tolerance;
       if (accepted && !context.failed) status = SolveStatus::kConverged;
-      detail::AppendMessage(&message, "best point has projected gradient " +
-                                          std::to_string(projected_gradient) +
-                                          (accepted ? " <= " : " > ") + "gradient_tolerance");
+      char note[160];
+      std::snprintf(note, sizeof(note),
+                    "best point is %.3g standard deviations from the linearised optimum (%s "
+                    "roundoff_tolerance)",
+                    distance, accepted ? "<=" : ">");
+      detail::AppendMessage(&message, note);
     } else {
       detail::AppendMessage(&message, "best point kept, not verified");
     }

@@ -32,9 +32,11 @@ struct NloptOptions {
   double absolute_f_tolerance = 0.0;    ///< NLopt ftol_abs (>= 0; 0: off).
   /// Initial step of derivative-free algorithms in scaled units (0: NLopt's default).
   double initial_step = 0.0;
-  /// When NLopt stops with roundoff_limited, the best point counts as converged only if its
-  /// projected gradient |z - P(z - g)|_inf is at most this; otherwise numerical failure.
-  double gradient_tolerance = 1e-6;
+  /// When NLopt stops with roundoff_limited, the best point counts as converged only if the
+  /// Gauss-Newton step from it (over the variables not held by a bound) is at most this long
+  /// in standard deviations, |J dx| = sqrt(2 x predicted decrease); otherwise it is a
+  /// numerical failure. Either way the best point is returned.
+  double roundoff_tolerance = 1e-4;
   CovarianceOptions covariance;  ///< How the covariance at the solution is computed.
 
   /// Options for a derivative-free solve with the given algorithm.

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <new>
 #include <sstream>
+#include <vector>
+
+#include <Eigen/QR>
 
 namespace holzer::optim::detail {
 namespace {
@@ -114,6 +116,24 @@ bool GuardedEvaluator::Jacobian(const Eigen::VectorXd& x, Eigen::VectorXd& r,
                    ") threw an unknown exception");
   }
   return Check("Jacobian", count, ok, message, x, r, &J);
+}
+
+double GaussNewtonStepInSigmas(const Eigen::MatrixXd& jz, const Eigen::VectorXd& r,
+                               const Eigen::VectorXd& z, const Eigen::VectorXd& lower,
+                               const Eigen::VectorXd& upper) {
+  const Eigen::VectorXd g = jz.transpose() * r;
+  std::vector<Eigen::Index> free_set;
+  for (Eigen::Index j = 0; j < z.size(); ++j) {
+    const bool held = (z(j) <= lower(j) && g(j) > 0.0) || (z(j) >= upper(j) && g(j) < 0.0);
+    if (!held) free_set.push_back(j);
+  }
+  if (free_set.empty()) return 0.0;
+  Eigen::MatrixXd jf(jz.rows(), static_cast<Eigen::Index>(free_set.size()));
+  for (std::size_t k = 0; k < free_set.size(); ++k) {
+    jf.col(static_cast<Eigen::Index>(k)) = jz.col(free_set[k]);
+  }
+  const Eigen::VectorXd step = jf.completeOrthogonalDecomposition().solve(-r);
+  return (jf * step).norm();
 }
 
 void AppendMessage(std::string* message, const std::string& note) {

@@ -97,6 +97,14 @@ inline double ProjectedGradientNorm(const Eigen::VectorXd& z, const Eigen::Vecto
   return (z - Clamp(z - g, lower, upper)).cwiseAbs().maxCoeff();
 }
 
+/// Length |J_F dz_F| of the Gauss-Newton step over the free variables F (those not on a bound
+/// with the gradient g = jz^T r pointing outwards), dz_F = argmin |J_F dz_F + r|. For
+/// whitened residuals it is the distance from z to the linearised optimum in standard
+/// deviations, sqrt(2 x predicted cost decrease).
+double GaussNewtonStepInSigmas(const Eigen::MatrixXd& jz, const Eigen::VectorXd& r,
+                               const Eigen::VectorXd& z, const Eigen::VectorXd& lower,
+                               const Eigen::VectorXd& upper);
+
 /// Appends note to message, separated by "; ".
 void AppendMessage(std::string* message, const std::string& note);
 
