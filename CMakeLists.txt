@@ -27,6 +27,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(holzer_warnings INTERFACE)
 target_compile_options(holzer_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${HOLZER_WERROR}>:-Werror>)
+set_target_properties(holzer_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS holzer_warnings EXPORT holzerTargets)  # link-only: flags do not reach users
 
 add_subdirectory(core)
 add_subdirectory(ad)

@@ -1,1 +1,1 @@
-# tests for ad
+# ad tests

@@ -1,1 +1,1 @@
-# tests for core
+holzer_add_test(test_core SOURCES test_beam_matrices.cpp test_frequencies.cpp LIBS holzer::core)

@@ -1,0 +1,249 @@
+#include "core/assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace holzer {
+
+DofMap NumberDofs(const Model<double>& model) {
+  model.Validate();
+  DofMap dofs;
+  const int n = static_cast<int>(model.nodes.size());
+  dofs.node_dof.assign(n, {-1, -1});
+  dofs.body_at_node.assign(n, -1);
+  for (size_t b = 0; b < model.bodies.size(); ++b)
+    dofs.body_at_node[model.bodies[b].node] = static_cast<int>(b);
+  std::vector<std::array<bool, 2>> fixed(n, {false, false});
+  for (const Support& s : model.supports) {
+    fixed[s.node][0] = s.kind == SupportKind::kClamped || s.kind == SupportKind::kPinned;
+    fixed[s.node][1] = s.kind == SupportKind::kClamped || s.kind == SupportKind::kSliding;
+  }
+  // Elimination order: stiffest nodes first (largest static diagonal 12 EI / L^3 of the
+  // members meeting there), so that a stiff part's pivots never absorb a soft part's
+  // information (a 1e17 pivot added to O(1) terms would round them away). A path stays a path
+  // under elimination in any order, so chains keep O(n) fill.
+  std::vector<double> stiffness(n, 0.0);
+  for (const Member<double>& m : model.members) {
+    const double k = 12.0 * m.beam.EI / (m.beam.L * m.beam.L * m.beam.L);
+    stiffness[m.node_a] += k;
+    stiffness[m.node_b] += k;
+  }
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return stiffness[a] > stiffness[b] * (1.0 + 1e-12);
+  });
+  int next = 0;
+  for (int i : order)
+    for (int k = 0; k < 2; ++k)
+      if (!fixed[i][k]) dofs.node_dof[i][k] = next++;
+  dofs.n_dofs = next;
+  return dofs;
+}
+
+std::vector<int> SubdivisionCounts(const Model<double>& model, double omega) {
+  std::vector<int> counts;
+  counts.reserve(model.members.size());
+  for (const Member<double>& m : model.members) {
+    const double lambda = std::sqrt(std::sqrt(BeamFrequencyParameter(m.beam, omega)));
+    const double pieces = std::ceil(lambda / kSubdivisionLambda);
+    counts.push_back(static_cast<int>(std::clamp(pieces, 1.0, double(kMaxSubdivisions))));
+  }
+  return counts;
+}
+
+Matrix4<double> MemberBlock(const Model<double>& model, const DofMap& dofs, int i, double omega) {
+  Matrix4<double> K = DynamicStiffness(model.members[i].beam, omega);
+  // End offsets: d = E u_nodes with E = blockdiag([1 ea; 0 1], [1 eb; 0 1]); K_nodes = E^T K E.
+  const double ea = EndOffset(model, dofs, i, 0), eb = EndOffset(model, dofs, i, 1);
+  if (ea != 0.0 || eb != 0.0) {
+    Matrix4<double> E = Matrix4<double>::Identity();
+    E(0, 1) = ea;
+    E(2, 3) = eb;
+    K = E.transpose() * K * E;
+  }
+  return K;
+}
+
+DynamicStiffnessOperator::DynamicStiffnessOperator(const Model<double>& model)
+    : model_(model), dofs_(NumberDofs(model_)) {
+  Rebuild(std::vector<int>(model_.members.size(), 1));
+}
+
+void DynamicStiffnessOperator::Rebuild(const std::vector<int>& counts) {
+  structure_.counts = counts;
+  structure_.model = Subdivide(model_, counts);
+  structure_.dofs = NumberDofs(structure_.model);
+  const Model<double>& model = structure_.model;
+  const DofMap& dofs = structure_.dofs;
+  const int n = dofs.n_dofs;
+  member_dofs_.clear();
+  for (const Member<double>& m : model.members)
+    member_dofs_.push_back({dofs.node_dof[m.node_a][0], dofs.node_dof[m.node_a][1],
+                            dofs.node_dof[m.node_b][0], dofs.node_dof[m.node_b][1]});
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (const auto& g : member_dofs_)
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        if (g[r] >= 0 && g[c] >= 0 && g[r] >= g[c]) triplets.emplace_back(g[r], g[c], 0.0);
+  for (int i = 0; i < n; ++i) triplets.emplace_back(i, i, 0.0);
+  matrix_.resize(n, n);
+  matrix_.setFromTriplets(triplets.begin(), triplets.end());
+  matrix_.makeCompressed();
+  member_slots_.clear();
+  for (const auto& g : member_dofs_) {
+    std::array<double*, 16> slots{};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        if (g[r] >= 0 && g[c] >= 0 && g[r] >= g[c]) slots[4 * r + c] = &matrix_.coeffRef(g[r], g[c]);
+    member_slots_.push_back(slots);
+  }
+  body_slots_.clear();
+  for (const Body<double>& b : model.bodies) {
+    std::array<double*, 2> slots{};
+    for (int k = 0; k < 2; ++k) {
+      const int i = dofs.node_dof[b.node][k];
+      slots[k] = i >= 0 ? &matrix_.coeffRef(i, i) : nullptr;
+    }
+    body_slots_.push_back(slots);
+  }
+  ldlt_.analyzePattern(matrix_);
+}
+
+const DynamicStiffnessOperator::Structure& DynamicStiffnessOperator::StructureAt(double omega) {
+  const std::vector<int> counts = SubdivisionCounts(model_, omega);
+  if (counts != structure_.counts) Rebuild(counts);
+  return structure_;
+}
+
+void DynamicStiffnessOperator::Assemble(double omega, const std::vector<int>& counts) {
+  if (counts != structure_.counts) Rebuild(counts);
+  double* values = matrix_.valuePtr();
+  std::fill(values, values + matrix_.nonZeros(), 0.0);
+  const Model<double>& model = structure_.model;
+  for (size_t i = 0; i < member_dofs_.size(); ++i) {
+    const Matrix4<double> K = MemberBlock(model, structure_.dofs, static_cast<int>(i), omega);
+    const auto& slots = member_slots_[i];
+    for (int k = 0; k < 16; ++k)
+      if (slots[k]) *slots[k] += K(k / 4, k % 4);
+  }
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    const BodyProperties<double>& body = model.bodies[b].body;
+    if (body_slots_[b][0]) *body_slots_[b][0] -= omega * omega * body.m;
+    if (body_slots_[b][1]) *body_slots_[b][1] -= omega * omega * body.J;
+  }
+}
+
+Inertia DynamicStiffnessOperator::Factor(double omega) {
+  return Factor(omega, SubdivisionCounts(model_, omega));
+}
+
+Inertia DynamicStiffnessOperator::Factor(double omega, const std::vector<int>& counts) {
+  Assemble(omega, counts);
+  Inertia inertia;
+  for (const Member<double>& m : structure_.model.members)
+    inertia.clamped_count += ClampedEndCount(m.beam, omega);
+  ldlt_.factorize(matrix_);
+  if (ldlt_.info() != Eigen::Success) {
+    inertia.singular = true;
+    return inertia;
+  }
+  const Eigen::VectorXd& D = ldlt_.vectorD();
+  for (Eigen::Index j = 0; j < D.size(); ++j) {
+    const double pivot = D(j);
+    if (pivot == 0.0 || !std::isfinite(pivot)) {
+      inertia.singular = true;
+      continue;
+    }
+    if (pivot < 0.0) {
+      ++inertia.negative_pivots;
+      inertia.det_sign = -inertia.det_sign;
+    }
+    inertia.log_abs_det += std::log(std::abs(pivot));
+  }
+  return inertia;
+}
+
+std::pair<int, double> DynamicStiffnessOperator::StableDeterminant(double omega,
+                                                                  const std::vector<int>& counts) {
+  Assemble(omega, counts);
+  const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
+  if (full.rows() <= 200) {
+    const Eigen::MatrixXd dense = full;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense);
+    const Eigen::MatrixXd& LU = lu.matrixLU();
+    int sign = lu.permutationP().determinant();
+    double log_abs = 0.0;
+    for (Eigen::Index i = 0; i < LU.rows(); ++i) {
+      if (LU(i, i) < 0) sign = -sign;
+      if (LU(i, i) == 0) return {0, -std::numeric_limits<double>::infinity()};
+      log_abs += std::log(std::abs(LU(i, i)));
+    }
+    return {sign, log_abs};
+  }
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  lu.compute(full);
+  if (lu.info() != Eigen::Success) return {0, -std::numeric_limits<double>::infinity()};
+  return {static_cast<int>(lu.signDeterminant()), lu.logAbsDeterminant()};
+}
+
+Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relative_residual) {
+  Inertia inertia = Factor(omega);
+  for (int attempt = 1; inertia.singular && attempt <= 3; ++attempt)
+    inertia = Factor(omega * (1.0 + 1e-15 * attempt));
+  const int n = structure_.dofs.n_dofs;
+  Eigen::VectorXd u(n);
+  for (int i = 0; i < n; ++i) u(i) = 1.0 + 0.1 * std::sin(1.0 + i);  // generic start
+  for (int it = 0; it < 3; ++it) {
+    u = ldlt_.solve(u);
+    const double norm = u.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) break;
+    u /= norm;
+  }
+  if (relative_residual) {
+    Assemble(omega, structure_.counts);
+    const double scale = matrix_.coeffs().cwiseAbs().maxCoeff();
+    const Eigen::VectorXd Ku = matrix_.selfadjointView<Eigen::Lower>() * u;
+    *relative_residual = Ku.norm() / (scale > 0 ? scale : 1.0);
+  }
+  return u;
+}
+
+Eigen::VectorXd DynamicStiffnessOperator::RestrictToModelDofs(double omega,
+                                                               const Eigen::VectorXd& u_structure) {
+  const DofMap& sd = StructureAt(omega).dofs;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs_.n_dofs);
+  for (size_t node = 0; node < dofs_.node_dof.size(); ++node)
+    for (int k = 0; k < 2; ++k)
+      if (dofs_.node_dof[node][k] >= 0) u(dofs_.node_dof[node][k]) = u_structure(sd.node_dof[node][k]);
+  return u;
+}
+
+Eigen::MatrixXd DynamicStiffnessOperator::DenseMatrix(double omega) const {
+  const int n = dofs_.n_dofs;
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+  for (size_t i = 0; i < model_.members.size(); ++i) {
+    const Matrix4<double> Km = MemberBlock(model_, dofs_, static_cast<int>(i), omega);
+    const Member<double>& m = model_.members[i];
+    const int g[4] = {dofs_.node_dof[m.node_a][0], dofs_.node_dof[m.node_a][1],
+                      dofs_.node_dof[m.node_b][0], dofs_.node_dof[m.node_b][1]};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        if (g[r] >= 0 && g[c] >= 0) K(g[r], g[c]) += Km(r, c);
+  }
+  for (const Body<double>& b : model_.bodies) {
+    const int iw = dofs_.node_dof[b.node][0], it = dofs_.node_dof[b.node][1];
+    if (iw >= 0) K(iw, iw) -= omega * omega * b.body.m;
+    if (it >= 0) K(it, it) -= omega * omega * b.body.J;
+  }
+  return K;
+}
+
+template double DynamicStiffnessQuadraticForm(const Model<double>&, const DofMap&, const double&,
+                                              const Eigen::VectorXd&);
+template Dual DynamicStiffnessQuadraticForm(const Model<Dual>&, const DofMap&, const Dual&,
+                                            const Eigen::VectorXd&);
+
+}  // namespace holzer

@@ -1,0 +1,201 @@
+// Assembly of the global dynamic stiffness K(omega) of a model, in double (the workspace
+// used by the root finder) and as a scalar-generic quadratic form u^T K(omega; p) u (used once
+// per root for exact derivatives).
+#pragma once
+
+#include <array>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+#include "core/model.hpp"
+
+namespace holzer {
+
+/// Global degrees of freedom: node i has (w, theta) numbered dof[i][0], dof[i][1], or -1 where
+/// a support holds it. At a node carrying a body these are the body's (w_cg, theta).
+struct DofMap {
+  std::vector<std::array<int, 2>> node_dof;
+  std::vector<int> body_at_node;  ///< index into model.bodies, or -1
+  int n_dofs = 0;
+};
+
+DofMap NumberDofs(const Model<double>& model);
+
+/// Signed distance along the axis from the reference point of the node at end `end`
+/// (0: node_a, 1: node_b) of member `member` to the member's end: +rR of a body at node_a,
+/// -rL of a body at node_b, 0 without a body.
+template <class T>
+T EndOffset(const Model<T>& model, const DofMap& dofs, int member, int end) {
+  const Member<T>& mem = model.members[member];
+  const int node = end == 0 ? mem.node_a : mem.node_b;
+  const int body = dofs.body_at_node[node];
+  if (body < 0) return T(0.0);
+  const BodyProperties<T>& b = model.bodies[body].body;
+  return end == 0 ? T(b.rR) : T(-b.rL);
+}
+
+/// The member's end displacements (w_a, theta_a, w_b, theta_b) from the global vector u.
+template <class T>
+Vector4<T> MemberEndDisplacements(const Model<T>& model, const DofMap& dofs, int member,
+                                  const Eigen::VectorXd& u) {
+  const Member<T>& mem = model.members[member];
+  Vector4<T> d;
+  for (int end = 0; end < 2; ++end) {
+    const int node = end == 0 ? mem.node_a : mem.node_b;
+    const int iw = dofs.node_dof[node][0], it = dofs.node_dof[node][1];
+    const double w = iw >= 0 ? u(iw) : 0.0;
+    const double th = it >= 0 ? u(it) : 0.0;
+    const T e = EndOffset(model, dofs, member, end);
+    d(2 * end) = T(w) + e * th;
+    d(2 * end + 1) = T(th);
+  }
+  return d;
+}
+
+/// u^T K(omega; p) u, summed member by member and body by body on the scalar T: with T = Dual
+/// seeded in omega and parameters it gives u^T dK/domega u and u^T dK/dp u in one pass.
+template <class T>
+T DynamicStiffnessQuadraticForm(const Model<T>& model, const DofMap& dofs, const T& omega,
+                                const Eigen::VectorXd& u) {
+  T sum(0.0);
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    const Vector4<T> d = MemberEndDisplacements(model, dofs, static_cast<int>(i), u);
+    const Matrix4<T> K = DynamicStiffness(model.members[i].beam, omega);
+    const Vector4<T> Kd = K * d;
+    sum += d.dot(Kd);
+  }
+  for (size_t node = 0; node < dofs.body_at_node.size(); ++node) {
+    const int b = dofs.body_at_node[node];
+    if (b < 0) continue;
+    const int iw = dofs.node_dof[node][0], it = dofs.node_dof[node][1];
+    const double w = iw >= 0 ? u(iw) : 0.0;
+    const double th = it >= 0 ? u(it) : 0.0;
+    const BodyProperties<T>& body = model.bodies[b].body;
+    sum -= omega * omega * (body.m * (w * w) + body.J * (th * th));
+  }
+  return sum;
+}
+
+/// Sign count and determinant of K(omega) from an LDL^T factorisation without pivoting
+/// (Sylvester's law of inertia: the signs of D are the signs of K's eigenvalues).
+struct Inertia {
+  int negative_pivots = 0;  ///< s{K}: eigenvalues of K(omega) below zero
+  int clamped_count = 0;    ///< sum of the members' J0(omega)
+  int det_sign = 1;         ///< sign of det K(omega)
+  double log_abs_det = 0;   ///< log |det K(omega)|
+  bool singular = false;    ///< a pivot was exactly zero or not finite
+
+  /// Wittrick-Williams count J(omega): natural frequencies strictly below omega.
+  int Count() const { return negative_pivots + clamped_count; }
+};
+
+/// beta L above which a member is split into equal sub-members for the factorisation.
+inline constexpr double kSubdivisionLambda = 2.5;
+/// Largest number of sub-members one member is split into.
+inline constexpr int kMaxSubdivisions = 256;
+
+/// The model with member i split into n[i] equal sub-members "name#k" (k = 0..n-1); the new
+/// interior nodes "name#k" (k = 1..n-1) are appended after the model's nodes, so node and body
+/// indices are unchanged. Exact: the condensed stiffness of the pieces is the member's.
+template <class T>
+Model<T> Subdivide(const Model<T>& model, const std::vector<int>& n) {
+  Model<T> out;
+  out.name = model.name;
+  out.units = model.units;
+  out.nodes = model.nodes;
+  out.bodies = model.bodies;
+  out.supports = model.supports;
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    const Member<T>& m = model.members[i];
+    if (n[i] <= 1) {
+      out.members.push_back(m);
+      continue;
+    }
+    BeamProperties<T> piece = m.beam;
+    piece.L = m.beam.L / double(n[i]);
+    int previous = m.node_a;
+    for (int k = 0; k < n[i]; ++k) {
+      const int next = k + 1 == n[i] ? m.node_b : out.AddNode(m.name + "#" + std::to_string(k + 1));
+      out.members.push_back({m.name + "#" + std::to_string(k), previous, next, piece});
+      previous = next;
+    }
+  }
+  return out;
+}
+
+/// Number of sub-members for each member of the model at omega.
+std::vector<int> SubdivisionCounts(const Model<double>& model, double omega);
+
+/// K(omega) of one model in double, factorised for Wittrick-Williams counting. At each omega
+/// the members are split so that every piece has beta L <= kSubdivisionLambda (at most
+/// kMaxSubdivisions pieces): the pieces have no clamped-end poles near the working range, so
+/// no pivot is a near-pole impedance and the count stays exact next to roots that lie within
+/// e^-(beta L) of a member's clamped-clamped frequency (the cantilever's modes 7-20). DOFs are
+/// eliminated from the node farthest from the supports inwards. Sparsity pattern and symbolic
+/// factorisation are reused while the subdivision does not change.
+class DynamicStiffnessOperator {
+ public:
+  explicit DynamicStiffnessOperator(const Model<double>& model);
+
+  const Model<double>& model() const { return model_; }
+  /// DOFs of the model's own nodes (the numbering of mode vectors returned to users).
+  const DofMap& dofs() const { return dofs_; }
+  int n_dofs() const { return dofs_.n_dofs; }
+
+  /// The subdivided model and its DOF map used at omega.
+  struct Structure {
+    std::vector<int> counts;
+    Model<double> model;
+    DofMap dofs;
+  };
+  const Structure& StructureAt(double omega);
+
+  /// Assembles and factorises K(omega); returns its inertia and the members' J0.
+  Inertia Factor(double omega);
+  /// The same with a given subdivision (SubdivisionCounts of another frequency), so that det K
+  /// is one continuous function across a bracket.
+  Inertia Factor(double omega, const std::vector<int>& counts);
+
+  /// det K(omega) with the given subdivision from a pivoted LU factorisation (backward stable,
+  /// unlike the unpivoted LDL^T that counts): (sign, log|det|). Used to refine a bracketed root.
+  std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
+
+  /// A unit null vector of K(omega) of the subdivided structure at a natural frequency omega
+  /// (inverse iteration); relative_residual receives |K u| / max|K_ij|.
+  Eigen::VectorXd NullVector(double omega, double* relative_residual = nullptr);
+
+  /// The entries of a vector of the subdivided structure at omega on the model's own DOFs.
+  Eigen::VectorXd RestrictToModelDofs(double omega, const Eigen::VectorXd& u_structure);
+
+  /// K(omega) of the model's own DOFs (members not subdivided), dense; for tests.
+  Eigen::MatrixXd DenseMatrix(double omega) const;
+
+ private:
+  void Rebuild(const std::vector<int>& counts);
+  void Assemble(double omega, const std::vector<int>& counts);
+
+  Model<double> model_;
+  DofMap dofs_;
+  Structure structure_;
+  std::vector<std::array<int, 4>> member_dofs_;
+  Eigen::SparseMatrix<double> matrix_;                 // lower triangle
+  std::vector<std::array<double*, 16>> member_slots_;  // value slots of each member block
+  std::vector<std::array<double*, 2>> body_slots_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
+      ldlt_;
+};
+
+/// Global 4x4 block of member i at omega with the body offsets at its ends applied (E^T K E).
+Matrix4<double> MemberBlock(const Model<double>& model, const DofMap& dofs, int i, double omega);
+
+extern template double DynamicStiffnessQuadraticForm(const Model<double>&, const DofMap&,
+                                                     const double&, const Eigen::VectorXd&);
+extern template Dual DynamicStiffnessQuadraticForm(const Model<Dual>&, const DofMap&,
+                                                   const Dual&, const Eigen::VectorXd&);
+
+}  // namespace holzer

@@ -1,0 +1,300 @@
+// Root isolation and refinement (Wittrick & Williams, Q. J. Mech. Appl. Math. 24, 1971):
+//   J(omega) = sum_members J0(omega) + s{K(omega)}                                  (1)
+// counts the natural frequencies below omega exactly, whatever the determinant does (double
+// roots, poles where a member's clamped-clamped frequency is crossed). Intervals are bisected
+// on J until each holds one root and no member pole (J0 equal at both ends); there det K is
+// continuous with one simple zero and Illinois regula falsi on
+//   g(omega) = sign(det K) exp(log|det K| - c)                                       (2)
+// converges superlinearly, every step checked against the count (the count decides which side
+// of the root a trial point is on; g only proposes the point).
+#include "core/frequencies.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/LU>
+
+namespace holzer {
+
+double CharacteristicFrequency(const Model<double>& model) {
+  double w = std::numeric_limits<double>::infinity();
+  for (const Member<double>& m : model.members) {
+    const double L2 = m.beam.L * m.beam.L;
+    w = std::min(w, std::sqrt(m.beam.EI / (m.beam.m * L2 * L2)));
+  }
+  return w;
+}
+
+int RigidBodyModeCount(const Model<double>& model) {
+  const DofMap dofs = NumberDofs(model);
+  const int n = static_cast<int>(model.nodes.size());
+  // Positions along the axis of each connected part, by a walk over the members.
+  std::vector<double> x(n, 0.0);
+  std::vector<int> part(n, -1);
+  int parts = 0;
+  for (int start = 0; start < n; ++start) {
+    if (part[start] >= 0) continue;
+    part[start] = parts;
+    std::vector<int> stack{start};
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (size_t i = 0; i < model.members.size(); ++i) {
+        const Member<double>& m = model.members[i];
+        const double span = EndOffset(model, dofs, static_cast<int>(i), 0) + m.beam.L -
+                            EndOffset(model, dofs, static_cast<int>(i), 1);
+        int w = -1;
+        double xw = 0;
+        if (m.node_a == v) w = m.node_b, xw = x[v] + span;
+        if (m.node_b == v) w = m.node_a, xw = x[v] - span;
+        if (w >= 0 && part[w] < 0) part[w] = parts, x[w] = xw, stack.push_back(w);
+      }
+    }
+    ++parts;
+  }
+  int rigid = 0;
+  for (int p = 0; p < parts; ++p) {
+    // Constraint rows on (a, b): w = a + b x held -> [1 x]; theta = b held -> [0 1].
+    Eigen::MatrixXd rows(0, 2);
+    for (const Support& s : model.supports) {
+      if (part[s.node] != p) continue;
+      const bool hold_w = s.kind == SupportKind::kClamped || s.kind == SupportKind::kPinned;
+      const bool hold_theta = s.kind == SupportKind::kClamped || s.kind == SupportKind::kSliding;
+      if (hold_w) {
+        rows.conservativeResize(rows.rows() + 1, 2);
+        rows.row(rows.rows() - 1) << 1.0, x[s.node];
+      }
+      if (hold_theta) {
+        rows.conservativeResize(rows.rows() + 1, 2);
+        rows.row(rows.rows() - 1) << 0.0, 1.0;
+      }
+    }
+    int rank = 0;
+    if (rows.rows() > 0) {
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(rows);
+      lu.setThreshold(1e-12);
+      rank = static_cast<int>(lu.rank());
+    }
+    rigid += 2 - rank;
+  }
+  return rigid;
+}
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// A trial point with its factorisation summary; exact zero pivots are moved off by a relative
+/// 1e-13 (the count of a point at a root is not defined).
+struct Trial {
+  double omega;
+  Inertia inertia;
+};
+
+class RootFinder {
+ public:
+  RootFinder(DynamicStiffnessOperator& op, FrequencyResult& result) : op_(op), result_(result) {}
+
+  Trial Evaluate(double omega, const std::vector<int>* counts = nullptr) {
+    for (int attempt = 0;; ++attempt) {
+      ++result_.evaluations;
+      Inertia inertia = counts ? op_.Factor(omega, *counts) : op_.Factor(omega);
+      if (!inertia.singular || attempt == 3) return {omega, inertia};
+      omega *= 1.0 + 1e-13 * (attempt + 1);
+    }
+  }
+
+  /// Appends the roots in (lo, hi) with index < limit (index = position in ascending order).
+  void Isolate(const Trial& lo, const Trial& hi, int limit, double cluster_tolerance) {
+    struct Interval {
+      Trial lo, hi;
+    };
+    std::vector<Interval> stack{{lo, hi}};
+    std::vector<std::pair<double, int>> roots;  // (omega, multiplicity)
+    while (!stack.empty()) {
+      const Interval iv = stack.back();
+      stack.pop_back();
+      const int jlo = iv.lo.inertia.Count(), jhi = iv.hi.inertia.Count();
+      if (jhi <= jlo || jlo >= limit) continue;
+      const bool one_root = jhi - jlo == 1;
+      const bool no_pole = iv.lo.inertia.clamped_count == iv.hi.inertia.clamped_count;
+      if (one_root && no_pole) {
+        roots.emplace_back(Refine(iv.lo, iv.hi), 1);
+        continue;
+      }
+      if (iv.hi.omega - iv.lo.omega <= cluster_tolerance * iv.hi.omega) {
+        roots.emplace_back(0.5 * (iv.lo.omega + iv.hi.omega), jhi - jlo);
+        continue;
+      }
+      const double mid = iv.hi.omega > 4.0 * iv.lo.omega ? std::sqrt(iv.lo.omega * iv.hi.omega)
+                                                         : 0.5 * (iv.lo.omega + iv.hi.omega);
+      const Trial m = Evaluate(mid);
+      // Push the upper half first so that the lower half is processed first.
+      stack.push_back({m, iv.hi});
+      stack.push_back({iv.lo, m});
+    }
+    std::sort(roots.begin(), roots.end());
+    for (const auto& [omega, multiplicity] : roots)
+      for (int k = 0; k < multiplicity; ++k) {
+        result_.omega.push_back(omega);
+        result_.multiplicity.push_back(multiplicity);
+      }
+  }
+
+ private:
+  /// Illinois iteration on (2) inside a bracket with exactly one simple root and no pole.
+  /// det K comes from a pivoted LU here: the unpivoted LDL^T that counts is not backward
+  /// stable and its sign is noise within ~1e-10 of some roots.
+  double Refine(const Trial& lo_trial, const Trial& hi_trial) {
+    // One subdivision for the whole bracket keeps det K one continuous function in it.
+    const std::vector<int> counts = SubdivisionCounts(op_.model(), hi_trial.omega);
+    struct Point {
+      double omega;
+      int sign;
+      double log_abs;
+    };
+    auto evaluate = [&](double omega) {
+      ++result_.evaluations;
+      const auto [sign, log_abs] = op_.StableDeterminant(omega, counts);
+      return Point{omega, sign, log_abs};
+    };
+    Point lo = evaluate(lo_trial.omega), hi = evaluate(hi_trial.omega);
+    const bool poles_differ = op_.Factor(lo.omega, counts).clamped_count !=
+                              op_.Factor(hi.omega, counts).clamped_count;
+    // The unpivoted count can be wrong within a tiny window around the root, so the bracket
+    // may sit beside the root: widen it until the stable determinant changes sign.
+    for (int k = 0; lo.sign == hi.sign && lo.sign != 0 && k < 8; ++k) {
+      const double step = std::pow(10.0, k - 12) * hi.omega;
+      lo = evaluate(lo.omega - step);
+      hi = evaluate(hi.omega + step);
+    }
+    if (lo.sign == 0 || hi.sign == 0 || lo.sign == hi.sign || poles_differ)
+      return Bisect(lo_trial, hi_trial, counts);
+    const double c = std::max(lo.log_abs, hi.log_abs);
+    auto g = [c](const Point& p) { return p.sign * std::exp(p.log_abs - c); };
+    double glo = g(lo), ghi = g(hi);
+    const int sign_lo = lo.sign;
+    int kept = 0;  // -1: lo replaced last time, +1: hi replaced last time
+    double last = hi.omega;
+    for (int it = 0; it < 200; ++it) {
+      const double width = hi.omega - lo.omega;
+      if (width <= 4.0 * kEps * hi.omega) break;
+      double w = hi.omega - ghi * width / (ghi - glo);
+      if (!std::isfinite(w) || w <= lo.omega || w >= hi.omega) w = 0.5 * (lo.omega + hi.omega);
+      const Point t = evaluate(w);
+      if (t.sign == 0) return t.omega;
+      const double gt = g(t);
+      if (t.sign == sign_lo) {
+        lo = t;
+        glo = gt;
+        if (kept == -1) ghi *= 0.5;
+        kept = -1;
+      } else {
+        hi = t;
+        ghi = gt;
+        if (kept == +1) glo *= 0.5;
+        kept = +1;
+      }
+      if (std::abs(t.omega - last) <= 2.0 * kEps * t.omega) return t.omega;
+      last = t.omega;
+    }
+    return std::abs(glo) < std::abs(ghi) ? lo.omega : hi.omega;
+  }
+
+  /// Plain bisection on the count to full precision (the fallback).
+  double Bisect(Trial lo, Trial hi, const std::vector<int>& counts) {
+    const int jlo = lo.inertia.Count();
+    while (hi.omega - lo.omega > 4.0 * kEps * hi.omega) {
+      const Trial t = Evaluate(0.5 * (lo.omega + hi.omega), &counts);
+      (t.inertia.Count() == jlo ? lo : hi) = t;
+    }
+    return 0.5 * (lo.omega + hi.omega);
+  }
+
+  DynamicStiffnessOperator& op_;
+  FrequencyResult& result_;
+};
+
+}  // namespace
+
+int CountBelow(DynamicStiffnessOperator& op, double omega) {
+  FrequencyResult scratch;
+  RootFinder finder(op, scratch);
+  return finder.Evaluate(omega).inertia.Count();
+}
+
+FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const FrequencyRequest& request) {
+  const bool by_count = request.count > 0;
+  const bool by_limit = request.max_omega > 0.0;
+  if (by_count == by_limit)
+    throw std::invalid_argument(
+        "frequency request: expected exactly one of count > 0 or max_omega > 0");
+  if (request.min_omega < 0.0 || (request.min_omega > 0.0 && !(by_limit && request.min_omega < request.max_omega)))
+    throw std::invalid_argument("frequency request: expected 0 <= min_omega < max_omega");
+  if (!(request.cluster_tolerance > 0.0 && request.cluster_tolerance < 1e-3))
+    throw std::invalid_argument("frequency request: expected 0 < cluster_tolerance < 1e-3");
+  FrequencyResult result;
+  RootFinder finder(op, result);
+  const double w_ref = CharacteristicFrequency(op.model());
+  // Rigid-body modes are the eigenvalues counted below a frequency far under any elastic one.
+  Trial zero = finder.Evaluate(1e-9 * w_ref);
+  result.rigid_body_modes = RigidBodyModeCount(op.model());
+  // Below any elastic root the count is the rigid modes alone (their -omega^2 m pivots are
+  // below rounding there, so the factorisation cannot see them).
+  zero.inertia.negative_pivots = result.rigid_body_modes - zero.inertia.clamped_count;
+  int limit = 0;
+  Trial hi{0.0, {}};
+  if (by_count) {
+    limit = request.count;
+    if (result.rigid_body_modes >= limit) {
+      result.omega.assign(limit, 0.0);
+      result.multiplicity.assign(limit, result.rigid_body_modes);
+      return result;
+    }
+    double w = w_ref;
+    for (int doubling = 0;; ++doubling) {
+      hi = finder.Evaluate(w);
+      if (hi.inertia.Count() >= limit) break;
+      if (doubling == 200 || !std::isfinite(w)) {
+        result.status = ComputationStatus::kNoConvergence;
+        result.message = "no upper bound found for the first " + std::to_string(limit) +
+                         " natural frequencies";
+        return result;
+      }
+      w *= 2.0;
+    }
+  } else {
+    hi = finder.Evaluate(request.max_omega);
+    limit = hi.inertia.Count();
+  }
+  int expected = limit;
+  if (request.min_omega > 0.0) {
+    const Trial lo = finder.Evaluate(request.min_omega);
+    expected = limit - std::max(lo.inertia.Count(), result.rigid_body_modes);
+    if (lo.inertia.Count() >= result.rigid_body_modes) zero = lo;
+    else result.omega.assign(result.rigid_body_modes, 0.0), result.multiplicity.assign(result.rigid_body_modes, result.rigid_body_modes), expected = limit;
+  } else {
+    result.omega.assign(result.rigid_body_modes, 0.0);
+    result.multiplicity.assign(result.rigid_body_modes, result.rigid_body_modes);
+  }
+  finder.Isolate(zero, hi, limit, request.cluster_tolerance);
+  if (static_cast<int>(result.omega.size()) > expected) {
+    result.omega.resize(expected);
+    result.multiplicity.resize(expected);
+  }
+  if (static_cast<int>(result.omega.size()) != expected) {
+    result.status = ComputationStatus::kNumericalIssue;
+    result.message = "found " + std::to_string(result.omega.size()) + " roots, the count says " +
+                     std::to_string(expected);
+  }
+  return result;
+}
+
+FrequencyResult NaturalFrequencies(const Model<double>& model, const FrequencyRequest& request) {
+  DynamicStiffnessOperator op(model);
+  return NaturalFrequencies(op, request);
+}
+
+}  // namespace holzer

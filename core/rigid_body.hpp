@@ -1,0 +1,64 @@
+// Rigid body in planar bending between two member ends (seed 000 section 2, Fig. 2.2).
+//
+// The body has mass m and rotary inertia J about its centre of gravity. The incoming member
+// (the one on the side of smaller x) is attached at distance rL before the c.g., the outgoing
+// member at distance rR after it (seed 000's r^L, r^R; r = rL + rR). The body's degrees of
+// freedom are the c.g. displacement and the rotation: (w_cg, theta).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ad/scalars.hpp"
+#include "core/euler_beam.hpp"
+
+namespace holzer {
+
+template <class T>
+using Matrix2 = Eigen::Matrix<T, 2, 2>;
+
+/// Inertial properties and attachment offsets of a planar rigid body.
+template <class T>
+struct BodyProperties {
+  T m;   ///< mass
+  T J;   ///< rotary inertia about the c.g.
+  T rL;  ///< c.g. lies rL after the incoming member's end
+  T rR;  ///< outgoing member's end lies rR after the c.g.
+};
+
+/// Point matrix of the body: z^R = P z^L in the state z = (w, theta, M, V) (seed 000 eq. 2.19,
+/// derived anew):
+///   w^R = w^L + r theta,   theta^R = theta^L,
+///   V^R = V^L + m omega^2 (w^L + rL theta),
+///   M^R = M^L + r V^L + m omega^2 rR w^L + (m rL rR - J) omega^2 theta.
+/// det P = 1.
+template <class T>
+Matrix4<T> PointMatrix(const BodyProperties<T>& b, const T& omega) {
+  const T w2 = omega * omega;
+  const T r = b.rL + b.rR;
+  const T zero(0.0), one(1.0);
+  Matrix4<T> P;
+  P << one, r, zero, zero,                                          //
+      zero, one, zero, zero,                                        //
+      b.m * w2 * b.rR, (b.m * b.rL * b.rR - b.J) * w2, one, r,       //
+      b.m * w2, b.m * w2 * b.rL, zero, one;
+  return P;
+}
+
+/// Mass matrix of the body in its own degrees of freedom (w_cg, theta): diag(m, J).
+template <class T>
+Matrix2<T> BodyMassMatrix(const BodyProperties<T>& b) {
+  Matrix2<T> M;
+  M << b.m, T(0.0), T(0.0), b.J;
+  return M;
+}
+
+/// Kinematics of an attachment at signed distance e along the axis from a reference point:
+/// (w, theta)_end = E (w, theta)_ref with E = [1 e; 0 1].
+template <class T>
+Matrix2<T> OffsetMatrix(const T& e) {
+  Matrix2<T> E;
+  E << T(1.0), e, T(0.0), T(1.0);
+  return E;
+}
+
+}  // namespace holzer
