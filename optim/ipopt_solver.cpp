@@ -1,13 +1,12 @@
 #include "optim/ipopt_solver.hpp"
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <stdexcept>
-
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 
 #include "optim/detail/evaluation.hpp"
 
@@ -54,7 +53,8 @@ class LeastSquaresNlp final : public Ipopt::TNLP {
   bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool,
                           Number*) override {
     if (!init_x) return true;
-    const Eigen::VectorXd z0 = detail::Clamp(layout_.initial.cwiseQuotient(layout_.scale), lz_, uz_);
+    const Eigen::VectorXd z0 =
+        detail::Clamp(layout_.initial.cwiseQuotient(layout_.scale), lz_, uz_);
     for (Index j = 0; j < n; ++j) x[j] = z0(j);
     return true;
   }
@@ -82,8 +82,8 @@ class LeastSquaresNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_h(Index n, const Number* z, bool, Number obj_factor, Index, const Number*, bool,
-              Index, Index* i_row, Index* j_col, Number* values) override {
+  bool eval_h(Index n, const Number* z, bool, Number obj_factor, Index, const Number*, bool, Index,
+              Index* i_row, Index* j_col, Number* values) override {
     if (limited_memory_) return false;
     return Guard("eval_h", [&] {
       if (values == nullptr) {
@@ -201,25 +201,44 @@ class LeastSquaresNlp final : public Ipopt::TNLP {
 
 std::string ToString(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
   }
   return "unknown";
 }
@@ -262,8 +281,7 @@ void SetOptions(Ipopt::IpoptApplication& app, const IpoptOptions& o) {
   Ipopt::OptionsList& list = *app.Options();
   const auto check = [](bool ok, const std::string& name, const std::string& value) {
     if (!ok) {
-      throw std::invalid_argument("IpoptOptions: Ipopt rejected option '" + name + "' = " +
-                                  value);
+      throw std::invalid_argument("IpoptOptions: Ipopt rejected option '" + name + "' = " + value);
     }
   };
   check(list.SetIntegerValue("print_level", o.print_level), "print_level",
@@ -274,8 +292,7 @@ void SetOptions(Ipopt::IpoptApplication& app, const IpoptOptions& o) {
   check(list.SetNumericValue("tol", o.tolerance), "tol", std::to_string(o.tolerance));
   check(list.SetNumericValue("max_cpu_time", o.max_seconds), "max_cpu_time",
         std::to_string(o.max_seconds));
-  check(list.SetStringValue("hessian_approximation",
-                            o.limited_memory ? "limited-memory" : "exact"),
+  check(list.SetStringValue("hessian_approximation", o.limited_memory ? "limited-memory" : "exact"),
         "hessian_approximation", o.limited_memory ? "limited-memory" : "exact");
   // Stay inside the original bounds, where the problem is defined.
   check(list.SetNumericValue("bound_relax_factor", 0.0), "bound_relax_factor", "0");
@@ -316,8 +333,8 @@ Estimate SolveIpopt(const LeastSquaresProblem& problem, const IpoptOptions& opti
   Eigen::VectorXd r;
   if (!evaluator.Residuals(layout.initial, r)) {
     estimate = detail::EarlyExit(solver, SolveStatus::kNumericalFailure,
-                                 "at the initial point: " + evaluator.last_error(),
-                                 layout.initial, clock.Seconds());
+                                 "at the initial point: " + evaluator.last_error(), layout.initial,
+                                 clock.Seconds());
     estimate.report.residual_evaluations = evaluator.residual_evaluations();
     return estimate;
   }
@@ -343,8 +360,8 @@ Estimate SolveIpopt(const LeastSquaresProblem& problem, const IpoptOptions& opti
                         std::to_string(static_cast<int>(ipopt_status)) + ")";
   detail::AppendMessage(&message, ipopt_error);
   // Evaluation failures explain a failed solve; after a recovery they are only a note.
-  const bool failed = status == SolveStatus::kNumericalFailure ||
-                      status == SolveStatus::kSolverFailure;
+  const bool failed =
+      status == SolveStatus::kNumericalFailure || status == SolveStatus::kSolverFailure;
   if (!nlp->callback_error().empty()) {
     if (failed) status = SolveStatus::kNumericalFailure;
     detail::AppendMessage(&message, nlp->callback_error());
@@ -355,8 +372,7 @@ Estimate SolveIpopt(const LeastSquaresProblem& problem, const IpoptOptions& opti
       detail::AppendMessage(&message, evaluator.last_error());
     } else {
       detail::AppendMessage(&message, "recovered from " + std::to_string(evaluator.failures()) +
-                                          " failed evaluations; last: " +
-                                          evaluator.last_error());
+                                          " failed evaluations; last: " + evaluator.last_error());
     }
   }
 

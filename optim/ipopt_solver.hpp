@@ -16,7 +16,7 @@ struct IpoptOptions {
   double max_seconds = 60.0;  ///< Ipopt max_cpu_time [s], > 0.
   /// Hessian: false gives the Gauss-Newton J^T J in eval_h; true lets Ipopt use L-BFGS.
   bool limited_memory = false;
-  int print_level = 0;        ///< Ipopt print_level 0 (silent) .. 12; the banner shows if > 0.
+  int print_level = 0;  ///< Ipopt print_level 0 (silent) .. 12; the banner shows if > 0.
   std::map<std::string, std::string> string_options;  ///< Further Ipopt options by name.
   std::map<std::string, double> numeric_options;      ///< e.g. {"bound_push", 1e-6}.
   std::map<std::string, int> integer_options;         ///< e.g. {"max_soc", 2}.

@@ -1,12 +1,11 @@
 #include "optim/levenberg_marquardt.hpp"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/QR>
 
 #include "optim/detail/evaluation.hpp"
 
@@ -30,8 +29,8 @@ std::string Number(double value) {
 
 void Require(bool condition, const std::string& expectation, double got) {
   if (!condition) {
-    throw std::invalid_argument("LevenbergMarquardtOptions: expected " + expectation +
-                                ", got " + Number(got));
+    throw std::invalid_argument("LevenbergMarquardtOptions: expected " + expectation + ", got " +
+                                Number(got));
   }
 }
 
@@ -40,8 +39,8 @@ void ValidateOptions(const LevenbergMarquardtOptions& o) {
   Require(o.function_tolerance >= 0.0, "function_tolerance >= 0", o.function_tolerance);
   Require(o.gradient_tolerance >= 0.0, "gradient_tolerance >= 0", o.gradient_tolerance);
   Require(o.parameter_tolerance >= 0.0, "parameter_tolerance >= 0", o.parameter_tolerance);
-  Require(o.initial_lambda > 0.0 && std::isfinite(o.initial_lambda),
-          "finite initial_lambda > 0", o.initial_lambda);
+  Require(o.initial_lambda > 0.0 && std::isfinite(o.initial_lambda), "finite initial_lambda > 0",
+          o.initial_lambda);
   Require(o.max_lambda >= o.initial_lambda, "max_lambda >= initial_lambda", o.max_lambda);
   Require(o.min_relative_decrease >= 0.0 && o.min_relative_decrease < 1.0,
           "0 <= min_relative_decrease < 1", o.min_relative_decrease);
@@ -194,8 +193,7 @@ Estimate SolveLevenbergMarquardt(const LeastSquaresProblem& problem,
       if (++consecutive_failures > options.max_consecutive_failures) {
         status = SolveStatus::kNumericalFailure;
         message = std::to_string(consecutive_failures) +
-                  " consecutive trial points failed to evaluate; last: " +
-                  evaluator.last_error();
+                  " consecutive trial points failed to evaluate; last: " + evaluator.last_error();
         break;
       }
       if (!reject()) break;
@@ -230,8 +228,7 @@ Estimate SolveLevenbergMarquardt(const LeastSquaresProblem& problem,
     alpha = 1.0;
     if (actual <= options.function_tolerance * cost_before) {
       status = SolveStatus::kConverged;
-      message = "relative cost decrease " +
-                Number(cost_before > 0.0 ? actual / cost_before : 0.0) +
+      message = "relative cost decrease " + Number(cost_before > 0.0 ? actual / cost_before : 0.0) +
                 " <= function_tolerance";
       break;
     }

@@ -14,13 +14,13 @@ struct LevenbergMarquardtOptions {
   double parameter_tolerance = 1e-10;  ///< Stop when |dz| <= tol (|z| + tol).
   /// Pure Gauss-Newton: lambda = 0 fixed; a step that does not decrease the cost is halved.
   bool gauss_newton = false;
-  double initial_lambda = 1e-3;        ///< Damping relative to diag(J^T J) (dimensionless).
-  double max_lambda = 1e32;            ///< Give up (numerical failure) beyond this damping.
+  double initial_lambda = 1e-3;  ///< Damping relative to diag(J^T J) (dimensionless).
+  double max_lambda = 1e32;      ///< Give up (numerical failure) beyond this damping.
   /// Accept a step when actual / predicted cost decrease exceeds this (0 <= . < 1).
   double min_relative_decrease = 1e-4;
   /// Give up after this many consecutive trial points that fail to evaluate.
   int max_consecutive_failures = 5;
-  CovarianceOptions covariance;        ///< How the covariance at the solution is computed.
+  CovarianceOptions covariance;  ///< How the covariance at the solution is computed.
 };
 
 /// Minimises 0.5 |r(x)|^2 subject to the parameter bounds by Levenberg-Marquardt (or pure
@@ -31,7 +31,8 @@ struct LevenbergMarquardtOptions {
 /// the bounds, and accepts it when the cost decreases by at least min_relative_decrease of the
 /// decrease the linear model predicts (Nielsen's update of lambda). With lambda = 0 this is the
 /// Gauss-Newton iteration theta = theta0 + (J^T J)^-1 J^T (y - y0) of whitened residuals.
-/// Returns the estimate with covariance (J^T J)^-1 at the solution. Never throws for problem
+/// report.iterations counts trial steps (accepted or rejected). Returns the estimate with
+/// covariance (J^T J)^-1 at the solution (the last accepted point). Never throws for problem
 /// failures (they become a status); throws std::invalid_argument for invalid options.
 Estimate SolveLevenbergMarquardt(const LeastSquaresProblem& problem,
                                  const LevenbergMarquardtOptions& options = {});

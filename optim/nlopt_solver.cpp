@@ -4,10 +4,9 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <nlopt.hpp>
 #include <stdexcept>
 #include <vector>
-
-#include <nlopt.hpp>
 
 #include "optim/detail/evaluation.hpp"
 
@@ -16,12 +15,18 @@ namespace {
 
 nlopt::algorithm ToNlopt(NloptAlgorithm algorithm) {
   switch (algorithm) {
-    case NloptAlgorithm::kLbfgs: return nlopt::LD_LBFGS;
-    case NloptAlgorithm::kSlsqp: return nlopt::LD_SLSQP;
-    case NloptAlgorithm::kMma: return nlopt::LD_MMA;
-    case NloptAlgorithm::kBobyqa: return nlopt::LN_BOBYQA;
-    case NloptAlgorithm::kNelderMead: return nlopt::LN_NELDERMEAD;
-    case NloptAlgorithm::kCobyla: return nlopt::LN_COBYLA;
+    case NloptAlgorithm::kLbfgs:
+      return nlopt::LD_LBFGS;
+    case NloptAlgorithm::kSlsqp:
+      return nlopt::LD_SLSQP;
+    case NloptAlgorithm::kMma:
+      return nlopt::LD_MMA;
+    case NloptAlgorithm::kBobyqa:
+      return nlopt::LN_BOBYQA;
+    case NloptAlgorithm::kNelderMead:
+      return nlopt::LN_NELDERMEAD;
+    case NloptAlgorithm::kCobyla:
+      return nlopt::LN_COBYLA;
   }
   throw std::invalid_argument("NloptOptions: unknown algorithm " +
                               std::to_string(static_cast<int>(algorithm)));
@@ -29,18 +34,30 @@ nlopt::algorithm ToNlopt(NloptAlgorithm algorithm) {
 
 const char* ToString(nlopt::result result) {
   switch (result) {
-    case nlopt::FAILURE: return "FAILURE";
-    case nlopt::INVALID_ARGS: return "INVALID_ARGS";
-    case nlopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
-    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP: return "FORCED_STOP";
-    case nlopt::SUCCESS: return "SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
-    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
-    default: return "unknown";
+    case nlopt::FAILURE:
+      return "FAILURE";
+    case nlopt::INVALID_ARGS:
+      return "INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY:
+      return "OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP:
+      return "FORCED_STOP";
+    case nlopt::SUCCESS:
+      return "SUCCESS";
+    case nlopt::STOPVAL_REACHED:
+      return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED:
+      return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED:
+      return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED:
+      return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED:
+      return "MAXTIME_REACHED";
+    default:
+      return "unknown";
   }
 }
 
@@ -91,8 +108,7 @@ double Objective(const std::vector<double>& z, std::vector<double>& grad, void* 
     } else {
       ok = context.evaluator->Jacobian(context.x, context.r, context.J);
       if (ok) {
-        const Eigen::VectorXd g =
-            layout.scale.cwiseProduct(context.J.transpose() * context.r);
+        const Eigen::VectorXd g = layout.scale.cwiseProduct(context.J.transpose() * context.r);
         for (int j = 0; j < layout.n; ++j) grad[j] = g(j);
       }
     }
@@ -120,12 +136,18 @@ std::vector<double> ToStd(const Eigen::VectorXd& v) {
 
 const char* ToString(NloptAlgorithm algorithm) {
   switch (algorithm) {
-    case NloptAlgorithm::kLbfgs: return "LD_LBFGS";
-    case NloptAlgorithm::kSlsqp: return "LD_SLSQP";
-    case NloptAlgorithm::kMma: return "LD_MMA";
-    case NloptAlgorithm::kBobyqa: return "LN_BOBYQA";
-    case NloptAlgorithm::kNelderMead: return "LN_NELDERMEAD";
-    case NloptAlgorithm::kCobyla: return "LN_COBYLA";
+    case NloptAlgorithm::kLbfgs:
+      return "LD_LBFGS";
+    case NloptAlgorithm::kSlsqp:
+      return "LD_SLSQP";
+    case NloptAlgorithm::kMma:
+      return "LD_MMA";
+    case NloptAlgorithm::kBobyqa:
+      return "LN_BOBYQA";
+    case NloptAlgorithm::kNelderMead:
+      return "LN_NELDERMEAD";
+    case NloptAlgorithm::kCobyla:
+      return "LN_COBYLA";
   }
   return "unknown";
 }
@@ -159,8 +181,8 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
   Eigen::VectorXd r;
   if (!evaluator.Residuals(layout.initial, r)) {
     estimate = detail::EarlyExit(solver, SolveStatus::kNumericalFailure,
-                                 "at the initial point: " + evaluator.last_error(),
-                                 layout.initial, clock.Seconds());
+                                 "at the initial point: " + evaluator.last_error(), layout.initial,
+                                 clock.Seconds());
     estimate.report.residual_evaluations = evaluator.residual_evaluations();
     return estimate;
   }
@@ -185,7 +207,8 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
     if (options.initial_step > 0.0 && !UsesGradient(options.algorithm)) {
       opt.set_initial_step(options.initial_step);
     }
-    std::vector<double> z = ToStd(detail::Clamp(layout.initial.cwiseQuotient(layout.scale), lz, uz));
+    std::vector<double> z =
+        ToStd(detail::Clamp(layout.initial.cwiseQuotient(layout.scale), lz, uz));
     double f = 0.0;
     const nlopt::result result = opt.optimize(z, f);
     message = std::string("NLopt: ") + ToString(result);
@@ -224,9 +247,9 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
     status = SolveStatus::kSolverFailure;
     message = "NLopt failed with an unknown exception";
   }
-  if (context.failed) {
+  if (context.failed) {  // the evaluation failure first: it is the cause
     status = SolveStatus::kNumericalFailure;
-    detail::AppendMessage(&message, context.error);
+    message = context.error + "; stopped " + message;
   }
 
   // Best point evaluated (NLopt's answer for the successful codes, and after roundoff).

@@ -9,13 +9,12 @@
 //   z  scaled variables z_j = x_j / scale_j: what the solvers iterate on
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <limits>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ad/scalars.hpp"
 
@@ -93,8 +92,8 @@ class ScalarResidualProblem : public LeastSquaresProblem {
   /// The residual model.
   const Functor& functor() const { return functor_; }
 
-  bool Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r,
-                 std::string* error) const override {
+  bool Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r, std::string* error) const override {
+    if (!SizeMatches(x, error)) return false;
     r.setZero(num_residuals_);
     if (!functor_(x, r)) return Fail(error, "residual functor returned false");
     if (r.size() != num_residuals_) return WrongSize(error, r.size());
@@ -106,6 +105,7 @@ class ScalarResidualProblem : public LeastSquaresProblem {
     using DualVectorX = Eigen::Matrix<Dual, Eigen::Dynamic, 1>;
     const int n = static_cast<int>(x.size());
     const int m = num_residuals_;
+    if (!SizeMatches(x, error)) return false;
     J.setZero(m, n);
     if (n == 0) return Residuals(x, r, error);
     DualVectorX x_dual(n);
@@ -147,6 +147,11 @@ class ScalarResidualProblem : public LeastSquaresProblem {
   static bool Fail(std::string* error, const std::string& message) {
     if (error != nullptr) *error = message;
     return false;
+  }
+  bool SizeMatches(const Eigen::VectorXd& x, std::string* error) const {
+    if (x.size() == static_cast<Eigen::Index>(parameters_.size())) return true;
+    return Fail(error, "expected " + std::to_string(parameters_.size()) + " parameters, got " +
+                           std::to_string(x.size()));
   }
   bool WrongSize(std::string* error, Eigen::Index size) const {
     return Fail(error, "residual functor: expected " + std::to_string(num_residuals_) +

@@ -1,10 +1,9 @@
 #include "optim/report.hpp"
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-
-#include <Eigen/SVD>
 
 namespace holzer::optim {
 namespace {
@@ -29,31 +28,42 @@ CovarianceResult Undefined(int n, CovarianceStatus status, std::string message) 
 
 const char* ToString(SolveStatus status) {
   switch (status) {
-    case SolveStatus::kConverged: return "converged";
-    case SolveStatus::kMaxIterations: return "max iterations";
-    case SolveStatus::kNumericalFailure: return "numerical failure";
-    case SolveStatus::kInvalidProblem: return "invalid problem";
-    case SolveStatus::kSolverFailure: return "solver failure";
+    case SolveStatus::kConverged:
+      return "converged";
+    case SolveStatus::kMaxIterations:
+      return "max iterations";
+    case SolveStatus::kNumericalFailure:
+      return "numerical failure";
+    case SolveStatus::kInvalidProblem:
+      return "invalid problem";
+    case SolveStatus::kSolverFailure:
+      return "solver failure";
   }
   return "unknown";
 }
 
 const char* ToString(CovarianceStatus status) {
   switch (status) {
-    case CovarianceStatus::kOk: return "ok";
-    case CovarianceStatus::kRankDeficient: return "rank deficient";
-    case CovarianceStatus::kNoDegreesOfFreedom: return "no degrees of freedom";
-    case CovarianceStatus::kNonFinite: return "non-finite";
-    case CovarianceStatus::kNotComputed: return "not computed";
+    case CovarianceStatus::kOk:
+      return "ok";
+    case CovarianceStatus::kRankDeficient:
+      return "rank deficient";
+    case CovarianceStatus::kNoDegreesOfFreedom:
+      return "no degrees of freedom";
+    case CovarianceStatus::kNonFinite:
+      return "non-finite";
+    case CovarianceStatus::kNotComputed:
+      return "not computed";
   }
   return "unknown";
 }
 
 std::string SolveReport::Summary() const {
   char buffer[256];
-  std::snprintf(buffer, sizeof(buffer), ": %s, %d iterations, %d evaluations, cost %.6g -> %.6g, %.3g s",
-                ToString(status), iterations, residual_evaluations + jacobian_evaluations,
-                initial_cost, final_cost, seconds);
+  std::snprintf(buffer, sizeof(buffer),
+                ": %s, %d iterations, %d evaluations, cost %.6g -> %.6g, %.3g s", ToString(status),
+                iterations, residual_evaluations + jacobian_evaluations, initial_cost, final_cost,
+                seconds);
   return solver + buffer;
 }
 
@@ -65,12 +75,11 @@ std::string SolveReport::Summary() const {
 //   (4) C <- s^2 C, s^2 = 2 cost / (m - n)    when the noise level is unknown
 // (3) is the pseudo-inverse when r < n; then the columns n-r..n of V span the directions the
 // data do not determine and every parameter with a component along them gets std = +inf.
-CovarianceResult CovarianceFromJacobian(const Eigen::MatrixXd& J,
-                                        const CovarianceOptions& options, double cost) {
+CovarianceResult CovarianceFromJacobian(const Eigen::MatrixXd& J, const CovarianceOptions& options,
+                                        double cost) {
   if (!(options.rank_tolerance >= 0.0 && options.rank_tolerance < 1.0)) {
-    throw std::invalid_argument(
-        "CovarianceFromJacobian: expected 0 <= rank_tolerance < 1, got " +
-        std::to_string(options.rank_tolerance));
+    throw std::invalid_argument("CovarianceFromJacobian: expected 0 <= rank_tolerance < 1, got " +
+                                std::to_string(options.rank_tolerance));
   }
   const int m = static_cast<int>(J.rows());
   const int n = static_cast<int>(J.cols());
@@ -110,7 +119,7 @@ CovarianceResult CovarianceFromJacobian(const Eigen::MatrixXd& J,
   const Eigen::MatrixXd jd = J * d.asDiagonal();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jd, Eigen::ComputeFullV);
   const Eigen::VectorXd& s = svd.singularValues();  // min(m, n) entries, descending
-  const Eigen::MatrixXd& v = svd.matrixV();          // n x n
+  const Eigen::MatrixXd& v = svd.matrixV();         // n x n
   const double s_max = s.size() > 0 ? s(0) : 0.0;
   int rank = 0;
   while (rank < s.size() && s(rank) > options.rank_tolerance * s_max && s(rank) > 0.0) ++rank;
@@ -120,9 +129,8 @@ CovarianceResult CovarianceFromJacobian(const Eigen::MatrixXd& J,
   // (3)
   const Eigen::MatrixXd v_r = v.leftCols(rank);
   const Eigen::VectorXd inverse_s2 = s.head(rank).array().square().inverse();
-  result.covariance =
-      residual_variance * d.asDiagonal() * v_r * inverse_s2.asDiagonal() * v_r.transpose() *
-      d.asDiagonal();
+  result.covariance = residual_variance * d.asDiagonal() * v_r * inverse_s2.asDiagonal() *
+                      v_r.transpose() * d.asDiagonal();
   result.standard_deviation = result.covariance.diagonal().array().max(0.0).sqrt();
 
   if (rank == n) {

@@ -1,10 +1,9 @@
 // What every solve returns: a status, a one-line report and the estimate with its covariance.
 #pragma once
 
+#include <Eigen/Core>
 #include <limits>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace holzer::optim {
 
@@ -22,15 +21,15 @@ const char* ToString(SolveStatus status);
 
 /// Brief account of one solve.
 struct SolveReport {
-  std::string solver;                              ///< e.g. "levenberg_marquardt", "ipopt".
+  std::string solver;  ///< e.g. "levenberg_marquardt", "ipopt".
   SolveStatus status = SolveStatus::kSolverFailure;
-  std::string message;                             ///< Why it stopped, errors, notes.
-  int iterations = 0;                              ///< Solver iterations (see each solver).
-  int residual_evaluations = 0;                    ///< Calls of Residuals().
-  int jacobian_evaluations = 0;                    ///< Calls of Jacobian().
+  std::string message;           ///< Why it stopped, errors, notes.
+  int iterations = 0;            ///< Solver iterations (see each solver).
+  int residual_evaluations = 0;  ///< Calls of Residuals().
+  int jacobian_evaluations = 0;  ///< Calls of Jacobian().
   double initial_cost = std::numeric_limits<double>::quiet_NaN();  ///< 0.5 |r|^2 at start.
   double final_cost = std::numeric_limits<double>::quiet_NaN();    ///< 0.5 |r|^2 at x.
-  double seconds = 0.0;                            ///< Wall time of the solve [s].
+  double seconds = 0.0;                                            ///< Wall time of the solve [s].
 
   /// True when status is kConverged.
   bool Converged() const { return status == SolveStatus::kConverged; }
@@ -42,11 +41,11 @@ struct SolveReport {
 
 /// Outcome of a covariance computation.
 enum class CovarianceStatus {
-  kOk,                   ///< J has full column rank.
-  kRankDeficient,        ///< Pseudo-inverse; unidentifiable parameters have infinite std.
-  kNoDegreesOfFreedom,   ///< Scaling by s^2 asked for with m <= n: covariance is NaN.
-  kNonFinite,            ///< J (or the cost) is not finite: covariance is NaN.
-  kNotComputed,          ///< No Jacobian at the solution (failed solve): covariance is NaN.
+  kOk,                  ///< J has full column rank.
+  kRankDeficient,       ///< Pseudo-inverse; unidentifiable parameters have infinite std.
+  kNoDegreesOfFreedom,  ///< Scaling by s^2 asked for with m <= n: covariance is NaN.
+  kNonFinite,           ///< J (or the cost) is not finite: covariance is NaN.
+  kNotComputed,         ///< No Jacobian at the solution (failed solve): covariance is NaN.
 };
 
 /// "ok", "rank deficient", "no degrees of freedom", "non-finite", "not computed".
@@ -64,13 +63,13 @@ struct CovarianceOptions {
 
 /// Covariance of an estimate and how it was obtained.
 struct CovarianceResult {
-  Eigen::MatrixXd covariance;           ///< n x n, units x_i x_j.
-  Eigen::VectorXd standard_deviation;   ///< sqrt(diag), +inf for unidentifiable parameters.
+  Eigen::MatrixXd covariance;          ///< n x n, units x_i x_j.
+  Eigen::VectorXd standard_deviation;  ///< sqrt(diag), +inf for unidentifiable parameters.
   CovarianceStatus status = CovarianceStatus::kNotComputed;
-  std::string message;                  ///< Empty when status is kOk.
-  int rank = 0;                         ///< Numerical rank of J.
+  std::string message;  ///< Empty when status is kOk.
+  int rank = 0;         ///< Numerical rank of J.
   double condition_number = std::numeric_limits<double>::quiet_NaN();  ///< Of equilibrated J.
-  double residual_variance = 1.0;       ///< The factor s^2 applied (1 when not scaling).
+  double residual_variance = 1.0;  ///< The factor s^2 applied (1 when not scaling).
 };
 
 /// Inverse Fisher information (J^T J)^-1 for whitened residuals, from the m x n Jacobian J at
@@ -78,14 +77,16 @@ struct CovarianceResult {
 /// J^T J. Rank deficiency is reported, not hidden: the pseudo-inverse is returned and every
 /// parameter with a component in the null space gets standard_deviation = +inf. cost (0.5
 /// |r|^2) is needed only when options.scale_by_residual_variance.
-CovarianceResult CovarianceFromJacobian(
-    const Eigen::MatrixXd& J, const CovarianceOptions& options = {},
-    double cost = std::numeric_limits<double>::quiet_NaN());
+CovarianceResult CovarianceFromJacobian(const Eigen::MatrixXd& J,
+                                        const CovarianceOptions& options = {},
+                                        double cost = std::numeric_limits<double>::quiet_NaN());
 
 /// Result of a solve: the estimate in user units with its covariance at the solution.
 struct Estimate {
-  Eigen::VectorXd x;                   ///< Best point found (n), inside the bounds.
-  Eigen::MatrixXd covariance;          ///< (J^T J)^-1 at x (n x n); NaN if not computed.
+  Eigen::VectorXd x;  ///< Best point found (n), inside the bounds; empty
+                      ///< when the status is kInvalidProblem.
+  /// (J^T J)^-1 at x (n x n), bounds ignored; NaN if not computed.
+  Eigen::MatrixXd covariance;
   Eigen::VectorXd standard_deviation;  ///< sqrt(diag(covariance)).
   CovarianceStatus covariance_status = CovarianceStatus::kNotComputed;
   SolveReport report;

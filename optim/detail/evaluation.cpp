@@ -1,12 +1,11 @@
 #include "optim/detail/evaluation.hpp"
 
+#include <Eigen/QR>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <sstream>
 #include <vector>
-
-#include <Eigen/QR>
 
 namespace holzer::optim::detail {
 namespace {
@@ -102,8 +101,7 @@ bool GuardedEvaluator::Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) {
   return Check("Residuals", count, ok, message, x, r, nullptr);
 }
 
-bool GuardedEvaluator::Jacobian(const Eigen::VectorXd& x, Eigen::VectorXd& r,
-                                Eigen::MatrixXd& J) {
+bool GuardedEvaluator::Jacobian(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd& J) {
   const int count = ++jacobian_evaluations_;
   std::string message;
   bool ok = false;
@@ -156,9 +154,8 @@ void AttachCovariance(const Eigen::MatrixXd* J, double cost, const CovarianceOpt
   estimate->standard_deviation = std::move(result.standard_deviation);
   estimate->covariance_status = result.status;
   if (result.status != CovarianceStatus::kOk) {
-    AppendMessage(&estimate->report.message, "covariance " +
-                                                 std::string(ToString(result.status)) + ": " +
-                                                 result.message);
+    AppendMessage(&estimate->report.message,
+                  "covariance " + std::string(ToString(result.status)) + ": " + result.message);
   }
 }
 

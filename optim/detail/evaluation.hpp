@@ -1,10 +1,9 @@
 // Internal helpers shared by the solver adapters (compiled into holzer_optim, not installed).
 #pragma once
 
+#include <Eigen/Core>
 #include <chrono>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "optim/problem.hpp"
 #include "optim/report.hpp"

@@ -1,8 +1,8 @@
 // The Levenberg-Marquardt standard deviations against a Monte Carlo over noise realisations.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "optim/levenberg_marquardt.hpp"
 #include "tests/optim/test_problems.hpp"
@@ -43,8 +43,7 @@ TEST(optim_MonteCarlo, LevenbergMarquardtStandardDeviationsMatchTheSpread) {
   }
   const Eigen::RowVectorXd mean = estimates.colwise().mean();
   const Eigen::RowVectorXd empirical_std =
-      ((estimates.rowwise() - mean).array().square().colwise().sum() / (kReplicates - 1))
-          .sqrt();
+      ((estimates.rowwise() - mean).array().square().colwise().sum() / (kReplicates - 1)).sqrt();
   for (int j = 0; j < n; ++j) {
     const double ratio = empirical_std(j) / reported_std(j);
     EXPECT_NEAR(ratio, 1.0, kStdTolerance) << "parameter " << j;

@@ -1,10 +1,10 @@
 // ScalarResidualProblem: dual Jacobian against central differences (with chunking), values,
 // and the problem checks.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "ad/scalars.hpp"
 #include "optim/problem.hpp"
@@ -61,8 +61,7 @@ JacobianCheck Check(const LeastSquaresProblem& problem, const Eigen::VectorXd& x
   const Eigen::MatrixXd fd = CentralDifferences(problem, x);
   JacobianCheck check;
   check.value_error = (r - r_jacobian).cwiseAbs().maxCoeff();
-  check.jacobian_error =
-      ((J - fd).array().abs() / J.array().abs().max(1.0)).maxCoeff();
+  check.jacobian_error = ((J - fd).array().abs() / J.array().abs().max(1.0)).maxCoeff();
   return check;
 }
 
@@ -137,6 +136,8 @@ TEST(optim_ScalarResidualProblem, FunctorFailuresBecomeMessages) {
   EXPECT_FALSE(short_problem.Residuals(Eigen::VectorXd::Ones(1), r, &error));
   EXPECT_NE(error.find("expected 2 residuals, got 1"), std::string::npos) << error;
   EXPECT_FALSE(short_problem.Jacobian(Eigen::VectorXd::Ones(1), r, J, &error));
+  EXPECT_FALSE(short_problem.Residuals(Eigen::VectorXd::Ones(2), r, &error));
+  EXPECT_NE(error.find("expected 1 parameters, got 2"), std::string::npos) << error;
 }
 
 TEST(optim_ValidateProblem, AcceptsGoodAndNamesTheDefect) {

@@ -1,11 +1,10 @@
 #include "tests/optim/test_problems.hpp"
 
+#include <Eigen/QR>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/QR>
 
 namespace holzer::optim::testing {
 namespace {
@@ -71,8 +70,7 @@ class FailingProblem final : public LeastSquaresProblem {
       : mode_(mode), healthy_calls_(healthy_calls), healthy_(RosenbrockParameters(kInf), 2) {}
   const std::vector<Parameter>& parameters() const override { return healthy_.parameters(); }
   int NumResiduals() const override { return 2; }
-  bool Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r,
-                 std::string* error) const override {
+  bool Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r, std::string* error) const override {
     if (Healthy()) return healthy_.Residuals(x, r, error);
     return Fail(r, error);
   }
@@ -87,8 +85,10 @@ class FailingProblem final : public LeastSquaresProblem {
   bool Healthy() const { return calls_++ < healthy_calls_; }
   bool Fail(Eigen::VectorXd& r, std::string* error) const {
     switch (mode_) {
-      case FailureMode::kThrowStd: throw std::runtime_error("model blew up");
-      case FailureMode::kThrowUnknown: throw 42;
+      case FailureMode::kThrowStd:
+        throw std::runtime_error("model blew up");
+      case FailureMode::kThrowUnknown:
+        throw 42;
       case FailureMode::kReturnFalse:
         if (error != nullptr) *error = "cannot evaluate here";
         return false;
@@ -134,9 +134,7 @@ struct CoupledResiduals {
 
 }  // namespace
 
-double GaussianNoise::Uniform() {
-  return (static_cast<double>(engine_()) + 0.5) / 4294967296.0;
-}
+double GaussianNoise::Uniform() { return (static_cast<double>(engine_()) + 0.5) / 4294967296.0; }
 
 double GaussianNoise::Next() {
   if (has_spare_) {

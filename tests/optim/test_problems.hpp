@@ -2,14 +2,13 @@
 // test_problems.cpp only, so the test files themselves compile quickly.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "optim/problem.hpp"
 

@@ -1,9 +1,9 @@
 // SolveReport::Summary, status names and CovarianceFromJacobian.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "optim/report.hpp"
 #include "tests/optim/test_problems.hpp"
@@ -80,10 +80,12 @@ TEST(optim_Covariance, ScalesByResidualVariance) {
 TEST(optim_Covariance, RankDeficiencyIsReported) {
   // Columns 0 and 1 enter only as their sum; column 2 is independent.
   Eigen::MatrixXd J(4, 3);
+  // clang-format off
   J << 1, 1, 0,
        2, 2, 1,
        3, 3, 0,
        1, 1, 5;
+  // clang-format on
   const CovarianceResult result = CovarianceFromJacobian(J);
   EXPECT_EQ(result.status, CovarianceStatus::kRankDeficient);
   EXPECT_EQ(result.rank, 2);

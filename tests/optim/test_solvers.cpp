@@ -1,13 +1,13 @@
 // Every solver on the same problems: exact linear least squares, a noisy damped sinusoid,
 // Rosenbrock, an active bound, failing models, report fields.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "optim/ipopt_solver.hpp"
 #include "optim/levenberg_marquardt.hpp"
@@ -45,9 +45,7 @@ struct SolverCase {
 
 void PrintTo(const SolverCase& solver, std::ostream* out) { *out << solver.name; }
 
-std::string CaseName(const ::testing::TestParamInfo<SolverCase>& info) {
-  return info.param.name;
-}
+std::string CaseName(const ::testing::TestParamInfo<SolverCase>& info) { return info.param.name; }
 
 IpoptOptions QuickIpopt() {
   IpoptOptions options;
@@ -59,7 +57,8 @@ std::vector<SolverCase> MainSolvers() {
   LevenbergMarquardtOptions gauss_newton;
   gauss_newton.gauss_newton = true;
   return {
-      {"LevenbergMarquardt", [](const LeastSquaresProblem& p) { return SolveLevenbergMarquardt(p); }},
+      {"LevenbergMarquardt",
+       [](const LeastSquaresProblem& p) { return SolveLevenbergMarquardt(p); }},
       {"GaussNewton",
        [gauss_newton](const LeastSquaresProblem& p) {
          return SolveLevenbergMarquardt(p, gauss_newton);
@@ -172,8 +171,8 @@ TEST_P(optim_Solver, FailingModelsEndWithAStatusAndTheMessage) {
       {testing::FailureMode::kNonFinite, 3, "non-finite residual"},
   };
   for (const Failure& failure : failures) {
-    SCOPED_TRACE(std::string(failure.message) + " after " +
-                 std::to_string(failure.healthy_calls) + " healthy calls");
+    SCOPED_TRACE(std::string(failure.message) + " after " + std::to_string(failure.healthy_calls) +
+                 " healthy calls");
     const auto problem = testing::MakeFailingProblem(failure.mode, failure.healthy_calls);
     Estimate estimate;
     EXPECT_NO_THROW(estimate = GetParam().solve(*problem));
