@@ -190,23 +190,32 @@ std::pair<int, double> DynamicStiffnessOperator::StableDeterminant(double omega,
 }
 
 Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relative_residual) {
-  Inertia inertia = Factor(omega);
-  for (int attempt = 1; inertia.singular && attempt <= 3; ++attempt)
-    inertia = Factor(omega * (1.0 + 1e-15 * attempt));
-  const int n = structure_.dofs.n_dofs;
+  // Inverse iteration with a pivoted LU (backward stable: the unpivoted LDL^T that counts
+  // would give a null vector only as accurate as its worst pivot growth).
+  Assemble(omega, SubdivisionCounts(model_, omega));
+  const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
+  const int n = static_cast<int>(full.rows());
   Eigen::VectorXd u(n);
   for (int i = 0; i < n; ++i) u(i) = 1.0 + 0.1 * std::sin(1.0 + i);  // generic start
-  for (int it = 0; it < 3; ++it) {
-    u = ldlt_.solve(u);
-    const double norm = u.norm();
-    if (!(norm > 0.0) || !std::isfinite(norm)) break;
-    u /= norm;
+  auto iterate = [&u](const auto& solver) {
+    for (int it = 0; it < 3; ++it) {
+      Eigen::VectorXd next = solver.solve(u);
+      const double norm = next.norm();
+      if (!(norm > 0.0) || !std::isfinite(norm)) break;
+      u = next / norm;
+    }
+  };
+  if (n <= 200) {
+    const Eigen::MatrixXd dense = full;
+    iterate(Eigen::PartialPivLU<Eigen::MatrixXd>(dense));
+  } else {
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    lu.compute(full);
+    if (lu.info() == Eigen::Success) iterate(lu);
   }
   if (relative_residual) {
-    Assemble(omega, structure_.counts);
     const double scale = matrix_.coeffs().cwiseAbs().maxCoeff();
-    const Eigen::VectorXd Ku = matrix_.selfadjointView<Eigen::Lower>() * u;
-    *relative_residual = Ku.norm() / (scale > 0 ? scale : 1.0);
+    *relative_residual = (full * u).norm() / (scale > 0 ? scale : 1.0);
   }
   return u;
 }

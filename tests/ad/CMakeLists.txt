@@ -1,1 +1,1 @@
-# ad tests
+holzer_add_test(test_ad SOURCES test_frequency_gradients.cpp LIBS holzer::ad)
