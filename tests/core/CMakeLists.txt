@@ -1,1 +1,3 @@
-holzer_add_test(test_core SOURCES test_beam_matrices.cpp test_frequencies.cpp LIBS holzer::core)
+holzer_add_test(test_core
+  SOURCES test_beam_matrices.cpp test_frequencies.cpp test_modes.cpp test_transient.cpp
+  LIBS holzer::core)
