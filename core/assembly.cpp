@@ -191,29 +191,39 @@ std::pair<int, double> DynamicStiffnessOperator::StableDeterminant(double omega,
 
 Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relative_residual) {
   // Inverse iteration with a pivoted LU (backward stable: the unpivoted LDL^T that counts
-  // would give a null vector only as accurate as its worst pivot growth).
-  Assemble(omega, SubdivisionCounts(model_, omega));
-  const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
-  const int n = static_cast<int>(full.rows());
-  Eigen::VectorXd u(n);
-  for (int i = 0; i < n; ++i) u(i) = 1.0 + 0.1 * std::sin(1.0 + i);  // generic start
-  auto iterate = [&u](const auto& solver) {
-    for (int it = 0; it < 3; ++it) {
-      Eigen::VectorXd next = solver.solve(u);
-      const double norm = next.norm();
-      if (!(norm > 0.0) || !std::isfinite(norm)) break;
-      u = next / norm;
+  // would give a null vector only as accurate as its worst pivot growth). A root converged to
+  // the last bit can make K exactly singular in floating point: then factorise a hair away.
+  const std::vector<int> counts = SubdivisionCounts(model_, omega);
+  Eigen::VectorXd u;
+  for (double shift : {0.0, 1e-14, -1e-14, 1e-12}) {
+    Assemble(omega * (1.0 + shift), counts);
+    const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
+    const int n = static_cast<int>(full.rows());
+    u.resize(n);
+    for (int i = 0; i < n; ++i) u(i) = 1.0 + 0.1 * std::sin(1.0 + i);  // generic start
+    u.normalize();
+    bool finite = true;
+    auto iterate = [&](const auto& solver) {
+      for (int it = 0; it < 3 && finite; ++it) {
+        Eigen::VectorXd next = solver.solve(u);
+        const double norm = next.norm();
+        finite = norm > 0.0 && std::isfinite(norm);
+        if (finite) u = next / norm;
+      }
+    };
+    if (n <= 200) {
+      const Eigen::MatrixXd dense = full;
+      iterate(Eigen::PartialPivLU<Eigen::MatrixXd>(dense));
+    } else {
+      Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+      lu.compute(full);
+      if (lu.info() == Eigen::Success) iterate(lu); else finite = false;
     }
-  };
-  if (n <= 200) {
-    const Eigen::MatrixXd dense = full;
-    iterate(Eigen::PartialPivLU<Eigen::MatrixXd>(dense));
-  } else {
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-    lu.compute(full);
-    if (lu.info() == Eigen::Success) iterate(lu);
+    if (finite) break;
   }
   if (relative_residual) {
+    Assemble(omega, counts);
+    const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
     const double scale = matrix_.coeffs().cwiseAbs().maxCoeff();
     *relative_residual = (full * u).norm() / (scale > 0 ? scale : 1.0);
   }

@@ -1,0 +1,103 @@
+// Mode-shape and transient-response derivatives with respect to physical parameters.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ad/finite_difference.hpp"
+#include "ad/frequency_gradients.hpp"
+#include "ad/mode_gradients.hpp"
+
+namespace holzer {
+namespace {
+
+// Shapes are reproducible to ~1e-12 (root ~1e-14, normalisation by quadrature), so a relative
+// step of 6e-6 leaves ~2e-7 of noise in a difference of a dimensionless sensitivity.
+constexpr double kRelative = 1e-5;
+constexpr double kNoise = 1e-6;
+
+Model<double> MiniMastWithOffsets() {
+  Model<double> model;
+  model.AddNode("base");
+  model.AddNode("bay10");
+  model.AddNode("bay18");
+  const double L = 66.24, EI = 2.7565e7, m = 0.1075;
+  model.members.push_back({"beam1", 0, 1, {L * 10 / 18, EI, m}});
+  model.members.push_back({"beam2", 1, 2, {L * 8 / 18, EI, m}});
+  model.bodies.push_back({"bay10", 1, {3.391, 3.391 * 0.25, 0.4, 0.3}});
+  model.bodies.push_back({"tip", 2, {10.36, 10.36 * 2.25, 0.8, 0.0}});
+  model.supports.push_back({0, SupportKind::kClamped});
+  return model;
+}
+
+const std::vector<std::string> kNames = {"beam1.EI", "beam1.m", "beam1.L", "beam2.EI",
+                                         "beam2.L",  "bay10.m", "bay10.rR", "tip.m", "tip.J"};
+
+TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
+  const Model<double> model = MiniMastWithOffsets();
+  DynamicStiffnessOperator op(model);
+  const FrequencyResult r = NaturalFrequencies(op, {5});
+  const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, {1, 20.0}, kNames);
+  for (size_t i = 0; i < r.omega.size(); ++i) {
+    const Eigen::VectorXd g = FrequencyGradient(op, r.omega[i], kNames);
+    for (size_t k = 0; k < kNames.size(); ++k)
+      EXPECT_NEAR(modes.omega[i].derivatives()(k), g(k), 1e-9 * g.cwiseAbs().maxCoeff()) << i << " " << kNames[k];
+  }
+}
+
+TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
+  const Model<double> model = MiniMastWithOffsets();
+  DynamicStiffnessOperator op(model);
+  const FrequencyResult r = NaturalFrequencies(op, {4});
+  const SensorLocation sensor{1, 29.0};  // near the tip on beam2
+  const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, sensor, kNames);
+  Eigen::VectorXd p0(kNames.size());
+  for (size_t k = 0; k < kNames.size(); ++k) p0(k) = model.Parameter(kNames[k]);
+  for (int i = 0; i < 4; ++i) {
+    const double y0 = modes.shape[i].value();
+    auto shape_of = [&](const Eigen::VectorXd& y) {
+      Model<double> m = model;
+      for (size_t k = 0; k < kNames.size(); ++k) m.Parameter(kNames[k]) = p0(k) * (1.0 + y(k));
+      DynamicStiffnessOperator o(m);
+      const double w = NaturalFrequencies(o, {i + 1}).omega[i];
+      return SensorModeValues(o, {w}, sensor).shape[0] / y0;
+    };
+    const Eigen::VectorXd exact = p0.cwiseProduct(modes.shape[i].derivatives().head(kNames.size())) / y0;
+    const GradientCheck check =
+        CheckGradient(shape_of, Eigen::VectorXd::Zero(p0.size()), exact, kRelative, kNoise);
+    EXPECT_TRUE(check.ok) << "mode " << i + 1 << "\n" << check.report;
+  }
+}
+
+TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
+  const Model<double> model = MiniMastWithOffsets();
+  DynamicStiffnessOperator op(model);
+  const FrequencyResult r = NaturalFrequencies(op, {3});
+  const SensorLocation sensor{1, 29.0};
+  const std::vector<std::string> names = {"beam1.EI", "tip.m", "beam2.L"};
+  const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, sensor, names);
+  const std::vector<Dual> A = {MakeConstant(0.1, 3), MakeConstant(0.01, 3), MakeConstant(-0.002, 3)};
+  const std::vector<Dual> B = {MakeConstant(0.0, 3), MakeConstant(0.005, 3), MakeConstant(0.001, 3)};
+  const double t = 1.3;
+  const Dual y = TransientResponse(modes, MakeConstant(0.05, 3), A, B, {t})[0];
+  Eigen::VectorXd p0(3);
+  for (int k = 0; k < 3; ++k) p0(k) = model.Parameter(names[k]);
+  auto y_of = [&](const Eigen::VectorXd& s) {
+    Model<double> m = model;
+    for (int k = 0; k < 3; ++k) m.Parameter(names[k]) = p0(k) * (1.0 + s(k));
+    DynamicStiffnessOperator o(m);
+    const SensorModes<double> v = SensorModeValues(o, NaturalFrequencies(o, {3}).omega, sensor);
+    return TransientResponse(v, 0.05, {0.1, 0.01, -0.002}, {0.0, 0.005, 0.001}, {t})[0] / y.value();
+  };
+  const Eigen::VectorXd exact = p0.cwiseProduct(y.derivatives()) / y.value();
+  const GradientCheck check = CheckGradient(y_of, Eigen::VectorXd::Zero(3), exact, kRelative, kNoise);
+  EXPECT_TRUE(check.ok) << check.report;
+}
+
+TEST(ModeGradients, BadSensorThrows) {
+  DynamicStiffnessOperator op(MiniMastWithOffsets());
+  EXPECT_THROW(SensorModeValues(op, {1.0}, {2, 0.0}), std::invalid_argument);
+  EXPECT_THROW(SensorModeValues(op, {1.0}, {0, -1.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace holzer
