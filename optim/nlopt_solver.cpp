@@ -261,12 +261,15 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
   if (!have_jacobian) {
     detail::AppendMessage(&message, "no Jacobian at the solution: " + evaluator.last_error());
   }
-  if (roundoff_limited) {
+  // NLopt's xtol/ftol stops say the steps became small, not that the point is optimal (a
+  // derivative-free method can stall far from it): verify every claimed success the same way.
+  if (roundoff_limited || status == SolveStatus::kConverged) {
     if (have_jacobian) {
       const double distance = detail::GaussNewtonStepInSigmas(
           J * layout.scale.asDiagonal(), r, x.cwiseQuotient(layout.scale), lz, uz);
       const bool accepted = distance <= options.roundoff_tolerance;
       if (accepted && !context.failed) status = SolveStatus::kConverged;
+      if (!accepted) status = roundoff_limited ? SolveStatus::kNumericalFailure : SolveStatus::kSolverFailure;
       char note[160];
       std::snprintf(note, sizeof(note),
                     "best point is %.3g standard deviations from the linearised optimum (%s "

@@ -32,10 +32,12 @@ struct NloptOptions {
   double absolute_f_tolerance = 0.0;    ///< NLopt ftol_abs (>= 0; 0: off).
   /// Initial step of derivative-free algorithms in scaled units (0: NLopt's default).
   double initial_step = 0.0;
-  /// When NLopt stops with roundoff_limited, the best point counts as converged only if the
+  /// When NLopt stops with roundoff_limited or one of its success codes (xtol, ftol, ...), the
+  /// best point counts as converged only if the
   /// Gauss-Newton step from it (over the variables not held by a bound) is at most this long
   /// in standard deviations, |J dx| = sqrt(2 x predicted decrease); otherwise it is a
-  /// numerical failure. Either way the best point is returned.
+  /// numerical failure (after roundoff) or a solver failure (a success code short of the
+  /// optimum). Either way the best point is returned.
   double roundoff_tolerance = 1e-4;
   CovarianceOptions covariance;  ///< How the covariance at the solution is computed.
 
