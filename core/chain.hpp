@@ -67,7 +67,7 @@ template <class T>
 T CharacteristicFunction(const Model<T>& model, const T& omega, SupportKind left,
                          SupportKind right) {
   const Matrix4<T> phi = ChainTransferMatrix(model, omega);
-  int lu[2], lz[2], ru[2], rz[2];
+  int lu[2] = {2, 3}, lz[2] = {0, 1}, ru[2] = {0, 1}, rz[2] = {2, 3};
   BoundaryIndices(left, lu, lz);
   BoundaryIndices(right, ru, rz);
   return phi(rz[0], lu[0]) * phi(rz[1], lu[1]) - phi(rz[0], lu[1]) * phi(rz[1], lu[0]);

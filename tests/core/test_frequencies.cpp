@@ -241,3 +241,35 @@ TEST(Frequencies, CharacteristicFunctionOfCantileverIsOnePlusCosCosh) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(Frequencies, CharacteristicFunctionOfEverySupportPairAgreesWithTheCount) {
+  // For each pair of end conditions, the chain's characteristic function (eq. 3.6) changes
+  // sign at every root the dynamic stiffness finds, and nowhere else on a fine grid.
+  const SupportKind kinds[] = {SupportKind::kClamped, SupportKind::kPinned, SupportKind::kSliding,
+                               SupportKind::kFree};
+  for (SupportKind left : kinds)
+    for (SupportKind right : kinds) {
+      Model<double> model = MiniMastPlanar();
+      model.supports = {{0, left}, {2, right}};
+      const int rigid = RigidBodyModeCount(model);
+      const FrequencyResult r = NaturalFrequencies(model, {0, 400.0});
+      ASSERT_EQ(r.status, ComputationStatus::kSuccess) << ToString(left) << "-" << ToString(right);
+      int changes = 0;
+      double previous = CharacteristicFunction(model, 1e-3, left, right);
+      for (int i = 1; i <= 4000; ++i) {
+        const double w = 400.0 * i / 4000.0;
+        const double f = CharacteristicFunction(model, w, left, right);
+        if ((f < 0) != (previous < 0)) ++changes;
+        previous = f;
+      }
+      EXPECT_EQ(changes, static_cast<int>(r.omega.size()) - rigid)
+          << ToString(left) << "-" << ToString(right);
+    }
+}
+
+}  // namespace
+}  // namespace holzer
+
