@@ -16,49 +16,11 @@
 
 #include <Eigen/LU>
 
+#include "core/quadrature.hpp"
+
 namespace holzer {
 
 namespace {
-
-constexpr int kGaussPoints = 10;
-constexpr double kGaussX[kGaussPoints] = {
-    -0.9739065285171717, -0.8650633666889845, -0.6794095682990244, -0.4333953941292472,
-    -0.1488743389816312, 0.1488743389816312,  0.4333953941292472,  0.6794095682990244,
-    0.8650633666889845,  0.9739065285171717};
-constexpr double kGaussW[kGaussPoints] = {
-    0.0666713443086881, 0.1494513491505806, 0.2190863625159820, 0.2692667193099963,
-    0.2955242247147529, 0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-    0.1494513491505806, 0.0666713443086881};
-
-/// Dense K(omega) of a (sub)model on scalar T.
-template <class T>
-Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseStiffness(const Model<T>& model,
-                                                                const DofMap& dofs,
-                                                                const T& omega) {
-  const int n = dofs.n_dofs;
-  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> K(n, n);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) K(r, c) = T(0.0);
-  for (size_t i = 0; i < model.members.size(); ++i) {
-    const Member<T>& m = model.members[i];
-    Matrix4<T> Km = DynamicStiffness(m.beam, omega);
-    Matrix4<T> E = Matrix4<T>::Identity();
-    E(0, 1) = EndOffset(model, dofs, static_cast<int>(i), 0);
-    E(2, 3) = EndOffset(model, dofs, static_cast<int>(i), 1);
-    const Matrix4<T> Kn = E.transpose() * Km * E;
-    const int g[4] = {dofs.node_dof[m.node_a][0], dofs.node_dof[m.node_a][1],
-                      dofs.node_dof[m.node_b][0], dofs.node_dof[m.node_b][1]};
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        if (g[r] >= 0 && g[c] >= 0) K(g[r], g[c]) += Kn(r, c);
-  }
-  for (const Body<T>& b : model.bodies) {
-    const int iw = dofs.node_dof[b.node][0], it = dofs.node_dof[b.node][1];
-    if (iw >= 0) K(iw, iw) -= omega * omega * b.body.m;
-    if (it >= 0) K(it, it) -= omega * omega * b.body.J;
-  }
-  return K;
-}
 
 /// Piece and local coordinate of the sensor in the subdivided model (scalar T: L may vary).
 template <class T>
@@ -137,7 +99,7 @@ SensorModes<Dual> SensorModesWithDerivatives(DynamicStiffnessOperator& op,
     // K, K_omega and K_p from one Dual assembly seeded in omega (0) and p (1..n).
     const Model<Dual> seeded = Subdivide(SeedParameters(op.model(), names, n + 1, 1), s.counts);
     const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Kd =
-        DenseStiffness(seeded, s.dofs, MakeVariable(w, n + 1, 0));
+        DenseDynamicStiffness(seeded, s.dofs, MakeVariable(w, n + 1, 0));
     const int m = s.dofs.n_dofs;
     Eigen::MatrixXd K(m, m);
     std::vector<Eigen::MatrixXd> dK(n + 1, Eigen::MatrixXd(m, m));

@@ -54,19 +54,6 @@ std::vector<int> SubdivisionCounts(const Model<double>& model, double omega) {
   return counts;
 }
 
-Matrix4<double> MemberBlock(const Model<double>& model, const DofMap& dofs, int i, double omega) {
-  Matrix4<double> K = DynamicStiffness(model.members[i].beam, omega);
-  // End offsets: d = E u_nodes with E = blockdiag([1 ea; 0 1], [1 eb; 0 1]); K_nodes = E^T K E.
-  const double ea = EndOffset(model, dofs, i, 0), eb = EndOffset(model, dofs, i, 1);
-  if (ea != 0.0 || eb != 0.0) {
-    Matrix4<double> E = Matrix4<double>::Identity();
-    E(0, 1) = ea;
-    E(2, 3) = eb;
-    K = E.transpose() * K * E;
-  }
-  return K;
-}
-
 DynamicStiffnessOperator::DynamicStiffnessOperator(const Model<double>& model)
     : model_(model), dofs_(NumberDofs(model_)) {
   Rebuild(std::vector<int>(model_.members.size(), 1));
@@ -241,23 +228,7 @@ Eigen::VectorXd DynamicStiffnessOperator::RestrictToModelDofs(double omega,
 }
 
 Eigen::MatrixXd DynamicStiffnessOperator::DenseMatrix(double omega) const {
-  const int n = dofs_.n_dofs;
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
-  for (size_t i = 0; i < model_.members.size(); ++i) {
-    const Matrix4<double> Km = MemberBlock(model_, dofs_, static_cast<int>(i), omega);
-    const Member<double>& m = model_.members[i];
-    const int g[4] = {dofs_.node_dof[m.node_a][0], dofs_.node_dof[m.node_a][1],
-                      dofs_.node_dof[m.node_b][0], dofs_.node_dof[m.node_b][1]};
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        if (g[r] >= 0 && g[c] >= 0) K(g[r], g[c]) += Km(r, c);
-  }
-  for (const Body<double>& b : model_.bodies) {
-    const int iw = dofs_.node_dof[b.node][0], it = dofs_.node_dof[b.node][1];
-    if (iw >= 0) K(iw, iw) -= omega * omega * b.body.m;
-    if (it >= 0) K(it, it) -= omega * omega * b.body.J;
-  }
-  return K;
+  return DenseDynamicStiffness(model_, dofs_, omega);
 }
 
 template double DynamicStiffnessQuadraticForm(const Model<double>&, const DofMap&, const double&,

@@ -81,6 +81,43 @@ T DynamicStiffnessQuadraticForm(const Model<T>& model, const DofMap& dofs, const
   return sum;
 }
 
+/// The 4x4 block of member i at omega on its nodes' DOFs: with the body offsets at its ends,
+/// d = E u_nodes and K_nodes = E^T K E, E = blockdiag([1 ea; 0 1], [1 eb; 0 1]).
+template <class T>
+Matrix4<T> MemberBlock(const Model<T>& model, const DofMap& dofs, int i, const T& omega) {
+  Matrix4<T> E = Matrix4<T>::Identity();
+  E(0, 1) = EndOffset(model, dofs, i, 0);
+  E(2, 3) = EndOffset(model, dofs, i, 1);
+  return E.transpose() * DynamicStiffness(model.members[i].beam, omega) * E;
+}
+
+/// Dense K(omega) of a model on scalar T (members with the body offsets of their ends, minus
+/// omega^2 times the bodies' masses). For small models, tests and derivative matrices.
+template <class T>
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(const Model<T>& model,
+                                                                       const DofMap& dofs,
+                                                                       const T& omega) {
+  const int n = dofs.n_dofs;
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> K(n, n);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) K(r, c) = T(0.0);
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    const Member<T>& m = model.members[i];
+    const Matrix4<T> Kn = MemberBlock(model, dofs, static_cast<int>(i), omega);
+    const int g[4] = {dofs.node_dof[m.node_a][0], dofs.node_dof[m.node_a][1],
+                      dofs.node_dof[m.node_b][0], dofs.node_dof[m.node_b][1]};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        if (g[r] >= 0 && g[c] >= 0) K(g[r], g[c]) += Kn(r, c);
+  }
+  for (const Body<T>& b : model.bodies) {
+    const int iw = dofs.node_dof[b.node][0], it = dofs.node_dof[b.node][1];
+    if (iw >= 0) K(iw, iw) -= omega * omega * b.body.m;
+    if (it >= 0) K(it, it) -= omega * omega * b.body.J;
+  }
+  return K;
+}
+
 /// Sign count and determinant of K(omega) from an LDL^T factorisation without pivoting
 /// (Sylvester's law of inertia: the signs of D are the signs of K's eigenvalues).
 struct Inertia {
@@ -190,8 +227,6 @@ class DynamicStiffnessOperator {
       ldlt_;
 };
 
-/// Global 4x4 block of member i at omega with the body offsets at its ends applied (E^T K E).
-Matrix4<double> MemberBlock(const Model<double>& model, const DofMap& dofs, int i, double omega);
 
 extern template double DynamicStiffnessQuadraticForm(const Model<double>&, const DofMap&,
                                                      const double&, const Eigen::VectorXd&);

@@ -103,10 +103,6 @@ Model<U> Model<T>::Cast() const {
 Model<Dual> SeedParameters(const Model<double>& model, const std::vector<std::string>& names,
                            int n_directions, int first_direction = 0);
 
-/// A uniform chain: n equal members of length L/n from node "n0" to node "n<n>", clamped at
-/// n0 and free at the far end. Convenience for tests and benchmarks.
-Model<double> UniformCantilever(int n_members, double L, double EI, double m);
-
 extern template struct Model<double>;
 extern template struct Model<Dual>;
 

@@ -13,6 +13,7 @@
 #include "ad/mode_gradients.hpp"
 #include "core/frequencies.hpp"
 #include "core/io/model_file.hpp"
+#include "core/reference_models.hpp"
 #include "core/transient.hpp"
 #include "optim/ipopt_solver.hpp"
 #include "optim/levenberg_marquardt.hpp"
@@ -21,22 +22,6 @@
 #include "studies/svg_plot.hpp"
 
 namespace holzer::studies {
-
-Model<double> MiniMastPlanarModel() {
-  Model<double> model;
-  model.name = "minimast_planar (built in)";
-  model.units = "length ft, mass slug, time s, force lbf";
-  model.AddNode("base");
-  model.AddNode("bay10");
-  model.AddNode("bay18");
-  const double L = 66.24, EI = 27565000.0, m = 0.1075;
-  model.members.push_back({"beam1", 0, 1, {L * 10.0 / 18.0, EI, m}});
-  model.members.push_back({"beam2", 1, 2, {L * 8.0 / 18.0, EI, m}});
-  model.bodies.push_back({"bay10", 1, {3.391, 3.391 * 0.5 * 0.5, 0.0, 0.0}});
-  model.bodies.push_back({"tip", 2, {10.36, 10.36 * 1.5 * 1.5, 0.0, 0.0}});
-  model.supports.push_back({0, SupportKind::kClamped});
-  return model;
-}
 
 namespace {
 
@@ -93,7 +78,7 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
   }
   Model<double> model;
   try {
-    model = model_file.empty() ? MiniMastPlanarModel() : LoadModelFile(model_file);
+    model = model_file.empty() ? MiniMastPlanar() : LoadModelFile(model_file);
     model.Validate();
   } catch (const std::exception& e) {
     err << "minimast_tmm: " << e.what() << '\n';

@@ -6,14 +6,8 @@
 #include <ostream>
 #include <string>
 
-#include "core/model.hpp"
 
 namespace holzer::studies {
-
-/// Seed 001's a-priori Mini-MAST data in one bending plane (ft, slug, s, lbf): beam1 base to
-/// bay 10, beam2 bay 10 to bay 18, bodies bay10 and tip with J = m r^2 (r = 0.5 ft, 1.5 ft),
-/// base clamped.
-Model<double> MiniMastPlanarModel();
 
 /// Runs the study; argv as for main. Returns the exit code (0 ok, 1 a solver or computation
 /// failed, 2 bad input).

@@ -6,6 +6,7 @@
 
 #include "ad/finite_difference.hpp"
 #include "ad/frequency_gradients.hpp"
+#include "core/reference_models.hpp"
 
 namespace holzer {
 namespace {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/reference_models.hpp"
+
 #include "ad/finite_difference.hpp"
 #include "ad/frequency_gradients.hpp"
 #include "ad/mode_gradients.hpp"
@@ -15,17 +17,12 @@ namespace {
 constexpr double kRelative = 1e-5;
 constexpr double kNoise = 1e-6;
 
+/// The planar Mini-MAST with its bodies' c.g. off the attachment points.
 Model<double> MiniMastWithOffsets() {
-  Model<double> model;
-  model.AddNode("base");
-  model.AddNode("bay10");
-  model.AddNode("bay18");
-  const double L = 66.24, EI = 2.7565e7, m = 0.1075;
-  model.members.push_back({"beam1", 0, 1, {L * 10 / 18, EI, m}});
-  model.members.push_back({"beam2", 1, 2, {L * 8 / 18, EI, m}});
-  model.bodies.push_back({"bay10", 1, {3.391, 3.391 * 0.25, 0.4, 0.3}});
-  model.bodies.push_back({"tip", 2, {10.36, 10.36 * 2.25, 0.8, 0.0}});
-  model.supports.push_back({0, SupportKind::kClamped});
+  Model<double> model = MiniMastPlanar();
+  model.bodies[0].body.rL = 0.4;
+  model.bodies[0].body.rR = 0.3;
+  model.bodies[1].body.rL = 0.8;
   return model;
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/chain.hpp"
 #include "core/frequencies.hpp"
+#include "core/reference_models.hpp"
 
 namespace holzer {
 namespace {
@@ -189,21 +190,6 @@ TEST(Frequencies, ShortStiffMemberCarryingLongSoftOneSpansLambda1eMinus3To1e4) {
     const double x = (n - 0.5) * M_PI;
     EXPECT_NEAR(w, x * x, 1e-9 * x * x) << n;
   }
-}
-
-Model<double> MiniMastPlanar() {
-  Model<double> model;
-  model.name = "minimast planar";
-  model.AddNode("base");
-  model.AddNode("bay10");
-  model.AddNode("bay18");
-  const double L = 66.24, EI = 2.7565e7, m = 0.1075;
-  model.members.push_back({"beam1", 0, 1, {L * 10 / 18, EI, m}});
-  model.members.push_back({"beam2", 1, 2, {L * 8 / 18, EI, m}});
-  model.bodies.push_back({"bay10", 1, {3.391, 3.391 * 0.25, 0.0, 0.0}});
-  model.bodies.push_back({"tip", 2, {10.36, 10.36 * 2.25, 0.0, 0.0}});
-  model.supports.push_back({0, SupportKind::kClamped});
-  return model;
 }
 
 TEST(Frequencies, CharacteristicFunctionVanishesAtTheRoots) {

@@ -1,0 +1,34 @@
+#include "core/reference_models.hpp"
+
+#include <stdexcept>
+
+namespace holzer {
+
+Model<double> UniformCantilever(int n_members, double L, double EI, double m) {
+  if (n_members < 1) throw std::invalid_argument("UniformCantilever: expected n_members >= 1");
+  Model<double> model;
+  model.name = "uniform cantilever";
+  for (int i = 0; i <= n_members; ++i) model.AddNode("n" + std::to_string(i));
+  for (int i = 0; i < n_members; ++i)
+    model.members.push_back({"m" + std::to_string(i), i, i + 1, {L / n_members, EI, m}});
+  model.supports.push_back({0, SupportKind::kClamped});
+  return model;
+}
+
+Model<double> MiniMastPlanar() {
+  Model<double> model;
+  model.name = "minimast_planar";
+  model.units = "length ft, mass slug, time s, force lbf";
+  model.AddNode("base");
+  model.AddNode("bay10");
+  model.AddNode("bay18");
+  const double L = 66.24, EI = 27565000.0, m = 0.1075;
+  model.members.push_back({"beam1", 0, 1, {L * 10.0 / 18.0, EI, m}});
+  model.members.push_back({"beam2", 1, 2, {L * 8.0 / 18.0, EI, m}});
+  model.bodies.push_back({"bay10", 1, {3.391, 3.391 * 0.5 * 0.5, 0.0, 0.0}});
+  model.bodies.push_back({"tip", 2, {10.36, 10.36 * 1.5 * 1.5, 0.0, 0.0}});
+  model.supports.push_back({0, SupportKind::kClamped});
+  return model;
+}
+
+}  // namespace holzer
