@@ -1,4 +1,4 @@
-add_library(holzer_core STATIC model.cpp assembly.cpp frequencies.cpp modes.cpp)
+add_library(holzer_core STATIC model.cpp reference_models.cpp assembly.cpp frequencies.cpp modes.cpp)
 add_library(holzer::core ALIAS holzer_core)
 set_target_properties(holzer_core PROPERTIES EXPORT_NAME core)
 target_include_directories(holzer_core PUBLIC
@@ -7,3 +7,4 @@ target_link_libraries(holzer_core PUBLIC Eigen3::Eigen PRIVATE holzer_warnings)
 install(TARGETS holzer_core EXPORT holzerTargets)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holzer/core
         FILES_MATCHING PATTERN "*.hpp")
+add_subdirectory(io)

@@ -1,0 +1,820 @@
+#include "core/io/model_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include <yaml-cpp/yaml.h>
+
+namespace holzer {
+
+namespace {
+
+std::string FormatError(const std::string& source, int line, int column, const std::string& key,
+                        const std::string& detail) {
+  std::string text = source;
+  if (line > 0) {
+    text += ":" + std::to_string(line);
+    if (column > 0) text += ":" + std::to_string(column);
+  }
+  text += ": ";
+  if (!key.empty()) text += key + ": ";
+  return text + detail;
+}
+
+}  // namespace
+
+ModelFileError::ModelFileError(const std::string& source, int line, int column,
+                               const std::string& key, const std::string& detail)
+    : std::invalid_argument(FormatError(source, line, column, key, detail)),
+      source_(source),
+      line_(line),
+      column_(column),
+      key_(key),
+      detail_(detail) {}
+
+// ---------------------------------------------------------------------------------------------
+// Arithmetic: a recursive-descent parser of
+//   sum     = product { ("+" | "-") product }
+//   product = unary { ("*" | "/") unary }
+//   unary   = ("+" | "-") unary | power
+//   power   = primary [ "^" unary ]            (right-associative: 2^3^2 = 2^9)
+//   primary = number | "(" sum ")"
+//   number  = digits [ "." [digits] ] [ exponent ] | "." digits [ exponent ]
+//   exponent = ("e" | "E") [ "+" | "-" ] digits
+// with blanks allowed between tokens.
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+class ArithmeticParser {
+ public:
+  explicit ArithmeticParser(const std::string& text) : text_(text) {}
+
+  double Parse() {
+    SkipBlanks();
+    if (AtEnd()) {
+      throw std::invalid_argument("expected a number or an arithmetic expression, got " +
+                                  std::string(text_.empty() ? "an empty string" : "only blanks"));
+    }
+    const double value = Sum();
+    SkipBlanks();
+    if (!AtEnd()) Fail("an operator (+ - * / ^) or the end");
+    if (!std::isfinite(value)) {
+      std::ostringstream os;
+      os << "expected a finite value, got " << value << " from '" << text_ << "'";
+      throw std::invalid_argument(os.str());
+    }
+    return value;
+  }
+
+ private:
+  static constexpr int kMaxDepth = 200;
+
+  bool AtEnd() const { return pos_ >= text_.size(); }
+  char Peek() const { return AtEnd() ? '\0' : text_[pos_]; }
+  void SkipBlanks() {
+    while (!AtEnd() && (text_[pos_] == ' ' || text_[pos_] == '\t')) ++pos_;
+  }
+  bool Accept(char c) {
+    SkipBlanks();
+    if (Peek() != c) return false;
+    ++pos_;
+    return true;
+  }
+
+  [[noreturn]] void Fail(const std::string& expected) const {
+    const std::string got = AtEnd() ? "the end" : "'" + text_.substr(pos_, 1) + "'";
+    throw std::invalid_argument("expected " + expected + " at character " +
+                                std::to_string(pos_ + 1) + " of '" + text_ + "', got " + got);
+  }
+
+  struct DepthGuard {
+    explicit DepthGuard(ArithmeticParser& p) : parser(p) {
+      if (++parser.depth_ > kMaxDepth) parser.Fail("at most 200 nested operations");
+    }
+    ~DepthGuard() { --parser.depth_; }
+    ArithmeticParser& parser;
+  };
+
+  double Sum() {
+    double value = Product();
+    for (;;) {
+      if (Accept('+')) {
+        value += Product();
+      } else if (Accept('-')) {
+        value -= Product();
+      } else {
+        return value;
+      }
+    }
+  }
+
+  double Product() {
+    double value = Unary();
+    for (;;) {
+      if (Accept('*')) {
+        value *= Unary();
+      } else if (Accept('/')) {
+        value /= Unary();
+      } else {
+        return value;
+      }
+    }
+  }
+
+  double Unary() {
+    const DepthGuard guard(*this);
+    if (Accept('+')) return Unary();
+    if (Accept('-')) return -Unary();
+    return Power();
+  }
+
+  double Power() {
+    const double base = Primary();
+    if (Accept('^')) {
+      const double exponent = Unary();
+      return std::pow(base, exponent);
+    }
+    return base;
+  }
+
+  double Primary() {
+    const DepthGuard guard(*this);
+    if (Accept('(')) {
+      const double value = Sum();
+      if (!Accept(')')) Fail("')'");
+      return value;
+    }
+    return Number();
+  }
+
+  double Number() {
+    SkipBlanks();
+    const size_t start = pos_;
+    auto digits = [&] {
+      const size_t from = pos_;
+      while (!AtEnd() && std::isdigit(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+      return pos_ - from;
+    };
+    size_t mantissa_digits = digits();
+    if (Peek() == '.') {
+      ++pos_;
+      mantissa_digits += digits();
+    }
+    if (mantissa_digits == 0) {
+      pos_ = start;
+      Fail("a number or '('");
+    }
+    if (Peek() == 'e' || Peek() == 'E') {
+      ++pos_;
+      if (Peek() == '+' || Peek() == '-') ++pos_;
+      if (digits() == 0) Fail("the digits of an exponent");
+    }
+    double value = 0.0;
+    const char* first = text_.data() + start;
+    const char* last = text_.data() + pos_;
+    const std::from_chars_result r = std::from_chars(first, last, value);
+    if (r.ec != std::errc() || r.ptr != last) {
+      throw std::invalid_argument("expected a finite number, got '" + std::string(first, last) +
+                                  "' (out of the range of double) in '" + text_ + "'");
+    }
+    return value;
+  }
+
+  const std::string& text_;
+  size_t pos_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+double EvaluateArithmetic(const std::string& text) { return ArithmeticParser(text).Parse(); }
+
+std::vector<std::pair<std::string, std::string>> SplitUnits(const std::string& units) {
+  std::vector<std::pair<std::string, std::string>> out;
+  size_t begin = 0;
+  while (begin < units.size()) {
+    size_t end = units.find(", ", begin);
+    if (end == std::string::npos) end = units.size();
+    const std::string entry = units.substr(begin, end - begin);
+    const size_t colon = entry.find(": ");
+    if (colon == std::string::npos) {
+      out.emplace_back("", entry);
+    } else {
+      out.emplace_back(entry.substr(0, colon), entry.substr(colon + 2));
+    }
+    begin = end + 2;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// YAML -> Model<double>
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+constexpr int kSchemaVersion = 1;
+
+/// A position in the file and the key path it belongs to.
+struct Where {
+  YAML::Mark mark = YAML::Mark::null_mark();
+  std::string key;
+};
+
+/// The file being read: names it in every error.
+class Source {
+ public:
+  explicit Source(std::string name) : name_(std::move(name)) {}
+
+  [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& key,
+                         const std::string& detail) const {
+    // yaml-cpp counts lines and columns from 0; a null mark (-1) means "no position".
+    throw ModelFileError(name_, mark.line >= 0 ? mark.line + 1 : 0,
+                         mark.column >= 0 ? mark.column + 1 : 0, key, detail);
+  }
+  [[noreturn]] void Fail(const Where& where, const std::string& detail) const {
+    Fail(where.mark, where.key, detail);
+  }
+
+ private:
+  std::string name_;
+};
+
+int Line(const YAML::Mark& mark) { return mark.line + 1; }
+
+/// "a list", "a mapping", "nothing" or the quoted scalar, for "got ..." in messages.
+std::string Describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "nothing (an empty value)";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Undefined: break;
+  }
+  return "nothing";
+}
+
+std::string JoinNames(const std::vector<std::string>& names, size_t limit = 20) {
+  std::string out;
+  for (size_t i = 0; i < names.size() && i < limit; ++i) out += (i ? ", " : "") + names[i];
+  if (names.size() > limit) out += ", ... (" + std::to_string(names.size()) + " in all)";
+  return out;
+}
+
+/// Levenshtein distance, for "did you mean" hints on unknown keys.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// A YAML mapping with its key path. Keys must be scalars and appear once.
+class MapView {
+ public:
+  MapView(const Source& source, const YAML::Node& node, const Where& where, const std::string& what)
+      : source_(source), where_(where) {
+    if (!node.IsMap()) source.Fail(where, "expected " + what + ", got " + Describe(node));
+    if (node.Mark().line >= 0) where_.mark = node.Mark();
+    for (YAML::const_iterator it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node key = it->first;  // a copy: it-> returns a temporary proxy
+      if (!key.IsScalar()) {
+        source.Fail(key.Mark(), where.key,
+                    "expected keys that are plain words, got " + Describe(key) + " as a key");
+      }
+      for (const Entry& e : entries_) {
+        if (e.name == key.Scalar()) {
+          source.Fail(key.Mark(), Path(key.Scalar()),
+                      "expected each key once, got '" + key.Scalar() +
+                          "' again (first given at line " + std::to_string(Line(e.key.Mark())) +
+                          ")");
+        }
+      }
+      entries_.push_back({key.Scalar(), key, it->second});
+    }
+  }
+
+  /// Rejects keys outside allowed, naming the allowed ones (and the closest, if close).
+  void CheckKeys(const std::vector<std::string>& allowed, const std::string& context) const {
+    for (const Entry& e : entries_) {
+      if (std::find(allowed.begin(), allowed.end(), e.name) != allowed.end()) continue;
+      std::string hint;
+      size_t best = 3;
+      for (const std::string& a : allowed) {
+        const size_t d = EditDistance(e.name, a);
+        if (d < best && 2 * d <= a.size()) {  // close, and not just short
+          best = d;
+          hint = " (did you mean '" + a + "'?)";
+        }
+      }
+      source_.Fail(e.key.Mark(), Path(e.name),
+                   "expected one of the keys " + JoinNames(allowed, allowed.size()) + " " +
+                       context + ", got unknown key '" + e.name + "'" + hint);
+    }
+  }
+
+  bool Has(const std::string& key) const { return Find(key) != nullptr; }
+  YAML::Node Get(const std::string& key) const { return Require(key).value; }
+  std::string Path(const std::string& key) const {
+    return where_.key.empty() ? key : where_.key + "." + key;
+  }
+  /// Where the value of key is (its key's position when the value is empty).
+  Where ValueWhere(const std::string& key) const {
+    const Entry& e = Require(key);
+    const bool has_mark = !e.value.IsNull() && e.value.Mark().line >= 0;
+    return {has_mark ? e.value.Mark() : e.key.Mark(), Path(key)};
+  }
+  const Where& where() const { return where_; }
+
+  /// A non-empty scalar string.
+  std::string String(const std::string& key, const std::string& what) const {
+    const YAML::Node value = Get(key);
+    if (!value.IsScalar() || value.Scalar().empty())
+      source_.Fail(ValueWhere(key), "expected " + what + ", got " + Describe(value));
+    return value.Scalar();
+  }
+
+  /// A name usable in NAME.PROPERTY: letters, digits, '_' and '-'.
+  std::string Name(const std::string& key, const std::string& what) const {
+    const std::string name = String(key, what);
+    for (char c : name) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
+        source_.Fail(ValueWhere(key), "expected " + what +
+                                          " made of letters, digits, '_' and '-', got '" + name +
+                                          "' (character '" + std::string(1, c) + "')");
+      }
+    }
+    return name;
+  }
+
+  /// A number or an arithmetic expression.
+  double Number(const std::string& key) const {
+    const YAML::Node value = Get(key);
+    if (!value.IsScalar())
+      source_.Fail(ValueWhere(key), "expected a number, got " + Describe(value));
+    try {
+      return EvaluateArithmetic(value.Scalar());
+    } catch (const std::invalid_argument& e) {
+      source_.Fail(ValueWhere(key), e.what());
+    }
+  }
+
+  /// Fails for a missing required key; why says what needs it (may be empty).
+  [[noreturn]] void Missing(const std::string& key, const std::string& why) const {
+    source_.Fail(where_.mark, Path(key),
+                 "expected the required key '" + key + "'" + (why.empty() ? "" : " (" + why + ")") +
+                     ", got " + (entries_.empty() ? "an empty mapping" : "a mapping without it"));
+  }
+
+ private:
+  struct Entry {
+    std::string name;
+    YAML::Node key, value;
+  };
+
+  const Entry* Find(const std::string& key) const {
+    for (const Entry& e : entries_)
+      if (e.name == key) return &e;
+    return nullptr;
+  }
+  const Entry& Require(const std::string& key) const {
+    const Entry* e = Find(key);
+    if (!e) Missing(key, "");
+    return *e;
+  }
+
+  const Source& source_;
+  Where where_;
+  std::vector<Entry> entries_;
+};
+
+/// A list under key of map (absent: empty, when optional).
+std::vector<YAML::Node> ListOf(const Source& source, const MapView& map, const std::string& key,
+                               const std::string& what) {
+  const YAML::Node node = map.Get(key);
+  if (node.IsNull()) return {};  // "bodies:" with nothing after it: an empty list
+  if (!node.IsSequence())
+    source.Fail(map.ValueWhere(key), "expected a list of " + what + ", got " + Describe(node));
+  std::vector<YAML::Node> items;
+  for (YAML::const_iterator it = node.begin(); it != node.end(); ++it) items.push_back(*it);
+  return items;
+}
+
+/// Where an item of a list is (the list's position when the item is empty).
+Where ItemWhere(const Where& list, const YAML::Node& item, size_t index, const std::string& key) {
+  Where w{list.mark, key + "[" + std::to_string(index) + "]"};
+  if (!item.IsNull() && item.Mark().line >= 0) w.mark = item.Mark();
+  return w;
+}
+
+/// Positions of one member, body or support and of its numeric keys, to map Validate()'s
+/// verdict back to a line.
+struct ItemRecord {
+  Where where;
+  std::string name;
+  std::vector<std::pair<std::string, Where>> properties;  // property -> where its value is
+};
+
+/// Member types: name, properties (all required, numeric) and a description for messages.
+struct MemberType {
+  const char* name;
+  std::vector<std::string> properties;
+  const char* description;
+};
+
+const std::vector<MemberType>& MemberTypes() {
+  static const std::vector<MemberType> types = {
+      {"euler_bernoulli", {"L", "EI", "m"}, "planar Euler-Bernoulli bending"},
+  };
+  return types;
+}
+
+bool ContainsToken(const std::string& text, const std::string& token) {
+  auto is_name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  };
+  for (size_t pos = text.find(token); pos != std::string::npos; pos = text.find(token, pos + 1)) {
+    const bool starts = pos == 0 || !is_name_char(text[pos - 1]);
+    const size_t end = pos + token.size();
+    const bool ends = end == text.size() || !is_name_char(text[end]) ||
+                      (text[end] == '.' && (end + 1 == text.size() || text[end + 1] == ' '));
+    if (starts && ends) return true;
+  }
+  return false;
+}
+
+/// Runs Model::Validate() and, if it throws, points at the member, body or support whose
+/// addition makes it fail (models grown item by item) and at the property the message names.
+void ValidateAt(const Source& source, const Model<double>& model, const Where& top,
+                const std::vector<ItemRecord>& members, const std::vector<ItemRecord>& bodies,
+                const std::vector<ItemRecord>& supports) {
+  std::string message;
+  try {
+    model.Validate();
+    return;
+  } catch (const std::invalid_argument& e) {
+    message = e.what();
+  }
+  auto fails = [](const Model<double>& m) {
+    try {
+      m.Validate();
+      return false;
+    } catch (const std::invalid_argument&) {
+      return true;
+    }
+  };
+  Model<double> partial;
+  partial.nodes = model.nodes;
+  const ItemRecord* culprit = nullptr;
+  for (size_t i = 0; i < model.members.size() && !culprit; ++i) {
+    partial.members.push_back(model.members[i]);
+    if (fails(partial)) culprit = &members[i];
+  }
+  for (size_t i = 0; i < model.bodies.size() && !culprit; ++i) {
+    partial.bodies.push_back(model.bodies[i]);
+    if (fails(partial)) culprit = &bodies[i];
+  }
+  for (size_t i = 0; i < model.supports.size() && !culprit; ++i) {
+    partial.supports.push_back(model.supports[i]);
+    if (fails(partial)) culprit = &supports[i];
+  }
+  Where where = top;
+  if (culprit) {
+    where = culprit->where;
+    for (const auto& [property, property_where] : culprit->properties) {
+      const std::string parameter = culprit->name + "." + property;
+      if (ContainsToken(message, parameter)) {
+        where = property_where;
+        // Validate() prints 6 decimals ("got -0.000000" for -1e-9): give the value in full.
+        char value[32];
+        const std::to_chars_result r =
+            std::to_chars(value, value + sizeof value, model.Parameter(parameter));
+        message += " (the file gives " + std::string(value, r.ptr) + ")";
+        break;
+      }
+    }
+  }
+  source.Fail(where, message);
+}
+
+/// The nodes: declared under `nodes:` or created by first mention in the members.
+class NodeTable {
+ public:
+  NodeTable(const Source& source, Model<double>& model) : source_(source), model_(model) {}
+
+  void Declare(const std::string& name, const Where& where) {
+    if (model_.FindNode(name) >= 0) {
+      source_.Fail(where, "expected each node once, got '" + name + "' again (first at line " +
+                              std::to_string(Line(declared_at_[name].mark)) + ")");
+    }
+    model_.AddNode(name);
+    declared_at_[name] = where;
+    declared_ = true;
+  }
+
+  /// Node index of a member end.
+  int MemberEnd(const std::string& name, const Where& where) {
+    if (declared_ && model_.FindNode(name) < 0) {
+      source_.Fail(where, "expected a node listed under nodes (" + JoinNames(model_.nodes) +
+                              "), got '" + name + "'");
+    }
+    const int node = model_.AddNode(name);
+    touched_.insert(node);
+    return node;
+  }
+
+  /// Node index of a body or support: a node some member touches.
+  int Attachment(const std::string& name, const Where& where) const {
+    const int node = model_.FindNode(name);
+    if (node < 0 || touched_.count(node) == 0) {
+      std::vector<std::string> candidates;
+      for (int i : touched_) candidates.push_back(model_.nodes[i]);
+      source_.Fail(where, "expected a node that a member touches (" + JoinNames(candidates) +
+                              "), got '" + name + "'");
+    }
+    return node;
+  }
+
+  /// Every declared node must be touched by a member.
+  void CheckAllTouched() const {
+    for (size_t i = 0; i < model_.nodes.size(); ++i) {
+      if (touched_.count(static_cast<int>(i)) == 0) {
+        const auto it = declared_at_.find(model_.nodes[i]);
+        source_.Fail(it->second, "expected every listed node to be an end of a member, got '" +
+                                     model_.nodes[i] + "' that no member touches");
+      }
+    }
+  }
+
+ private:
+  const Source& source_;
+  Model<double>& model_;
+  bool declared_ = false;
+  std::map<std::string, Where> declared_at_;
+  std::set<int> touched_;
+};
+
+std::string FileStem(const std::string& source_name) {
+  const std::string stem = std::filesystem::path(source_name).stem().string();
+  return stem.empty() ? "model" : stem;
+}
+
+Model<double> BuildModel(const Source& source, const YAML::Node& root,
+                         const std::string& source_name) {
+  const MapView top(source, root, {YAML::Mark(), ""},
+                    "a mapping at the top level (holzer, name, units, nodes, members, bodies, "
+                    "supports)");
+  top.CheckKeys({"holzer", "name", "units", "nodes", "members", "bodies", "supports"},
+                "at the top level");
+  Model<double> model;
+
+  if (top.Has("holzer")) {
+    const YAML::Node v = top.Get("holzer");
+    if (!v.IsScalar() || v.Scalar() != std::to_string(kSchemaVersion)) {
+      source.Fail(
+          top.ValueWhere("holzer"),
+          "expected schema version " + std::to_string(kSchemaVersion) + ", got " + Describe(v));
+    }
+  }
+
+  model.name = top.Has("name") ? top.String("name", "a model name") : FileStem(source_name);
+
+  if (top.Has("units")) {
+    const MapView units(source, top.Get("units"), top.ValueWhere("units"),
+                        "a mapping such as {length: m, mass: kg, time: s, force: N}");
+    const std::vector<std::string> quantities = {"length", "mass", "time", "force"};
+    units.CheckKeys(quantities, "under units");
+    for (const std::string& q : quantities) {
+      if (!units.Has(q)) continue;
+      const std::string unit = units.String(q, "a unit name such as m, kg, s, N, ft, slug, lbf");
+      if (unit.find_first_of(",:") != std::string::npos) {
+        source.Fail(units.ValueWhere(q),
+                    "expected a unit name without ',' or ':', got '" + unit + "'");
+      }
+      model.units += (model.units.empty() ? "" : ", ") + q + ": " + unit;
+    }
+  }
+
+  NodeTable nodes(source, model);
+  if (top.Has("nodes")) {
+    const Where list = top.ValueWhere("nodes");
+    const std::vector<YAML::Node> items = ListOf(source, top, "nodes", "nodes ({name: ...})");
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView node(source, items[i], ItemWhere(list, items[i], i, "nodes"),
+                         "a node entry such as {name: root}");
+      node.CheckKeys({"name"}, "for a node (coordinates x, y, z are not supported yet)");
+      if (!node.Has("name")) node.Missing("name", "the node's name");
+      nodes.Declare(node.Name("name", "a node name"), node.ValueWhere("name"));
+    }
+  }
+
+  std::map<std::string, Where> names;  // member and body names -> where first given
+  auto claim_name = [&](const MapView& item, const std::string& what) {
+    const std::string name = item.Name("name", "a " + what + " name");
+    const auto it = names.find(name);
+    if (it != names.end()) {
+      source.Fail(item.ValueWhere("name"),
+                  "expected a name unique among members and bodies, got '" + name +
+                      "', already used at line " + std::to_string(Line(it->second.mark)));
+    }
+    names[name] = item.ValueWhere("name");
+    return name;
+  };
+
+  if (!top.Has("members")) top.Missing("members", "a non-empty list of members");
+  std::vector<ItemRecord> member_records;
+  {
+    const Where list = top.ValueWhere("members");
+    const std::vector<YAML::Node> items = ListOf(source, top, "members", "members");
+    if (items.empty()) {
+      source.Fail(list, "expected a non-empty list of members, got " +
+                            Describe(top.Get("members")) + " without entries");
+    }
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "members"),
+                         "a member (a mapping with name, from, to, L, EI, m)");
+      const MemberType* type = &MemberTypes().front();
+      if (item.Has("type")) {
+        const std::string type_name = item.String("type", "a member type");
+        const auto it = std::find_if(MemberTypes().begin(), MemberTypes().end(),
+                                     [&](const MemberType& t) { return type_name == t.name; });
+        if (it == MemberTypes().end()) {
+          std::vector<std::string> known;
+          for (const MemberType& t : MemberTypes()) known.push_back(t.name);
+          source.Fail(item.ValueWhere("type"),
+                      "expected a member type (" + JoinNames(known) + "), got '" + type_name + "'");
+        }
+        type = &*it;
+      }
+      std::vector<std::string> keys = {"name", "type", "from", "to"};
+      keys.insert(keys.end(), type->properties.begin(), type->properties.end());
+      item.CheckKeys(
+          keys, "for a member of type " + std::string(type->name) + " (" + type->description + ")");
+      for (const std::string& k : keys) {
+        if (k != "type" && !item.Has(k)) {
+          std::vector<std::string> required = keys;
+          required.erase(std::find(required.begin(), required.end(), "type"));
+          item.Missing(
+              k, "a member of type " + std::string(type->name) + " has " + JoinNames(required));
+        }
+      }
+      Member<double> member;
+      member.name = claim_name(item, "member");
+      member.node_a = nodes.MemberEnd(item.Name("from", "a node name"), item.ValueWhere("from"));
+      member.node_b = nodes.MemberEnd(item.Name("to", "a node name"), item.ValueWhere("to"));
+      if (member.node_a == member.node_b) {
+        source.Fail(item.ValueWhere("to"), "expected a node other than from ('" +
+                                               model.nodes[member.node_a] + "'), got '" +
+                                               model.nodes[member.node_b] + "'");
+      }
+      member.beam.L = item.Number("L");
+      member.beam.EI = item.Number("EI");
+      member.beam.m = item.Number("m");
+      ItemRecord record{item.where(), member.name, {}};
+      for (const std::string& p : type->properties)
+        record.properties.emplace_back(p, item.ValueWhere(p));
+      member_records.push_back(record);
+      model.members.push_back(member);
+    }
+  }
+  nodes.CheckAllTouched();
+
+  std::vector<ItemRecord> body_records;
+  if (top.Has("bodies")) {
+    const Where list = top.ValueWhere("bodies");
+    const std::vector<YAML::Node> items = ListOf(source, top, "bodies", "bodies");
+    std::map<int, Where> body_at;
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "bodies"),
+                         "a body (a mapping with name, at, m and optionally J, rL, rR)");
+      item.CheckKeys({"name", "at", "m", "J", "rL", "rR"}, "for a rigid body");
+      for (const char* k : {"name", "at", "m"})
+        if (!item.Has(k)) item.Missing(k, "every body has name, at, m");
+      Body<double> body;
+      body.name = claim_name(item, "body");
+      const std::string at = item.Name("at", "a node name");
+      body.node = nodes.Attachment(at, item.ValueWhere("at"));
+      const auto first = body_at.find(body.node);
+      if (first != body_at.end()) {
+        source.Fail(item.ValueWhere("at"),
+                    "expected at most one body per node, got a second body at node '" + at +
+                        "' (the first is at line " + std::to_string(Line(first->second.mark)) +
+                        ")");
+      }
+      body_at[body.node] = item.ValueWhere("at");
+      ItemRecord record{item.where(), body.name, {}};
+      auto optional = [&](const std::string& key, double fallback) {
+        if (!item.Has(key)) return fallback;
+        record.properties.emplace_back(key, item.ValueWhere(key));
+        return item.Number(key);
+      };
+      body.body.m = optional("m", 0.0);
+      body.body.J = optional("J", 0.0);
+      body.body.rL = optional("rL", 0.0);
+      body.body.rR = optional("rR", 0.0);
+      body_records.push_back(record);
+      model.bodies.push_back(body);
+    }
+  }
+
+  std::vector<ItemRecord> support_records;
+  if (top.Has("supports")) {
+    const Where list = top.ValueWhere("supports");
+    const std::vector<YAML::Node> items = ListOf(source, top, "supports", "supports");
+    std::map<int, Where> support_at;
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "supports"),
+                         "a support (a mapping with at, type)");
+      item.CheckKeys({"at", "type"}, "for a support");
+      for (const char* k : {"at", "type"})
+        if (!item.Has(k)) item.Missing(k, "every support has at and type");
+      Support support;
+      const std::string at = item.Name("at", "a node name");
+      support.node = nodes.Attachment(at, item.ValueWhere("at"));
+      const auto first = support_at.find(support.node);
+      if (first != support_at.end()) {
+        source.Fail(item.ValueWhere("at"),
+                    "expected at most one support per node, got a second support at node '" + at +
+                        "' (the first is at line " + std::to_string(Line(first->second.mark)) +
+                        ")");
+      }
+      support_at[support.node] = item.ValueWhere("at");
+      const std::string kind = item.String("type", "a support type");
+      try {
+        support.kind = ParseSupportKind(kind);
+      } catch (const std::invalid_argument& e) {
+        source.Fail(item.ValueWhere("type"), e.what());
+      }
+      support_records.push_back({item.where(), "", {}});
+      model.supports.push_back(support);
+    }
+  }
+
+  ValidateAt(source, model, top.where(), member_records, body_records, support_records);
+  return model;
+}
+
+}  // namespace
+
+Model<double> ParseModel(const std::string& yaml_text, const std::string& source_name) {
+  const Source source(source_name);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::Exception& e) {
+    source.Fail(e.mark, "", "expected valid YAML, got a syntax error: " + e.msg);
+  }
+  const YAML::Mark start;  // line 1, column 1
+  if (documents.empty() || documents[0].IsNull()) {
+    source.Fail(start, "",
+                "expected a mapping with at least the key 'members', got an empty document");
+  }
+  if (documents.size() > 1) {
+    const YAML::Mark second = documents[1].Mark().line >= 0 ? documents[1].Mark() : start;
+    source.Fail(second, "",
+                "expected one YAML document, got " + std::to_string(documents.size()) +
+                    " (separated by ---)");
+  }
+  return BuildModel(source, documents[0], source_name);
+}
+
+Model<double> LoadModelFile(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    throw ModelFileError(path, 0, 0, "", "expected a model file, got no file at this path");
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw ModelFileError(path, 0, 0, "", "expected a model file, got a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ModelFileError(path, 0, 0, "",
+                         "expected a readable model file, got one that cannot be opened");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw ModelFileError(path, 0, 0, "", "expected a readable model file, got a read error");
+  }
+  return ParseModel(text.str(), path);
+}
+
+}  // namespace holzer
