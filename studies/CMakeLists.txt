@@ -1,1 +1,17 @@
-# studies
+# studies: the general driver `holzer` and one executable per seed study.
+
+# The driver's logic as a library (tested through RunHolzer in tests/studies).
+add_library(holzer_driver STATIC driver.cpp)
+target_include_directories(holzer_driver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holzer_driver
+  PUBLIC holzer::io holzer::ad
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+
+# holzer SUBCOMMAND MODEL.yaml [options]
+add_executable(holzer holzer_main.cpp)
+target_link_libraries(holzer PRIVATE holzer_driver holzer_warnings)
+install(TARGETS holzer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/holzer/models
+        FILES_MATCHING PATTERN "*.yaml")
+
+# Seed studies: one add_executable per study, each runnable with no arguments.

@@ -1,0 +1,334 @@
+#include "studies/driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "ad/frequency_gradients.hpp"
+#include "core/frequencies.hpp"
+#include "core/io/model_file.hpp"
+
+namespace holzer {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+constexpr int kDefaultCount = 10;
+constexpr int kMaxCount = 100000;
+constexpr const char* kNotAvailable = "n/a";
+
+using Json = nlohmann::ordered_json;  // keys in the order written
+
+/// Options shared by the subcommands that read a model.
+struct ModelOptions {
+  std::string model_path;
+  std::vector<std::string> sets;
+  std::string format = "table";
+};
+
+struct ModesOptions {
+  int count = 0;
+  double fmax_hz = 0.0;
+  std::vector<std::string> wrt;
+};
+
+void AddModelOptions(CLI::App& command, ModelOptions& options) {
+  command
+      .add_option("MODEL", options.model_path,
+                  "model file (YAML; schema in core/io/model_file.hpp)")
+      ->required();
+  command
+      .add_option("--set", options.sets,
+                  "override a parameter: NAME.PROPERTY=VALUE, VALUE a number or arithmetic "
+                  "(e.g. beam.EI=2*1e7); repeatable")
+      ->allow_extra_args(false);
+  command.add_option("--format", options.format, "output format")
+      ->check(CLI::IsMember({"table", "json", "csv"}))
+      ->capture_default_str();
+}
+
+std::string Trim(const std::string& s) {
+  const size_t first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  const size_t last = s.find_last_not_of(" \t");
+  return s.substr(first, last - first + 1);
+}
+
+/// The model file with the --set overrides applied and validated. Throws std::invalid_argument.
+Model<double> LoadModel(const ModelOptions& options) {
+  Model<double> model = LoadModelFile(options.model_path);
+  std::set<std::string> seen;
+  for (const std::string& assignment : options.sets) {
+    const size_t eq = assignment.find('=');
+    const std::string name = Trim(assignment.substr(0, eq));
+    if (eq == std::string::npos || name.empty()) {
+      throw std::invalid_argument("--set: expected NAME.PROPERTY=VALUE (e.g. beam.EI=2.5), got '" +
+                                  assignment + "'");
+    }
+    if (!seen.insert(name).second) {
+      throw std::invalid_argument("--set: expected each parameter at most once, got " + name +
+                                  " twice");
+    }
+    double* parameter = nullptr;
+    try {
+      parameter = &model.Parameter(name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--set " + assignment + ": " + e.what());
+    }
+    try {
+      *parameter = EvaluateArithmetic(assignment.substr(eq + 1));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--set " + name + ": " + e.what());
+    }
+  }
+  if (!options.sets.empty()) {
+    try {
+      model.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("after --set: ") + e.what());
+    }
+  }
+  return model;
+}
+
+std::string UnitsText(const Model<double>& model) {
+  if (model.units.empty()) return "units not declared";
+  std::string text = "units:";
+  for (const auto& [quantity, unit] : SplitUnits(model.units))
+    text += (quantity.empty() ? " " : " " + quantity + " ") + unit + ",";
+  text.pop_back();
+  return text;
+}
+
+Json UnitsJson(const Model<double>& model) {
+  Json units = Json::object();
+  for (const auto& [quantity, unit] : SplitUnits(model.units))
+    units[quantity.empty() ? "text" : quantity] = unit;
+  return units;
+}
+
+/// A double as JSON: null when not finite (an undefined derivative).
+Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+// --- holzer params ---------------------------------------------------------------------------
+
+int RunParams(const ModelOptions& options, std::ostream& out) {
+  const Model<double> model = LoadModel(options);
+  const std::vector<std::string> names = model.ParameterNames();
+  if (options.format == "json") {
+    Json doc;
+    doc["model"] = model.name;
+    doc["units"] = UnitsJson(model);
+    Json parameters = Json::object();
+    for (const std::string& name : names) parameters[name] = model.Parameter(name);
+    doc["parameters"] = parameters;
+    out << doc.dump(2) << "\n";
+  } else if (options.format == "csv") {
+    out << "name,value\n";
+    for (const std::string& name : names)
+      out << fmt::format("{},{}\n", name, model.Parameter(name));
+  } else {
+    size_t width = 9;
+    for (const std::string& name : names) width = std::max(width, name.size());
+    out << fmt::format("model {} ({})\n", model.name, UnitsText(model));
+    out << fmt::format("{:<{}}  {}\n", "parameter", width, "value");
+    for (const std::string& name : names)
+      out << fmt::format("{:<{}}  {}\n", name, width, model.Parameter(name));
+  }
+  return 0;
+}
+
+// --- holzer modes ----------------------------------------------------------------------------
+
+int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostream& out,
+             std::ostream& err) {
+  if (modes.fmax_hz != 0.0 && !(modes.fmax_hz > 0.0 && std::isfinite(modes.fmax_hz))) {
+    throw std::invalid_argument("--fmax: expected a frequency > 0 in Hz, got " +
+                                fmt::format("{}", modes.fmax_hz));
+  }
+  Model<double> model = LoadModel(options);
+  std::vector<std::string> wrt;
+  for (const std::string& raw : modes.wrt) {
+    const std::string name = Trim(raw);
+    if (std::find(wrt.begin(), wrt.end(), name) != wrt.end())
+      throw std::invalid_argument("--wrt: expected each parameter once, got " + name + " twice");
+    try {
+      model.Parameter(name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--wrt: ") + e.what());
+    }
+    wrt.push_back(name);
+  }
+
+  FrequencyRequest request;
+  if (modes.fmax_hz > 0.0) {
+    request.max_omega = kTwoPi * modes.fmax_hz;
+  } else {
+    request.count = modes.count > 0 ? modes.count : kDefaultCount;
+  }
+  DynamicStiffnessOperator op(model);
+  const FrequencyResult result = NaturalFrequencies(op, request);
+  if (result.status != ComputationStatus::kSuccess) {
+    err << "holzer modes: the computation of the natural frequencies of " << model.name
+        << " reported status '" << ToString(result.status) << "': " << result.message << "\n";
+    return 1;
+  }
+  // d Hz / d p = (d omega / d p) / (2 pi); NaN rows for repeated and zero roots.
+  Eigen::MatrixXd d_hz(result.omega.size(), wrt.size());
+  if (!wrt.empty()) d_hz = FrequencyGradients(op, result, wrt) / kTwoPi;
+  const size_t n_modes = result.omega.size();
+
+  if (options.format == "json") {
+    Json doc;
+    doc["model"] = model.name;
+    doc["units"] = UnitsJson(model);
+    Json list = Json::array();
+    for (size_t i = 0; i < n_modes; ++i) {
+      Json mode;
+      mode["n"] = i + 1;
+      mode["hz"] = result.omega[i] / kTwoPi;
+      mode["rad_s"] = result.omega[i];
+      mode["multiplicity"] = result.multiplicity[i];
+      if (!wrt.empty()) {
+        Json d = Json::object();
+        for (size_t k = 0; k < wrt.size(); ++k) d[wrt[k]] = Number(d_hz(i, k));
+        mode["d_hz"] = d;
+      }
+      list.push_back(mode);
+    }
+    doc["modes"] = list;
+    doc["evaluations"] = result.evaluations;
+    out << doc.dump(2) << "\n";
+    return 0;
+  }
+
+  auto derivative_text = [&](size_t i, size_t k, const char* spec) {
+    const double d = d_hz(i, k);
+    return std::isfinite(d) ? fmt::format(spec, d) : std::string(kNotAvailable);
+  };
+  if (options.format == "csv") {
+    out << "n,hz,rad_s,multiplicity";
+    for (const std::string& name : wrt) out << ",d_hz(" << name << ")";
+    out << "\n";
+    for (size_t i = 0; i < n_modes; ++i) {
+      out << fmt::format("{},{},{},{}", i + 1, result.omega[i] / kTwoPi, result.omega[i],
+                         result.multiplicity[i]);
+      for (size_t k = 0; k < wrt.size(); ++k) out << "," << derivative_text(i, k, "{}");
+      out << "\n";
+    }
+    return 0;
+  }
+
+  out << fmt::format("model {} ({})\n", model.name, UnitsText(model));
+  std::vector<std::string> headers;
+  std::vector<size_t> widths;
+  for (const std::string& name : wrt) {
+    headers.push_back("d Hz/d " + name);
+    widths.push_back(std::max<size_t>(15, headers.back().size()));
+  }
+  out << fmt::format("{:>4}  {:>17}  {:>17}  {:>12}", "n", "Hz", "rad/s", "multiplicity");
+  for (size_t k = 0; k < wrt.size(); ++k) out << fmt::format("  {:>{}}", headers[k], widths[k]);
+  out << "\n";
+  for (size_t i = 0; i < n_modes; ++i) {
+    out << fmt::format("{:>4}  {:>17.10g}  {:>17.10g}  {:>12}", i + 1, result.omega[i] / kTwoPi,
+                       result.omega[i], result.multiplicity[i]);
+    for (size_t k = 0; k < wrt.size(); ++k)
+      out << fmt::format("  {:>{}}", derivative_text(i, k, "{:.9g}"), widths[k]);
+    out << "\n";
+  }
+  if (n_modes == 0) out << "(no natural frequency in the requested range)\n";
+  if (!wrt.empty()) {
+    out << "d Hz/d p: Hz per unit of p in the file's units. n/a: undefined for repeated roots\n"
+           "(multiplicity > 1: only directional derivatives exist) and for rigid-body modes.\n";
+  }
+  return 0;
+}
+
+constexpr const char* kExitStatus =
+    "Exit status: 0 success, 2 bad input (command line, model file, parameter name or value),\n"
+    "1 the computation reported a non-success status.\n";
+
+int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{
+      "holzer: exact natural frequencies of distributed-parameter structures, with\n"
+      "exact derivatives with respect to every named parameter of a model file."};
+  app.name("holzer");
+  app.require_subcommand(1);
+  app.footer(kExitStatus);
+
+  ModelOptions modes_model;
+  ModesOptions modes;
+  CLI::App* modes_command = app.add_subcommand(
+      "modes",
+      "Natural frequencies in Hz (rad/s beside them), ascending, each repeated root\n"
+      "listed once per multiplicity, optionally with d Hz / d parameter.");
+  AddModelOptions(*modes_command, modes_model);
+  CLI::Option* count =
+      modes_command
+          ->add_option("--count", modes.count, "the first N natural frequencies (default 10)")
+          ->check(CLI::Range(1, kMaxCount));
+  modes_command->add_option("--fmax", modes.fmax_hz, "all natural frequencies below HZ")
+      ->excludes(count);
+  modes_command
+      ->add_option("--wrt", modes.wrt,
+                   "derivatives d Hz / d p for the parameters NAME.PROPERTY[,NAME.PROPERTY...] "
+                   "(see 'holzer params MODEL'); repeatable")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  modes_command->footer(
+      "Example: holzer modes studies/models/cantilever.yaml --count 5 --wrt beam.EI,beam.m\n" +
+      std::string(kExitStatus));
+
+  ModelOptions params_model;
+  CLI::App* params_command =
+      app.add_subcommand("params", "Every parameter NAME.PROPERTY of the model with its value.");
+  AddModelOptions(*params_command, params_model);
+  params_command->footer(kExitStatus);
+
+  std::vector<const char*> args(argv, argv + argc);
+  if (args.empty()) args.push_back("holzer");
+  if (args.size() > 1 && args[1][0] != '-' && std::string(args[1]) != "modes" &&
+      std::string(args[1]) != "params") {
+    err << "holzer: expected a subcommand (modes, params), got '" << args[1]
+        << "'\nRun 'holzer --help' for the subcommands.\n";
+    return 2;
+  }
+  try {
+    app.parse(static_cast<int>(args.size()), args.data());
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e, out, err);
+    return code == 0 ? 0 : 2;
+  }
+
+  const std::string command = modes_command->parsed() ? "modes" : "params";
+  try {
+    if (modes_command->parsed()) return RunModes(modes_model, modes, out, err);
+    return RunParams(params_model, out);
+  } catch (const std::invalid_argument& e) {
+    err << "holzer " << command << ": " << e.what() << "\nRun 'holzer " << command
+        << " --help' for the options.\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+int RunHolzer(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  try {
+    return Run(argc, argv, out, err);
+  } catch (const std::exception& e) {
+    err << "holzer: internal error: " << e.what() << "\n";
+  } catch (...) {
+    err << "holzer: internal error (unknown exception)\n";
+  }
+  return 1;
+}
+
+}  // namespace holzer

@@ -1,0 +1,26 @@
+// The general driver: holzer SUBCOMMAND MODEL.yaml [options] (DESIGN.md, "Interfaces").
+//
+//   holzer modes MODEL [--count N | --fmax HZ] [--set NAME=VALUE]... [--wrt NAME[,NAME...]]
+//                [--format table|json|csv]
+//       natural frequencies in Hz with rad/s beside them (the first 10 without --count or
+//       --fmax), each repeated root listed once per multiplicity; with --wrt the exact
+//       derivatives d Hz / d p (per unit of p, in the file's units) of every simple root.
+//   holzer params MODEL [--set NAME=VALUE]... [--format table|json|csv]
+//       every parameter NAME.PROPERTY with its value.
+//
+// --set values are numbers or arithmetic as in model files ("2*27565000"). The program never
+// converts units: the file's declared units are reported as given.
+//
+// Exit status: 0 success (and --help), 2 bad input (command line, model file, unknown parameter,
+// non-numeric or out-of-range value), 1 when the computation reports a non-success status.
+// Results go to out; messages (one paragraph) to err. No exception escapes.
+#pragma once
+
+#include <ostream>
+
+namespace holzer {
+
+/// Runs the driver on the command line argv[0..argc) (argv[0] is the program name).
+int RunHolzer(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+}  // namespace holzer
