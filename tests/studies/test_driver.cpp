@@ -1,0 +1,332 @@
+// The holzer driver through RunHolzer: --set, --wrt against central differences of re-solved
+// --set runs and exact scaling laws, output formats, exit codes.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/io/model_file.hpp"
+#include "studies/driver.hpp"
+
+namespace holzer {
+namespace {
+
+constexpr double kSetScaling = 1e-12;           // --set EI = 4 doubles every frequency
+constexpr double kScalingLaw = 1e-9;            // d hz / d EI = hz / (2 EI)
+constexpr double kRelativeStep = 1e-5;          // central differences of re-solved runs
+constexpr double kGradientVsDifference = 1e-6;  // relative; O(h^2) ~ 1e-10, noise ~ 1e-11
+// Roots are reproducible to ~2e-15 relative, so a central difference with step 1e-5 carries
+// ~1e-10 of noise in a dimensionless sensitivity: the absolute floor of the comparison.
+constexpr double kSensitivityNoise = 1e-8;
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+std::string ModelPath(const std::string& file) {
+  return std::string(HOLZER_MODELS_DIR) + "/" + file;
+}
+
+struct RunResult {
+  int code = -1;
+  std::string out, err;
+};
+
+/// RunHolzer on the arguments after the program name.
+RunResult RunDriver(std::vector<std::string> args) {
+  args.insert(args.begin(), "holzer");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  RunResult r;
+  r.code = RunHolzer(static_cast<int>(argv.size()), argv.data(), out, err);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+nlohmann::json RunJson(std::vector<std::string> args) {
+  args.push_back("--format");
+  args.push_back("json");
+  const RunResult r = RunDriver(args);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  if (r.code != 0) return nlohmann::json::object();
+  return nlohmann::json::parse(r.out);
+}
+
+std::vector<double> Hz(const nlohmann::json& doc) {
+  std::vector<double> hz;
+  for (const nlohmann::json& mode : doc["modes"]) hz.push_back(mode["hz"].get<double>());
+  return hz;
+}
+
+/// "name=value" with every digit of value.
+std::string Assignment(const std::string& name, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return name + "=" + buffer;
+}
+
+/// A model file written to the temporary directory for one test, removed afterwards.
+class TemporaryModel {
+ public:
+  TemporaryModel(const std::string& file, const std::string& text)
+      : path_((std::filesystem::temp_directory_path() /
+               ("holzer_test_" + std::to_string(::getpid()) + "_" + file))
+                  .string()) {
+    std::ofstream(path_) << text;
+  }
+  ~TemporaryModel() { std::filesystem::remove(path_); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+TEST(Driver, SetChangesTheModel) {
+  const std::string model = ModelPath("cantilever.yaml");
+  const std::vector<double> base = Hz(RunJson({"modes", model}));
+  const std::vector<double> stiff = Hz(RunJson({"modes", model, "--set", "beam.EI=4"}));
+  ASSERT_EQ(base.size(), 10u);  // the default --count
+  ASSERT_EQ(stiff.size(), 10u);
+  for (size_t n = 0; n < base.size(); ++n)
+    EXPECT_NEAR(stiff[n], 2.0 * base[n], kSetScaling * 2.0 * base[n]) << "mode " << n + 1;
+  // Arithmetic and several --set; the params subcommand sees them too.
+  const nlohmann::json params =
+      RunJson({"params", model, "--set", "beam.EI=2*2", "--set", "beam.L = 0.5"});
+  EXPECT_EQ(params["parameters"]["beam.EI"].get<double>(), 4.0);
+  EXPECT_EQ(params["parameters"]["beam.L"].get<double>(), 0.5);
+  EXPECT_EQ(params["parameters"]["beam.m"].get<double>(), 1.0);
+}
+
+TEST(Driver, DerivativesFollowTheScalingLaw) {
+  // omega ~ sqrt(EI): d hz / d EI = hz / (2 EI), EI = 1.
+  const nlohmann::json doc = RunJson({"modes", ModelPath("cantilever.yaml"), "--wrt", "beam.EI"});
+  ASSERT_EQ(doc["modes"].size(), 10u);
+  double worst = 0;
+  for (const nlohmann::json& mode : doc["modes"]) {
+    const double hz = mode["hz"].get<double>();
+    const double d = mode["d_hz"]["beam.EI"].get<double>();
+    const double err = std::abs(d - hz / 2.0) / (hz / 2.0);
+    EXPECT_LT(err, kScalingLaw) << "mode " << mode["n"];
+    worst = std::max(worst, err);
+  }
+  std::cout << "d hz/d EI vs hz / (2 EI), modes 1-10: worst relative error " << worst << "\n";
+}
+
+/// d_hz of modes 1..count for names against central differences of re-solved --set runs, as
+/// dimensionless sensitivities s = (p / hz) d hz / d p (p: the parameter, or 1 where it is 0).
+void CheckAgainstDifferences(const std::string& model_file, const std::vector<std::string>& names,
+                             int count) {
+  const std::string model = ModelPath(model_file);
+  const Model<double> loaded = LoadModelFile(model);
+  std::string wrt;
+  for (const std::string& name : names) wrt += (wrt.empty() ? "" : ",") + name;
+  const nlohmann::json doc =
+      RunJson({"modes", model, "--count", std::to_string(count), "--wrt", wrt});
+  ASSERT_EQ(doc["modes"].size(), static_cast<size_t>(count));
+  double worst_relative = 0, worst_absolute = 0;
+  for (const std::string& name : names) {
+    const double p = loaded.Parameter(name);
+    const double scale = p != 0.0 ? std::abs(p) : 1.0;
+    const double h = kRelativeStep * scale;
+    const std::vector<double> plus = Hz(RunJson(
+        {"modes", model, "--count", std::to_string(count), "--set", Assignment(name, p + h)}));
+    const std::vector<double> minus = Hz(RunJson(
+        {"modes", model, "--count", std::to_string(count), "--set", Assignment(name, p - h)}));
+    ASSERT_EQ(plus.size(), static_cast<size_t>(count));
+    ASSERT_EQ(minus.size(), static_cast<size_t>(count));
+    for (int n = 0; n < count; ++n) {
+      const double hz = doc["modes"][n]["hz"].get<double>();
+      const double exact = doc["modes"][n]["d_hz"][name].get<double>();
+      const double difference = (plus[n] - minus[n]) / (2.0 * h);
+      const double s_exact = exact * scale / hz, s_difference = difference * scale / hz;
+      const double err = std::abs(s_exact - s_difference);
+      EXPECT_LE(err, kGradientVsDifference * std::abs(s_exact) + kSensitivityNoise)
+          << model_file << " mode " << n + 1 << " d hz/d " << name << ": exact " << exact
+          << ", central difference " << difference;
+      worst_absolute = std::max(worst_absolute, err);
+      if (std::abs(s_exact) > 1e-3)
+        worst_relative = std::max(worst_relative, err / std::abs(s_exact));
+    }
+  }
+  std::cout << model_file << ": d_hz vs central differences: worst relative error "
+            << worst_relative << " (sensitivities > 1e-3), worst absolute error of a sensitivity "
+            << worst_absolute << "\n";
+}
+
+TEST(Driver, DerivativesMatchCentralDifferences) {
+  // tip.J = 0 cannot step below zero (Validate: J >= 0); the Mini-MAST's J > 0 are checked.
+  CheckAgainstDifferences("cantilever_tip_mass.yaml",
+                          {"beam.L", "beam.EI", "beam.m", "tip.m", "tip.rL", "tip.rR"}, 5);
+  CheckAgainstDifferences(
+      "minimast_planar.yaml",
+      {"beam1.L", "beam1.EI", "beam2.m", "bay10.m", "bay10.J", "tip.m", "tip.J", "tip.rL"}, 5);
+}
+
+TEST(Driver, UndefinedDerivativesAreNull) {
+  // A free-free beam (two rigid-body modes at 0 Hz) and two identical disconnected cantilevers
+  // (every root double): their derivatives are not defined by one vector.
+  const TemporaryModel free_free("free_free.yaml",
+                                 "members:\n  - {name: beam, from: a, to: b, L: 1, EI: 1, m: 1}\n");
+  const nlohmann::json doc =
+      RunJson({"modes", free_free.path(), "--count", "3", "--wrt", "beam.EI"});
+  ASSERT_EQ(doc["modes"].size(), 3u);
+  EXPECT_EQ(doc["modes"][0]["hz"].get<double>(), 0.0);
+  EXPECT_EQ(doc["modes"][0]["multiplicity"].get<int>(), 2);
+  EXPECT_TRUE(doc["modes"][0]["d_hz"]["beam.EI"].is_null());
+  EXPECT_TRUE(doc["modes"][1]["d_hz"]["beam.EI"].is_null());
+  EXPECT_TRUE(doc["modes"][2]["d_hz"]["beam.EI"].is_number());
+
+  const TemporaryModel twins("twins.yaml",
+                             "members:\n"
+                             "  - {name: left, from: a, to: b, L: 1, EI: 1, m: 1}\n"
+                             "  - {name: right, from: c, to: d, L: 1, EI: 1, m: 1}\n"
+                             "supports:\n  - {at: a, type: clamped}\n  - {at: c, type: clamped}\n");
+  const nlohmann::json pair = RunJson({"modes", twins.path(), "--count", "4", "--wrt", "left.EI"});
+  ASSERT_EQ(pair["modes"].size(), 4u);
+  for (const nlohmann::json& mode : pair["modes"]) {
+    EXPECT_EQ(mode["multiplicity"].get<int>(), 2);
+    EXPECT_TRUE(mode["d_hz"]["left.EI"].is_null());
+  }
+  const RunResult table = RunDriver({"modes", twins.path(), "--count", "2", "--wrt", "left.EI"});
+  EXPECT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("n/a"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("repeated roots"), std::string::npos) << table.out;
+}
+
+TEST(Driver, JsonHasTheKeys) {
+  const nlohmann::json doc = RunJson(
+      {"modes", ModelPath("cantilever_tip_mass.yaml"), "--count", "3", "--wrt", "beam.EI,tip.m"});
+  EXPECT_EQ(doc["model"], "cantilever_tip_mass");
+  EXPECT_EQ(doc["units"],
+            (nlohmann::json{{"length", "m"}, {"mass", "kg"}, {"time", "s"}, {"force", "N"}}));
+  EXPECT_GT(doc["evaluations"].get<int>(), 0);
+  ASSERT_EQ(doc["modes"].size(), 3u);
+  double last = 0;
+  for (int n = 0; n < 3; ++n) {
+    const nlohmann::json& mode = doc["modes"][n];
+    EXPECT_EQ(mode["n"].get<int>(), n + 1);
+    EXPECT_GT(mode["hz"].get<double>(), last);  // ascending
+    last = mode["hz"].get<double>();
+    EXPECT_NEAR(mode["rad_s"].get<double>(), kTwoPi * mode["hz"].get<double>(),
+                1e-15 * mode["rad_s"].get<double>());
+    EXPECT_EQ(mode["multiplicity"].get<int>(), 1);
+    EXPECT_EQ(mode["d_hz"].size(), 2u);
+    EXPECT_TRUE(mode["d_hz"]["beam.EI"].is_number());
+    EXPECT_LT(mode["d_hz"]["tip.m"].get<double>(), 0.0);  // more mass, lower frequency
+  }
+  // Without --wrt there is no d_hz.
+  const nlohmann::json plain = RunJson({"modes", ModelPath("cantilever.yaml"), "--count", "2"});
+  EXPECT_FALSE(plain["modes"][0].contains("d_hz"));
+  // Numbers round-trip: the JSON value is the double the solver found.
+  const RunResult csv =
+      RunDriver({"modes", ModelPath("cantilever.yaml"), "--count", "2", "--format", "csv"});
+  std::istringstream rows(csv.out);
+  std::string header, first;
+  std::getline(rows, header);
+  std::getline(rows, first);
+  const double csv_hz = std::stod(first.substr(first.find(',') + 1));
+  EXPECT_EQ(csv_hz, plain["modes"][0]["hz"].get<double>());
+}
+
+TEST(Driver, FmaxSelectsTheRange) {
+  // Cantilever: 0.56, 3.51, 9.82, 19.24, 31.8 Hz.
+  const nlohmann::json doc = RunJson({"modes", ModelPath("cantilever.yaml"), "--fmax", "20"});
+  ASSERT_EQ(doc["modes"].size(), 4u);
+  for (const nlohmann::json& mode : doc["modes"]) EXPECT_LT(mode["hz"].get<double>(), 20.0);
+}
+
+TEST(Driver, CsvAndTable) {
+  const RunResult csv = RunDriver({"modes", ModelPath("cantilever.yaml"), "--count", "7", "--wrt",
+                                   "beam.EI,beam.m", "--format", "csv"});
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  std::istringstream lines(csv.out);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 7u + 1u);
+  EXPECT_EQ(rows[0], "n,hz,rad_s,multiplicity,d_hz(beam.EI),d_hz(beam.m)");
+  for (size_t i = 1; i < rows.size(); ++i)
+    EXPECT_EQ(std::count(rows[i].begin(), rows[i].end(), ','), 5) << rows[i];
+
+  const RunResult table =
+      RunDriver({"modes", ModelPath("minimast_planar.yaml"), "--count", "3", "--wrt", "tip.m"});
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_EQ(table.out.rfind(
+                "model minimast_planar (units: length ft, mass slug, time s, force lbf)\n", 0),
+            0u)
+      << table.out;
+  EXPECT_NE(table.out.find("multiplicity"), std::string::npos);
+  EXPECT_NE(table.out.find("d Hz/d tip.m"), std::string::npos);
+  EXPECT_NE(table.out.find("0.7577"), std::string::npos) << table.out;
+
+  const RunResult params =
+      RunDriver({"params", ModelPath("minimast_planar.yaml"), "--format", "csv"});
+  ASSERT_EQ(params.code, 0) << params.err;
+  EXPECT_EQ(std::count(params.out.begin(), params.out.end(), '\n'), 1 + 14);  // header + 2*3 + 2*4
+  EXPECT_NE(params.out.find("beam1.EI,27565000\n"), std::string::npos) << params.out;
+  const RunResult params_table = RunDriver({"params", ModelPath("cantilever.yaml")});
+  EXPECT_EQ(params_table.code, 0);
+  EXPECT_NE(params_table.out.find("beam.EI"), std::string::npos);
+}
+
+TEST(Driver, ExitCodes) {
+  const std::string model = ModelPath("cantilever.yaml");
+  struct Case {
+    std::vector<std::string> args;
+    const char* message;  // a fragment of the message on stderr
+  };
+  const std::vector<Case> bad = {
+      {{"modes", "/nonexistent/model.yaml"}, "/nonexistent/model.yaml"},
+      {{"modes", model, "--bogus"}, "--bogus"},
+      {{"modes", model, "--count", "3", "--fmax", "10"}, "excludes"},
+      {{"modes", model, "--set", "unknown.name=1"}, "unknown parameter 'unknown.name'"},
+      {{"modes", model, "--set", "beam.EI=abc"}, "beam.EI"},
+      {{"modes", model, "--set", "beam.EI=-1"}, "expected a finite value > 0"},
+      {{"modes", model, "--set", "beam.EI"}, "expected NAME.PROPERTY=VALUE"},
+      {{"modes", model, "--wrt", "nosuch.x"}, "unknown parameter 'nosuch.x'"},
+      {{"modes", model, "--wrt", "beam.EI,beam.EI"}, "twice"},
+      {{"modes", model, "--count", "0"}, "--count"},
+      {{"modes", model, "--fmax", "-1"}, "--fmax"},
+      {{"modes", model, "--format", "xml"}, "xml"},
+      {{"modes"}, "MODEL"},
+      {{}, "subcommand"},
+      {{"estimate", model}, "estimate"},
+      {{"params", model, "--set", "beam.q=1"}, "beam.q"},
+  };
+  for (const Case& c : bad) {
+    const RunResult r = RunDriver(c.args);
+    std::string line;
+    for (const std::string& a : c.args) line += " " + a;
+    EXPECT_EQ(r.code, 2) << "holzer" << line << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << "holzer" << line << "\n" << r.out;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << "holzer" << line << "\n" << r.err;
+  }
+  // A bad model file: the message names the file, line and key.
+  const TemporaryModel typo("typo.yaml",
+                            "members:\n  - name: beam\n    from: a\n    to: b\n    L: 1\n"
+                            "    EIx: 1\n    m: 1\n");
+  const RunResult r = RunDriver({"modes", typo.path()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(typo.path() + ":6:5: members[0].EIx"), std::string::npos) << r.err;
+
+  for (const std::vector<std::string>& help : {std::vector<std::string>{"--help"},
+                                               {"modes", "--help"},
+                                               {"params", "--help"},
+                                               {"modes", model, "--help"}}) {
+    const RunResult h = RunDriver(help);
+    EXPECT_EQ(h.code, 0) << h.err;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << h.out;
+  }
+  EXPECT_EQ(RunDriver({"modes", model}).code, 0);
+}
+
+}  // namespace
+}  // namespace holzer
