@@ -324,21 +324,12 @@ Estimate SolveIpopt(const LeastSquaresProblem& problem, const IpoptOptions& opti
   SetOptions(*app, options);  // throws std::invalid_argument for rejected options
 
   detail::GuardedEvaluator evaluator(problem, layout.n, layout.m);
-  Estimate estimate;
-  SolveReport& report = estimate.report;
-  report.solver = solver;
-
   // The start is evaluated here so that initial_cost is known and a model that cannot be
   // evaluated at all is reported before Ipopt starts.
+  Estimate estimate;
+  if (!detail::StartEstimate(solver, layout, evaluator, clock, &estimate)) return estimate;
+  SolveReport& report = estimate.report;
   Eigen::VectorXd r;
-  if (!evaluator.Residuals(layout.initial, r)) {
-    estimate = detail::EarlyExit(solver, SolveStatus::kNumericalFailure,
-                                 "at the initial point: " + evaluator.last_error(), layout.initial,
-                                 clock.Seconds());
-    estimate.report.residual_evaluations = evaluator.residual_evaluations();
-    return estimate;
-  }
-  report.initial_cost = detail::Cost(r);
 
   auto* nlp = new LeastSquaresNlp(layout, evaluator, options.limited_memory);
   const Ipopt::SmartPtr<Ipopt::TNLP> nlp_holder = nlp;

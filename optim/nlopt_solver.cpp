@@ -172,21 +172,12 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
   const Eigen::VectorXd uz = layout.upper.cwiseQuotient(layout.scale);
 
   detail::GuardedEvaluator evaluator(problem, layout.n, layout.m);
-  Estimate estimate;
-  SolveReport& report = estimate.report;
-  report.solver = solver;
-
   // The start is evaluated here so that initial_cost is known and a model that cannot be
   // evaluated at all is reported before NLopt starts.
+  Estimate estimate;
+  if (!detail::StartEstimate(solver, layout, evaluator, clock, &estimate)) return estimate;
+  SolveReport& report = estimate.report;
   Eigen::VectorXd r;
-  if (!evaluator.Residuals(layout.initial, r)) {
-    estimate = detail::EarlyExit(solver, SolveStatus::kNumericalFailure,
-                                 "at the initial point: " + evaluator.last_error(), layout.initial,
-                                 clock.Seconds());
-    estimate.report.residual_evaluations = evaluator.residual_evaluations();
-    return estimate;
-  }
-  report.initial_cost = detail::Cost(r);
 
   Context context;
   context.layout = &layout;

@@ -171,4 +171,20 @@ Estimate EarlyExit(std::string solver, SolveStatus status, std::string message,
   return estimate;
 }
 
+bool StartEstimate(const std::string& solver, const ProblemLayout& layout,
+                   GuardedEvaluator& evaluator, const Stopwatch& clock, Estimate* estimate) {
+  *estimate = Estimate();
+  estimate->report.solver = solver;
+  Eigen::VectorXd r;
+  if (!evaluator.Residuals(layout.initial, r)) {
+    *estimate = EarlyExit(solver, SolveStatus::kNumericalFailure,
+                          "at the initial point: " + evaluator.last_error(), layout.initial,
+                          clock.Seconds());
+    estimate->report.residual_evaluations = evaluator.residual_evaluations();
+    return false;
+  }
+  estimate->report.initial_cost = Cost(r);
+  return true;
+}
+
 }  // namespace holzer::optim::detail

@@ -117,4 +117,10 @@ void AttachCovariance(const Eigen::MatrixXd* J, double cost, const CovarianceOpt
 Estimate EarlyExit(std::string solver, SolveStatus status, std::string message,
                    const Eigen::VectorXd& x, double seconds);
 
+/// Names the solver in *estimate and evaluates the start: sets report.initial_cost and returns
+/// true, or turns *estimate into an early exit (numerical failure "at the initial point: ...")
+/// and returns false when the model cannot be evaluated there.
+bool StartEstimate(const std::string& solver, const ProblemLayout& layout,
+                   GuardedEvaluator& evaluator, const Stopwatch& clock, Estimate* estimate);
+
 }  // namespace holzer::optim::detail
