@@ -15,3 +15,13 @@ install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/holzer/models
         FILES_MATCHING PATTERN "*.yaml")
 
 # Seed studies: one add_executable per study, each runnable with no arguments.
+add_library(holzer_studies STATIC minimast_tmm.cpp svg_plot.cpp)
+target_include_directories(holzer_studies PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holzer_studies
+  PUBLIC holzer::io holzer::ad holzer::optim
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+
+# minimast_tmm: seed 000's planar Mini-MAST study (Table 5.1, time-domain MLE).
+add_executable(minimast_tmm minimast_tmm_main.cpp)
+target_link_libraries(minimast_tmm PRIVATE holzer_studies holzer_warnings)
+install(TARGETS minimast_tmm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

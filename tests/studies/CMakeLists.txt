@@ -4,3 +4,7 @@ holzer_add_test(test_studies
   LIBS holzer_driver holzer::io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_studies PRIVATE
   HOLZER_MODELS_DIR="${PROJECT_SOURCE_DIR}/studies/models")
+
+holzer_add_test(test_minimast_tmm
+  SOURCES test_minimast_tmm.cpp
+  LIBS holzer_studies nlohmann_json::nlohmann_json)
