@@ -1,0 +1,413 @@
+// Cost of natural frequencies, of their exact gradients and of one member evaluation.
+//
+//   BM_Frequencies/CASE               first 10 roots, operator built once outside the loop
+//   BM_FrequenciesBuildOperator/CASE  the same with the operator built in every iteration
+//   BM_FrequenciesAndGradients/CASE   first 10 roots + their gradients in 6 parameters
+//   BM_Gradients/CASE                 the gradients alone (roots computed outside the loop)
+//   BM_TimePerRoot/N                  uniform cantilever of N members, first 10 roots;
+//                                     counters per_root and per_root_per_member (CPU seconds),
+//                                     evals (determinant evaluations per solve), rel_err
+//                                     (worst relative error against the exact cantilever)
+//   BM_Stiffness{Double,Dual,CentralDifference}/BRANCH[/n]
+//                                     one 4x4 DynamicStiffness in double, in Dual with n
+//                                     derivative directions, and by central differences in n
+//                                     directions (1 + 2n double evaluations; n = 3 is the
+//                                     7-point equivalent of DEPENDENCIES.md); BRANCH is
+//                                     series (q = 2 < 5.06) or scaled (q = 1e4, lambda = 10).
+// CASE: minimast (the planar Mini-MAST of studies/models/minimast_planar.yaml), chain1000
+// (UniformCantilever(1000, 1, 1, 1)) and chain1000_nonuniform (EI alternating 1 and 3, a body
+// every 10th node, so that no symmetry helps the root finder).
+//
+// After the runs, main prints ratios of CPU time per iteration between benchmarks of this
+// binary (the minimum over repetitions with --benchmark_repetitions); ratios whose benchmarks
+// were filtered out are left out. The console reporter is always used (--benchmark_format is
+// ignored; --benchmark_out still writes a file in --benchmark_out_format).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "ad/frequency_gradients.hpp"
+#include "ad/scalars.hpp"
+#include "core/euler_beam.hpp"
+#include "core/frequencies.hpp"
+#include "core/model.hpp"
+
+namespace holzer {
+namespace {
+
+constexpr int kRoots = 10;         // roots per solve in every frequency benchmark
+constexpr int kChainMembers = 1000;
+constexpr double kSeriesQ = 2.0;   // q = lambda^4 below kKrylovSeriesLimit^4 = 5.06
+constexpr double kScaledQ = 1e4;   // lambda = 10: the exponentially scaled closed form
+
+// ---------------------------------------------------------------------------------------------
+// Models
+
+// The models are built here rather than taken from the library's reference models, so that
+// the benchmark does not depend on where those live.
+
+/// The planar Mini-MAST (same data as studies/models/minimast_planar.yaml): lb, ft, s.
+Model<double> MiniMastModel() {
+  Model<double> model;
+  model.name = "minimast planar";
+  model.AddNode("base");
+  model.AddNode("bay10");
+  model.AddNode("bay18");
+  const double L = 66.24, EI = 2.7565e7, m = 0.1075;
+  model.members.push_back({"beam1", 0, 1, {L * 10 / 18, EI, m}});
+  model.members.push_back({"beam2", 1, 2, {L * 8 / 18, EI, m}});
+  model.bodies.push_back({"bay10", 1, {3.391, 3.391 * 0.25, 0.0, 0.0}});
+  model.bodies.push_back({"tip", 2, {10.36, 10.36 * 2.25, 0.0, 0.0}});
+  model.supports.push_back({0, SupportKind::kClamped});
+  return model;
+}
+
+/// UniformCantilever(n_members, L, EI, m): members "m0".."m<n-1>" of length L / n from node
+/// "n0" to node "n<n>", clamped at n0, free at the far end.
+Model<double> UniformChain(int n_members, double L, double EI, double m) {
+  Model<double> model;
+  model.name = "uniform cantilever";
+  for (int i = 0; i <= n_members; ++i) model.AddNode("n" + std::to_string(i));
+  for (int i = 0; i < n_members; ++i)
+    model.members.push_back({"m" + std::to_string(i), i, i + 1, {L / n_members, EI, m}});
+  model.supports.push_back({0, SupportKind::kClamped});
+  return model;
+}
+
+/// A cantilever of length 1, m = 1, with EI alternating 1, 3 and a body (ten members' mass,
+/// J = mass (L/n)^2) at every 10th node, the tip included.
+Model<double> NonUniformChain(int n_members) {
+  Model<double> model = UniformChain(n_members, 1.0, 1.0, 1.0);
+  model.name = "non-uniform chain";
+  for (int i = 0; i < n_members; ++i) model.members[i].beam.EI = i % 2 == 0 ? 1.0 : 3.0;
+  const double piece = 1.0 / n_members;
+  for (int node = 10; node <= n_members; node += 10) {
+    const double mass = 10.0 * piece;
+    model.bodies.push_back({"b" + std::to_string(node), node, {mass, mass * piece * piece, 0.0, 0.0}});
+  }
+  return model;
+}
+
+enum class Case { kMinimast, kChain, kChainNonUniform };
+
+const Model<double>& CaseModel(Case c) {
+  static const Model<double> minimast = MiniMastModel();
+  static const Model<double> chain = UniformChain(kChainMembers, 1.0, 1.0, 1.0);
+  static const Model<double> nonuniform = NonUniformChain(kChainMembers);
+  switch (c) {
+    case Case::kMinimast: return minimast;
+    case Case::kChain: return chain;
+    case Case::kChainNonUniform: return nonuniform;
+  }
+  return minimast;
+}
+
+/// The 6 gradient parameters of each case.
+const std::vector<std::string>& CaseParameters(Case c) {
+  static const std::vector<std::string> minimast = {"beam1.EI", "beam1.m", "beam2.EI",
+                                                    "beam2.m",  "bay10.m", "tip.m"};
+  static const std::vector<std::string> chain = {"m0.EI",   "m0.m",   "m499.EI",
+                                                 "m499.m",  "m999.EI", "m999.m"};
+  return c == Case::kMinimast ? minimast : chain;
+}
+
+const FrequencyRequest kRequest{kRoots};
+
+/// Skips the benchmark unless the solve found kRoots roots; returns whether it did.
+bool CheckSolve(benchmark::State& state, const FrequencyResult& r) {
+  if (r.status == ComputationStatus::kSuccess && static_cast<int>(r.omega.size()) == kRoots)
+    return true;
+  state.SkipWithError(("frequency solve failed: " + r.message).c_str());
+  return false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// (a) frequencies, (b) frequencies + gradients
+
+void BM_Frequencies(benchmark::State& state, Case c) {
+  const Model<double>& model = CaseModel(c);
+  DynamicStiffnessOperator op(model);
+  if (!CheckSolve(state, NaturalFrequencies(op, kRequest))) return;
+  int evaluations = 0;
+  for (auto _ : state) {
+    FrequencyResult r = NaturalFrequencies(op, kRequest);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r.omega.data());
+  }
+  state.counters["evals"] = evaluations;  // determinant evaluations per solve
+}
+
+void BM_FrequenciesBuildOperator(benchmark::State& state, Case c) {
+  const Model<double>& model = CaseModel(c);
+  if (!CheckSolve(state, NaturalFrequencies(model, kRequest))) return;
+  for (auto _ : state) {
+    DynamicStiffnessOperator op(model);
+    FrequencyResult r = NaturalFrequencies(op, kRequest);
+    benchmark::DoNotOptimize(r.omega.data());
+  }
+}
+
+void BM_FrequenciesAndGradients(benchmark::State& state, Case c) {
+  const Model<double>& model = CaseModel(c);
+  const std::vector<std::string>& names = CaseParameters(c);
+  DynamicStiffnessOperator op(model);
+  if (!CheckSolve(state, NaturalFrequencies(op, kRequest))) return;
+  for (auto _ : state) {
+    FrequencyResult r = NaturalFrequencies(op, kRequest);
+    Eigen::MatrixXd g = FrequencyGradients(op, r, names);
+    benchmark::DoNotOptimize(g.data());
+  }
+}
+
+void BM_Gradients(benchmark::State& state, Case c) {
+  const Model<double>& model = CaseModel(c);
+  const std::vector<std::string>& names = CaseParameters(c);
+  DynamicStiffnessOperator op(model);
+  const FrequencyResult r = NaturalFrequencies(op, kRequest);
+  if (!CheckSolve(state, r)) return;
+  for (auto _ : state) {
+    Eigen::MatrixXd g = FrequencyGradients(op, r, names);
+    benchmark::DoNotOptimize(g.data());
+  }
+}
+
+#define HOLZER_BENCH_CASES(FN, UNIT)                                                     \
+  BENCHMARK_CAPTURE(FN, minimast, Case::kMinimast)->Unit(benchmark::kMicrosecond);      \
+  BENCHMARK_CAPTURE(FN, chain1000, Case::kChain)->Unit(UNIT);                           \
+  BENCHMARK_CAPTURE(FN, chain1000_nonuniform, Case::kChainNonUniform)->Unit(UNIT)
+
+HOLZER_BENCH_CASES(BM_Frequencies, benchmark::kMillisecond);
+HOLZER_BENCH_CASES(BM_FrequenciesBuildOperator, benchmark::kMillisecond);
+HOLZER_BENCH_CASES(BM_FrequenciesAndGradients, benchmark::kMillisecond);
+HOLZER_BENCH_CASES(BM_Gradients, benchmark::kMillisecond);
+
+// ---------------------------------------------------------------------------------------------
+// (c) time per root against the member count
+
+/// Natural frequencies of the uniform cantilever L = EI = m = 1: omega = x^2 with
+/// 1 + cos x cosh x = 0, by bisection in long double (x_k within 0.3 of (k - 1/2) pi for k >= 2).
+std::vector<double> ExactCantileverFrequencies(int count) {
+  std::vector<double> omega;
+  for (int k = 1; k <= count; ++k) {
+    long double lo = k == 1 ? 1.5L : (k - 0.5L) * M_PI - 0.3L;
+    long double hi = k == 1 ? 2.2L : (k - 0.5L) * M_PI + 0.3L;
+    auto f = [](long double x) { return 1.0L + std::cos(x) * std::cosh(x); };
+    for (int i = 0; i < 100; ++i) {
+      const long double mid = 0.5L * (lo + hi);
+      (f(lo) * f(mid) <= 0 ? hi : lo) = mid;
+    }
+    const long double x = 0.5L * (lo + hi);
+    omega.push_back(static_cast<double>(x * x));
+  }
+  return omega;
+}
+
+void BM_TimePerRoot(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Model<double> model = UniformChain(n, 1.0, 1.0, 1.0);
+  DynamicStiffnessOperator op(model);
+  const FrequencyResult check = NaturalFrequencies(op, kRequest);
+  if (!CheckSolve(state, check)) return;
+  int evaluations = 0;
+  for (auto _ : state) {
+    FrequencyResult r = NaturalFrequencies(op, kRequest);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r.omega.data());
+  }
+  // kIsIterationInvariantRate | kInvert: CPU seconds / (iterations * value).
+  const benchmark::Counter::Flags kPerUnit =
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert;
+  state.counters["per_root"] = benchmark::Counter(kRoots, kPerUnit);
+  state.counters["per_root_per_member"] = benchmark::Counter(double(kRoots) * n, kPerUnit);
+  state.counters["evals"] = evaluations;
+  // Worst relative error of the roots against the exact cantilever (accuracy bought per time).
+  const std::vector<double> exact = ExactCantileverFrequencies(kRoots);
+  double worst = 0.0;
+  for (int k = 0; k < kRoots; ++k)
+    worst = std::max(worst, std::abs(check.omega[k] - exact[k]) / exact[k]);
+  state.counters["rel_err"] = worst;
+  // DOFs factorised at the highest root (members split to beta L <= kSubdivisionLambda).
+  state.counters["dofs"] = op.StructureAt(check.omega.back()).dofs.n_dofs;
+}
+BENCHMARK(BM_TimePerRoot)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// ---------------------------------------------------------------------------------------------
+// (d) one member: double, Dual with n directions, central differences in n directions
+
+/// Beam and omega with q = m omega^2 L^4 / EI = target (L = 1.3, EI = 2, m = 0.7).
+BeamProperties<double> BeamAt(double q, double* omega) {
+  const BeamProperties<double> p{1.3, 2.0, 0.7};
+  *omega = std::sqrt(q * p.EI / (p.m * std::pow(p.L, 4)));
+  return p;
+}
+
+void BM_StiffnessDouble(benchmark::State& state, double q) {
+  double omega = 0;
+  BeamProperties<double> p = BeamAt(q, &omega);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p);
+    benchmark::DoNotOptimize(omega);
+    Matrix4<double> K = DynamicStiffness(p, omega);
+    benchmark::DoNotOptimize(K);
+  }
+}
+
+void BM_StiffnessDual(benchmark::State& state, double q) {
+  const int n = static_cast<int>(state.range(0));
+  double w = 0;
+  const BeamProperties<double> p = BeamAt(q, &w);
+  // omega, L, EI, m seeded in directions 0..3 (mod n); the other directions stay zero but are
+  // carried through every operation, as in a gradient with n parameters.
+  BeamProperties<Dual> pd{MakeVariable(p.L, n, 1 % n), MakeVariable(p.EI, n, 2 % n),
+                          MakeVariable(p.m, n, 3 % n)};
+  Dual omega = MakeVariable(w, n, 0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pd);
+    benchmark::DoNotOptimize(omega);
+    Matrix4<Dual> K = DynamicStiffness(pd, omega);
+    benchmark::DoNotOptimize(K);
+  }
+}
+
+void BM_StiffnessCentralDifference(benchmark::State& state, double q) {
+  const int n = static_cast<int>(state.range(0));
+  double omega0 = 0;
+  const BeamProperties<double> p0 = BeamAt(q, &omega0);
+  // Direction k perturbs (omega, L, EI, m)[k % 4] by the relative step cbrt(eps).
+  const double h = std::cbrt(std::numeric_limits<double>::epsilon());
+  std::vector<Matrix4<double>> dK(n);
+  for (auto _ : state) {
+    BeamProperties<double> p = p0;
+    double omega = omega0;
+    benchmark::DoNotOptimize(p);
+    benchmark::DoNotOptimize(omega);
+    Matrix4<double> K = DynamicStiffness(p, omega);
+    benchmark::DoNotOptimize(K);
+    for (int k = 0; k < n; ++k) {
+      double* x = k % 4 == 0 ? &omega : k % 4 == 1 ? &p.L : k % 4 == 2 ? &p.EI : &p.m;
+      const double x0 = *x, step = h * x0;
+      *x = x0 + step;
+      const Matrix4<double> Kp = DynamicStiffness(p, omega);
+      *x = x0 - step;
+      const Matrix4<double> Km = DynamicStiffness(p, omega);
+      *x = x0;
+      dK[k] = (Kp - Km) / (2.0 * step);
+    }
+    benchmark::DoNotOptimize(dK.data());
+  }
+}
+
+BENCHMARK_CAPTURE(BM_StiffnessDouble, series, kSeriesQ)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_StiffnessDouble, scaled, kScaledQ)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_StiffnessDual, series, kSeriesQ)
+    ->Arg(1)->Arg(3)->Arg(6)->Arg(16)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_StiffnessDual, scaled, kScaledQ)
+    ->Arg(1)->Arg(3)->Arg(6)->Arg(16)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_StiffnessCentralDifference, series, kSeriesQ)
+    ->Arg(3)->Arg(6)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_StiffnessCentralDifference, scaled, kScaledQ)
+    ->Arg(3)->Arg(6)->Unit(benchmark::kNanosecond);
+
+// ---------------------------------------------------------------------------------------------
+// Ratios after the run
+
+/// Console output as usual, plus the CPU seconds per iteration of every run by name.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  RatioReporter() : benchmark::ConsoleReporter(OO_None) {}
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    benchmark::ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.error_occurred || run.run_type != Run::RT_Iteration || run.iterations == 0)
+        continue;
+      const double t = run.cpu_accumulated_time / static_cast<double>(run.iterations);
+      const std::string name = run.benchmark_name();
+      auto it = seconds_.find(name);
+      if (it == seconds_.end()) seconds_[name] = t;
+      else it->second = std::min(it->second, t);
+    }
+  }
+
+  /// CPU seconds per iteration of the run called name, or NaN if it did not run.
+  double Seconds(const std::string& name) const {
+    auto it = seconds_.find(name);
+    return it == seconds_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+  }
+
+ private:
+  std::map<std::string, double> seconds_;
+};
+
+void PrintRatio(const char* what, double numerator, double denominator) {
+  const double r = numerator / denominator;
+  if (std::isfinite(r)) std::printf("  %-58s %8.3f\n", what, r);
+}
+
+void PrintSummary(const RatioReporter& rep) {
+  std::printf("\nRatios of CPU time per iteration\n");
+  for (const char* c : {"minimast", "chain1000", "chain1000_nonuniform"}) {
+    const std::string s(c);
+    const double f = rep.Seconds("BM_Frequencies/" + s);
+    if (!std::isfinite(f)) continue;
+    std::printf(" %s\n", c);
+    PrintRatio("(frequencies + gradients) / frequencies",
+               rep.Seconds("BM_FrequenciesAndGradients/" + s), f);
+    const double g = rep.Seconds("BM_Gradients/" + s);
+    PrintRatio("gradients alone / frequencies", g, f);
+    // The same ratio from the separate gradient run: steadier when the 1000-member solves
+    // run a single iteration each.
+    PrintRatio("1 + gradients alone / frequencies", f + g, f);
+    PrintRatio("operator built inside / outside the loop",
+               rep.Seconds("BM_FrequenciesBuildOperator/" + s), f);
+  }
+  if (std::isfinite(rep.Seconds("BM_TimePerRoot/10")))
+    std::printf(" time per root, uniform cantilever (%d roots)\n", kRoots);
+  double previous = std::numeric_limits<double>::quiet_NaN();
+  for (int n : {10, 100, 1000}) {
+    const double per_root = rep.Seconds("BM_TimePerRoot/" + std::to_string(n)) / kRoots;
+    if (!std::isfinite(per_root)) continue;
+    std::printf("  %5d members: %10.2f us per root, %8.3f us per root per member", n,
+                1e6 * per_root, 1e6 * per_root / n);
+    if (std::isfinite(previous))
+      std::printf(", growth exponent vs previous %.2f", std::log10(per_root / previous));
+    std::printf("\n");
+    previous = per_root;
+  }
+  for (const char* b : {"series", "scaled"}) {
+    const std::string s(b);
+    const double d = rep.Seconds("BM_StiffnessDouble/" + s);
+    if (!std::isfinite(d)) continue;
+    std::printf(" one DynamicStiffness, %s branch (double = %.1f ns)\n", b, 1e9 * d);
+    for (int n : {1, 3, 6, 16})
+      PrintRatio(("Dual, " + std::to_string(n) + " directions / double").c_str(),
+                 rep.Seconds("BM_StiffnessDual/" + s + "/" + std::to_string(n)), d);
+    for (int n : {3, 6})
+      PrintRatio(("central differences, " + std::to_string(n) + " directions (" +
+                  std::to_string(1 + 2 * n) + " evaluations) / double")
+                     .c_str(),
+                 rep.Seconds("BM_StiffnessCentralDifference/" + s + "/" + std::to_string(n)), d);
+  }
+}
+
+}  // namespace
+}  // namespace holzer
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+#ifndef NDEBUG
+  std::printf("warning: assertions are enabled; measure in a Release build\n");
+#endif
+  holzer::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  holzer::PrintSummary(reporter);
+  benchmark::Shutdown();
+  return 0;
+}
