@@ -74,7 +74,7 @@ void DynamicStiffnessOperator::Rebuild(const std::vector<int>& counts) {
   for (const auto& g : member_dofs_)
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c)
-        if (g[r] >= 0 && g[c] >= 0 && g[r] >= g[c]) triplets.emplace_back(g[r], g[c], 0.0);
+        if (g[r] >= 0 && g[c] >= 0) triplets.emplace_back(g[r], g[c], 0.0);
   for (int i = 0; i < n; ++i) triplets.emplace_back(i, i, 0.0);
   matrix_.resize(n, n);
   matrix_.setFromTriplets(triplets.begin(), triplets.end());
@@ -84,7 +84,7 @@ void DynamicStiffnessOperator::Rebuild(const std::vector<int>& counts) {
     std::array<double*, 16> slots{};
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c)
-        if (g[r] >= 0 && g[c] >= 0 && g[r] >= g[c]) slots[4 * r + c] = &matrix_.coeffRef(g[r], g[c]);
+        if (g[r] >= 0 && g[c] >= 0) slots[4 * r + c] = &matrix_.coeffRef(g[r], g[c]);
     member_slots_.push_back(slots);
   }
   body_slots_.clear();
@@ -97,6 +97,20 @@ void DynamicStiffnessOperator::Rebuild(const std::vector<int>& counts) {
     body_slots_.push_back(slots);
   }
   ldlt_.analyzePattern(matrix_);
+  lu_pattern_analyzed_ = false;
+}
+
+bool DynamicStiffnessOperator::FactorStable() {
+  if (matrix_.rows() <= kDenseLuLimit) {
+    dense_lu_.compute(Eigen::MatrixXd(matrix_));
+    return true;
+  }
+  if (!lu_pattern_analyzed_) {
+    sparse_lu_.analyzePattern(matrix_);
+    lu_pattern_analyzed_ = true;
+  }
+  sparse_lu_.factorize(matrix_);
+  return sparse_lu_.info() == Eigen::Success;
 }
 
 const DynamicStiffnessOperator::Structure& DynamicStiffnessOperator::StructureAt(double omega) {
@@ -156,65 +170,67 @@ Inertia DynamicStiffnessOperator::Factor(double omega, const std::vector<int>& c
 std::pair<int, double> DynamicStiffnessOperator::StableDeterminant(double omega,
                                                                   const std::vector<int>& counts) {
   Assemble(omega, counts);
-  const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
-  if (full.rows() <= 200) {
-    const Eigen::MatrixXd dense = full;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense);
-    const Eigen::MatrixXd& LU = lu.matrixLU();
-    int sign = lu.permutationP().determinant();
-    double log_abs = 0.0;
-    for (Eigen::Index i = 0; i < LU.rows(); ++i) {
-      if (LU(i, i) < 0) sign = -sign;
-      if (LU(i, i) == 0) return {0, -std::numeric_limits<double>::infinity()};
-      log_abs += std::log(std::abs(LU(i, i)));
-    }
-    return {sign, log_abs};
+  constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
+  if (!FactorStable()) return {0, kMinusInfinity};
+  if (matrix_.rows() > kDenseLuLimit)
+    return {static_cast<int>(sparse_lu_.signDeterminant()), sparse_lu_.logAbsDeterminant()};
+  const Eigen::MatrixXd& LU = dense_lu_.matrixLU();
+  int sign = dense_lu_.permutationP().determinant();
+  double log_abs = 0.0;
+  for (Eigen::Index i = 0; i < LU.rows(); ++i) {
+    if (LU(i, i) == 0) return {0, kMinusInfinity};
+    if (LU(i, i) < 0) sign = -sign;
+    log_abs += std::log(std::abs(LU(i, i)));
   }
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-  lu.compute(full);
-  if (lu.info() != Eigen::Success) return {0, -std::numeric_limits<double>::infinity()};
-  return {static_cast<int>(lu.signDeterminant()), lu.logAbsDeterminant()};
+  return {sign, log_abs};
 }
 
 Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relative_residual) {
-  // Inverse iteration with a pivoted LU (backward stable: the unpivoted LDL^T that counts
+  // Inverse iteration with the pivoted LU (backward stable: the unpivoted LDL^T that counts
   // would give a null vector only as accurate as its worst pivot growth). A root converged to
   // the last bit can make K exactly singular in floating point: then factorise a hair away.
   const std::vector<int> counts = SubdivisionCounts(model_, omega);
   Eigen::VectorXd u;
   for (double shift : {0.0, 1e-14, -1e-14, 1e-12}) {
     Assemble(omega * (1.0 + shift), counts);
-    const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
-    const int n = static_cast<int>(full.rows());
+    const int n = static_cast<int>(matrix_.rows());
     u.resize(n);
     for (int i = 0; i < n; ++i) u(i) = 1.0 + 0.1 * std::sin(1.0 + i);  // generic start
     u.normalize();
-    bool finite = true;
-    auto iterate = [&](const auto& solver) {
-      for (int it = 0; it < 3 && finite; ++it) {
-        Eigen::VectorXd next = solver.solve(u);
-        const double norm = next.norm();
-        finite = norm > 0.0 && std::isfinite(norm);
-        if (finite) u = next / norm;
-      }
-    };
-    if (n <= 200) {
-      const Eigen::MatrixXd dense = full;
-      iterate(Eigen::PartialPivLU<Eigen::MatrixXd>(dense));
-    } else {
-      Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-      lu.compute(full);
-      if (lu.info() == Eigen::Success) iterate(lu); else finite = false;
+    bool finite = FactorStable();
+    for (int it = 0; it < 3 && finite; ++it) {
+      const Eigen::VectorXd next = n > kDenseLuLimit ? Eigen::VectorXd(sparse_lu_.solve(u))
+                                                     : Eigen::VectorXd(dense_lu_.solve(u));
+      const double norm = next.norm();
+      finite = norm > 0.0 && std::isfinite(norm);
+      if (finite) u = next / norm;
     }
     if (finite) break;
   }
   if (relative_residual) {
     Assemble(omega, counts);
-    const Eigen::SparseMatrix<double> full = matrix_.selfadjointView<Eigen::Lower>();
     const double scale = matrix_.coeffs().cwiseAbs().maxCoeff();
-    *relative_residual = (full * u).norm() / (scale > 0 ? scale : 1.0);
+    *relative_residual = (matrix_ * u).norm() / (scale > 0 ? scale : 1.0);
   }
   return u;
+}
+
+double DynamicStiffnessOperator::RootConditioning(double omega) {
+  constexpr double kRoundingFactor = 2.0;
+  const Eigen::VectorXd u = NullVector(omega);
+  const Structure& s = StructureAt(omega);
+  // Rate of change of u^T K u: one Dual evaluation seeded in omega only (every parameter
+  // carries a zero derivative of the same length: AutoDiff cannot mix lengths in expressions).
+  const Dual slope = DynamicStiffnessQuadraticForm(SeedParameters(s.model, {}, 1), s.dofs,
+                                                   MakeVariable(omega, 1, 0), u);
+  // Size of the rounding of K seen by u: eps |u|^T |K| |u| (no cancellation inside).
+  Assemble(omega, s.counts);
+  const Eigen::VectorXd abs_u = u.cwiseAbs();
+  const double scale = abs_u.dot(matrix_.cwiseAbs() * abs_u);
+  const double derivative = slope.derivatives().size() ? std::abs(slope.derivatives()(0)) : 0.0;
+  const double bound = kRoundingFactor * std::numeric_limits<double>::epsilon() * scale /
+                       (derivative * omega);
+  return std::isfinite(bound) ? bound : 1.0;
 }
 
 Eigen::VectorXd DynamicStiffnessOperator::RestrictToModelDofs(double omega,

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseCholesky>
+#include <Eigen/LU>
 #include <Eigen/SparseLU>
 
 #include "core/model.hpp"
@@ -206,6 +207,14 @@ class DynamicStiffnessOperator {
   /// (inverse iteration); relative_residual receives |K u| / max|K_ij|.
   Eigen::VectorXd NullVector(double omega, double* relative_residual = nullptr);
 
+  /// How well a root at omega can be located at all in double: the shift of K's eigenvalue
+  /// that crosses zero caused by rounding K's entries, over its rate of change,
+  ///   2 eps |u|^T |K| |u| / |u^T (dK/domega) u| / omega  (u the unit null vector),
+  /// an estimate (not a bound) of the relative error that the rounding of K's entries leaves.
+  /// The assembled entries' rounding biases det K's zero by about this much; no
+  /// factorisation or sign test can see it. Large for many short stiff members.
+  double RootConditioning(double omega);
+
   /// The entries of a vector of the subdivided structure at omega on the model's own DOFs.
   Eigen::VectorXd RestrictToModelDofs(double omega, const Eigen::VectorXd& u_structure);
 
@@ -216,15 +225,23 @@ class DynamicStiffnessOperator {
   void Rebuild(const std::vector<int>& counts);
   void Assemble(double omega, const std::vector<int>& counts);
 
+  /// Factorises the assembled K with the pivoted LU (dense below kDenseLuLimit DOFs, else
+  /// sparse with the symbolic analysis of the current pattern); false if it failed.
+  bool FactorStable();
+
+  static constexpr int kDenseLuLimit = 30;
   Model<double> model_;
   DofMap dofs_;
   Structure structure_;
   std::vector<std::array<int, 4>> member_dofs_;
-  Eigen::SparseMatrix<double> matrix_;                 // lower triangle
+  Eigen::SparseMatrix<double> matrix_;                 // full symmetric pattern
   std::vector<std::array<double*, 16>> member_slots_;  // value slots of each member block
   std::vector<std::array<double*, 2>> body_slots_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
       ldlt_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> dense_lu_;
+  bool lu_pattern_analyzed_ = false;
 };
 
 

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -112,7 +113,13 @@ class RootFinder {
       Trial lo, hi;
     };
     std::vector<Interval> stack{{lo, hi}};
-    std::vector<std::pair<double, int>> roots;  // (omega, multiplicity)
+    struct Root {
+      double omega;
+      int multiplicity;
+      double precision;
+      bool operator<(const Root& other) const { return omega < other.omega; }
+    };
+    std::vector<Root> roots;
     while (!stack.empty()) {
       const Interval iv = stack.back();
       stack.pop_back();
@@ -120,12 +127,17 @@ class RootFinder {
       if (jhi <= jlo || jlo >= limit) continue;
       const bool one_root = jhi - jlo == 1;
       const bool no_pole = iv.lo.inertia.clamped_count == iv.hi.inertia.clamped_count;
-      if (one_root && no_pole) {
-        roots.emplace_back(Refine(iv.lo, iv.hi), 1);
+      // Refine only in a bracket within a factor 2 (below, the rigid modes' det ~ omega^4 and
+      // wide brackets slow regula falsi down; bisection on the count is cheap).
+      const bool narrow = iv.hi.omega <= 2.0 * iv.lo.omega;
+      if (one_root && no_pole && narrow) {
+        const auto [omega, precision] = Refine(iv.lo, iv.hi);
+        roots.push_back({omega, 1, precision});
         continue;
       }
       if (iv.hi.omega - iv.lo.omega <= cluster_tolerance * iv.hi.omega) {
-        roots.emplace_back(0.5 * (iv.lo.omega + iv.hi.omega), jhi - jlo);
+        const double w = 0.5 * (iv.lo.omega + iv.hi.omega);
+        roots.push_back({w, jhi - jlo, (iv.hi.omega - iv.lo.omega) / w});
         continue;
       }
       const double mid = iv.hi.omega > 4.0 * iv.lo.omega ? std::sqrt(iv.lo.omega * iv.hi.omega)
@@ -136,18 +148,20 @@ class RootFinder {
       stack.push_back({iv.lo, m});
     }
     std::sort(roots.begin(), roots.end());
-    for (const auto& [omega, multiplicity] : roots)
-      for (int k = 0; k < multiplicity; ++k) {
-        result_.omega.push_back(omega);
-        result_.multiplicity.push_back(multiplicity);
+    for (const Root& root : roots)
+      for (int k = 0; k < root.multiplicity; ++k) {
+        result_.omega.push_back(root.omega);
+        result_.multiplicity.push_back(root.multiplicity);
+        result_.relative_precision.push_back(root.precision);
       }
   }
 
  private:
-  /// Illinois iteration on (2) inside a bracket with exactly one simple root and no pole.
+  /// Illinois iteration on (2) inside a bracket with exactly one simple root and no pole,
+  /// then a check of the achieved precision: (omega, relative precision).
   /// det K comes from a pivoted LU here: the unpivoted LDL^T that counts is not backward
   /// stable and its sign is noise within ~1e-10 of some roots.
-  double Refine(const Trial& lo_trial, const Trial& hi_trial) {
+  std::pair<double, double> Refine(const Trial& lo_trial, const Trial& hi_trial) {
     // One subdivision for the whole bracket keeps det K one continuous function in it.
     const std::vector<int> counts = SubdivisionCounts(op_.model(), hi_trial.omega);
     struct Point {
@@ -170,22 +184,31 @@ class RootFinder {
       lo = evaluate(lo.omega - step);
       hi = evaluate(hi.omega + step);
     }
-    if (lo.sign == 0 || hi.sign == 0 || lo.sign == hi.sign || poles_differ)
-      return Bisect(lo_trial, hi_trial, counts);
+    if (lo.sign == 0 || hi.sign == 0 || lo.sign == hi.sign || poles_differ) {
+      const double w = Bisect(lo_trial, hi_trial, counts);
+      return {w, Precision(w, counts, lo_trial.inertia.det_sign)};
+    }
+    const int sign_lo = lo.sign;
     const double c = std::max(lo.log_abs, hi.log_abs);
     auto g = [c](const Point& p) { return p.sign * std::exp(p.log_abs - c); };
     double glo = g(lo), ghi = g(hi);
-    const int sign_lo = lo.sign;
-    int kept = 0;  // -1: lo replaced last time, +1: hi replaced last time
-    double last = hi.omega;
-    for (int it = 0; it < 200; ++it) {
+    double best = std::abs(glo) < std::abs(ghi) ? lo.omega : hi.omega;
+    double best_abs = std::min(std::abs(glo), std::abs(ghi));
+    int kept = 0;   // -1: lo replaced last time, +1: hi replaced last time
+    int stall = 0;  // steps in a narrow bracket without a smaller |g|: the noise floor
+    for (int it = 0; it < 200 && stall < 3; ++it) {
       const double width = hi.omega - lo.omega;
       if (width <= 4.0 * kEps * hi.omega) break;
       double w = hi.omega - ghi * width / (ghi - glo);
       if (!std::isfinite(w) || w <= lo.omega || w >= hi.omega) w = 0.5 * (lo.omega + hi.omega);
       const Point t = evaluate(w);
-      if (t.sign == 0) return t.omega;
+      if (t.sign == 0) return {t.omega, Precision(t.omega, counts, sign_lo)};
       const double gt = g(t);
+      if (std::abs(gt) < best_abs) {
+        best_abs = std::abs(gt), best = t.omega, stall = 0;
+      } else if (width < 1e-6 * hi.omega) {
+        ++stall;
+      }
       if (t.sign == sign_lo) {
         lo = t;
         glo = gt;
@@ -197,10 +220,24 @@ class RootFinder {
         if (kept == +1) glo *= 0.5;
         kept = +1;
       }
-      if (std::abs(t.omega - last) <= 2.0 * kEps * t.omega) return t.omega;
-      last = t.omega;
     }
-    return std::abs(glo) < std::abs(ghi) ? lo.omega : hi.omega;
+    return {best, Precision(best, counts, sign_lo)};
+  }
+
+  /// What is really known about the root's position: the larger of (i) the smallest tested
+  /// relative distance tau (kRootTolerance x 1, 10, 100, ...) at which det K changes sign across
+  /// [omega (1 - tau), omega (1 + tau)] as it must, and (ii) the rounding bound of K itself
+  /// (DynamicStiffnessOperator::RootConditioning), which a sign test cannot see.
+  double Precision(double omega, const std::vector<int>& counts, int sign_below) {
+    double tau = kRootTolerance;
+    for (; tau < 1e-2; tau *= 10.0) {
+      result_.evaluations += 2;
+      const int below = op_.StableDeterminant(omega * (1.0 - tau), counts).first;
+      const int above = op_.StableDeterminant(omega * (1.0 + tau), counts).first;
+      if (below == sign_below && above == -sign_below) break;
+    }
+    ++result_.evaluations;
+    return std::max(std::min(tau, 1e-2), op_.RootConditioning(omega));
   }
 
   /// Plain bisection on the count to full precision (the fallback).
@@ -244,13 +281,17 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
   // Below any elastic root the count is the rigid modes alone (their -omega^2 m pivots are
   // below rounding there, so the factorisation cannot see them).
   zero.inertia.negative_pivots = result.rigid_body_modes - zero.inertia.clamped_count;
+  auto add_rigid_modes = [&result](int count) {
+    result.omega.assign(count, 0.0);
+    result.multiplicity.assign(count, result.rigid_body_modes);
+    result.relative_precision.assign(count, 0.0);
+  };
   int limit = 0;
   Trial hi{0.0, {}};
   if (by_count) {
     limit = request.count;
     if (result.rigid_body_modes >= limit) {
-      result.omega.assign(limit, 0.0);
-      result.multiplicity.assign(limit, result.rigid_body_modes);
+      add_rigid_modes(limit);
       return result;
     }
     double w = w_ref;
@@ -269,20 +310,36 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
     hi = finder.Evaluate(request.max_omega);
     limit = hi.inertia.Count();
   }
-  int expected = limit;
+  // The roots wanted: indices [first, limit) in ascending order; zeros first.
+  int first = 0;
   if (request.min_omega > 0.0) {
     const Trial lo = finder.Evaluate(request.min_omega);
-    expected = limit - std::max(lo.inertia.Count(), result.rigid_body_modes);
+    first = std::max(lo.inertia.Count(), result.rigid_body_modes);
     if (lo.inertia.Count() >= result.rigid_body_modes) zero = lo;
-    else result.omega.assign(result.rigid_body_modes, 0.0), result.multiplicity.assign(result.rigid_body_modes, result.rigid_body_modes), expected = limit;
+    else add_rigid_modes(result.rigid_body_modes), first = 0;
   } else {
-    result.omega.assign(result.rigid_body_modes, 0.0);
-    result.multiplicity.assign(result.rigid_body_modes, result.rigid_body_modes);
+    add_rigid_modes(result.rigid_body_modes);
   }
+  const int expected = limit - first;
   finder.Isolate(zero, hi, limit, request.cluster_tolerance);
   if (static_cast<int>(result.omega.size()) > expected) {
     result.omega.resize(expected);
     result.multiplicity.resize(expected);
+    result.relative_precision.resize(expected);
+  }
+  double worst = 0.0;
+  int worst_index = -1;
+  for (size_t i = 0; i < result.relative_precision.size(); ++i)
+    if (result.relative_precision[i] > worst) worst = result.relative_precision[i], worst_index = static_cast<int>(i);
+  if (worst > kRootTolerance) {
+    result.status = ComputationStatus::kNumericalIssue;
+    char text[320];
+    std::snprintf(text, sizeof(text),
+                  "root %d is located only to %.1e relative (tolerance %.0e): the rounding of "
+                  "K(omega) hides it further (many short, stiff members: merge them, or use "
+                  "fewer, longer ones)",
+                  worst_index + 1, worst, kRootTolerance);
+    result.message = text;
   }
   if (static_cast<int>(result.omega.size()) != expected) {
     result.status = ComputationStatus::kNumericalIssue;

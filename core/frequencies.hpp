@@ -21,12 +21,18 @@ struct FrequencyRequest {
   double cluster_tolerance = 1e-11;
 };
 
+/// Relative precision every simple root is verified to (status kNumericalIssue beyond).
+inline constexpr double kRootTolerance = 1e-10;
+
 /// Natural frequencies in rad/s, ascending, each repeated root listed once per multiplicity.
 struct FrequencyResult {
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
   std::vector<double> omega;
   std::vector<int> multiplicity;  ///< multiplicity of the root each entry belongs to
+  /// Verified relative precision of each root: det K changes sign across omega (1 -+ p).
+  /// At most kRootTolerance unless the status says otherwise (rigid modes: 0).
+  std::vector<double> relative_precision;
   int rigid_body_modes = 0;       ///< zero frequencies (an under-constrained model)
   int evaluations = 0;            ///< factorisations of K(omega)
 };

@@ -185,6 +185,7 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
   SolveStatus status = SolveStatus::kSolverFailure;
   std::string message;
   bool roundoff_limited = false;
+  bool generic_failure = false;
   try {
     nlopt::opt opt(ToNlopt(options.algorithm), static_cast<unsigned>(layout.n));
     opt.set_lower_bounds(ToStd(lz));
@@ -232,6 +233,10 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
     status = SolveStatus::kSolverFailure;
     message = "NLopt: out of memory";
   } catch (const std::exception& e) {
+    // NLopt's generic NLOPT_FAILURE (std::runtime_error "nlopt failure") is what L-BFGS
+    // raises when its line search cannot improve a point that is already optimal to rounding:
+    // verified below like roundoff_limited.
+    generic_failure = true;
     status = SolveStatus::kSolverFailure;
     message = std::string("NLopt failed: ") + e.what();
   } catch (...) {
@@ -254,13 +259,14 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
   }
   // NLopt's xtol/ftol stops say the steps became small, not that the point is optimal (a
   // derivative-free method can stall far from it): verify every claimed success the same way.
-  if (roundoff_limited || status == SolveStatus::kConverged) {
+  if (roundoff_limited || generic_failure || status == SolveStatus::kConverged) {
     if (have_jacobian) {
       const double distance = detail::GaussNewtonStepInSigmas(
           J * layout.scale.asDiagonal(), r, x.cwiseQuotient(layout.scale), lz, uz);
       const bool accepted = distance <= options.roundoff_tolerance;
       if (accepted && !context.failed) status = SolveStatus::kConverged;
-      if (!accepted) status = roundoff_limited ? SolveStatus::kNumericalFailure : SolveStatus::kSolverFailure;
+      if (!accepted)
+        status = roundoff_limited ? SolveStatus::kNumericalFailure : SolveStatus::kSolverFailure;
       char note[160];
       std::snprintf(note, sizeof(note),
                     "best point is %.3g standard deviations from the linearised optimum (%s "
