@@ -14,22 +14,27 @@
 
 namespace holzer {
 
-/// Step of the central difference at x: cbrt(machine epsilon) ~ 6e-6 relative.
-inline double CentralDifferenceStep(double x) {
-  const double h = std::cbrt(std::numeric_limits<double>::epsilon());
-  return x != 0.0 ? h * std::abs(x) : h;
+/// The default relative step, cbrt(machine epsilon) ~ 6e-6: balances O(h^2) truncation and
+/// eps / h rounding for functions that vary on the scale of x. A function oscillating with
+/// period P in x (a member matrix at beta L = 1e3 has P / x ~ 3e-3) needs h << P instead.
+inline const double kDefaultRelativeStep = std::cbrt(std::numeric_limits<double>::epsilon());
+
+/// Step of the central difference at x: relative_step |x| (relative_step at x = 0).
+inline double CentralDifferenceStep(double x, double relative_step = kDefaultRelativeStep) {
+  return x != 0.0 ? relative_step * std::abs(x) : relative_step;
 }
 
 /// (f(x + h) - f(x - h)) / (2h) for a scalar function of a scalar.
 template <class F>
-double CentralDifference(F&& f, double x) {
-  const double h = CentralDifferenceStep(x);
+double CentralDifference(F&& f, double x, double relative_step = kDefaultRelativeStep) {
+  const double h = CentralDifferenceStep(x, relative_step);
   return (f(x + h) - f(x - h)) / (2.0 * h);
 }
 
 /// Central-difference gradient of f: R^n -> R at x.
 template <class F>
-Eigen::VectorXd CentralDifferenceGradient(F&& f, const Eigen::VectorXd& x) {
+Eigen::VectorXd CentralDifferenceGradient(F&& f, const Eigen::VectorXd& x,
+                                          double relative_step = kDefaultRelativeStep) {
   Eigen::VectorXd g(x.size());
   for (Eigen::Index k = 0; k < x.size(); ++k) {
     g(k) = CentralDifference(
@@ -38,7 +43,7 @@ Eigen::VectorXd CentralDifferenceGradient(F&& f, const Eigen::VectorXd& x) {
           y(k) = v;
           return f(y);
         },
-        x(k));
+        x(k), relative_step);
   }
   return g;
 }
@@ -55,8 +60,9 @@ struct GradientCheck {
 /// noise floor of the difference itself: (error of f) / h.
 template <class F>
 GradientCheck CheckGradient(F&& f, const Eigen::VectorXd& x, const Eigen::VectorXd& analytic,
-                            double relative_tolerance, double absolute_tolerance = 0.0) {
-  const Eigen::VectorXd fd = CentralDifferenceGradient(f, x);
+                            double relative_tolerance, double absolute_tolerance = 0.0,
+                            double relative_step = kDefaultRelativeStep) {
+  const Eigen::VectorXd fd = CentralDifferenceGradient(f, x, relative_step);
   GradientCheck check;
   std::ostringstream os;
   for (Eigen::Index k = 0; k < x.size(); ++k) {

@@ -108,6 +108,17 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
   return f;
 }
 
+/// Dual version: the coefficients depend on q alone, so they are differentiated once in q with
+/// a one-direction fixed-size dual and chained, f(q) + f'(q) dq, instead of carrying the whole
+/// derivative vector through the series or the scaled closed forms.
+inline StiffnessCoefficients<Dual> DynamicStiffnessCoefficients(const Dual& q) {
+  const StiffnessCoefficients<Dual1> f = DynamicStiffnessCoefficients<Dual1>(Dual1(q.value(), 1, 0));
+  auto chain = [&q](const Dual1& v) {
+    return Dual(v.value(), DualVector(q.derivatives() * v.derivatives()(0)));
+  };
+  return {chain(f.f1), chain(f.f2), chain(f.f3), chain(f.f4), chain(f.f5), chain(f.f6)};
+}
+
 /// Dynamic stiffness of the beam, end forces = K (w_a, theta_a, w_b, theta_b), where the end
 /// forces are the force and moment the nodes apply to the member, (V(0), -M(0), -V(L), M(L)).
 /// Symmetric; K(0) is the classical static stiffness EI/L^3 [12 6L -12 6L; ...].

@@ -37,6 +37,7 @@
 #include "core/euler_beam.hpp"
 #include "core/frequencies.hpp"
 #include "core/model.hpp"
+#include "core/reference_models.hpp"
 
 namespace holzer {
 namespace {
@@ -49,41 +50,10 @@ constexpr double kScaledQ = 1e4;   // lambda = 10: the exponentially scaled clos
 // ---------------------------------------------------------------------------------------------
 // Models
 
-// The models are built here rather than taken from the library's reference models, so that
-// the benchmark does not depend on where those live.
-
-/// The planar Mini-MAST (same data as studies/models/minimast_planar.yaml): lb, ft, s.
-Model<double> MiniMastModel() {
-  Model<double> model;
-  model.name = "minimast planar";
-  model.AddNode("base");
-  model.AddNode("bay10");
-  model.AddNode("bay18");
-  const double L = 66.24, EI = 2.7565e7, m = 0.1075;
-  model.members.push_back({"beam1", 0, 1, {L * 10 / 18, EI, m}});
-  model.members.push_back({"beam2", 1, 2, {L * 8 / 18, EI, m}});
-  model.bodies.push_back({"bay10", 1, {3.391, 3.391 * 0.25, 0.0, 0.0}});
-  model.bodies.push_back({"tip", 2, {10.36, 10.36 * 2.25, 0.0, 0.0}});
-  model.supports.push_back({0, SupportKind::kClamped});
-  return model;
-}
-
-/// UniformCantilever(n_members, L, EI, m): members "m0".."m<n-1>" of length L / n from node
-/// "n0" to node "n<n>", clamped at n0, free at the far end.
-Model<double> UniformChain(int n_members, double L, double EI, double m) {
-  Model<double> model;
-  model.name = "uniform cantilever";
-  for (int i = 0; i <= n_members; ++i) model.AddNode("n" + std::to_string(i));
-  for (int i = 0; i < n_members; ++i)
-    model.members.push_back({"m" + std::to_string(i), i, i + 1, {L / n_members, EI, m}});
-  model.supports.push_back({0, SupportKind::kClamped});
-  return model;
-}
-
 /// A cantilever of length 1, m = 1, with EI alternating 1, 3 and a body (ten members' mass,
 /// J = mass (L/n)^2) at every 10th node, the tip included.
-Model<double> NonUniformChain(int n_members) {
-  Model<double> model = UniformChain(n_members, 1.0, 1.0, 1.0);
+Model<double> NonUniformCantilever(int n_members) {
+  Model<double> model = UniformCantilever(n_members, 1.0, 1.0, 1.0);
   model.name = "non-uniform chain";
   for (int i = 0; i < n_members; ++i) model.members[i].beam.EI = i % 2 == 0 ? 1.0 : 3.0;
   const double piece = 1.0 / n_members;
@@ -97,9 +67,9 @@ Model<double> NonUniformChain(int n_members) {
 enum class Case { kMinimast, kChain, kChainNonUniform };
 
 const Model<double>& CaseModel(Case c) {
-  static const Model<double> minimast = MiniMastModel();
-  static const Model<double> chain = UniformChain(kChainMembers, 1.0, 1.0, 1.0);
-  static const Model<double> nonuniform = NonUniformChain(kChainMembers);
+  static const Model<double> minimast = MiniMastPlanar();
+  static const Model<double> chain = UniformCantilever(kChainMembers, 1.0, 1.0, 1.0);
+  static const Model<double> nonuniform = NonUniformCantilever(kChainMembers);
   switch (c) {
     case Case::kMinimast: return minimast;
     case Case::kChain: return chain;
@@ -210,7 +180,7 @@ std::vector<double> ExactCantileverFrequencies(int count) {
 
 void BM_TimePerRoot(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const Model<double> model = UniformChain(n, 1.0, 1.0, 1.0);
+  const Model<double> model = UniformCantilever(n, 1.0, 1.0, 1.0);
   DynamicStiffnessOperator op(model);
   const FrequencyResult check = NaturalFrequencies(op, kRequest);
   if (!CheckSolve(state, check)) return;

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include "ad/finite_difference.hpp"
 #include "core/chain.hpp"
 #include "core/euler_beam.hpp"
 #include "core/krylov.hpp"
@@ -156,6 +157,62 @@ TEST(PointMatrix, ChainThroughBodyEqualsEquilibriumOfBody) {
   EXPECT_NEAR(-omega * omega * b.m * w_cg, zl(3) - zr(3), 1e-15);
   // Moment about c.g.: -omega^2 J th = M^R - M^L - rL V^L - rR V^R.
   EXPECT_NEAR(-omega * omega * b.J * th, zr(2) - zl(2) - b.rL * zl(3) - b.rR * zr(3), 1e-15);
+}
+
+TEST(DynamicStiffness, DualDerivativesMatchCentralDifferencesInEveryBranch) {
+  // Directions: omega, L, EI, m. lambda from 1e-3 (series) through 1.5 (switch) to 1e3 (scaled).
+  // 28.3 lies midway between the member poles at 26.7 and 29.85 (a difference next to a pole
+  // is dominated by truncation, (h lambda / distance)^2), 1e3 anywhere.
+  const BeamProperties<double> p{1.3, 2.0, 0.8};
+  for (double lambda : {1e-3, 0.5, 1.49, 1.51, 4.0, 28.3, 1e3}) {
+    const double omega = lambda * lambda * std::sqrt(p.EI / p.m) / (p.L * p.L);
+    const BeamProperties<Dual> pd{MakeVariable(p.L, 4, 1), MakeVariable(p.EI, 4, 2), MakeVariable(p.m, 4, 3)};
+    const Matrix4<Dual> Kd = DynamicStiffness(pd, MakeVariable(omega, 4, 0));
+    const Eigen::Vector4d x(omega, p.L, p.EI, p.m);
+    const double L = p.L;
+    Matrix4<double> Mc;  // consistent mass m L / 420: dK/domega -> -2 omega Mc as lambda -> 0
+    Mc << 156, 22 * L, 54, -13 * L, 22 * L, 4 * L * L, 13 * L, -3 * L * L, 54, 13 * L, 156, -22 * L,
+        -13 * L, -3 * L * L, -22 * L, 4 * L * L;
+    Mc *= p.m * L / 420.0;
+    const double scale = Kd.cwiseAbs().maxCoeff().value();
+    for (int r = 0; r < 4; ++r)
+      for (int c = r; c < 4; ++c) {
+        auto entry = [&](const Eigen::VectorXd& v) {
+          return DynamicStiffness(BeamProperties<double>{v(1), v(2), v(3)}, v(0))(r, c);
+        };
+        EXPECT_NEAR(Kd(r, c).value(), entry(x), 1e-14 * scale);
+        // Below lambda ~ 0.1 a difference in omega is below the rounding of K (eps |K| / h):
+        // there the omega-derivative is checked against -2 omega Mc (error O(lambda^4)).
+        const bool tiny = lambda < 0.1;
+        if (tiny) {
+          EXPECT_NEAR(Kd(r, c).derivatives()(0), -2.0 * omega * Mc(r, c),
+                      1e-6 * 2.0 * omega * Mc.cwiseAbs().maxCoeff());
+        }
+        const int first = tiny ? 1 : 0;
+        auto partial = [&](const Eigen::VectorXd& y) {
+          Eigen::VectorXd v = x;
+          v.tail(4 - first) = y;
+          return entry(v);
+        };
+        const Eigen::VectorXd exact = Kd(r, c).derivatives().tail(4 - first);
+        // K oscillates with period pi in lambda: at lambda = 1e3 the default relative step
+        // (6e-3 in lambda) truncates at 4e-5, so the step there is 1e-9 (1e-6 in lambda),
+        // whose rounding eps / h = 2e-7 sets the tolerance.
+        const bool high = lambda > 100;
+        const GradientCheck check =
+            CheckGradient(partial, Eigen::VectorXd(x.tail(4 - first)), exact, high ? 1e-6 : 1e-7,
+                          1e-9 * scale, high ? 1e-9 : kDefaultRelativeStep);
+        EXPECT_TRUE(check.ok) << "lambda " << lambda << " K(" << r << "," << c << ")\n" << check.report;
+      }
+  }
+  // omega = 0: dK/domega = 0 and dK/dEI = K/EI exactly (static stiffness is linear in EI).
+  const BeamProperties<Dual> pd{MakeConstant(p.L, 2), MakeVariable(p.EI, 2, 1), MakeConstant(p.m, 2)};
+  const Matrix4<Dual> K0 = DynamicStiffness(pd, MakeVariable(0.0, 2, 0));
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_EQ(K0(r, c).derivatives()(0), 0.0);
+      EXPECT_NEAR(K0(r, c).derivatives()(1), K0(r, c).value() / p.EI, 1e-15 * std::abs(K0(r, c).value()));
+    }
 }
 
 }  // namespace
