@@ -54,14 +54,97 @@ std::vector<int> SubdivisionCounts(const Model<double>& model, double omega) {
   return counts;
 }
 
+namespace {
+
+/// Members grouped into runs that can be merged exactly: consecutive members (b-end of one at
+/// the a-end of the next) with equal EI and m, meeting at a node that has exactly these two
+/// member ends, no body and no support.
+std::vector<std::vector<int>> UniformRuns(const Model<double>& model) {
+  const int n_nodes = static_cast<int>(model.nodes.size());
+  std::vector<int> ends(n_nodes, 0), starts_at(n_nodes, -1);
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    ++ends[model.members[i].node_a];
+    ++ends[model.members[i].node_b];
+    starts_at[model.members[i].node_a] = static_cast<int>(i);
+  }
+  std::vector<bool> plain(n_nodes, true);
+  for (const Body<double>& b : model.bodies) plain[b.node] = false;
+  for (const Support& s : model.supports) plain[s.node] = false;
+  std::vector<bool> continues(model.members.size(), false);  // member i continues into next
+  std::vector<int> next(model.members.size(), -1);
+  std::vector<bool> has_previous(model.members.size(), false);
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    const Member<double>& m = model.members[i];
+    const int node = m.node_b;
+    if (!plain[node] || ends[node] != 2 || starts_at[node] < 0) continue;
+    const int j = starts_at[node];
+    const Member<double>& n = model.members[j];
+    if (j == static_cast<int>(i) || n.beam.EI != m.beam.EI || n.beam.m != m.beam.m) continue;
+    next[i] = j;
+    has_previous[j] = true;
+  }
+  std::vector<std::vector<int>> runs;
+  std::vector<bool> used(model.members.size(), false);
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    if (has_previous[i] || used[i]) continue;
+    std::vector<int> run;
+    for (int k = static_cast<int>(i); k >= 0 && !used[k]; k = next[k]) run.push_back(k), used[k] = true;
+    runs.push_back(run);
+  }
+  for (size_t i = 0; i < model.members.size(); ++i)  // a closed loop of equal members
+    if (!used[i]) runs.push_back({static_cast<int>(i)});
+  return runs;
+}
+
+}  // namespace
+
 DynamicStiffnessOperator::DynamicStiffnessOperator(const Model<double>& model)
     : model_(model), dofs_(NumberDofs(model_)) {
-  Rebuild(std::vector<int>(model_.members.size(), 1));
+  // The merged model: one member per uniform run, its interior nodes dropped.
+  const std::vector<std::vector<int>> runs = UniformRuns(model_);
+  group_of_member_.assign(model_.members.size(), -1);
+  offset_in_group_.assign(model_.members.size(), 0.0);
+  std::vector<bool> interior(model_.nodes.size(), false);
+  for (const std::vector<int>& run : runs)
+    for (size_t k = 0; k + 1 < run.size(); ++k) interior[model_.members[run[k]].node_b] = true;
+  std::vector<int> node_index(model_.nodes.size(), -1);
+  merged_.name = model_.name;
+  merged_.units = model_.units;
+  for (size_t i = 0; i < model_.nodes.size(); ++i)
+    if (!interior[i]) node_index[i] = merged_.AddNode(model_.nodes[i]);
+  for (const std::vector<int>& run : runs) {
+    const Member<double>& first = model_.members[run.front()];
+    Member<double> merged = first;
+    merged.node_a = node_index[first.node_a];
+    merged.node_b = node_index[model_.members[run.back()].node_b];
+    double length = 0.0;
+    for (int i : run) {
+      group_of_member_[i] = static_cast<int>(merged_.members.size());
+      offset_in_group_[i] = length;
+      length += model_.members[i].beam.L;
+    }
+    merged.beam.L = length;
+    merged_.members.push_back(merged);
+  }
+  for (Body<double> b : model_.bodies) {
+    b.node = node_index[b.node];
+    merged_.bodies.push_back(b);
+  }
+  for (Support s : model_.supports) {
+    s.node = node_index[s.node];
+    merged_.supports.push_back(s);
+  }
+  merged_node_ = node_index;
+  Rebuild(std::vector<int>(merged_.members.size(), 1));
+}
+
+std::vector<int> DynamicStiffnessOperator::SolverCounts(double omega) const {
+  return SubdivisionCounts(merged_, omega);
 }
 
 void DynamicStiffnessOperator::Rebuild(const std::vector<int>& counts) {
   structure_.counts = counts;
-  structure_.model = Subdivide(model_, counts);
+  structure_.model = Subdivide(merged_, counts);
   structure_.dofs = NumberDofs(structure_.model);
   const Model<double>& model = structure_.model;
   const DofMap& dofs = structure_.dofs;
@@ -115,8 +198,12 @@ bool DynamicStiffnessOperator::FactorStable() {
 
 const DynamicStiffnessOperator::Structure& DynamicStiffnessOperator::StructureAt(double omega) {
   const std::vector<int> counts = SubdivisionCounts(model_, omega);
-  if (counts != structure_.counts) Rebuild(counts);
-  return structure_;
+  if (counts != user_structure_.counts || user_structure_.model.members.empty()) {
+    user_structure_.counts = counts;
+    user_structure_.model = Subdivide(model_, counts);
+    user_structure_.dofs = NumberDofs(user_structure_.model);
+  }
+  return user_structure_;
 }
 
 void DynamicStiffnessOperator::Assemble(double omega, const std::vector<int>& counts) {
@@ -138,7 +225,7 @@ void DynamicStiffnessOperator::Assemble(double omega, const std::vector<int>& co
 }
 
 Inertia DynamicStiffnessOperator::Factor(double omega) {
-  return Factor(omega, SubdivisionCounts(model_, omega));
+  return Factor(omega, SolverCounts(omega));
 }
 
 Inertia DynamicStiffnessOperator::Factor(double omega, const std::vector<int>& counts) {
@@ -185,11 +272,11 @@ std::pair<int, double> DynamicStiffnessOperator::StableDeterminant(double omega,
   return {sign, log_abs};
 }
 
-Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relative_residual) {
+Eigen::VectorXd DynamicStiffnessOperator::SolverNullVector(double omega, double* relative_residual) {
   // Inverse iteration with the pivoted LU (backward stable: the unpivoted LDL^T that counts
   // would give a null vector only as accurate as its worst pivot growth). A root converged to
   // the last bit can make K exactly singular in floating point: then factorise a hair away.
-  const std::vector<int> counts = SubdivisionCounts(model_, omega);
+  const std::vector<int> counts = SolverCounts(omega);
   Eigen::VectorXd u;
   for (double shift : {0.0, 1e-14, -1e-14, 1e-12}) {
     Assemble(omega * (1.0 + shift), counts);
@@ -215,10 +302,64 @@ Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relat
   return u;
 }
 
+Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relative_residual) {
+  const Eigen::VectorXd us = SolverNullVector(omega, relative_residual);
+  const Structure& solver = structure_;
+  const Structure& user = StructureAt(omega);
+  // Each node of the user structure lies on a member of the model at distance x from its
+  // start: read (w, theta) there from the solver's exact field (nodes the solver kept are read
+  // off directly; the field reproduces them anyway).
+  std::vector<int> solver_first(merged_.members.size() + 1, 0);
+  for (size_t g = 0; g < merged_.members.size(); ++g)
+    solver_first[g + 1] = solver_first[g] + std::max(1, solver.counts[g]);
+  auto state_at = [&](int member, double x) -> Eigen::Vector2d {
+    const int g = group_of_member_[member];
+    const int n = std::max(1, solver.counts[g]);
+    const double h = merged_.members[g].beam.L / n, along = offset_in_group_[member] + x;
+    const int k = std::clamp(static_cast<int>(std::floor(along / h)), 0, n - 1);
+    const int piece = solver_first[g] + k;
+    const Vector4<double> d = MemberEndDisplacements(solver.model, solver.dofs, piece, us);
+    const Vector4<double> z = BeamStateAt(solver.model.members[piece].beam, omega, d, along - k * h);
+    return {z(0), z(1)};
+  };
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(user.dofs.n_dofs);
+  auto put = [&](int user_node, const Eigen::Vector2d& wt) {
+    for (int c = 0; c < 2; ++c)
+      if (user.dofs.node_dof[user_node][c] >= 0) u(user.dofs.node_dof[user_node][c]) = wt(c);
+  };
+  // Where each user node sits: a member end (original nodes) or a piece boundary.
+  std::vector<bool> done(user.model.nodes.size(), false);
+  for (size_t i = 0, piece = 0; i < model_.members.size(); ++i) {
+    const Member<double>& m = model_.members[i];
+    const int n = std::max(1, user.counts[i]);
+    for (int k = 0; k <= n; ++k) {
+      const int node = k == 0 ? m.node_a : (k == n ? m.node_b : user.model.members[piece + k].node_a);
+      if (done[node]) continue;
+      done[node] = true;
+      // Nodes the solver kept (they carry the bodies): read the node's own (w_ref, theta).
+      const bool original = node < static_cast<int>(model_.nodes.size());
+      const int solver_node = original ? merged_node_[node] : -1;
+      if (solver_node >= 0) {
+        Eigen::Vector2d wt;
+        for (int c = 0; c < 2; ++c) {
+          const int dof = solver.dofs.node_dof[solver_node][c];
+          wt(c) = dof >= 0 ? us(dof) : 0.0;
+        }
+        put(node, wt);
+      } else {
+        put(node, state_at(static_cast<int>(i), m.beam.L * k / n));
+      }
+    }
+    piece += n;
+  }
+  const double norm = u.norm();
+  return norm > 0 ? Eigen::VectorXd(u / norm) : u;
+}
+
 double DynamicStiffnessOperator::RootConditioning(double omega) {
   constexpr double kRoundingFactor = 2.0;
-  const Eigen::VectorXd u = NullVector(omega);
-  const Structure& s = StructureAt(omega);
+  const Eigen::VectorXd u = SolverNullVector(omega, nullptr);
+  const Structure& s = structure_;
   // Rate of change of u^T K u: one Dual evaluation seeded in omega only (every parameter
   // carries a zero derivative of the same length: AutoDiff cannot mix lengths in expressions).
   const Dual slope = DynamicStiffnessQuadraticForm(SeedParameters(s.model, {}, 1), s.dofs,

@@ -169,13 +169,22 @@ Model<T> Subdivide(const Model<T>& model, const std::vector<int>& n) {
 /// Number of sub-members for each member of the model at omega.
 std::vector<int> SubdivisionCounts(const Model<double>& model, double omega);
 
-/// K(omega) of one model in double, factorised for Wittrick-Williams counting. At each omega
-/// the members are split so that every piece has beta L <= kSubdivisionLambda (at most
-/// kMaxSubdivisions pieces): the pieces have no clamped-end poles near the working range, so
-/// no pivot is a near-pole impedance and the count stays exact next to roots that lie within
-/// e^-(beta L) of a member's clamped-clamped frequency (the cantilever's modes 7-20). DOFs are
-/// eliminated from the node farthest from the supports inwards. Sparsity pattern and symbolic
-/// factorisation are reused while the subdivision does not change.
+/// K(omega) of one model in double, factorised for Wittrick-Williams counting.
+///
+/// The solver works on its own exact discretisation of the model at each omega:
+/// - runs of consecutive members with equal EI and m joined at plain nodes (two member ends,
+///   no body, no support) are merged into one member: a uniform beam cut into many short
+///   members is the same beam, and the short pieces' large stiffness would only add rounding
+///   (its relative effect on a root grows like eps / (beta l)^4);
+/// - then every (merged) member is split so that every piece has beta L <= kSubdivisionLambda
+///   (at most kMaxSubdivisions pieces): the pieces have no clamped-end poles near the working
+///   range, so no pivot is a near-pole impedance and the count stays exact next to roots that
+///   lie within e^-(beta L) of a member's clamped-clamped frequency (the cantilever's modes
+///   7-20).
+/// DOFs are eliminated stiffest node first. Sparsity pattern and symbolic factorisations are
+/// reused while the discretisation does not change. Mode vectors are handed out on the
+/// user-facing structure of StructureAt (members split, never merged), so that every member's
+/// parameters keep their own pieces for derivatives.
 class DynamicStiffnessOperator {
  public:
   explicit DynamicStiffnessOperator(const Model<double>& model);
@@ -185,26 +194,30 @@ class DynamicStiffnessOperator {
   const DofMap& dofs() const { return dofs_; }
   int n_dofs() const { return dofs_.n_dofs; }
 
-  /// The subdivided model and its DOF map used at omega.
+  /// A subdivided model and its DOF map.
   struct Structure {
     std::vector<int> counts;
     Model<double> model;
     DofMap dofs;
   };
+  /// The user-facing structure at omega: each member split into SubdivisionCounts pieces.
   const Structure& StructureAt(double omega);
+
+  /// The solver's discretisation at omega (pieces per merged member); pass it to Factor and
+  /// StableDeterminant to keep det K one continuous function across a bracket.
+  std::vector<int> SolverCounts(double omega) const;
 
   /// Assembles and factorises K(omega); returns its inertia and the members' J0.
   Inertia Factor(double omega);
-  /// The same with a given subdivision (SubdivisionCounts of another frequency), so that det K
-  /// is one continuous function across a bracket.
-  Inertia Factor(double omega, const std::vector<int>& counts);
+  Inertia Factor(double omega, const std::vector<int>& solver_counts);
 
-  /// det K(omega) with the given subdivision from a pivoted LU factorisation (backward stable,
-  /// unlike the unpivoted LDL^T that counts): (sign, log|det|). Used to refine a bracketed root.
-  std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
+  /// det K(omega) from a pivoted LU factorisation (backward stable, unlike the unpivoted
+  /// LDL^T that counts): (sign, log|det|). Used to refine a bracketed root.
+  std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& solver_counts);
 
-  /// A unit null vector of K(omega) of the subdivided structure at a natural frequency omega
-  /// (inverse iteration); relative_residual receives |K u| / max|K_ij|.
+  /// A unit null vector of K(omega) at a natural frequency omega (inverse iteration), on the
+  /// user-facing StructureAt(omega); relative_residual receives |K u| / max|K_ij| of the
+  /// solver's K.
   Eigen::VectorXd NullVector(double omega, double* relative_residual = nullptr);
 
   /// How well a root at omega can be located at all in double: the shift of K's eigenvalue
@@ -212,18 +225,20 @@ class DynamicStiffnessOperator {
   ///   2 eps |u|^T |K| |u| / |u^T (dK/domega) u| / omega  (u the unit null vector),
   /// an estimate (not a bound) of the relative error that the rounding of K's entries leaves.
   /// The assembled entries' rounding biases det K's zero by about this much; no
-  /// factorisation or sign test can see it. Large for many short stiff members.
+  /// factorisation or sign test can see it. Large for many short stiff unequal members.
   double RootConditioning(double omega);
 
-  /// The entries of a vector of the subdivided structure at omega on the model's own DOFs.
+  /// The entries of a vector of StructureAt(omega) on the model's own DOFs.
   Eigen::VectorXd RestrictToModelDofs(double omega, const Eigen::VectorXd& u_structure);
 
   /// K(omega) of the model's own DOFs (members not subdivided), dense; for tests.
   Eigen::MatrixXd DenseMatrix(double omega) const;
 
  private:
-  void Rebuild(const std::vector<int>& counts);
-  void Assemble(double omega, const std::vector<int>& counts);
+  void Rebuild(const std::vector<int>& solver_counts);
+  void Assemble(double omega, const std::vector<int>& solver_counts);
+  /// Unit null vector of the solver's K(omega) (its own DOF numbering).
+  Eigen::VectorXd SolverNullVector(double omega, double* relative_residual);
 
   /// Factorises the assembled K with the pivoted LU (dense below kDenseLuLimit DOFs, else
   /// sparse with the symbolic analysis of the current pattern); false if it failed.
@@ -232,7 +247,12 @@ class DynamicStiffnessOperator {
   static constexpr int kDenseLuLimit = 30;
   Model<double> model_;
   DofMap dofs_;
-  Structure structure_;
+  Model<double> merged_;               // the model with uniform runs merged
+  std::vector<int> group_of_member_;   // member -> merged member
+  std::vector<double> offset_in_group_;  // member start along its merged member
+  std::vector<int> merged_node_;         // model node -> merged node, -1 inside a run
+  Structure structure_;                // solver structure (merged, then subdivided)
+  Structure user_structure_;           // user-facing structure (subdivided only)
   std::vector<std::array<int, 4>> member_dofs_;
   Eigen::SparseMatrix<double> matrix_;                 // full symmetric pattern
   std::vector<std::array<double*, 16>> member_slots_;  // value slots of each member block

@@ -163,7 +163,7 @@ class RootFinder {
   /// stable and its sign is noise within ~1e-10 of some roots.
   std::pair<double, double> Refine(const Trial& lo_trial, const Trial& hi_trial) {
     // One subdivision for the whole bracket keeps det K one continuous function in it.
-    const std::vector<int> counts = SubdivisionCounts(op_.model(), hi_trial.omega);
+    const std::vector<int> counts = op_.SolverCounts(hi_trial.omega);
     struct Point {
       double omega;
       int sign;

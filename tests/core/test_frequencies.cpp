@@ -50,7 +50,10 @@ std::vector<double> TipMassRoots(double mu, int count) {
 
 TEST(Frequencies, UniformCantileverFirstHundredModes) {
   for (int members : {1, 7}) {
-    const Model<double> model = UniformCantilever(members, 1.0, 1.0, 1.0);
+    // With 7 members, EI alternates 1 and 1 + 1e-13 so that the solver cannot merge them and
+    // the multi-member assembly is what gets tested (the roots move by < 1e-13).
+    Model<double> model = UniformCantilever(members, 1.0, 1.0, 1.0);
+    for (int i = 1; i < members; i += 2) model.members[i].beam.EI = 1.0 + 1e-13;
     const FrequencyResult r = NaturalFrequencies(model, {100});
     ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
     ASSERT_EQ(r.omega.size(), 100u);
@@ -127,16 +130,11 @@ TEST(Frequencies, BadRequestThrows) {
 /// grid uniform in sqrt(omega): an independent count of the (simple) roots in (a, b]. It uses
 /// a pivoted LU of K with the pieces of a fixed subdivision, not the Wittrick-Williams count.
 int SignChangeCount(DynamicStiffnessOperator& op, double a, double b, int points) {
-  const std::vector<int> counts = SubdivisionCounts(op.model(), b);
-  const Model<double> pieces = Subdivide(op.model(), counts);
+  const std::vector<int> counts = op.SolverCounts(b);
   auto g = [&](double omega) {
-    int sign = op.StableDeterminant(omega, counts).first;
-    for (const Member<double>& m : pieces.members) {
-      const double l = std::sqrt(std::sqrt(BeamFrequencyParameter(m.beam, omega)));
-      const double e = std::exp(-l);
-      if (l > 4.0 && 2.0 * e / (1.0 + e * e) - std::cos(l) < 0) sign = -sign;  // delta / cosh
-    }
-    return sign;
+    const int sign = op.StableDeterminant(omega, counts).first;
+    // det K changes sign at each pole (a piece's clamped-clamped frequency): undo them.
+    return op.Factor(omega, counts).clamped_count % 2 == 0 ? sign : -sign;
   };
   int changes = 0;
   int previous = g(a);
@@ -254,6 +252,35 @@ TEST(Frequencies, CharacteristicFunctionOfEverySupportPairAgreesWithTheCount) {
       EXPECT_EQ(changes, static_cast<int>(r.omega.size()) - rigid)
           << ToString(left) << "-" << ToString(right);
     }
+}
+
+TEST(Frequencies, ManyEqualMembersAreMergedAndExact) {
+  // A uniform cantilever cut into 1000 members is one beam: the operator merges the run, so
+  // the roots keep full accuracy (unmerged, the short members' stiffness 12 EI / l^3 = 1.2e10
+  // would round the root away at 1e-4).
+  DynamicStiffnessOperator op(UniformCantilever(1000, 1.0, 1.0, 1.0));
+  const FrequencyResult r = NaturalFrequencies(op, {10});
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  for (int n = 1; n <= 10; ++n) {
+    const double x = CantileverRoot(n);
+    EXPECT_NEAR(r.omega[n - 1], x * x, kRootTolerance * x * x) << n;
+  }
+}
+
+TEST(Frequencies, ManyShortUnequalMembersReportTheirPrecision) {
+  // EI alternating 1 and 1 + 1e-9 prevents merging and changes the roots by < 1e-9: the
+  // 400 short members leave the roots uncertain at ~1e-6, and the result must say so, with
+  // a reported precision that covers the actual error.
+  Model<double> model = UniformCantilever(400, 1.0, 1.0, 1.0);
+  for (size_t i = 1; i < model.members.size(); i += 2) model.members[i].beam.EI = 1.0 + 1e-9;
+  const FrequencyResult r = NaturalFrequencies(model, {3});
+  EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
+  EXPECT_NE(r.message.find("located only to"), std::string::npos) << r.message;
+  for (int n = 1; n <= 3; ++n) {
+    const double x = CantileverRoot(n), error = std::abs(r.omega[n - 1] - x * x) / (x * x);
+    EXPECT_LE(error, r.relative_precision[n - 1] + 1e-9) << n;
+    EXPECT_GT(r.relative_precision[n - 1], kRootTolerance) << n;
+  }
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ double CantileverShape(double beta, double x) {
 }
 
 TEST(Modes, UniformCantileverShapesMatchClosedForm) {
+  // Three members: merged by the solver, read back member by member from its exact field.
   const Model<double> model = UniformCantilever(3, 1.0, 1.0, 1.0);
   DynamicStiffnessOperator op(model);
   const FrequencyResult r = NaturalFrequencies(op, {6});
