@@ -12,6 +12,8 @@
 //   m_gen = -u^T (dK/domega) u / (2 omega).                                         (3)
 #include "ad/frequency_gradients.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -21,14 +23,114 @@ namespace holzer {
 
 namespace {
 
-/// The subdivided structure at omega seeded in omega (direction 0) and names (1..n).
+/// Directions of the named parameters: per member (L, EI, m), per body (m, J, rL, rR); -1 for
+/// parameters that are not seeded. Direction k + 1 belongs to names[k] (0 is omega).
+struct Seeds {
+  std::vector<std::array<int, 3>> member;
+  std::vector<std::array<int, 4>> body;
+};
+
+Seeds SeedDirections(const Model<double>& model, const std::vector<std::string>& names) {
+  Seeds seeds;
+  seeds.member.assign(model.members.size(), {-1, -1, -1});
+  seeds.body.assign(model.bodies.size(), {-1, -1, -1, -1});
+  for (size_t k = 0; k < names.size(); ++k) {
+    const size_t dot = names[k].rfind('.');
+    const std::string owner = names[k].substr(0, dot), property = names[k].substr(dot + 1);
+    const int direction = static_cast<int>(k) + 1;
+    for (size_t i = 0; i < model.members.size(); ++i) {
+      if (model.members[i].name != owner) continue;
+      const char* props[3] = {"L", "EI", "m"};
+      for (int j = 0; j < 3; ++j)
+        if (property == props[j]) seeds.member[i][j] = direction;
+    }
+    for (size_t i = 0; i < model.bodies.size(); ++i) {
+      if (model.bodies[i].name != owner) continue;
+      const char* props[4] = {"m", "J", "rL", "rR"};
+      for (int j = 0; j < 4; ++j)
+        if (property == props[j]) seeds.body[i][j] = direction;
+    }
+  }
+  return seeds;
+}
+
+/// A scalar of value v, derivative `slope` in `direction` (none if direction < 0), n directions.
+Dual Seeded(double v, int direction, double slope, int n) {
+  Dual x = MakeConstant(v, n);
+  if (direction >= 0) x.derivatives()(direction) = slope;
+  return x;
+}
+
+/// u^T K(omega; p) u of the user-facing structure at omega with its derivatives in omega
+/// (direction 0) and the named parameters (1..n), assembled piece by piece without copying the
+/// model: a piece whose member and end bodies carry no seeded parameter needs only
+/// d/domega, taken with the one-direction Dual1; bodies' -omega^2 (m w^2 + J theta^2) is
+/// differentiated by hand.
 Dual SeededQuadraticForm(DynamicStiffnessOperator& op, double omega,
                          const std::vector<std::string>& names, const Eigen::VectorXd& u) {
   const int n = static_cast<int>(names.size()) + 1;
   const DynamicStiffnessOperator::Structure& s = op.StructureAt(omega);
-  const Model<Dual> seeded = Subdivide(SeedParameters(op.model(), names, n, 1), s.counts);
-  const Dual w = MakeVariable(omega, n, 0);
-  return DynamicStiffnessQuadraticForm(seeded, s.dofs, w, u);
+  const Model<double>& model = op.model();
+  const Seeds seeds = SeedDirections(model, names);
+  DualVector total = DualVector::Zero(n);
+  double value = 0.0;
+  auto node_motion = [&](int node) -> Eigen::Vector2d {
+    const int iw = s.dofs.node_dof[node][0], it = s.dofs.node_dof[node][1];
+    return {iw >= 0 ? u(iw) : 0.0, it >= 0 ? u(it) : 0.0};
+  };
+  auto body_seeded = [&](int node, int offset_property) {
+    const int b = s.dofs.body_at_node[node];
+    return b >= 0 && seeds.body[b][offset_property] >= 0;
+  };
+  int piece = 0;
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    const int pieces = std::max(1, s.counts[i]);
+    const bool member_seeded = *std::max_element(seeds.member[i].begin(), seeds.member[i].end()) >= 0;
+    for (int k = 0; k < pieces; ++k, ++piece) {
+      const Member<double>& pm = s.model.members[piece];
+      const Eigen::Vector2d ua = node_motion(pm.node_a), ub = node_motion(pm.node_b);
+      const double ea = EndOffset(s.model, s.dofs, piece, 0), eb = EndOffset(s.model, s.dofs, piece, 1);
+      if (!member_seeded && !body_seeded(pm.node_a, 3) && !body_seeded(pm.node_b, 2)) {
+        const Vector4<double> d(ua(0) + ea * ua(1), ua(1), ub(0) + eb * ub(1), ub(1));
+        const BeamProperties<Dual1> beam{Dual1(pm.beam.L, Eigen::Matrix<double, 1, 1>::Zero()),
+                                         Dual1(pm.beam.EI, Eigen::Matrix<double, 1, 1>::Zero()),
+                                         Dual1(pm.beam.m, Eigen::Matrix<double, 1, 1>::Zero())};
+        const Matrix4<Dual1> K = DynamicStiffness(beam, Dual1(omega, 1, 0));
+        Dual1 q(0.0, Eigen::Matrix<double, 1, 1>::Zero());
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) q += K(r, c) * (d(r) * d(c));
+        value += q.value();
+        total(0) += q.derivatives()(0);
+        continue;
+      }
+      // The piece's L is the member's L / pieces: d(piece L) / d(member L) = 1 / pieces.
+      const BeamProperties<Dual> beam{Seeded(pm.beam.L, seeds.member[i][0], 1.0 / pieces, n),
+                                      Seeded(pm.beam.EI, seeds.member[i][1], 1.0, n),
+                                      Seeded(pm.beam.m, seeds.member[i][2], 1.0, n)};
+      const int ba = s.dofs.body_at_node[pm.node_a], bb = s.dofs.body_at_node[pm.node_b];
+      // Offsets +rR at a body on end a, -rL at a body on end b (EndOffset); pieces inside a
+      // member have none.
+      const Dual dea = Seeded(ea, ba >= 0 ? seeds.body[ba][3] : -1, 1.0, n);
+      const Dual deb = Seeded(eb, bb >= 0 ? seeds.body[bb][2] : -1, -1.0, n);
+      Vector4<Dual> d;
+      d << ua(0) + dea * ua(1), MakeConstant(ua(1), n), ub(0) + deb * ub(1), MakeConstant(ub(1), n);
+      const Matrix4<Dual> K = DynamicStiffness(beam, MakeVariable(omega, n, 0));
+      const Vector4<Dual> Kd = K * d;
+      const Dual q = d.dot(Kd);
+      value += q.value();
+      total += q.derivatives();
+    }
+  }
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    const Eigen::Vector2d wt = node_motion(s.model.bodies[b].node);
+    const BodyProperties<double>& body = model.bodies[b].body;
+    const double w2 = wt(0) * wt(0), t2 = wt(1) * wt(1);
+    value -= omega * omega * (body.m * w2 + body.J * t2);
+    total(0) -= 2.0 * omega * (body.m * w2 + body.J * t2);
+    if (seeds.body[b][0] >= 0) total(seeds.body[b][0]) -= omega * omega * w2;
+    if (seeds.body[b][1] >= 0) total(seeds.body[b][1]) -= omega * omega * t2;
+  }
+  return Dual(value, total);
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 //   BM_FrequenciesBuildOperator/CASE  the same with the operator built in every iteration
 //   BM_FrequenciesAndGradients/CASE   first 10 roots + their gradients in 6 parameters
 //   BM_Gradients/CASE                 the gradients alone (roots computed outside the loop)
-//   BM_TimePerRoot/N                  uniform cantilever of N members, first 10 roots;
+//   BM_TimePerRoot/members:N/distinct:D  uniform cantilever of N members, first 10 roots;
+//                                     D = 1 keeps the members distinct (EI 1 and 1 + 1e-9);
 //                                     counters per_root and per_root_per_member (CPU seconds),
 //                                     evals (determinant evaluations per solve), rel_err
 //                                     (worst relative error against the exact cantilever)
@@ -89,10 +90,18 @@ const std::vector<std::string>& CaseParameters(Case c) {
 
 const FrequencyRequest kRequest{kRoots};
 
-/// Skips the benchmark unless the solve found kRoots roots; returns whether it did.
+/// Skips the benchmark unless the solve found kRoots roots; returns whether it did. A root
+/// located only to a precision coarser than kRootTolerance (status kNumericalIssue: many
+/// short unequal members) is still timed; counter "precision" shows the worst one.
 bool CheckSolve(benchmark::State& state, const FrequencyResult& r) {
-  if (r.status == ComputationStatus::kSuccess && static_cast<int>(r.omega.size()) == kRoots)
+  const bool usable = r.status == ComputationStatus::kSuccess ||
+                      r.status == ComputationStatus::kNumericalIssue;
+  if (usable && static_cast<int>(r.omega.size()) == kRoots) {
+    double worst = 0.0;
+    for (double p : r.relative_precision) worst = std::max(worst, p);
+    state.counters["precision"] = worst;
     return true;
+  }
   state.SkipWithError(("frequency solve failed: " + r.message).c_str());
   return false;
 }
@@ -180,7 +189,11 @@ std::vector<double> ExactCantileverFrequencies(int count) {
 
 void BM_TimePerRoot(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const Model<double> model = UniformCantilever(n, 1.0, 1.0, 1.0);
+  // range(1) = 1: EI alternates 1 and 1 + 1e-9, so that the solver cannot merge the members
+  // into one beam (the cost of n distinct members; the roots move by < 1e-9).
+  Model<double> model = UniformCantilever(n, 1.0, 1.0, 1.0);
+  if (state.range(1) == 1)
+    for (int i = 1; i < n; i += 2) model.members[i].beam.EI = 1.0 + 1e-9;
   DynamicStiffnessOperator op(model);
   const FrequencyResult check = NaturalFrequencies(op, kRequest);
   if (!CheckSolve(state, check)) return;
@@ -205,7 +218,10 @@ void BM_TimePerRoot(benchmark::State& state) {
   // DOFs factorised at the highest root (members split to beta L <= kSubdivisionLambda).
   state.counters["dofs"] = op.StructureAt(check.omega.back()).dofs.n_dofs;
 }
-BENCHMARK(BM_TimePerRoot)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TimePerRoot)
+    ->ArgsProduct({{10, 100, 1000}, {0, 1}})
+    ->ArgNames({"members", "distinct"})
+    ->Unit(benchmark::kMillisecond);
 
 // ---------------------------------------------------------------------------------------------
 // (d) one member: double, Dual with n directions, central differences in n directions
@@ -337,18 +353,23 @@ void PrintSummary(const RatioReporter& rep) {
     PrintRatio("operator built inside / outside the loop",
                rep.Seconds("BM_FrequenciesBuildOperator/" + s), f);
   }
-  if (std::isfinite(rep.Seconds("BM_TimePerRoot/10")))
-    std::printf(" time per root, uniform cantilever (%d roots)\n", kRoots);
-  double previous = std::numeric_limits<double>::quiet_NaN();
-  for (int n : {10, 100, 1000}) {
-    const double per_root = rep.Seconds("BM_TimePerRoot/" + std::to_string(n)) / kRoots;
-    if (!std::isfinite(per_root)) continue;
-    std::printf("  %5d members: %10.2f us per root, %8.3f us per root per member", n,
-                1e6 * per_root, 1e6 * per_root / n);
-    if (std::isfinite(previous))
-      std::printf(", growth exponent vs previous %.2f", std::log10(per_root / previous));
-    std::printf("\n");
-    previous = per_root;
+  for (int distinct : {0, 1}) {
+    const std::string suffix = "/distinct:" + std::to_string(distinct);
+    if (std::isfinite(rep.Seconds("BM_TimePerRoot/members:10" + suffix)))
+      std::printf(" time per root, uniform cantilever (%d roots), %s\n", kRoots,
+                  distinct ? "members kept distinct" : "members merged by the solver");
+    double previous = std::numeric_limits<double>::quiet_NaN();
+    for (int n : {10, 100, 1000}) {
+      const double per_root =
+          rep.Seconds("BM_TimePerRoot/members:" + std::to_string(n) + suffix) / kRoots;
+      if (!std::isfinite(per_root)) continue;
+      std::printf("  %5d members: %10.2f us per root, %8.3f us per root per member", n,
+                  1e6 * per_root, 1e6 * per_root / n);
+      if (std::isfinite(previous))
+        std::printf(", growth exponent vs previous %.2f", std::log10(per_root / previous));
+      std::printf("\n");
+      previous = per_root;
+    }
   }
   for (const char* b : {"series", "scaled"}) {
     const std::string s(b);
