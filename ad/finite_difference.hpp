@@ -5,12 +5,11 @@
 // leaves an O(h^2) truncation error of 1e-6 in a high mode's derivative.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace holzer {
 
@@ -72,8 +71,8 @@ GradientCheck CheckGradient(F&& f, const Eigen::VectorXd& x, const Eigen::Vector
     check.worst_excess = std::max(check.worst_excess, excess);
     const bool ok = error <= allowed;
     check.ok = check.ok && ok;
-    os << "  [" << k << "] exact " << analytic(k) << " central difference " << fd(k)
-       << " error " << error << (ok ? "" : "  <-- exceeds tolerance") << '\n';
+    os << "  [" << k << "] exact " << analytic(k) << " central difference " << fd(k) << " error "
+       << error << (ok ? "" : "  <-- exceeds tolerance") << '\n';
   }
   check.report = os.str();
   return check;

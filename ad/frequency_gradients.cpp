@@ -85,11 +85,13 @@ Dual SeededQuadraticForm(DynamicStiffnessOperator& op, double omega,
   int piece = 0;
   for (size_t i = 0; i < model.members.size(); ++i) {
     const int pieces = std::max(1, s.counts[i]);
-    const bool member_seeded = *std::max_element(seeds.member[i].begin(), seeds.member[i].end()) >= 0;
+    const bool member_seeded =
+        *std::max_element(seeds.member[i].begin(), seeds.member[i].end()) >= 0;
     for (int k = 0; k < pieces; ++k, ++piece) {
       const Member<double>& pm = s.model.members[piece];
       const Eigen::Vector2d ua = node_motion(pm.node_a), ub = node_motion(pm.node_b);
-      const double ea = EndOffset(s.model, s.dofs, piece, 0), eb = EndOffset(s.model, s.dofs, piece, 1);
+      const double ea = EndOffset(s.model, s.dofs, piece, 0),
+                   eb = EndOffset(s.model, s.dofs, piece, 1);
       if (!member_seeded && !body_seeded(pm.node_a, 3) && !body_seeded(pm.node_b, 2)) {
         const Vector4<double> d(ua(0) + ea * ua(1), ua(1), ub(0) + eb * ub(1), ub(1));
         const BeamProperties<Dual1> beam{Dual1(pm.beam.L, Eigen::Matrix<double, 1, 1>::Zero()),
@@ -142,8 +144,8 @@ Eigen::VectorXd FrequencyGradient(DynamicStiffnessOperator& op, double omega,
   Eigen::VectorXd gradient(names.size());
   constexpr size_t kChunk = kMaxDerivatives - 1;
   for (size_t first = 0; first < names.size() || first == 0; first += kChunk) {
-    const std::vector<std::string> chunk(
-        names.begin() + first, names.begin() + std::min(names.size(), first + kChunk));
+    const std::vector<std::string> chunk(names.begin() + first,
+                                         names.begin() + std::min(names.size(), first + kChunk));
     const Dual q = SeededQuadraticForm(op, omega, chunk, u);
     const double dq_domega = q.derivatives()(0);  // eq. (2), denominator
     for (size_t k = 0; k < chunk.size(); ++k)

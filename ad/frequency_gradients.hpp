@@ -2,10 +2,9 @@
 // (no dual numbers inside the root finder). See frequency_gradients.cpp for the derivation.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/frequencies.hpp"
 

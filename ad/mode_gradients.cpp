@@ -11,10 +11,9 @@
 // derivative of the normalisation as well. omega' equals FrequencyGradient's value (a test).
 #include "ad/mode_gradients.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
-
-#include <Eigen/LU>
 
 #include "core/quadrature.hpp"
 

@@ -63,5 +63,5 @@ inline Dual ScalarCast<Dual>(const Dual& x) {
 
 /// Expands MACRO(T) once for every scalar in the list (explicit instantiation).
 #define HOLZER_FOR_EACH_SCALAR(MACRO) \
-  MACRO(double)                      \
+  MACRO(double)                       \
   MACRO(::holzer::Dual)

@@ -32,9 +32,8 @@ DofMap NumberDofs(const Model<double>& model) {
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return stiffness[a] > stiffness[b] * (1.0 + 1e-12);
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return stiffness[a] > stiffness[b] * (1.0 + 1e-12); });
   int next = 0;
   for (int i : order)
     for (int k = 0; k < 2; ++k)
@@ -88,7 +87,8 @@ std::vector<std::vector<int>> UniformRuns(const Model<double>& model) {
   for (size_t i = 0; i < model.members.size(); ++i) {
     if (has_previous[i] || used[i]) continue;
     std::vector<int> run;
-    for (int k = static_cast<int>(i); k >= 0 && !used[k]; k = next[k]) run.push_back(k), used[k] = true;
+    for (int k = static_cast<int>(i); k >= 0 && !used[k]; k = next[k])
+      run.push_back(k), used[k] = true;
     runs.push_back(run);
   }
   for (size_t i = 0; i < model.members.size(); ++i)  // a closed loop of equal members
@@ -255,7 +255,7 @@ Inertia DynamicStiffnessOperator::Factor(double omega, const std::vector<int>& c
 }
 
 std::pair<int, double> DynamicStiffnessOperator::StableDeterminant(double omega,
-                                                                  const std::vector<int>& counts) {
+                                                                   const std::vector<int>& counts) {
   Assemble(omega, counts);
   constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
   if (!FactorStable()) return {0, kMinusInfinity};
@@ -272,7 +272,8 @@ std::pair<int, double> DynamicStiffnessOperator::StableDeterminant(double omega,
   return {sign, log_abs};
 }
 
-Eigen::VectorXd DynamicStiffnessOperator::SolverNullVector(double omega, double* relative_residual) {
+Eigen::VectorXd DynamicStiffnessOperator::SolverNullVector(double omega,
+                                                           double* relative_residual) {
   // Inverse iteration with the pivoted LU (backward stable: the unpivoted LDL^T that counts
   // would give a null vector only as accurate as its worst pivot growth). A root converged to
   // the last bit can make K exactly singular in floating point: then factorise a hair away.
@@ -319,7 +320,8 @@ Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relat
     const int k = std::clamp(static_cast<int>(std::floor(along / h)), 0, n - 1);
     const int piece = solver_first[g] + k;
     const Vector4<double> d = MemberEndDisplacements(solver.model, solver.dofs, piece, us);
-    const Vector4<double> z = BeamStateAt(solver.model.members[piece].beam, omega, d, along - k * h);
+    const Vector4<double> z =
+        BeamStateAt(solver.model.members[piece].beam, omega, d, along - k * h);
     return {z(0), z(1)};
   };
   Eigen::VectorXd u = Eigen::VectorXd::Zero(user.dofs.n_dofs);
@@ -333,7 +335,8 @@ Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relat
     const Member<double>& m = model_.members[i];
     const int n = std::max(1, user.counts[i]);
     for (int k = 0; k <= n; ++k) {
-      const int node = k == 0 ? m.node_a : (k == n ? m.node_b : user.model.members[piece + k].node_a);
+      const int node =
+          k == 0 ? m.node_a : (k == n ? m.node_b : user.model.members[piece + k].node_a);
       if (done[node]) continue;
       done[node] = true;
       // Nodes the solver kept (they carry the bodies): read the node's own (w_ref, theta).
@@ -369,18 +372,19 @@ double DynamicStiffnessOperator::RootConditioning(double omega) {
   const Eigen::VectorXd abs_u = u.cwiseAbs();
   const double scale = abs_u.dot(matrix_.cwiseAbs() * abs_u);
   const double derivative = slope.derivatives().size() ? std::abs(slope.derivatives()(0)) : 0.0;
-  const double bound = kRoundingFactor * std::numeric_limits<double>::epsilon() * scale /
-                       (derivative * omega);
+  const double bound =
+      kRoundingFactor * std::numeric_limits<double>::epsilon() * scale / (derivative * omega);
   return std::isfinite(bound) ? bound : 1.0;
 }
 
 Eigen::VectorXd DynamicStiffnessOperator::RestrictToModelDofs(double omega,
-                                                               const Eigen::VectorXd& u_structure) {
+                                                              const Eigen::VectorXd& u_structure) {
   const DofMap& sd = StructureAt(omega).dofs;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs_.n_dofs);
   for (size_t node = 0; node < dofs_.node_dof.size(); ++node)
     for (int k = 0; k < 2; ++k)
-      if (dofs_.node_dof[node][k] >= 0) u(dofs_.node_dof[node][k]) = u_structure(sd.node_dof[node][k]);
+      if (dofs_.node_dof[node][k] >= 0)
+        u(dofs_.node_dof[node][k]) = u_structure(sd.node_dof[node][k]);
   return u;
 }
 

@@ -3,15 +3,14 @@
 // per root for exact derivatives).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 #include <array>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
-#include <Eigen/SparseCholesky>
-#include <Eigen/LU>
-#include <Eigen/SparseLU>
 
 #include "core/model.hpp"
 
@@ -247,12 +246,12 @@ class DynamicStiffnessOperator {
   static constexpr int kDenseLuLimit = 30;
   Model<double> model_;
   DofMap dofs_;
-  Model<double> merged_;               // the model with uniform runs merged
-  std::vector<int> group_of_member_;   // member -> merged member
+  Model<double> merged_;                 // the model with uniform runs merged
+  std::vector<int> group_of_member_;     // member -> merged member
   std::vector<double> offset_in_group_;  // member start along its merged member
   std::vector<int> merged_node_;         // model node -> merged node, -1 inside a run
-  Structure structure_;                // solver structure (merged, then subdivided)
-  Structure user_structure_;           // user-facing structure (subdivided only)
+  Structure structure_;                  // solver structure (merged, then subdivided)
+  Structure user_structure_;             // user-facing structure (subdivided only)
   std::vector<std::array<int, 4>> member_dofs_;
   Eigen::SparseMatrix<double> matrix_;                 // full symmetric pattern
   std::vector<std::array<double*, 16>> member_slots_;  // value slots of each member block
@@ -264,10 +263,9 @@ class DynamicStiffnessOperator {
   bool lu_pattern_analyzed_ = false;
 };
 
-
 extern template double DynamicStiffnessQuadraticForm(const Model<double>&, const DofMap&,
                                                      const double&, const Eigen::VectorXd&);
-extern template Dual DynamicStiffnessQuadraticForm(const Model<Dual>&, const DofMap&,
-                                                   const Dual&, const Eigen::VectorXd&);
+extern template Dual DynamicStiffnessQuadraticForm(const Model<Dual>&, const DofMap&, const Dual&,
+                                                   const Eigen::VectorXd&);
 
 }  // namespace holzer

@@ -52,10 +52,18 @@ Matrix4<T> ChainTransferMatrix(const Model<T>& model, const T& omega) {
 /// those it sets to zero (held).
 inline void BoundaryIndices(SupportKind kind, int unknown[2], int zero[2]) {
   switch (kind) {
-    case SupportKind::kClamped: unknown[0] = 2, unknown[1] = 3, zero[0] = 0, zero[1] = 1; return;
-    case SupportKind::kPinned: unknown[0] = 1, unknown[1] = 3, zero[0] = 0, zero[1] = 2; return;
-    case SupportKind::kSliding: unknown[0] = 0, unknown[1] = 2, zero[0] = 1, zero[1] = 3; return;
-    case SupportKind::kFree: unknown[0] = 0, unknown[1] = 1, zero[0] = 2, zero[1] = 3; return;
+    case SupportKind::kClamped:
+      unknown[0] = 2, unknown[1] = 3, zero[0] = 0, zero[1] = 1;
+      return;
+    case SupportKind::kPinned:
+      unknown[0] = 1, unknown[1] = 3, zero[0] = 0, zero[1] = 2;
+      return;
+    case SupportKind::kSliding:
+      unknown[0] = 0, unknown[1] = 2, zero[0] = 1, zero[1] = 3;
+      return;
+    case SupportKind::kFree:
+      unknown[0] = 0, unknown[1] = 1, zero[0] = 2, zero[1] = 3;
+      return;
   }
 }
 

@@ -9,10 +9,9 @@
 //   A = [0 1 0 0; 0 0 1/EI 0; 0 0 0 1; m omega^2 0 0 0].
 #pragma once
 
-#include <cmath>
-
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <cmath>
 
 #include "ad/scalars.hpp"
 #include "core/krylov.hpp"
@@ -50,9 +49,9 @@ Matrix4<T> FieldMatrix(const BeamProperties<T>& p, const T& omega, const T& x) {
   const T& EI = p.EI;
   const T mw2 = p.m * omega * omega;  // EI beta^4
   Matrix4<T> F;
-  F << k.S, x * k.Tr, x2 * k.Ur / EI, x2 * x * k.Vr / EI,  //
+  F << k.S, x * k.Tr, x2 * k.Ur / EI, x2 * x * k.Vr / EI,      //
       b4 * x2 * x * k.Vr, k.S, x * k.Tr / EI, x2 * k.Ur / EI,  //
-      mw2 * x2 * k.Ur, mw2 * x2 * x * k.Vr, k.S, x * k.Tr,    //
+      mw2 * x2 * k.Ur, mw2 * x2 * x * k.Vr, k.S, x * k.Tr,     //
       mw2 * x * k.Tr, mw2 * x2 * k.Ur, b4 * x2 * x * k.Vr, k.S;
   return F;
 }
@@ -78,8 +77,8 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
   using std::exp;
   using std::sin;
   using std::sqrt;
-  constexpr double kLimitQ = kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit *
-                             kKrylovSeriesLimit;
+  constexpr double kLimitQ =
+      kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit;
   StiffnessCoefficients<T> f;
   if (Value(q) <= kLimitQ) {
     const Krylov<T> k = KrylovFunctions(q);
@@ -94,7 +93,7 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
   const T l = sqrt(sqrt(q));
   const T e = exp(-l);
   const T e2 = e * e;
-  const T h = 2.0 * e / (1.0 + e2);    // sech lambda
+  const T h = 2.0 * e / (1.0 + e2);     // sech lambda
   const T t = (1.0 - e2) / (1.0 + e2);  // tanh lambda
   const T c = cos(l), s = sin(l);
   const T d = h - c;  // delta / cosh
@@ -112,7 +111,8 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
 /// a one-direction fixed-size dual and chained, f(q) + f'(q) dq, instead of carrying the whole
 /// derivative vector through the series or the scaled closed forms.
 inline StiffnessCoefficients<Dual> DynamicStiffnessCoefficients(const Dual& q) {
-  const StiffnessCoefficients<Dual1> f = DynamicStiffnessCoefficients<Dual1>(Dual1(q.value(), 1, 0));
+  const StiffnessCoefficients<Dual1> f =
+      DynamicStiffnessCoefficients<Dual1>(Dual1(q.value(), 1, 0));
   auto chain = [&q](const Dual1& v) {
     return Dual(v.value(), DualVector(q.derivatives() * v.derivatives()(0)));
   };
@@ -130,8 +130,8 @@ Matrix4<T> DynamicStiffness(const BeamProperties<T>& p, const T& omega) {
   const T a = k3 * f.f1, b = k3 * L * f.f2, c = k3 * L * L * f.f3;
   const T d = k3 * f.f4, e = k3 * L * f.f5, g = k3 * L * L * f.f6;
   Matrix4<T> K;
-  K << a, b, -d, e,  //
-      b, c, -e, g,   //
+  K << a, b, -d, e,   //
+      b, c, -e, g,    //
       -d, -e, a, -b,  //
       e, g, -b, c;
   return K;
@@ -169,8 +169,8 @@ Vector4<T> BeamStateAt(const BeamProperties<T>& p, const T& omega, const Vector4
   using std::sin;
   using std::sqrt;
   const T q = BeamFrequencyParameter(p, omega);
-  constexpr double kLimitQ = kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit *
-                             kKrylovSeriesLimit;
+  constexpr double kLimitQ =
+      kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit;
   if (Value(q) <= kLimitQ) {
     const Vector4<T> forces = DynamicStiffness(p, omega) * d;
     Vector4<T> z0;

@@ -9,13 +9,12 @@
 // of the root a trial point is on; g only proposes the point).
 #include "core/frequencies.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
-
-#include <Eigen/LU>
 
 namespace holzer {
 
@@ -175,8 +174,8 @@ class RootFinder {
       return Point{omega, sign, log_abs};
     };
     Point lo = evaluate(lo_trial.omega), hi = evaluate(hi_trial.omega);
-    const bool poles_differ = op_.Factor(lo.omega, counts).clamped_count !=
-                              op_.Factor(hi.omega, counts).clamped_count;
+    const bool poles_differ =
+        op_.Factor(lo.omega, counts).clamped_count != op_.Factor(hi.omega, counts).clamped_count;
     // The unpivoted count can be wrong within a tiny window around the root, so the bracket
     // may sit beside the root: widen it until the stable determinant changes sign.
     for (int k = 0; lo.sign == hi.sign && lo.sign != 0 && k < 8; ++k) {
@@ -268,7 +267,8 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
   if (by_count == by_limit)
     throw std::invalid_argument(
         "frequency request: expected exactly one of count > 0 or max_omega > 0");
-  if (request.min_omega < 0.0 || (request.min_omega > 0.0 && !(by_limit && request.min_omega < request.max_omega)))
+  if (request.min_omega < 0.0 ||
+      (request.min_omega > 0.0 && !(by_limit && request.min_omega < request.max_omega)))
     throw std::invalid_argument("frequency request: expected 0 <= min_omega < max_omega");
   if (!(request.cluster_tolerance > 0.0 && request.cluster_tolerance < 1e-3))
     throw std::invalid_argument("frequency request: expected 0 < cluster_tolerance < 1e-3");
@@ -300,8 +300,8 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
       if (hi.inertia.Count() >= limit) break;
       if (doubling == 200 || !std::isfinite(w)) {
         result.status = ComputationStatus::kNoConvergence;
-        result.message = "no upper bound found for the first " + std::to_string(limit) +
-                         " natural frequencies";
+        result.message =
+            "no upper bound found for the first " + std::to_string(limit) + " natural frequencies";
         return result;
       }
       w *= 2.0;
@@ -315,8 +315,10 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
   if (request.min_omega > 0.0) {
     const Trial lo = finder.Evaluate(request.min_omega);
     first = std::max(lo.inertia.Count(), result.rigid_body_modes);
-    if (lo.inertia.Count() >= result.rigid_body_modes) zero = lo;
-    else add_rigid_modes(result.rigid_body_modes), first = 0;
+    if (lo.inertia.Count() >= result.rigid_body_modes)
+      zero = lo;
+    else
+      add_rigid_modes(result.rigid_body_modes), first = 0;
   } else {
     add_rigid_modes(result.rigid_body_modes);
   }
@@ -330,7 +332,8 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
   double worst = 0.0;
   int worst_index = -1;
   for (size_t i = 0; i < result.relative_precision.size(); ++i)
-    if (result.relative_precision[i] > worst) worst = result.relative_precision[i], worst_index = static_cast<int>(i);
+    if (result.relative_precision[i] > worst)
+      worst = result.relative_precision[i], worst_index = static_cast<int>(i);
   if (worst > kRootTolerance) {
     result.status = ComputationStatus::kNumericalIssue;
     char text[320];

@@ -33,8 +33,8 @@ struct FrequencyResult {
   /// Verified relative precision of each root: det K changes sign across omega (1 -+ p).
   /// At most kRootTolerance unless the status says otherwise (rigid modes: 0).
   std::vector<double> relative_precision;
-  int rigid_body_modes = 0;       ///< zero frequencies (an under-constrained model)
-  int evaluations = 0;            ///< factorisations of K(omega)
+  int rigid_body_modes = 0;  ///< zero frequencies (an under-constrained model)
+  int evaluations = 0;       ///< factorisations of K(omega)
 };
 
 /// Wittrick-Williams count: the number of natural frequencies strictly below omega.

@@ -73,8 +73,8 @@ Krylov<T> KrylovFunctions(const T& q) {
   using std::sin;
   using std::sinh;
   using std::sqrt;
-  constexpr double kLimitQ = kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit *
-                             kKrylovSeriesLimit;
+  constexpr double kLimitQ =
+      kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit;
   Krylov<T> k;
   if (Value(q) <= kLimitQ) {
     k.S = detail::KrylovSeries(q, 0);

@@ -17,10 +17,14 @@ SupportKind ParseSupportKind(const std::string& text) {
 
 const char* ToString(SupportKind kind) {
   switch (kind) {
-    case SupportKind::kClamped: return "clamped";
-    case SupportKind::kPinned: return "pinned";
-    case SupportKind::kSliding: return "sliding";
-    case SupportKind::kFree: return "free";
+    case SupportKind::kClamped:
+      return "clamped";
+    case SupportKind::kPinned:
+      return "pinned";
+    case SupportKind::kSliding:
+      return "sliding";
+    case SupportKind::kFree:
+      return "free";
   }
   return "?";
 }
@@ -103,20 +107,19 @@ void Model<T>::Validate() const {
   auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
   auto check_positive = [&](const std::string& name, const T& v) {
     if (!(Value(v) > 0.0) || !std::isfinite(Value(v)))
-      fail("parameter " + name + ": expected a finite value > 0, got " +
-           std::to_string(Value(v)));
+      fail("parameter " + name + ": expected a finite value > 0, got " + std::to_string(Value(v)));
   };
   auto check_non_negative = [&](const std::string& name, const T& v) {
     if (!(Value(v) >= 0.0) || !std::isfinite(Value(v)))
-      fail("parameter " + name + ": expected a finite value >= 0, got " +
-           std::to_string(Value(v)));
+      fail("parameter " + name + ": expected a finite value >= 0, got " + std::to_string(Value(v)));
   };
   const int n_nodes = static_cast<int>(nodes.size());
   std::vector<std::string> seen;
   auto check_unique = [&](const std::string& name) {
     if (name.empty()) fail("a member or body has an empty name");
     for (const std::string& s : seen)
-      if (s == name) fail("name '" + name + "' is used twice: members and bodies need unique names");
+      if (s == name)
+        fail("name '" + name + "' is used twice: members and bodies need unique names");
     seen.push_back(name);
   };
   if (members.empty()) fail("the model has no members");
@@ -150,7 +153,8 @@ Model<Dual> SeedParameters(const Model<double>& model, const std::vector<std::st
   Model<Dual> out = model.Cast<Dual>();
   // Every parameter starts with a zero derivative vector of the common length.
   for (Member<Dual>& m : out.members)
-    for (Dual* v : {&m.beam.L, &m.beam.EI, &m.beam.m}) v->derivatives() = DualVector::Zero(n_directions);
+    for (Dual* v : {&m.beam.L, &m.beam.EI, &m.beam.m})
+      v->derivatives() = DualVector::Zero(n_directions);
   for (Body<Dual>& b : out.bodies)
     for (Dual* v : {&b.body.m, &b.body.J, &b.body.rL, &b.body.rR})
       v->derivatives() = DualVector::Zero(n_directions);

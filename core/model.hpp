@@ -86,12 +86,15 @@ Model<U> Model<T>::Cast() const {
   out.nodes = nodes;
   out.supports = supports;
   for (const Member<T>& m : members) {
-    out.members.push_back({m.name, m.node_a, m.node_b,
-                           {ScalarCast<U>(m.beam.L), ScalarCast<U>(m.beam.EI),
-                            ScalarCast<U>(m.beam.m)}});
+    out.members.push_back(
+        {m.name,
+         m.node_a,
+         m.node_b,
+         {ScalarCast<U>(m.beam.L), ScalarCast<U>(m.beam.EI), ScalarCast<U>(m.beam.m)}});
   }
   for (const Body<T>& b : bodies) {
-    out.bodies.push_back({b.name, b.node,
+    out.bodies.push_back({b.name,
+                          b.node,
                           {ScalarCast<U>(b.body.m), ScalarCast<U>(b.body.J),
                            ScalarCast<U>(b.body.rL), ScalarCast<U>(b.body.rR)}});
   }

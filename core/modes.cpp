@@ -9,7 +9,6 @@ namespace holzer {
 
 namespace {
 
-
 /// sum over members of int f(state_a(x), state_b(x), member) dx on panels fine for both modes.
 template <class F>
 double IntegrateProduct(const Model<double>& model, const Mode& a, const Mode& b, F&& f) {
@@ -50,10 +49,10 @@ Eigen::Vector2d BodyMotion(const Mode& mode, int body) {
 }
 
 double ModalMassProduct(const Model<double>& model, const Mode& a, const Mode& b) {
-  double sum = IntegrateProduct(model, a, b, [](const Vector4<double>& za, const Vector4<double>& zb,
-                                                const BeamProperties<double>& beam) {
-    return beam.m * za(0) * zb(0);
-  });
+  double sum =
+      IntegrateProduct(model, a, b,
+                       [](const Vector4<double>& za, const Vector4<double>& zb,
+                          const BeamProperties<double>& beam) { return beam.m * za(0) * zb(0); });
   for (size_t k = 0; k < model.bodies.size(); ++k) {
     const Eigen::Vector2d wa = BodyMotion(a, static_cast<int>(k));
     const Eigen::Vector2d wb = BodyMotion(b, static_cast<int>(k));
@@ -63,17 +62,19 @@ double ModalMassProduct(const Model<double>& model, const Mode& a, const Mode& b
 }
 
 double ModalStiffnessProduct(const Model<double>& model, const Mode& a, const Mode& b) {
-  return IntegrateProduct(model, a, b, [](const Vector4<double>& za, const Vector4<double>& zb,
-                                          const BeamProperties<double>& beam) {
-    return za(2) * zb(2) / beam.EI;
-  });
+  return IntegrateProduct(
+      model, a, b,
+      [](const Vector4<double>& za, const Vector4<double>& zb, const BeamProperties<double>& beam) {
+        return za(2) * zb(2) / beam.EI;
+      });
 }
 
 Mode ComputeMode(DynamicStiffnessOperator& op, double omega) {
   Mode mode;
   mode.omega = omega;
   mode.u = op.NullVector(omega, &mode.relative_residual);
-  mode.structure = std::make_shared<const DynamicStiffnessOperator::Structure>(op.StructureAt(omega));
+  mode.structure =
+      std::make_shared<const DynamicStiffnessOperator::Structure>(op.StructureAt(omega));
   if (!mode.u.allFinite() || mode.relative_residual > 1e-8) {
     mode.status = ComputationStatus::kNumericalIssue;
     mode.message = "null vector of K(omega) not found at omega = " + std::to_string(omega) +

@@ -2,10 +2,9 @@
 // generalised mass and stiffness (eq. 4.2) including the bodies, and modal cross products.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/assembly.hpp"
 #include "core/status.hpp"
@@ -21,10 +20,10 @@ struct Mode {
   double omega = 0.0;  ///< rad/s
   /// The subdivided structure the shape lives on (pieces with beta L <= 2.5 at omega).
   std::shared_ptr<const DynamicStiffnessOperator::Structure> structure;
-  Eigen::VectorXd u;                  ///< DOF vector of the structure
-  double generalized_mass = 1.0;      ///< after normalisation; 1 by construction
-  double generalized_stiffness = 0.0; ///< int M^2 / EI dx; omega^2 for an exact mode
-  double relative_residual = 0.0;     ///< |K u| / max |K_ij| at omega before normalisation
+  Eigen::VectorXd u;                   ///< DOF vector of the structure
+  double generalized_mass = 1.0;       ///< after normalisation; 1 by construction
+  double generalized_stiffness = 0.0;  ///< int M^2 / EI dx; omega^2 for an exact mode
+  double relative_residual = 0.0;      ///< |K u| / max |K_ij| at omega before normalisation
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
 };
@@ -36,8 +35,8 @@ Mode ComputeMode(DynamicStiffnessOperator& op, double omega);
 /// sub-model, omega and u may all carry derivatives).
 template <class T, class U>
 Vector4<T> StructureStateAt(const Model<T>& sub_model, const DofMap& sub_dofs,
-                            const Eigen::Matrix<U, Eigen::Dynamic, 1>& u, const T& omega,
-                            int piece, const T& x_local) {
+                            const Eigen::Matrix<U, Eigen::Dynamic, 1>& u, const T& omega, int piece,
+                            const T& x_local) {
   const Member<T>& mem = sub_model.members[piece];
   Vector4<T> d;
   for (int end = 0; end < 2; ++end) {

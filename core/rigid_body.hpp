@@ -37,9 +37,9 @@ Matrix4<T> PointMatrix(const BodyProperties<T>& b, const T& omega) {
   const T r = b.rL + b.rR;
   const T zero(0.0), one(1.0);
   Matrix4<T> P;
-  P << one, r, zero, zero,                                          //
-      zero, one, zero, zero,                                        //
-      b.m * w2 * b.rR, (b.m * b.rL * b.rR - b.J) * w2, one, r,       //
+  P << one, r, zero, zero,                                      //
+      zero, one, zero, zero,                                    //
+      b.m * w2 * b.rR, (b.m * b.rL * b.rR - b.J) * w2, one, r,  //
       b.m * w2, b.m * w2 * b.rL, zero, one;
   return P;
 }

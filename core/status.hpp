@@ -13,9 +13,12 @@ enum class ComputationStatus {
 
 inline const char* ToString(ComputationStatus s) {
   switch (s) {
-    case ComputationStatus::kSuccess: return "success";
-    case ComputationStatus::kNumericalIssue: return "numerical issue";
-    case ComputationStatus::kNoConvergence: return "no convergence";
+    case ComputationStatus::kSuccess:
+      return "success";
+    case ComputationStatus::kNumericalIssue:
+      return "numerical issue";
+    case ComputationStatus::kNoConvergence:
+      return "no convergence";
   }
   return "?";
 }

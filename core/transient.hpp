@@ -9,12 +9,11 @@
 // or to physical parameters (through w_i and Y_i) come out of the same code.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ad/scalars.hpp"
 
@@ -40,15 +39,16 @@ std::vector<T> TransientResponse(const SensorModes<T>& modes, const T& b, const 
   const size_t n = modes.omega.size();
   if (modes.shape.size() != n || A.size() != n || B.size() != n)
     throw std::invalid_argument("TransientResponse: expected " + std::to_string(n) +
-                                " shapes and amplitudes, got " + std::to_string(modes.shape.size()) +
-                                ", " + std::to_string(A.size()) + ", " + std::to_string(B.size()));
+                                " shapes and amplitudes, got " +
+                                std::to_string(modes.shape.size()) + ", " +
+                                std::to_string(A.size()) + ", " + std::to_string(B.size()));
   std::vector<T> wd(n);
   for (size_t i = 0; i < n; ++i) {
     if (!(Value(b) < Value(modes.omega[i])))
-      throw std::invalid_argument("TransientResponse: mode " + std::to_string(i + 1) +
-                                  " is not underdamped: expected b < omega_i = " +
-                                  std::to_string(Value(modes.omega[i])) + ", got b = " +
-                                  std::to_string(Value(b)));
+      throw std::invalid_argument(
+          "TransientResponse: mode " + std::to_string(i + 1) +
+          " is not underdamped: expected b < omega_i = " + std::to_string(Value(modes.omega[i])) +
+          ", got b = " + std::to_string(Value(b)));
     wd[i] = sqrt(modes.omega[i] * modes.omega[i] - b * b);
   }
   std::vector<T> y;

@@ -1,14 +1,14 @@
 #include "studies/minimast_tmm.hpp"
 
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <random>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "ad/mode_gradients.hpp"
 #include "core/frequencies.hpp"
@@ -55,8 +55,9 @@ struct SolverRun {
 }  // namespace
 
 int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{"minimast_tmm: seed 000's planar Mini-MAST study (frequencies beside Table 5.1, "
-               "time-domain maximum-likelihood estimation of a, b, A_i, B_i)"};
+  CLI::App app{
+      "minimast_tmm: seed 000's planar Mini-MAST study (frequencies beside Table 5.1, "
+      "time-domain maximum-likelihood estimation of a, b, A_i, B_i)"};
   std::string model_file, format = "table", output_dir = "minimast_tmm_out";
   int n_modes = 4;
   double noise = 0.002, duration = 4.0, rate = 200.0, start_error = 0.002;
@@ -65,10 +66,12 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
   app.add_option("--format", format, "table or json")->check(CLI::IsMember({"table", "json"}));
   app.add_option("--output-dir", output_dir, "folder for record.csv and record.svg");
   app.add_option("--modes", n_modes, "bending modes in the response")->check(CLI::Range(1, 8));
-  app.add_option("--noise", noise, "measurement noise standard deviation (ft)")->check(CLI::PositiveNumber);
+  app.add_option("--noise", noise, "measurement noise standard deviation (ft)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--duration", duration, "record length (s)")->check(CLI::PositiveNumber);
   app.add_option("--rate", rate, "sampling rate (Hz)")->check(CLI::PositiveNumber);
-  app.add_option("--start-error", start_error, "relative error of the starting a")->check(CLI::Range(0.0, 0.05));
+  app.add_option("--start-error", start_error, "relative error of the starting a")
+      ->check(CLI::Range(0.0, 0.05));
   app.add_option("--seed", seed, "noise generator seed");
   try {
     app.parse(argc, argv);
@@ -119,7 +122,8 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
   residuals.sigma = noise;
   const int samples = static_cast<int>(std::floor(duration * rate)) + 1;
   for (int j = 0; j < samples; ++j) residuals.times.push_back(j / rate);
-  const std::vector<double> clean = SeedTransientResponse(kappa, modes.shape, truth, residuals.times);
+  const std::vector<double> clean =
+      SeedTransientResponse(kappa, modes.shape, truth, residuals.times);
   std::mt19937 generator(seed);
   std::normal_distribution<double> gauss(0.0, noise);
   for (double y : clean) residuals.measured.push_back(y + gauss(generator));
@@ -128,9 +132,11 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
   parameters.push_back({"a", truth(0) * (1.0 + start_error), 0.9 * a0, 1.1 * a0, a0});
   parameters.push_back({"b", 1.6 * truth(1), 0.0, 5.0, 0.1});
   for (int i = 0; i < n; ++i)
-    parameters.push_back({fmt::format("A{}", i + 1), 0.7 * truth(2 + i), -1e9, 1e9, std::abs(truth(2 + i))});
+    parameters.push_back(
+        {fmt::format("A{}", i + 1), 0.7 * truth(2 + i), -1e9, 1e9, std::abs(truth(2 + i))});
   for (int i = 0; i < n; ++i)
-    parameters.push_back({fmt::format("B{}", i + 1), 0.5 * truth(2 + n + i), -1e9, 1e9, std::abs(truth(2 + n + i))});
+    parameters.push_back(
+        {fmt::format("B{}", i + 1), 0.5 * truth(2 + n + i), -1e9, 1e9, std::abs(truth(2 + n + i))});
   const optim::ScalarResidualProblem<RecordResiduals> problem(parameters, samples, residuals);
   std::vector<SolverRun> runs;
   runs.push_back({"levenberg_marquardt", optim::SolveLevenbergMarquardt(problem)});
@@ -142,7 +148,8 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
   derivative_free.initial_step = 0.05;
   runs.push_back({"nlopt_bobyqa (derivative-free)", optim::SolveNlopt(problem, derivative_free)});
   bool all_converged = true;
-  for (const SolverRun& run : runs) all_converged = all_converged && run.estimate.report.Converged();
+  for (const SolverRun& run : runs)
+    all_converged = all_converged && run.estimate.report.Converged();
   // 5. Record and fits: CSV and SVG.
   std::string files_note;
   try {
@@ -157,7 +164,8 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
     }
     csv << '\n';
     for (int j = 0; j < samples; ++j) {
-      csv << fmt::format("{:.6f},{:.9g},{:.9g}", residuals.times[j], residuals.measured[j], clean[j]);
+      csv << fmt::format("{:.6f},{:.9g},{:.9g}", residuals.times[j], residuals.measured[j],
+                         clean[j]);
       for (const auto& f : fits) csv << fmt::format(",{:.9g}", f[j]);
       csv << '\n';
     }
@@ -166,14 +174,20 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
                     residuals.times, residuals.measured, "#888888", true};
     Series truth_line{"truth", residuals.times, clean, "#2ca02c", false, 1.2};
     Series fit_line{"Levenberg-Marquardt fit", residuals.times, fits[0], "#d62728", false, 1.2};
-    Panel full{"Mini-MAST bay 18 (tip) displacement: record and maximum-likelihood fit", "time (s)",
-               "displacement (ft)", {measured, truth_line, fit_line}};
+    Panel full{"Mini-MAST bay 18 (tip) displacement: record and maximum-likelihood fit",
+               "time (s)",
+               "displacement (ft)",
+               {measured, truth_line, fit_line}};
     Panel zoom = full;
     zoom.title = "first 0.5 s";
     zoom.x_min = 0.0, zoom.x_max = 0.5;
     std::vector<double> res_t, res_y;
-    for (int j = 0; j < samples; ++j) res_t.push_back(residuals.times[j]), res_y.push_back(residuals.measured[j] - fits[0][j]);
-    Panel resid{"residual of the fit (measured - fit)", "time (s)", "ft", {{"residual", res_t, res_y, "#1f77b4", true}}};
+    for (int j = 0; j < samples; ++j)
+      res_t.push_back(residuals.times[j]), res_y.push_back(residuals.measured[j] - fits[0][j]);
+    Panel resid{"residual of the fit (measured - fit)",
+                "time (s)",
+                "ft",
+                {{"residual", res_t, res_y, "#1f77b4", true}}};
     WriteSvg(svg_path, {full, zoom, resid});
     files_note = csv_path + ", " + svg_path;
   } catch (const std::exception& e) {
@@ -200,55 +214,72 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
     for (const SolverRun& run : runs) {
       nlohmann::json pj = nlohmann::json::array();
       for (size_t k = 0; k < parameters.size(); ++k)
-        pj.push_back({{"name", parameters[k].name}, {"truth", truth(k)}, {"start", parameters[k].initial},
-                      {"estimate", run.estimate.x(k)}, {"std", run.estimate.standard_deviation(k)}});
+        pj.push_back({{"name", parameters[k].name},
+                      {"truth", truth(k)},
+                      {"start", parameters[k].initial},
+                      {"estimate", run.estimate.x(k)},
+                      {"std", run.estimate.standard_deviation(k)}});
       const optim::SolveReport& r = run.estimate.report;
-      ej.push_back({{"solver", run.name}, {"parameters", pj}, {"iterations", r.iterations},
+      ej.push_back({{"solver", run.name},
+                    {"parameters", pj},
+                    {"iterations", r.iterations},
                     {"evaluations", r.residual_evaluations + r.jacobian_evaluations},
                     {"residual_evaluations", r.residual_evaluations},
                     {"jacobian_evaluations", r.jacobian_evaluations},
-                    {"status", optim::ToString(r.status)}, {"message", r.message},
-                    {"final_cost", r.final_cost}, {"seconds", r.seconds}});
+                    {"status", optim::ToString(r.status)},
+                    {"message", r.message},
+                    {"final_cost", r.final_cost},
+                    {"seconds", r.seconds}});
     }
     j["estimation"] = ej;
-    j["record"] = {{"samples", samples}, {"duration_s", duration}, {"rate_hz", rate}, {"noise_ft", noise},
+    j["record"] = {{"samples", samples},
+                   {"duration_s", duration},
+                   {"rate_hz", rate},
+                   {"noise_ft", noise},
                    {"files", files_note}};
     out << j.dump(2) << '\n';
     return all_converged ? 0 : 1;
   }
   out << fmt::format("minimast_tmm: {} [{}]\n\n", model.name, model.units);
   out << "Bending natural frequencies (Hz): this model (Wittrick-Williams, exact members) beside\n"
-         "seed 000 Table 5.1 (FEA, ERA, DPA = the paper's estimate) and seed 001 Table 1 (PDEMOD a priori)\n";
-  out << fmt::format("{:>3} {:>11} {:>10} {:>7} {:>7} {:>7} {:>9} {:>9}\n", "n", "holzer Hz", "rad/s", "FEA",
-                     "ERA", "DPA", "PDEMOD", "vs PDEMOD");
+         "seed 000 Table 5.1 (FEA, ERA, DPA = the paper's estimate) and seed 001 Table 1 (PDEMOD a "
+         "priori)\n";
+  out << fmt::format("{:>3} {:>11} {:>10} {:>7} {:>7} {:>7} {:>9} {:>9}\n", "n", "holzer Hz",
+                     "rad/s", "FEA", "ERA", "DPA", "PDEMOD", "vs PDEMOD");
   for (int i = 0; i < n; ++i) {
     if (i < 4)
-      out << fmt::format("{:>3} {:>11.5f} {:>10.4f} {:>7.2f} {:>7.2f} {:>7.2f} {:>9.4f} {:>+8.3f}%\n", i + 1,
-                         hz(freq.omega[i]), freq.omega[i], kFea[i], kEra[i], kDpa[i], kPdemod[i],
-                         100.0 * (hz(freq.omega[i]) / kPdemod[i] - 1.0));
+      out << fmt::format(
+          "{:>3} {:>11.5f} {:>10.4f} {:>7.2f} {:>7.2f} {:>7.2f} {:>9.4f} {:>+8.3f}%\n", i + 1,
+          hz(freq.omega[i]), freq.omega[i], kFea[i], kEra[i], kDpa[i], kPdemod[i],
+          100.0 * (hz(freq.omega[i]) / kPdemod[i] - 1.0));
     else
       out << fmt::format("{:>3} {:>11.5f} {:>10.4f}\n", i + 1, hz(freq.omega[i]), freq.omega[i]);
   }
-  out << fmt::format("\nSimulated record: tip (bay 18) displacement, {} samples over {} s, noise {} ft;\n"
-                     "truth a = 1.02 sqrt(EI/m), b = {} 1/s; start: a {:+.1f} %, b x1.6, A x0.7, B x0.5.\n",
-                     samples, duration, noise, truth(1), 100.0 * start_error);
+  out << fmt::format(
+      "\nSimulated record: tip (bay 18) displacement, {} samples over {} s, noise {} ft;\n"
+      "truth a = 1.02 sqrt(EI/m), b = {} 1/s; start: a {:+.1f} %, b x1.6, A x0.7, B x0.5.\n",
+      samples, duration, noise, truth(1), 100.0 * start_error);
   for (const SolverRun& run : runs) {
     const optim::SolveReport& r = run.estimate.report;
-    out << fmt::format("\n{}: {}, {} iterations, {} residual + {} Jacobian evaluations, cost {:.6g} -> {:.6g}, {:.3f} s\n",
-                       run.name, optim::ToString(r.status), r.iterations, r.residual_evaluations,
-                       r.jacobian_evaluations, r.initial_cost, r.final_cost, r.seconds);
+    out << fmt::format(
+        "\n{}: {}, {} iterations, {} residual + {} Jacobian evaluations, cost {:.6g} -> {:.6g}, "
+        "{:.3f} s\n",
+        run.name, optim::ToString(r.status), r.iterations, r.residual_evaluations,
+        r.jacobian_evaluations, r.initial_cost, r.final_cost, r.seconds);
     if (!r.message.empty()) out << "  " << r.message << '\n';
-    out << fmt::format("  {:>4} {:>14} {:>14} {:>12} {:>14} {:>8}\n", "", "truth", "estimate", "std",
-                       "start", "(e-t)/std");
+    out << fmt::format("  {:>4} {:>14} {:>14} {:>12} {:>14} {:>8}\n", "", "truth", "estimate",
+                       "std", "start", "(e-t)/std");
     for (size_t k = 0; k < parameters.size(); ++k) {
       const double s = run.estimate.standard_deviation(k);
-      out << fmt::format("  {:>4} {:>14.7g} {:>14.7g} {:>12.4g} {:>14.7g} {:>+8.2f}\n", parameters[k].name,
-                         truth(k), run.estimate.x(k), s, parameters[k].initial, (run.estimate.x(k) - truth(k)) / s);
+      out << fmt::format("  {:>4} {:>14.7g} {:>14.7g} {:>12.4g} {:>14.7g} {:>+8.2f}\n",
+                         parameters[k].name, truth(k), run.estimate.x(k), s, parameters[k].initial,
+                         (run.estimate.x(k) - truth(k)) / s);
     }
   }
   out << "\nEstimated frequencies a kappa_i / 2 pi (Hz), Levenberg-Marquardt vs truth:";
   for (int i = 0; i < n; ++i)
-    out << fmt::format(" {:.5f}/{:.5f}", hz(runs[0].estimate.x(0) * kappa[i]), hz(truth(0) * kappa[i]));
+    out << fmt::format(" {:.5f}/{:.5f}", hz(runs[0].estimate.x(0) * kappa[i]),
+                       hz(truth(0) * kappa[i]));
   out << "\nFiles: " << files_note << '\n';
   return all_converged ? 0 : 1;
 }

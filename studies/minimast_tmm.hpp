@@ -6,7 +6,6 @@
 #include <ostream>
 #include <string>
 
-
 namespace holzer::studies {
 
 /// Runs the study; argv as for main. Returns the exit code (0 ok, 1 a solver or computation

@@ -23,10 +23,14 @@ double TickStep(double span, int target) {
 std::string Escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -38,7 +42,8 @@ void WriteSvg(const std::string& path, const std::vector<Panel>& panels, int wid
   std::ostringstream svg;
   const int height = panel_height * static_cast<int>(panels.size());
   svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
-      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
+         "fill='white'/>\n";
   const double left = 80, right = 20, top = 30, bottom = 45;
   for (size_t p = 0; p < panels.size(); ++p) {
     const Panel& panel = panels[p];
@@ -60,31 +65,33 @@ void WriteSvg(const std::string& path, const std::vector<Panel>& panels, int wid
     const double w = width - left - right, h = panel_height - top - bottom;
     auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * w; };
     auto Y = [&](double y) { return oy + top + (y1 - y) / (y1 - y0) * h; };
-    svg << "<text x='" << width / 2 << "' y='" << oy + 18 << "' text-anchor='middle' font-size='14'>"
-        << Escape(panel.title) << "</text>\n";
+    svg << "<text x='" << width / 2 << "' y='" << oy + 18
+        << "' text-anchor='middle' font-size='14'>" << Escape(panel.title) << "</text>\n";
     svg << "<rect x='" << left << "' y='" << oy + top << "' width='" << w << "' height='" << h
         << "' fill='none' stroke='black'/>\n";
     const double xs = TickStep(x1 - x0, 8), ys = TickStep(y1 - y0, 6);
     for (double t = std::ceil(x0 / xs) * xs; t <= x1 + 1e-9 * xs; t += xs)
-      svg << "<line x1='" << X(t) << "' y1='" << oy + top << "' x2='" << X(t) << "' y2='" << oy + top + h
-          << "' stroke='#ddd'/><text x='" << X(t) << "' y='" << oy + top + h + 15
+      svg << "<line x1='" << X(t) << "' y1='" << oy + top << "' x2='" << X(t) << "' y2='"
+          << oy + top + h << "' stroke='#ddd'/><text x='" << X(t) << "' y='" << oy + top + h + 15
           << "' text-anchor='middle'>" << t << "</text>\n";
     for (double t = std::ceil(y0 / ys) * ys; t <= y1 + 1e-9 * ys; t += ys)
       svg << "<line x1='" << left << "' y1='" << Y(t) << "' x2='" << left + w << "' y2='" << Y(t)
           << "' stroke='#ddd'/><text x='" << left - 6 << "' y='" << Y(t) + 4
           << "' text-anchor='end'>" << (std::abs(t) < 1e-12 * ys ? 0.0 : t) << "</text>\n";
-    svg << "<text x='" << left + w / 2 << "' y='" << oy + panel_height - 8 << "' text-anchor='middle'>"
-        << Escape(panel.x_label) << "</text>\n";
-    svg << "<text transform='translate(16," << oy + top + h / 2 << ") rotate(-90)' text-anchor='middle'>"
-        << Escape(panel.y_label) << "</text>\n";
-    svg << "<clipPath id='c" << p << "'><rect x='" << left << "' y='" << oy + top << "' width='" << w
-        << "' height='" << h << "'/></clipPath>\n<g clip-path='url(#c" << p << ")'>\n";
+    svg << "<text x='" << left + w / 2 << "' y='" << oy + panel_height - 8
+        << "' text-anchor='middle'>" << Escape(panel.x_label) << "</text>\n";
+    svg << "<text transform='translate(16," << oy + top + h / 2
+        << ") rotate(-90)' text-anchor='middle'>" << Escape(panel.y_label) << "</text>\n";
+    svg << "<clipPath id='c" << p << "'><rect x='" << left << "' y='" << oy + top << "' width='"
+        << w << "' height='" << h << "'/></clipPath>\n<g clip-path='url(#c" << p << ")'>\n";
     for (const Series& s : panel.series) {
       if (s.markers) {
         for (size_t i = 0; i < s.x.size(); ++i)
-          svg << "<circle cx='" << X(s.x[i]) << "' cy='" << Y(s.y[i]) << "' r='1.8' fill='" << s.color << "'/>\n";
+          svg << "<circle cx='" << X(s.x[i]) << "' cy='" << Y(s.y[i]) << "' r='1.8' fill='"
+              << s.color << "'/>\n";
       } else {
-        svg << "<polyline fill='none' stroke='" << s.color << "' stroke-width='" << s.width << "' points='";
+        svg << "<polyline fill='none' stroke='" << s.color << "' stroke-width='" << s.width
+            << "' points='";
         for (size_t i = 0; i < s.x.size(); ++i) svg << X(s.x[i]) << ',' << Y(s.y[i]) << ' ';
         svg << "'/>\n";
       }

@@ -1,5 +1,7 @@
 #include "core/io/model_file.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -10,8 +12,6 @@
 #include <set>
 #include <sstream>
 #include <system_error>
-
-#include <yaml-cpp/yaml.h>
 
 namespace holzer {
 
@@ -252,11 +252,16 @@ int Line(const YAML::Mark& mark) { return mark.line + 1; }
 /// "a list", "a mapping", "nothing" or the quoted scalar, for "got ..." in messages.
 std::string Describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing (an empty value)";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Null:
+      return "nothing (an empty value)";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
   }
   return "nothing";
 }

@@ -1,8 +1,8 @@
 // Exact frequency gradients (implicit differentiation) against central differences of
 // re-solved roots, and against the exact scaling laws omega ~ sqrt(EI / m) / L^2.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "ad/finite_difference.hpp"
 #include "ad/frequency_gradients.hpp"
@@ -32,9 +32,9 @@ Model<double> TwoBeamsWithBodies(double scale) {
   return model;
 }
 
-const std::vector<std::string> kNames = {"beam1.L", "beam1.EI", "beam1.m", "beam2.L",
-                                         "beam2.EI", "beam2.m", "mid.m",   "mid.J",
-                                         "mid.rL",  "mid.rR",  "tip.m",   "tip.J", "tip.rL"};
+const std::vector<std::string> kNames = {"beam1.L", "beam1.EI", "beam1.m", "beam2.L", "beam2.EI",
+                                         "beam2.m", "mid.m",    "mid.J",   "mid.rL",  "mid.rR",
+                                         "tip.m",   "tip.J",    "tip.rL"};
 
 TEST(FrequencyGradients, MatchCentralDifferencesOfResolvedRoots) {
   // Tiny, ordinary and large lengths run the series, the closed-form and the subdivided
@@ -50,8 +50,7 @@ TEST(FrequencyGradients, MatchCentralDifferencesOfResolvedRoots) {
       // Dimensionless sensitivities s_k = (p_k / omega) domega/dp_k, differenced in y with
       // p = p0 (1 + y): the root noise (~1e-16 omega) then enters as 1e-16 / 6e-6 ~ 2e-11.
       const double w0 = r.omega[mode];
-      const Eigen::VectorXd exact =
-          p0.cwiseProduct(FrequencyGradient(op, w0, kNames)) / w0;
+      const Eigen::VectorXd exact = p0.cwiseProduct(FrequencyGradient(op, w0, kNames)) / w0;
       auto relative_omega = [&](const Eigen::VectorXd& y) {
         Model<double> m = model;
         for (size_t k = 0; k < kNames.size(); ++k) m.Parameter(kNames[k]) = p0(k) * (1.0 + y(k));

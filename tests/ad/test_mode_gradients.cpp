@@ -1,13 +1,12 @@
 // Mode-shape and transient-response derivatives with respect to physical parameters.
-#include <cmath>
-
 #include <gtest/gtest.h>
 
-#include "core/reference_models.hpp"
+#include <cmath>
 
 #include "ad/finite_difference.hpp"
 #include "ad/frequency_gradients.hpp"
 #include "ad/mode_gradients.hpp"
+#include "core/reference_models.hpp"
 
 namespace holzer {
 namespace {
@@ -26,8 +25,8 @@ Model<double> MiniMastWithOffsets() {
   return model;
 }
 
-const std::vector<std::string> kNames = {"beam1.EI", "beam1.m", "beam1.L", "beam2.EI",
-                                         "beam2.L",  "bay10.m", "bay10.rR", "tip.m", "tip.J"};
+const std::vector<std::string> kNames = {"beam1.EI", "beam1.m",  "beam1.L", "beam2.EI", "beam2.L",
+                                         "bay10.m",  "bay10.rR", "tip.m",   "tip.J"};
 
 TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
   const Model<double> model = MiniMastWithOffsets();
@@ -37,7 +36,8 @@ TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
   for (size_t i = 0; i < r.omega.size(); ++i) {
     const Eigen::VectorXd g = FrequencyGradient(op, r.omega[i], kNames);
     for (size_t k = 0; k < kNames.size(); ++k)
-      EXPECT_NEAR(modes.omega[i].derivatives()(k), g(k), 1e-9 * g.cwiseAbs().maxCoeff()) << i << " " << kNames[k];
+      EXPECT_NEAR(modes.omega[i].derivatives()(k), g(k), 1e-9 * g.cwiseAbs().maxCoeff())
+          << i << " " << kNames[k];
   }
 }
 
@@ -58,7 +58,8 @@ TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
       const double w = NaturalFrequencies(o, {i + 1}).omega[i];
       return SensorModeValues(o, {w}, sensor).shape[0] / y0;
     };
-    const Eigen::VectorXd exact = p0.cwiseProduct(modes.shape[i].derivatives().head(kNames.size())) / y0;
+    const Eigen::VectorXd exact =
+        p0.cwiseProduct(modes.shape[i].derivatives().head(kNames.size())) / y0;
     const GradientCheck check =
         CheckGradient(shape_of, Eigen::VectorXd::Zero(p0.size()), exact, kRelative, kNoise);
     EXPECT_TRUE(check.ok) << "mode " << i + 1 << "\n" << check.report;
@@ -72,8 +73,10 @@ TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
   const SensorLocation sensor{1, 29.0};
   const std::vector<std::string> names = {"beam1.EI", "tip.m", "beam2.L"};
   const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, sensor, names);
-  const std::vector<Dual> A = {MakeConstant(0.1, 3), MakeConstant(0.01, 3), MakeConstant(-0.002, 3)};
-  const std::vector<Dual> B = {MakeConstant(0.0, 3), MakeConstant(0.005, 3), MakeConstant(0.001, 3)};
+  const std::vector<Dual> A = {MakeConstant(0.1, 3), MakeConstant(0.01, 3),
+                               MakeConstant(-0.002, 3)};
+  const std::vector<Dual> B = {MakeConstant(0.0, 3), MakeConstant(0.005, 3),
+                               MakeConstant(0.001, 3)};
   const double t = 1.3;
   const Dual y = TransientResponse(modes, MakeConstant(0.05, 3), A, B, {t})[0];
   Eigen::VectorXd p0(3);
@@ -86,7 +89,8 @@ TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
     return TransientResponse(v, 0.05, {0.1, 0.01, -0.002}, {0.0, 0.005, 0.001}, {t})[0] / y.value();
   };
   const Eigen::VectorXd exact = p0.cwiseProduct(y.derivatives()) / y.value();
-  const GradientCheck check = CheckGradient(y_of, Eigen::VectorXd::Zero(3), exact, kRelative, kNoise);
+  const GradientCheck check =
+      CheckGradient(y_of, Eigen::VectorXd::Zero(3), exact, kRelative, kNoise);
   EXPECT_TRUE(check.ok) << check.report;
 }
 

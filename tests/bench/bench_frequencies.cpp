@@ -23,6 +23,8 @@
 // binary (the minimum over repetitions with --benchmark_repetitions); ratios whose benchmarks
 // were filtered out are left out. The console reporter is always used (--benchmark_format is
 // ignored; --benchmark_out still writes a file in --benchmark_out_format).
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,8 +32,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "ad/frequency_gradients.hpp"
 #include "ad/scalars.hpp"
@@ -43,10 +43,10 @@
 namespace holzer {
 namespace {
 
-constexpr int kRoots = 10;         // roots per solve in every frequency benchmark
+constexpr int kRoots = 10;  // roots per solve in every frequency benchmark
 constexpr int kChainMembers = 1000;
-constexpr double kSeriesQ = 2.0;   // q = lambda^4 below kKrylovSeriesLimit^4 = 5.06
-constexpr double kScaledQ = 1e4;   // lambda = 10: the exponentially scaled closed form
+constexpr double kSeriesQ = 2.0;  // q = lambda^4 below kKrylovSeriesLimit^4 = 5.06
+constexpr double kScaledQ = 1e4;  // lambda = 10: the exponentially scaled closed form
 
 // ---------------------------------------------------------------------------------------------
 // Models
@@ -60,7 +60,8 @@ Model<double> NonUniformCantilever(int n_members) {
   const double piece = 1.0 / n_members;
   for (int node = 10; node <= n_members; node += 10) {
     const double mass = 10.0 * piece;
-    model.bodies.push_back({"b" + std::to_string(node), node, {mass, mass * piece * piece, 0.0, 0.0}});
+    model.bodies.push_back(
+        {"b" + std::to_string(node), node, {mass, mass * piece * piece, 0.0, 0.0}});
   }
   return model;
 }
@@ -72,9 +73,12 @@ const Model<double>& CaseModel(Case c) {
   static const Model<double> chain = UniformCantilever(kChainMembers, 1.0, 1.0, 1.0);
   static const Model<double> nonuniform = NonUniformCantilever(kChainMembers);
   switch (c) {
-    case Case::kMinimast: return minimast;
-    case Case::kChain: return chain;
-    case Case::kChainNonUniform: return nonuniform;
+    case Case::kMinimast:
+      return minimast;
+    case Case::kChain:
+      return chain;
+    case Case::kChainNonUniform:
+      return nonuniform;
   }
   return minimast;
 }
@@ -83,8 +87,8 @@ const Model<double>& CaseModel(Case c) {
 const std::vector<std::string>& CaseParameters(Case c) {
   static const std::vector<std::string> minimast = {"beam1.EI", "beam1.m", "beam2.EI",
                                                     "beam2.m",  "bay10.m", "tip.m"};
-  static const std::vector<std::string> chain = {"m0.EI",   "m0.m",   "m499.EI",
-                                                 "m499.m",  "m999.EI", "m999.m"};
+  static const std::vector<std::string> chain = {"m0.EI",  "m0.m",    "m499.EI",
+                                                 "m499.m", "m999.EI", "m999.m"};
   return c == Case::kMinimast ? minimast : chain;
 }
 
@@ -94,8 +98,8 @@ const FrequencyRequest kRequest{kRoots};
 /// located only to a precision coarser than kRootTolerance (status kNumericalIssue: many
 /// short unequal members) is still timed; counter "precision" shows the worst one.
 bool CheckSolve(benchmark::State& state, const FrequencyResult& r) {
-  const bool usable = r.status == ComputationStatus::kSuccess ||
-                      r.status == ComputationStatus::kNumericalIssue;
+  const bool usable =
+      r.status == ComputationStatus::kSuccess || r.status == ComputationStatus::kNumericalIssue;
   if (usable && static_cast<int>(r.omega.size()) == kRoots) {
     double worst = 0.0;
     for (double p : r.relative_precision) worst = std::max(worst, p);
@@ -156,9 +160,9 @@ void BM_Gradients(benchmark::State& state, Case c) {
   }
 }
 
-#define HOLZER_BENCH_CASES(FN, UNIT)                                                     \
-  BENCHMARK_CAPTURE(FN, minimast, Case::kMinimast)->Unit(benchmark::kMicrosecond);      \
-  BENCHMARK_CAPTURE(FN, chain1000, Case::kChain)->Unit(UNIT);                           \
+#define HOLZER_BENCH_CASES(FN, UNIT)                                               \
+  BENCHMARK_CAPTURE(FN, minimast, Case::kMinimast)->Unit(benchmark::kMicrosecond); \
+  BENCHMARK_CAPTURE(FN, chain1000, Case::kChain)->Unit(UNIT);                      \
   BENCHMARK_CAPTURE(FN, chain1000_nonuniform, Case::kChainNonUniform)->Unit(UNIT)
 
 HOLZER_BENCH_CASES(BM_Frequencies, benchmark::kMillisecond);
@@ -292,13 +296,25 @@ void BM_StiffnessCentralDifference(benchmark::State& state, double q) {
 BENCHMARK_CAPTURE(BM_StiffnessDouble, series, kSeriesQ)->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(BM_StiffnessDouble, scaled, kScaledQ)->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(BM_StiffnessDual, series, kSeriesQ)
-    ->Arg(1)->Arg(3)->Arg(6)->Arg(16)->Unit(benchmark::kNanosecond);
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(6)
+    ->Arg(16)
+    ->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(BM_StiffnessDual, scaled, kScaledQ)
-    ->Arg(1)->Arg(3)->Arg(6)->Arg(16)->Unit(benchmark::kNanosecond);
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(6)
+    ->Arg(16)
+    ->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(BM_StiffnessCentralDifference, series, kSeriesQ)
-    ->Arg(3)->Arg(6)->Unit(benchmark::kNanosecond);
+    ->Arg(3)
+    ->Arg(6)
+    ->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(BM_StiffnessCentralDifference, scaled, kScaledQ)
-    ->Arg(3)->Arg(6)->Unit(benchmark::kNanosecond);
+    ->Arg(3)
+    ->Arg(6)
+    ->Unit(benchmark::kNanosecond);
 
 // ---------------------------------------------------------------------------------------------
 // Ratios after the run
@@ -311,13 +327,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     benchmark::ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
-      if (run.error_occurred || run.run_type != Run::RT_Iteration || run.iterations == 0)
-        continue;
+      if (run.error_occurred || run.run_type != Run::RT_Iteration || run.iterations == 0) continue;
       const double t = run.cpu_accumulated_time / static_cast<double>(run.iterations);
       const std::string name = run.benchmark_name();
       auto it = seconds_.find(name);
-      if (it == seconds_.end()) seconds_[name] = t;
-      else it->second = std::min(it->second, t);
+      if (it == seconds_.end())
+        seconds_[name] = t;
+      else
+        it->second = std::min(it->second, t);
     }
   }
 

@@ -1,8 +1,8 @@
 // Euler-Bernoulli member matrices and the rigid-body point matrix: closed forms and identities.
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/LU>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "ad/finite_difference.hpp"
 #include "core/chain.hpp"
@@ -13,11 +13,11 @@
 namespace holzer {
 namespace {
 
-constexpr double kSeriesVsClosed = 2e-14;   // Krylov series vs closed form at the switch
-constexpr double kDetOne = 1e-12;           // det F = 1, det P = 1
+constexpr double kSeriesVsClosed = 2e-14;    // Krylov series vs closed form at the switch
+constexpr double kDetOne = 1e-12;            // det F = 1, det P = 1
 constexpr double kFieldVsStiffness = 1e-10;  // K from F against K formed directly
-constexpr double kTaylor = 1e-11;           // K(q) against static + consistent mass at q ~ 1e-6
-constexpr double kReference = 1e-11;        // against the textbook sin/cosh form (long double)
+constexpr double kTaylor = 1e-11;            // K(q) against static + consistent mass at q ~ 1e-6
+constexpr double kReference = 1e-11;         // against the textbook sin/cosh form (long double)
 
 TEST(Krylov, SeriesAndClosedFormAgreeAtTheSwitch) {
   // Evaluate closed forms directly at q slightly above the limit and compare with the series
@@ -99,31 +99,36 @@ TEST(DynamicStiffness, StaticIsClassicalAndSmallQIsConsistentMass) {
   const BeamProperties<double> p{2.0, 3.0, 0.5};
   const double L = p.L, k3 = p.EI / (L * L * L);
   Matrix4<double> Ks;
-  Ks << 12, 6 * L, -12, 6 * L, 6 * L, 4 * L * L, -6 * L, 2 * L * L, -12, -6 * L, 12, -6 * L,
-      6 * L, 2 * L * L, -6 * L, 4 * L * L;
+  Ks << 12, 6 * L, -12, 6 * L, 6 * L, 4 * L * L, -6 * L, 2 * L * L, -12, -6 * L, 12, -6 * L, 6 * L,
+      2 * L * L, -6 * L, 4 * L * L;
   Ks *= k3;
-  EXPECT_LT((DynamicStiffness(p, 0.0) - Ks).cwiseAbs().maxCoeff(), 1e-14 * Ks.cwiseAbs().maxCoeff());
+  EXPECT_LT((DynamicStiffness(p, 0.0) - Ks).cwiseAbs().maxCoeff(),
+            1e-14 * Ks.cwiseAbs().maxCoeff());
   Matrix4<double> Mc;  // consistent mass m L / 420
   Mc << 156, 22 * L, 54, -13 * L, 22 * L, 4 * L * L, 13 * L, -3 * L * L, 54, 13 * L, 156, -22 * L,
       -13 * L, -3 * L * L, -22 * L, 4 * L * L;
   Mc *= p.m * L / 420.0;
   const double omega = 1e-3 * std::sqrt(p.EI / p.m) / (L * L);  // q = 1e-6
   const Matrix4<double> K = DynamicStiffness(p, omega);
-  EXPECT_LT((K - (Ks - omega * omega * Mc)).cwiseAbs().maxCoeff(), kTaylor * Ks.cwiseAbs().maxCoeff());
+  EXPECT_LT((K - (Ks - omega * omega * Mc)).cwiseAbs().maxCoeff(),
+            kTaylor * Ks.cwiseAbs().maxCoeff());
 }
 
 TEST(DynamicStiffness, AgreesWithTextbookFormAndStaysFiniteAtHugeLambda) {
   for (double lambda : {0.05, 0.7, 2.0, 9.0, 40.0, 300.0}) {
-    const long double l = lambda, c = std::cos(l), s = std::sin(l), C = std::cosh(l), S = std::sinh(l);
+    const long double l = lambda, c = std::cos(l), s = std::sin(l), C = std::cosh(l),
+                      S = std::sinh(l);
     const long double d = 1 - c * C;
-    const long double ref[6] = {l * l * l * (c * S + s * C) / d, l * l * s * S / d,
-                                l * (s * C - c * S) / d,       l * l * l * (s + S) / d,
-                                l * l * (C - c) / d,           l * (S - s) / d};
+    const long double ref[6] = {
+        l * l * l * (c * S + s * C) / d, l * l * s * S / d,   l * (s * C - c * S) / d,
+        l * l * l * (s + S) / d,         l * l * (C - c) / d, l * (S - s) / d};
     const StiffnessCoefficients<double> f = DynamicStiffnessCoefficients(std::pow(lambda, 4));
     const double got[6] = {f.f1, f.f2, f.f3, f.f4, f.f5, f.f6};
-    const double scale = std::abs(static_cast<double>(ref[0])) + std::abs(static_cast<double>(ref[2])) * lambda * lambda;
+    const double scale = std::abs(static_cast<double>(ref[0])) +
+                         std::abs(static_cast<double>(ref[2])) * lambda * lambda;
     for (int i = 0; i < 6; ++i)
-      EXPECT_NEAR(got[i], static_cast<double>(ref[i]), kReference * scale) << lambda << " f" << i + 1;
+      EXPECT_NEAR(got[i], static_cast<double>(ref[i]), kReference * scale)
+          << lambda << " f" << i + 1;
   }
   for (double lambda : {710.0, 1e3, 1e4, 1e5}) {
     const StiffnessCoefficients<double> f = DynamicStiffnessCoefficients(std::pow(lambda, 4));
@@ -166,7 +171,8 @@ TEST(DynamicStiffness, DualDerivativesMatchCentralDifferencesInEveryBranch) {
   const BeamProperties<double> p{1.3, 2.0, 0.8};
   for (double lambda : {1e-3, 0.5, 1.49, 1.51, 4.0, 28.3, 1e3}) {
     const double omega = lambda * lambda * std::sqrt(p.EI / p.m) / (p.L * p.L);
-    const BeamProperties<Dual> pd{MakeVariable(p.L, 4, 1), MakeVariable(p.EI, 4, 2), MakeVariable(p.m, 4, 3)};
+    const BeamProperties<Dual> pd{MakeVariable(p.L, 4, 1), MakeVariable(p.EI, 4, 2),
+                                  MakeVariable(p.m, 4, 3)};
     const Matrix4<Dual> Kd = DynamicStiffness(pd, MakeVariable(omega, 4, 0));
     const Eigen::Vector4d x(omega, p.L, p.EI, p.m);
     const double L = p.L;
@@ -202,16 +208,19 @@ TEST(DynamicStiffness, DualDerivativesMatchCentralDifferencesInEveryBranch) {
         const GradientCheck check =
             CheckGradient(partial, Eigen::VectorXd(x.tail(4 - first)), exact, high ? 1e-6 : 1e-7,
                           1e-9 * scale, high ? 1e-9 : kDefaultRelativeStep);
-        EXPECT_TRUE(check.ok) << "lambda " << lambda << " K(" << r << "," << c << ")\n" << check.report;
+        EXPECT_TRUE(check.ok) << "lambda " << lambda << " K(" << r << "," << c << ")\n"
+                              << check.report;
       }
   }
   // omega = 0: dK/domega = 0 and dK/dEI = K/EI exactly (static stiffness is linear in EI).
-  const BeamProperties<Dual> pd{MakeConstant(p.L, 2), MakeVariable(p.EI, 2, 1), MakeConstant(p.m, 2)};
+  const BeamProperties<Dual> pd{MakeConstant(p.L, 2), MakeVariable(p.EI, 2, 1),
+                                MakeConstant(p.m, 2)};
   const Matrix4<Dual> K0 = DynamicStiffness(pd, MakeVariable(0.0, 2, 0));
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) {
       EXPECT_EQ(K0(r, c).derivatives()(0), 0.0);
-      EXPECT_NEAR(K0(r, c).derivatives()(1), K0(r, c).value() / p.EI, 1e-15 * std::abs(K0(r, c).value()));
+      EXPECT_NEAR(K0(r, c).derivatives()(1), K0(r, c).value() / p.EI,
+                  1e-15 * std::abs(K0(r, c).value()));
     }
 }
 

@@ -1,8 +1,8 @@
 // Natural frequencies: closed forms, the seed's special cases, Wittrick-Williams counts against
 // an independent sign-change count, and the transfer-matrix characteristic function.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/chain.hpp"
 #include "core/frequencies.hpp"
@@ -84,7 +84,8 @@ TEST(Frequencies, CantileverWithTipBodyMatchesClosedForm) {
     ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
     const std::vector<double> x = TipMassRoots(mu, 12);
     for (int n = 0; n < 12; ++n)
-      EXPECT_NEAR(r.omega[n], x[n] * x[n], kRootTolerance * x[n] * x[n]) << "mu " << mu << " mode " << n + 1;
+      EXPECT_NEAR(r.omega[n], x[n] * x[n], kRootTolerance * x[n] * x[n])
+          << "mu " << mu << " mode " << n + 1;
   }
 }
 
@@ -202,8 +203,10 @@ TEST(Frequencies, CharacteristicFunctionVanishesAtTheRoots) {
       const Matrix4<double> phi = ChainTransferMatrix(model, w);
       const double scale = std::abs(phi(2, 2) * phi(3, 3)) + std::abs(phi(2, 3) * phi(3, 2));
       const double f0 = CharacteristicFunction(model, w, SupportKind::kClamped, SupportKind::kFree);
-      const double fm = CharacteristicFunction(model, w * (1 - 1e-6), SupportKind::kClamped, SupportKind::kFree);
-      const double fp = CharacteristicFunction(model, w * (1 + 1e-6), SupportKind::kClamped, SupportKind::kFree);
+      const double fm =
+          CharacteristicFunction(model, w * (1 - 1e-6), SupportKind::kClamped, SupportKind::kFree);
+      const double fp =
+          CharacteristicFunction(model, w * (1 + 1e-6), SupportKind::kClamped, SupportKind::kFree);
       EXPECT_LT(fm * fp, 0.0) << w;
       EXPECT_LT(std::abs(f0), 1e-11 * scale) << w;
     }
@@ -213,12 +216,14 @@ TEST(Frequencies, CharacteristicFunctionVanishesAtTheRoots) {
 TEST(Frequencies, CharacteristicFunctionOfCantileverIsOnePlusCosCosh) {
   const Model<double> model = UniformCantilever(3, 1.0, 1.0, 1.0);
   for (double x : {0.5, 1.9, 4.0, 8.0}) {
-    const double f = CharacteristicFunction(model, x * x, SupportKind::kClamped, SupportKind::kFree);
+    const double f =
+        CharacteristicFunction(model, x * x, SupportKind::kClamped, SupportKind::kFree);
     // Phi33 Phi44 - Phi34 Phi43 with F = exp(A L): the (M, V) block is (1 + cos cosh)/2 times
     // (EI beta^2 ... ) -> compare up to a positive constant: the ratio to 1 + cos cosh.
     const double g = 1 + std::cos(x) * std::cosh(x);
-    EXPECT_NEAR(f / g, CharacteristicFunction(model, 1.0, SupportKind::kClamped, SupportKind::kFree) /
-                           (1 + std::cos(1.0) * std::cosh(1.0)),
+    EXPECT_NEAR(f / g,
+                CharacteristicFunction(model, 1.0, SupportKind::kClamped, SupportKind::kFree) /
+                    (1 + std::cos(1.0) * std::cosh(1.0)),
                 1e-9 * std::abs(f / g));
   }
 }
@@ -285,4 +290,3 @@ TEST(Frequencies, ManyShortUnequalMembersReportTheirPrecision) {
 
 }  // namespace
 }  // namespace holzer
-

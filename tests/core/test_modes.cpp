@@ -1,12 +1,11 @@
 // Mode shapes, normalisation, orthogonality and generalised stiffness.
-#include <cmath>
-
 #include <gtest/gtest.h>
 
-#include "core/reference_models.hpp"
+#include <cmath>
 
 #include "core/frequencies.hpp"
 #include "core/modes.hpp"
+#include "core/reference_models.hpp"
 
 namespace holzer {
 namespace {
@@ -17,9 +16,11 @@ constexpr double kOrthogonality = 1e-8;  // off-diagonal / diagonal generalised 
 /// Normalised cantilever mode (int phi^2 = L, m = L = 1) at x: closed form.
 double CantileverShape(double beta, double x) {
   const long double b = beta, L = 1.0L;
-  const long double sigma = (std::cosh(b * L) + std::cos(b * L)) / (std::sinh(b * L) + std::sin(b * L));
+  const long double sigma =
+      (std::cosh(b * L) + std::cos(b * L)) / (std::sinh(b * L) + std::sin(b * L));
   // Write cosh - sigma sinh stably as e^{-bx} terms: cosh bx - sigma sinh bx.
-  return static_cast<double>(std::cosh(b * x) - std::cos(b * x) - sigma * (std::sinh(b * x) - std::sin(b * x)));
+  return static_cast<double>(std::cosh(b * x) - std::cos(b * x) -
+                             sigma * (std::sinh(b * x) - std::sin(b * x)));
 }
 
 TEST(Modes, UniformCantileverShapesMatchClosedForm) {
@@ -31,7 +32,8 @@ TEST(Modes, UniformCantileverShapesMatchClosedForm) {
     const Mode mode = ComputeMode(op, r.omega[n]);
     ASSERT_EQ(mode.status, ComputationStatus::kSuccess) << mode.message;
     EXPECT_NEAR(mode.generalized_mass, 1.0, 1e-12);
-    EXPECT_NEAR(mode.generalized_stiffness, r.omega[n] * r.omega[n], 1e-9 * r.omega[n] * r.omega[n]);
+    EXPECT_NEAR(mode.generalized_stiffness, r.omega[n] * r.omega[n],
+                1e-9 * r.omega[n] * r.omega[n]);
     const double beta = std::sqrt(r.omega[n]);
     // |phi(L)| = 2 for every mode of the uniform cantilever (normalised int phi^2 = L).
     const Vector4<double> tip = ModeStateAt(mode, 2, 1.0 / 3.0);
@@ -68,7 +70,8 @@ TEST(Modes, DistinctModesAreOrthogonalIncludingBodies) {
   double worst = 0;
   for (size_t i = 0; i < modes.size(); ++i) {
     EXPECT_NEAR(ModalMassProduct(model, modes[i], modes[i]), 1.0, 1e-12);
-    EXPECT_NEAR(modes[i].generalized_stiffness, r.omega[i] * r.omega[i], 1e-8 * r.omega[i] * r.omega[i]);
+    EXPECT_NEAR(modes[i].generalized_stiffness, r.omega[i] * r.omega[i],
+                1e-8 * r.omega[i] * r.omega[i]);
     for (size_t j = 0; j < i; ++j) {
       const double mij = ModalMassProduct(model, modes[i], modes[j]);
       const double kij = ModalStiffnessProduct(model, modes[i], modes[j]);

@@ -1,7 +1,7 @@
 // Damped transient response (seed 000 eqs. 4.5-4.8) and its theta-derivatives (eq. 5.3).
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "ad/finite_difference.hpp"
 #include "core/transient.hpp"
@@ -17,18 +17,22 @@ TEST(Transient, SingleModeIsADampedOscillator) {
   const double wd = std::sqrt(100.0 - b * b);
   for (size_t k = 0; k < times.size(); ++k) {
     const double t = times[k];
-    EXPECT_NEAR(y[k], 0.5 * std::exp(-b * t) * (A * std::cos(wd * t) + B * std::sin(wd * t)), 1e-15);
+    EXPECT_NEAR(y[k], 0.5 * std::exp(-b * t) * (A * std::cos(wd * t) + B * std::sin(wd * t)),
+                1e-15);
   }
   // It satisfies T'' + 2 xi w T' + w^2 T = 0 (eq. 4.3) with 2 xi w = 2b: check by differences.
   const double t = 0.9, h = 1e-4;
   auto T = [&](double s) { return TransientResponse(modes, b, {A}, {B}, {s})[0]; };
-  const double d2 = (T(t + h) - 2 * T(t) + T(t - h)) / (h * h), d1 = (T(t + h) - T(t - h)) / (2 * h);
+  const double d2 = (T(t + h) - 2 * T(t) + T(t - h)) / (h * h),
+               d1 = (T(t + h) - T(t - h)) / (2 * h);
   EXPECT_NEAR(d2 + 2 * b * d1 + 100.0 * T(t), 0.0, 1e-5);
 }
 
 TEST(Transient, OverdampedOrMismatchedInputThrows) {
-  EXPECT_THROW(TransientResponse<double>({{1.0}, {1.0}}, 2.0, {1.0}, {0.0}, {0.0}), std::invalid_argument);
-  EXPECT_THROW(TransientResponse<double>({{1.0}, {1.0}}, 0.1, {1.0, 2.0}, {0.0}, {0.0}), std::invalid_argument);
+  EXPECT_THROW(TransientResponse<double>({{1.0}, {1.0}}, 2.0, {1.0}, {0.0}, {0.0}),
+               std::invalid_argument);
+  EXPECT_THROW(TransientResponse<double>({{1.0}, {1.0}}, 0.1, {1.0, 2.0}, {0.0}, {0.0}),
+               std::invalid_argument);
 }
 
 TEST(Transient, ThetaGradientMatchesSeedClosedFormAndDifferences) {
@@ -52,7 +56,9 @@ TEST(Transient, ThetaGradientMatchesSeedClosedFormAndDifferences) {
       closed(2 + i) = shape[i] * e * c;
       closed(5 + i) = shape[i] * e * s;
     }
-    for (int k = 0; k < 8; ++k) EXPECT_NEAR(y.derivatives()(k), closed(k), 1e-12 * (1 + std::abs(closed(k)))) << k << " t " << t;
+    for (int k = 0; k < 8; ++k)
+      EXPECT_NEAR(y.derivatives()(k), closed(k), 1e-12 * (1 + std::abs(closed(k))))
+          << k << " t " << t;
     const GradientCheck check = CheckGradient(
         [&](const Eigen::VectorXd& p) { return SeedTransientResponse(kappa, shape, p, {t})[0]; },
         theta, y.derivatives(), 1e-6, 1e-12);  // O(h^2) truncation of the phase a kappa t

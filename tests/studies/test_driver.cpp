@@ -1,5 +1,6 @@
 // The holzer driver through RunHolzer: --set, --wrt against central differences of re-solved
 // --set runs and exact scaling laws, output formats, exit codes.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,12 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "core/io/model_file.hpp"
 #include "studies/driver.hpp"

@@ -1,11 +1,11 @@
 // Study regression for minimast_tmm: the planar Mini-MAST frequencies against seed 001's
 // PDEMOD Table 1 (the same a-priori Euler model), and the time-domain estimation.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "studies/minimast_tmm.hpp"
 
@@ -16,7 +16,8 @@ constexpr double kTable1Tolerance = 1e-3;  // issue 3's bar for the 3-D model, m
 constexpr double kSigmas = 4.0;            // estimate within 4 standard deviations of truth
 
 nlohmann::json RunJson(std::vector<std::string> args) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "holzer_minimast_tmm_test").string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "holzer_minimast_tmm_test").string();
   args.insert(args.begin(), "minimast_tmm");
   args.insert(args.end(), {"--format", "json", "--output-dir", dir});
   std::vector<const char*> argv;
@@ -56,8 +57,8 @@ TEST(MinimastTmm, EverySolverRecoversTheParametersWithinTheirStandardDeviations)
   const auto& lm = j["estimation"][0]["parameters"];
   for (size_t r = 1; r < 3; ++r)
     for (size_t k = 0; k < lm.size(); ++k)
-      EXPECT_NEAR(j["estimation"][r]["parameters"][k]["estimate"].get<double>(), lm[k]["estimate"].get<double>(),
-                  1e-3 * lm[k]["std"].get<double>());
+      EXPECT_NEAR(j["estimation"][r]["parameters"][k]["estimate"].get<double>(),
+                  lm[k]["estimate"].get<double>(), 1e-3 * lm[k]["std"].get<double>());
 }
 
 TEST(MinimastTmm, BadArgumentsExitTwo) {

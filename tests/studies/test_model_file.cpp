@@ -1,13 +1,13 @@
 // Model files (core/io): the shipped models load and give the closed-form frequencies through
 // the driver; arithmetic values; every class of bad input names the file, the line and the key.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "core/io/model_file.hpp"
 #include "studies/driver.hpp"
