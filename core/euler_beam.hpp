@@ -77,10 +77,8 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
   using std::exp;
   using std::sin;
   using std::sqrt;
-  constexpr double kLimitQ =
-      kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit;
   StiffnessCoefficients<T> f;
-  if (Value(q) <= kLimitQ) {
+  if (Value(q) <= kKrylovSeriesLimitQ) {
     const Krylov<T> k = KrylovFunctions(q);
     f.f1 = 2.0 * (k.S * k.Tr - q * k.Ur * k.Vr) / k.Dr;
     f.f2 = (k.Tr * k.Tr - q * k.Vr * k.Vr) / k.Dr;
@@ -169,9 +167,7 @@ Vector4<T> BeamStateAt(const BeamProperties<T>& p, const T& omega, const Vector4
   using std::sin;
   using std::sqrt;
   const T q = BeamFrequencyParameter(p, omega);
-  constexpr double kLimitQ =
-      kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit;
-  if (Value(q) <= kLimitQ) {
+  if (Value(q) <= kKrylovSeriesLimitQ) {
     const Vector4<T> forces = DynamicStiffness(p, omega) * d;
     Vector4<T> z0;
     z0 << d(0), d(1), -forces(1), forces(0);

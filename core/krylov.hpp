@@ -22,6 +22,9 @@ namespace holzer {
 
 /// beta L below which Krylov functions and the beam matrices are summed as series in q.
 inline constexpr double kKrylovSeriesLimit = 1.5;
+/// The same limit on q = (beta L)^4.
+inline constexpr double kKrylovSeriesLimitQ =
+    kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit;
 
 /// Reduced Krylov functions at one argument (see file comment).
 template <class T>
@@ -73,10 +76,8 @@ Krylov<T> KrylovFunctions(const T& q) {
   using std::sin;
   using std::sinh;
   using std::sqrt;
-  constexpr double kLimitQ =
-      kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit * kKrylovSeriesLimit;
   Krylov<T> k;
-  if (Value(q) <= kLimitQ) {
+  if (Value(q) <= kKrylovSeriesLimitQ) {
     k.S = detail::KrylovSeries(q, 0);
     k.Tr = detail::KrylovSeries(q, 1);
     k.Ur = detail::KrylovSeries(q, 2);

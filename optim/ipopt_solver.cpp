@@ -384,14 +384,8 @@ Estimate SolveIpopt(const LeastSquaresProblem& problem, const IpoptOptions& opti
     detail::AppendMessage(&message, "no Jacobian at the solution: " + evaluator.last_error());
   }
 
-  report.status = status;
-  report.message = message;
-  report.iterations = iterations;
-  report.residual_evaluations = evaluator.residual_evaluations();
-  report.jacobian_evaluations = evaluator.jacobian_evaluations();
-  detail::AttachCovariance(have_jacobian ? &J : nullptr, report.final_cost, options.covariance,
-                           &estimate);
-  report.seconds = clock.Seconds();
+  detail::FinishEstimate(status, message, iterations, evaluator, have_jacobian ? &J : nullptr,
+                         options.covariance, clock, &estimate);
   return estimate;
 }
 

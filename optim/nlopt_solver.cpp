@@ -278,14 +278,8 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
     }
   }
 
-  report.status = status;
-  report.message = message;
-  report.iterations = context.calls;
-  report.residual_evaluations = evaluator.residual_evaluations();
-  report.jacobian_evaluations = evaluator.jacobian_evaluations();
-  detail::AttachCovariance(have_jacobian ? &J : nullptr, report.final_cost, options.covariance,
-                           &estimate);
-  report.seconds = clock.Seconds();
+  detail::FinishEstimate(status, message, context.calls, evaluator, have_jacobian ? &J : nullptr,
+                         options.covariance, clock, &estimate);
   return estimate;
 }
 

@@ -187,4 +187,18 @@ bool StartEstimate(const std::string& solver, const ProblemLayout& layout,
   return true;
 }
 
+void FinishEstimate(SolveStatus status, const std::string& message, int iterations,
+                    const GuardedEvaluator& evaluator, const Eigen::MatrixXd* J,
+                    const CovarianceOptions& covariance, const Stopwatch& clock,
+                    Estimate* estimate) {
+  SolveReport& report = estimate->report;
+  report.status = status;
+  report.message = message;
+  report.iterations = iterations;
+  report.residual_evaluations = evaluator.residual_evaluations();
+  report.jacobian_evaluations = evaluator.jacobian_evaluations();
+  AttachCovariance(J, report.final_cost, covariance, estimate);
+  report.seconds = clock.Seconds();
+}
+
 }  // namespace holzer::optim::detail

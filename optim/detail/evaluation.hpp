@@ -123,4 +123,11 @@ Estimate EarlyExit(std::string solver, SolveStatus status, std::string message,
 bool StartEstimate(const std::string& solver, const ProblemLayout& layout,
                    GuardedEvaluator& evaluator, const Stopwatch& clock, Estimate* estimate);
 
+/// Fills the end of a solve's report (status, message, iterations, evaluation counts, time)
+/// and attaches the covariance from the Jacobian at the solution (none: J null).
+void FinishEstimate(SolveStatus status, const std::string& message, int iterations,
+                    const GuardedEvaluator& evaluator, const Eigen::MatrixXd* J,
+                    const CovarianceOptions& covariance, const Stopwatch& clock,
+                    Estimate* estimate);
+
 }  // namespace holzer::optim::detail
