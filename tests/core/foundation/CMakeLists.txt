@@ -1,0 +1,3 @@
+holzer_add_test(test_foundation
+  SOURCES test_winkler_closed_forms.cpp
+  LIBS holzer::core)
