@@ -23,16 +23,16 @@ namespace holzer {
 
 namespace {
 
-/// Directions of the named parameters: per member (L, EI, m), per body (m, J, rL, rR); -1 for
+/// Directions of the named parameters: per member (L, EI, m, k), per body (m, J, rL, rR); -1 for
 /// parameters that are not seeded. Direction k + 1 belongs to names[k] (0 is omega).
 struct Seeds {
-  std::vector<std::array<int, 3>> member;
+  std::vector<std::array<int, 4>> member;
   std::vector<std::array<int, 4>> body;
 };
 
 Seeds SeedDirections(const Model<double>& model, const std::vector<std::string>& names) {
   Seeds seeds;
-  seeds.member.assign(model.members.size(), {-1, -1, -1});
+  seeds.member.assign(model.members.size(), {-1, -1, -1, -1});
   seeds.body.assign(model.bodies.size(), {-1, -1, -1, -1});
   for (size_t k = 0; k < names.size(); ++k) {
     const size_t dot = names[k].rfind('.');
@@ -40,8 +40,8 @@ Seeds SeedDirections(const Model<double>& model, const std::vector<std::string>&
     const int direction = static_cast<int>(k) + 1;
     for (size_t i = 0; i < model.members.size(); ++i) {
       if (model.members[i].name != owner) continue;
-      const char* props[3] = {"L", "EI", "m"};
-      for (int j = 0; j < 3; ++j)
+      const char* props[4] = {"L", "EI", "m", "k"};
+      for (int j = 0; j < 4; ++j)
         if (property == props[j]) seeds.member[i][j] = direction;
     }
     for (size_t i = 0; i < model.bodies.size(); ++i) {
@@ -94,9 +94,9 @@ Dual SeededQuadraticForm(DynamicStiffnessOperator& op, double omega,
                    eb = EndOffset(s.model, s.dofs, piece, 1);
       if (!member_seeded && !body_seeded(pm.node_a, 3) && !body_seeded(pm.node_b, 2)) {
         const Vector4<double> d(ua(0) + ea * ua(1), ua(1), ub(0) + eb * ub(1), ub(1));
-        const BeamProperties<Dual1> beam{Dual1(pm.beam.L, Eigen::Matrix<double, 1, 1>::Zero()),
-                                         Dual1(pm.beam.EI, Eigen::Matrix<double, 1, 1>::Zero()),
-                                         Dual1(pm.beam.m, Eigen::Matrix<double, 1, 1>::Zero())};
+        const Eigen::Matrix<double, 1, 1> zero = Eigen::Matrix<double, 1, 1>::Zero();
+        const BeamProperties<Dual1> beam{Dual1(pm.beam.L, zero), Dual1(pm.beam.EI, zero),
+                                         Dual1(pm.beam.m, zero), Dual1(pm.beam.k, zero)};
         const Matrix4<Dual1> K = DynamicStiffness(beam, Dual1(omega, 1, 0));
         Dual1 q(0.0, Eigen::Matrix<double, 1, 1>::Zero());
         for (int r = 0; r < 4; ++r)
@@ -108,7 +108,8 @@ Dual SeededQuadraticForm(DynamicStiffnessOperator& op, double omega,
       // The piece's L is the member's L / pieces: d(piece L) / d(member L) = 1 / pieces.
       const BeamProperties<Dual> beam{Seeded(pm.beam.L, seeds.member[i][0], 1.0 / pieces, n),
                                       Seeded(pm.beam.EI, seeds.member[i][1], 1.0, n),
-                                      Seeded(pm.beam.m, seeds.member[i][2], 1.0, n)};
+                                      Seeded(pm.beam.m, seeds.member[i][2], 1.0, n),
+                                      Seeded(pm.beam.k, seeds.member[i][3], 1.0, n)};
       const int ba = s.dofs.body_at_node[pm.node_a], bb = s.dofs.body_at_node[pm.node_b];
       // Offsets +rR at a body on end a, -rL at a body on end b (EndOffset); pieces inside a
       // member have none.

@@ -46,7 +46,7 @@ std::vector<int> SubdivisionCounts(const Model<double>& model, double omega) {
   std::vector<int> counts;
   counts.reserve(model.members.size());
   for (const Member<double>& m : model.members) {
-    const double lambda = std::sqrt(std::sqrt(BeamFrequencyParameter(m.beam, omega)));
+    const double lambda = std::sqrt(std::sqrt(std::abs(BeamFrequencyParameter(m.beam, omega))));
     const double pieces = std::ceil(lambda / kSubdivisionLambda);
     counts.push_back(static_cast<int>(std::clamp(pieces, 1.0, double(kMaxSubdivisions))));
   }
@@ -56,7 +56,7 @@ std::vector<int> SubdivisionCounts(const Model<double>& model, double omega) {
 namespace {
 
 /// Members grouped into runs that can be merged exactly: consecutive members (b-end of one at
-/// the a-end of the next) with equal EI and m, meeting at a node that has exactly these two
+/// the a-end of the next) with equal EI, m and k, meeting at a node that has exactly these two
 /// member ends, no body and no support.
 std::vector<std::vector<int>> UniformRuns(const Model<double>& model) {
   const int n_nodes = static_cast<int>(model.nodes.size());
@@ -78,7 +78,9 @@ std::vector<std::vector<int>> UniformRuns(const Model<double>& model) {
     if (!plain[node] || ends[node] != 2 || starts_at[node] < 0) continue;
     const int j = starts_at[node];
     const Member<double>& n = model.members[j];
-    if (j == static_cast<int>(i) || n.beam.EI != m.beam.EI || n.beam.m != m.beam.m) continue;
+    if (j == static_cast<int>(i) || n.beam.EI != m.beam.EI || n.beam.m != m.beam.m ||
+        n.beam.k != m.beam.k)
+      continue;
     next[i] = j;
     has_previous[j] = true;
   }

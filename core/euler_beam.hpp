@@ -5,8 +5,10 @@
 // w(x) lateral displacement, theta = w', M = EI w'', V = EI w''' (internal bending moment and
 // shear with the sign of the derivatives), lambda = beta L with beta^4 = m omega^2 / EI, and
 // q = lambda^4 = m omega^2 L^4 / EI. The state vector is z = (w, theta, M, V).
-// Harmonic motion of EI w'''' = -m w_tt gives z' = A z with
-//   A = [0 1 0 0; 0 0 1/EI 0; 0 0 0 1; m omega^2 0 0 0].
+// Harmonic motion of EI w'''' + k w = -m w_tt (k: a Winkler foundation, 0 without) gives
+// z' = A z with A = [0 1 0 0; 0 0 1/EI 0; 0 0 0 1; m omega^2 - k 0 0 0], so everything below
+// depends on q = (m omega^2 - k) L^4 / EI: q > 0 above the foundation's cut-off frequency
+// sqrt(k / m) (waves), q < 0 below it (decaying solutions), q = 0 at it.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,17 +26,19 @@ template <class T>
 using Vector4 = Eigen::Matrix<T, 4, 1>;
 
 /// Properties of a uniform Euler-Bernoulli beam: length L, bending stiffness EI, mass per
-/// length m (any consistent unit system).
+/// length m and Winkler foundation modulus k (force per length per deflection; 0: none), in
+/// any consistent unit system.
 template <class T>
 struct BeamProperties {
   T L, EI, m;
+  T k = T(0.0);
 };
 
-/// q = (beta L)^4 = m omega^2 L^4 / EI.
+/// q = (m omega^2 - k) L^4 / EI, the member's one frequency variable (lambda^4 for k = 0).
 template <class T>
 T BeamFrequencyParameter(const BeamProperties<T>& p, const T& omega) {
   const T L2 = p.L * p.L;
-  return p.m * omega * omega * L2 * L2 / p.EI;
+  return (p.m * omega * omega - p.k) * L2 * L2 / p.EI;
 }
 
 /// Field (transfer) matrix over length x of the beam: z(x) = F z(0) (seed 000 eq. 2.7,
@@ -42,12 +46,12 @@ T BeamFrequencyParameter(const BeamProperties<T>& p, const T& omega) {
 /// Use for beta x up to a few hundred; beyond, cosh overflows (use DynamicStiffness).
 template <class T>
 Matrix4<T> FieldMatrix(const BeamProperties<T>& p, const T& omega, const T& x) {
-  const T b4 = p.m * omega * omega / p.EI;  // beta^4
+  const T mw2 = p.m * omega * omega - p.k;  // EI beta^4
+  const T b4 = mw2 / p.EI;                  // beta^4
   const T x2 = x * x;
   const T q = b4 * x2 * x2;
   const Krylov<T> k = KrylovFunctions(q);
   const T& EI = p.EI;
-  const T mw2 = p.m * omega * omega;  // EI beta^4
   Matrix4<T> F;
   F << k.S, x * k.Tr, x2 * k.Ur / EI, x2 * x * k.Vr / EI,      //
       b4 * x2 * x * k.Vr, k.S, x * k.Tr / EI, x2 * k.Ur / EI,  //
@@ -63,7 +67,7 @@ struct StiffnessCoefficients {
   T f1, f2, f3, f4, f5, f6;
 };
 
-/// Dimensionless dynamic-stiffness coefficients as functions of q = lambda^4.
+/// Dimensionless dynamic-stiffness coefficients as functions of q = lambda^4 (any sign).
 ///   f1 = lambda^3 (cos sinh + sin cosh) / delta,  f2 = lambda^2 sin sinh / delta,
 ///   f3 = lambda (sin cosh - cos sinh) / delta,    f4 = lambda^3 (sin + sinh) / delta,
 ///   f5 = lambda^2 (cosh - cos) / delta,           f6 = lambda (sinh - sin) / delta,
@@ -78,7 +82,7 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
   using std::sin;
   using std::sqrt;
   StiffnessCoefficients<T> f;
-  if (Value(q) <= kKrylovSeriesLimitQ) {
+  if (std::abs(Value(q)) <= kKrylovSeriesLimitQ) {
     const Krylov<T> k = KrylovFunctions(q);
     f.f1 = 2.0 * (k.S * k.Tr - q * k.Ur * k.Vr) / k.Dr;
     f.f2 = (k.Tr * k.Tr - q * k.Vr * k.Vr) / k.Dr;
@@ -86,6 +90,20 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
     f.f4 = 2.0 * k.Tr / k.Dr;
     f.f5 = 2.0 * k.Ur / k.Dr;
     f.f6 = 2.0 * k.Vr / k.Dr;
+    return f;
+  }
+  if (Value(q) < 0.0) {
+    // Below the cut-off: the same Krylov expressions with every function scaled by e^-mu
+    // (Dr by e^-2mu), so that products of two stay O(1) and the end-to-end terms f4..f6,
+    // which carry one function, pick up the decay e^-mu.
+    T e;
+    const Krylov<T> k = ScaledKrylovBelowCutoff(q, &e);
+    f.f1 = 2.0 * (k.S * k.Tr - q * k.Ur * k.Vr) / k.Dr;
+    f.f2 = (k.Tr * k.Tr - q * k.Vr * k.Vr) / k.Dr;
+    f.f3 = 2.0 * (k.Tr * k.Ur - k.S * k.Vr) / k.Dr;
+    f.f4 = 2.0 * e * k.Tr / k.Dr;
+    f.f5 = 2.0 * e * k.Ur / k.Dr;
+    f.f6 = 2.0 * e * k.Vr / k.Dr;
     return f;
   }
   const T l = sqrt(sqrt(q));
@@ -167,6 +185,8 @@ Vector4<T> BeamStateAt(const BeamProperties<T>& p, const T& omega, const Vector4
   using std::sin;
   using std::sqrt;
   const T q = BeamFrequencyParameter(p, omega);
+  // Below the cut-off (q < 0) the field-matrix form serves any |q| up to cosh overflow
+  // (|q|^(1/4) ~ 700): the solver's pieces have |q|^(1/4) <= 2.5.
   if (Value(q) <= kKrylovSeriesLimitQ) {
     const Vector4<T> forces = DynamicStiffness(p, omega) * d;
     Vector4<T> z0;

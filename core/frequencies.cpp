@@ -54,8 +54,13 @@ int RigidBodyModeCount(const Model<double>& model) {
     }
     ++parts;
   }
+  // A Winkler foundation under any member of a part resists all its rigid motions.
+  std::vector<bool> founded(parts, false);
+  for (const Member<double>& m : model.members)
+    if (m.beam.k > 0.0) founded[part[m.node_a]] = true;
   int rigid = 0;
   for (int p = 0; p < parts; ++p) {
+    if (founded[p]) continue;
     // Constraint rows on (a, b): w = a + b x held -> [1 x]; theta = b held -> [0 1].
     Eigen::MatrixXd rows(0, 2);
     for (const Support& s : model.supports) {

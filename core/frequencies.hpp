@@ -46,8 +46,9 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
 FrequencyResult NaturalFrequencies(const Model<double>& model, const FrequencyRequest& request);
 
 /// Number of rigid-body modes: the dimension of the rigid motions w = a + b x (per connected
-/// part of the model) that the supports leave free. Counted from geometry, because at
-/// omega -> 0 their eigenvalues -omega^2 m of K sink below the rounding of the stiffness.
+/// part of the model) that the supports leave free (none in a part resting on a foundation).
+/// Counted from geometry, because at omega -> 0 their eigenvalues -omega^2 m of K sink below the
+/// rounding of the stiffness.
 int RigidBodyModeCount(const Model<double>& model);
 
 /// A frequency scale of the model: the smallest sqrt(EI / (m L^4)) of its members (rad/s).

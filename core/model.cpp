@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace holzer {
 
@@ -48,7 +49,7 @@ template <class T>
 std::vector<std::string> Model<T>::ParameterNames() const {
   std::vector<std::string> names;
   for (const Member<T>& m : members)
-    for (const char* p : {"L", "EI", "m"}) names.push_back(m.name + "." + p);
+    for (const char* p : {"L", "EI", "m", "k"}) names.push_back(m.name + "." + p);
   for (const Body<T>& b : bodies)
     for (const char* p : {"m", "J", "rL", "rR"}) names.push_back(b.name + "." + p);
   return names;
@@ -66,6 +67,7 @@ T* FindParameter(ModelT& model, const std::string& parameter_name) {
     if (property == "L") return &m.beam.L;
     if (property == "EI") return &m.beam.EI;
     if (property == "m") return &m.beam.m;
+    if (property == "k") return &m.beam.k;
     return nullptr;
   }
   for (auto& b : model.bodies) {
@@ -114,13 +116,11 @@ void Model<T>::Validate() const {
       fail("parameter " + name + ": expected a finite value >= 0, got " + std::to_string(Value(v)));
   };
   const int n_nodes = static_cast<int>(nodes.size());
-  std::vector<std::string> seen;
+  std::unordered_set<std::string> seen;
   auto check_unique = [&](const std::string& name) {
     if (name.empty()) fail("a member or body has an empty name");
-    for (const std::string& s : seen)
-      if (s == name)
-        fail("name '" + name + "' is used twice: members and bodies need unique names");
-    seen.push_back(name);
+    if (!seen.insert(name).second)
+      fail("name '" + name + "' is used twice: members and bodies need unique names");
   };
   if (members.empty()) fail("the model has no members");
   for (const Member<T>& m : members) {
@@ -131,6 +131,7 @@ void Model<T>::Validate() const {
     check_positive(m.name + ".L", m.beam.L);
     check_positive(m.name + ".EI", m.beam.EI);
     check_positive(m.name + ".m", m.beam.m);
+    check_non_negative(m.name + ".k", m.beam.k);
   }
   std::vector<int> body_at(n_nodes, 0), support_at(n_nodes, 0);
   for (const Body<T>& b : bodies) {
@@ -153,7 +154,7 @@ Model<Dual> SeedParameters(const Model<double>& model, const std::vector<std::st
   Model<Dual> out = model.Cast<Dual>();
   // Every parameter starts with a zero derivative vector of the common length.
   for (Member<Dual>& m : out.members)
-    for (Dual* v : {&m.beam.L, &m.beam.EI, &m.beam.m})
+    for (Dual* v : {&m.beam.L, &m.beam.EI, &m.beam.m, &m.beam.k})
       v->derivatives() = DualVector::Zero(n_directions);
   for (Body<Dual>& b : out.bodies)
     for (Dual* v : {&b.body.m, &b.body.J, &b.body.rL, &b.body.rR})

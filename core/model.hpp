@@ -61,7 +61,7 @@ struct Model {
   /// Index of the node called name, or -1.
   int FindNode(const std::string& node_name) const;
 
-  /// All parameter names, "member.L", "member.EI", "member.m", "body.m", "body.J",
+  /// All parameter names, "member.L", "member.EI", "member.m", "member.k", "body.m", "body.J",
   /// "body.rL", "body.rR", in model order.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
@@ -86,11 +86,11 @@ Model<U> Model<T>::Cast() const {
   out.nodes = nodes;
   out.supports = supports;
   for (const Member<T>& m : members) {
-    out.members.push_back(
-        {m.name,
-         m.node_a,
-         m.node_b,
-         {ScalarCast<U>(m.beam.L), ScalarCast<U>(m.beam.EI), ScalarCast<U>(m.beam.m)}});
+    out.members.push_back({m.name,
+                           m.node_a,
+                           m.node_b,
+                           {ScalarCast<U>(m.beam.L), ScalarCast<U>(m.beam.EI),
+                            ScalarCast<U>(m.beam.m), ScalarCast<U>(m.beam.k)}});
   }
   for (const Body<T>& b : bodies) {
     out.bodies.push_back({b.name,

@@ -65,7 +65,7 @@ double ModalStiffnessProduct(const Model<double>& model, const Mode& a, const Mo
   return IntegrateProduct(
       model, a, b,
       [](const Vector4<double>& za, const Vector4<double>& zb, const BeamProperties<double>& beam) {
-        return za(2) * zb(2) / beam.EI;
+        return za(2) * zb(2) / beam.EI + beam.k * za(0) * zb(0);
       });
 }
 

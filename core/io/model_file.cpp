@@ -437,16 +437,20 @@ struct ItemRecord {
   std::vector<std::pair<std::string, Where>> properties;  // property -> where its value is
 };
 
-/// Member types: name, properties (all required, numeric) and a description for messages.
+/// Member types: name, required and optional numeric properties, a description for messages.
 struct MemberType {
   const char* name;
   std::vector<std::string> properties;
+  std::vector<std::string> optional_properties;
   const char* description;
 };
 
 const std::vector<MemberType>& MemberTypes() {
   static const std::vector<MemberType> types = {
-      {"euler_bernoulli", {"L", "EI", "m"}, "planar Euler-Bernoulli bending"},
+      {"euler_bernoulli",
+       {"L", "EI", "m"},
+       {"k"},
+       "planar Euler-Bernoulli bending, optionally on a Winkler foundation k"},
   };
   return types;
 }
@@ -670,8 +674,11 @@ Model<double> BuildModel(const Source& source, const YAML::Node& root,
       }
       std::vector<std::string> keys = {"name", "type", "from", "to"};
       keys.insert(keys.end(), type->properties.begin(), type->properties.end());
-      item.CheckKeys(
-          keys, "for a member of type " + std::string(type->name) + " (" + type->description + ")");
+      std::vector<std::string> allowed = keys;
+      allowed.insert(allowed.end(), type->optional_properties.begin(),
+                     type->optional_properties.end());
+      item.CheckKeys(allowed, "for a member of type " + std::string(type->name) + " (" +
+                                  type->description + ")");
       for (const std::string& k : keys) {
         if (k != "type" && !item.Has(k)) {
           std::vector<std::string> required = keys;
@@ -692,9 +699,12 @@ Model<double> BuildModel(const Source& source, const YAML::Node& root,
       member.beam.L = item.Number("L");
       member.beam.EI = item.Number("EI");
       member.beam.m = item.Number("m");
+      member.beam.k = item.Has("k") ? item.Number("k") : 0.0;
       ItemRecord record{item.where(), member.name, {}};
       for (const std::string& p : type->properties)
         record.properties.emplace_back(p, item.ValueWhere(p));
+      for (const std::string& p : type->optional_properties)
+        if (item.Has(p)) record.properties.emplace_back(p, item.ValueWhere(p));
       member_records.push_back(record);
       model.members.push_back(member);
     }

@@ -248,7 +248,7 @@ TEST(ModelFileErrors, TheBaseModelIsValid) {
 
 TEST(ModelFileErrors, UnknownKeys) {
   ExpectError(Edit(7, "    EIx: 1"), 7, "members[0].EIx",
-              "expected one of the keys name, type, from, to, L, EI, m for a member of type "
+              "expected one of the keys name, type, from, to, L, EI, m, k for a member of type "
               "euler_bernoulli");
   ExpectError(Edit(7, "    EIx: 1"), 7, "members[0].EIx", "did you mean 'EI'?");
   ExpectError(Edit(2, "member:"), 2, "member", "did you mean 'members'?");
