@@ -1,3 +1,4 @@
 holzer_add_test(test_foundation
   SOURCES test_winkler_closed_forms.cpp test_joined_rails.cpp test_half_space.cpp
+          test_small_parameter.cpp
   LIBS holzer::core)
