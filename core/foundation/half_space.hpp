@@ -51,7 +51,7 @@ T CornerTerm(const T& u, const T& v) {
   using std::abs;
   using std::log;
   using std::sqrt;
-  if (Value(u) == 0.0) return ZeroLike(u);
+  if (Value(u) == 0.0) return detail::FoundationZero(u);
   const double sv = Value(v) < 0.0 ? -1.0 : 1.0;
   const T r = sqrt(u * u + v * v);
   return sv * u * log((sv * v + r) / abs(u));
@@ -83,8 +83,8 @@ T SurfaceLoadSettlement(const HalfSpace<T>& hs, const SurfaceLoad<T>& load, cons
 
 /// Settlement [m] at (x, y) by superposition over a set of surface loads (not empty).
 template <class T>
-T HalfSpaceSettlement(const HalfSpace<T>& hs, const std::vector<SurfaceLoad<T>>& loads,
-                      const T& x, const T& y) {
+T HalfSpaceSettlement(const HalfSpace<T>& hs, const std::vector<SurfaceLoad<T>>& loads, const T& x,
+                      const T& y) {
   T w = SurfaceLoadSettlement(hs, loads.front(), x, y);
   for (std::size_t i = 1; i < loads.size(); ++i) w = w + SurfaceLoadSettlement(hs, loads[i], x, y);
   return w;
@@ -100,7 +100,7 @@ struct SleeperSettlement {
 };
 
 /// Seed 002 eqs. 55-57: the sleeper reactions of a Winkler solution, R_s = p(x_s) * spacing
-/// with p = k w the foundation pressure of `rail(x)` (any callable returning BeamResponse<T>,
+/// with p = k w the foundation pressure of `rail(x)` (any callable returning RailResponse<T>,
 /// e.g. a lambda over InfiniteBeamResponse or JoinedRailsResponse), placed on the half-space
 /// as uniform loads over sleeper footprints of length `footprint_a` (along the rail) and width
 /// `footprint_b` centred under the rail (y = 0), and the half-space settlement at each sleeper
@@ -109,13 +109,12 @@ template <class T, class Rail>
 std::vector<SleeperSettlement<T>> CompareWithHalfSpace(const Rail& rail,
                                                        const std::vector<T>& sleepers,
                                                        const T& spacing, const HalfSpace<T>& hs,
-                                                       const T& footprint_a,
-                                                       const T& footprint_b) {
+                                                       const T& footprint_a, const T& footprint_b) {
   std::vector<SleeperSettlement<T>> out;
   std::vector<SurfaceLoad<T>> loads;
-  const T y0 = ZeroLike(spacing);
+  const T y0 = detail::FoundationZero(spacing);
   for (const T& xs : sleepers) {
-    const BeamResponse<T> r = rail(xs);
+    const RailResponse<T> r = rail(xs);
     out.push_back({xs, T(r.pressure * spacing), r.w, y0});
     loads.push_back({xs, y0, out.back().reaction, footprint_a, footprint_b});
   }

@@ -55,8 +55,8 @@ struct JoinedRails {
 template <class T>
 struct JoinedRailsSolution {
   JoinedRails<T> rails;
-  std::vector<PointLoad<T>> loads;
-  BeamResponse<T> joint;  ///< w, slope, M, V, p at x = 0 (p: k2 w). With a load at x = 0 the
+  std::vector<WheelLoad<T>> loads;
+  RailResponse<T> joint;  ///< w, slope, M, V, p at x = 0 (p: k2 w). With a load at x = 0 the
                           ///< shear is that of the section just left of it (rail 1's limit)
   T u1, t1;               ///< homogeneous joint deflection and slope, side 1
   T u2, t2;               ///< the same, side 2
@@ -67,11 +67,11 @@ namespace detail {
 /// Sum over the loads on one side of that side's infinite-beam response at x (`side`: the
 /// one-sided limit for x at a load). Returns zeros shaped like `zero` when there are none.
 template <class T>
-BeamResponse<T> ParticularResponse(const WinklerBeam<T>& beam,
-                                   const std::vector<PointLoad<T>>& loads, bool right_side,
+RailResponse<T> ParticularResponse(const WinklerBeam<T>& beam,
+                                   const std::vector<WheelLoad<T>>& loads, bool right_side,
                                    const T& x, LimitSide side, const T& zero) {
-  BeamResponse<T> r{zero, zero, zero, zero, zero};
-  for (const PointLoad<T>& l : loads) {
+  RailResponse<T> r{zero, zero, zero, zero, zero};
+  for (const WheelLoad<T>& l : loads) {
     const bool on_right = Value(l.x) >= 0.0;
     if (on_right != right_side) continue;
     r += InfiniteBeamPointLoad(beam, l.P, T(x - l.x), side);
@@ -81,15 +81,15 @@ BeamResponse<T> ParticularResponse(const WinklerBeam<T>& beam,
 
 /// Decaying homogeneous response of one side at x with joint data (u, t) (derivation (2)).
 template <class T>
-BeamResponse<T> HomogeneousResponse(const WinklerBeam<T>& beam, const T& u, const T& t,
+RailResponse<T> HomogeneousResponse(const WinklerBeam<T>& beam, const T& u, const T& t,
                                     bool right_side, const T& x) {
-  const T beta = Beta(beam);
+  const T beta = WinklerBeta(beam);
   const double s = right_side ? 1.0 : -1.0;  // d/dx = s d/d|x|
   const Hetenyi<T> h = HetenyiFunctions(T(s * beta * x));
   const T c1 = u;
   const T c2 = u + s * t / beta;
   const T EIb2 = beam.EI * beta * beta;
-  BeamResponse<T> r;
+  RailResponse<T> r;
   r.w = c1 * h.D + c2 * h.B;
   r.slope = s * beta * (c2 * h.C - c1 * h.A);
   r.moment = 2.0 * EIb2 * (c2 * h.D - c1 * h.B);
@@ -105,17 +105,17 @@ BeamResponse<T> HomogeneousResponse(const WinklerBeam<T>& beam, const T& u, cons
 /// continuous in its position, so the assignment does not matter).
 template <class T>
 JoinedRailsSolution<T> SolveJoinedRails(const JoinedRails<T>& rails,
-                                        const std::vector<PointLoad<T>>& loads) {
-  const T zero = ZeroLike(loads.front().P);
+                                        const std::vector<WheelLoad<T>>& loads) {
+  const T zero = detail::FoundationZero(loads.front().P);
   const WinklerBeam<T>& r1 = rails.rail1;
   const WinklerBeam<T>& r2 = rails.rail2;
   // A load at x = 0 sits inside side 2: side 2's particular solution is taken at the joint
   // as the limit from the left of that load (its shear jump belongs to side 2).
-  const BeamResponse<T> p1 =
+  const RailResponse<T> p1 =
       detail::ParticularResponse(r1, loads, false, zero, LimitSide::kRight, zero);
-  const BeamResponse<T> p2 =
+  const RailResponse<T> p2 =
       detail::ParticularResponse(r2, loads, true, zero, LimitSide::kLeft, zero);
-  const T b1 = Beta(r1), b2 = Beta(r2);
+  const T b1 = WinklerBeta(r1), b2 = WinklerBeta(r2);
   const T e1 = r1.EI * b1, e2 = r2.EI * b2;  // EI beta
   const T a11 = 2.0 * (e1 * b1 - e2 * b2);
   const T a12 = -2.0 * (e1 + e2);
@@ -128,7 +128,7 @@ JoinedRailsSolution<T> SolveJoinedRails(const JoinedRails<T>& rails,
   const T det = a11 * a22 - a12 * a21;
   const T W = (f1 * a22 - a12 * f2) / det;
   const T Theta = (a11 * f2 - a21 * f1) / det;
-  JoinedRailsSolution<T> s{rails, loads, BeamResponse<T>{}, W - p1.w, Theta - p1.slope,
+  JoinedRailsSolution<T> s{rails,    loads,           RailResponse<T>{}, W - p1.w, Theta - p1.slope,
                            W - p2.w, Theta - p2.slope};
   s.joint = p2;
   s.joint += detail::HomogeneousResponse(r2, s.u2, s.t2, true, zero);
@@ -139,12 +139,11 @@ JoinedRailsSolution<T> SolveJoinedRails(const JoinedRails<T>& rails,
 /// V and the slope are right-hand limits; the joint itself is side 2's limit (equal to side 1's
 /// by construction).
 template <class T>
-BeamResponse<T> JoinedRailsResponse(const JoinedRailsSolution<T>& s, const T& x) {
-  const T zero = ZeroLike(s.loads.front().P);
+RailResponse<T> JoinedRailsResponse(const JoinedRailsSolution<T>& s, const T& x) {
+  const T zero = detail::FoundationZero(s.loads.front().P);
   const bool right = Value(x) >= 0.0;
   const WinklerBeam<T>& beam = right ? s.rails.rail2 : s.rails.rail1;
-  BeamResponse<T> r =
-      detail::ParticularResponse(beam, s.loads, right, x, LimitSide::kRight, zero);
+  RailResponse<T> r = detail::ParticularResponse(beam, s.loads, right, x, LimitSide::kRight, zero);
   r += detail::HomogeneousResponse(beam, right ? s.u2 : s.u1, right ? s.t2 : s.t1, right, x);
   return r;
 }
@@ -152,9 +151,9 @@ BeamResponse<T> JoinedRailsResponse(const JoinedRailsSolution<T>& s, const T& x)
 /// The joint values from side 1 (x -> 0-): equal to JoinedRailsSolution::joint up to rounding
 /// for w, slope, M, V (continuity); the pressure is k1 w.
 template <class T>
-BeamResponse<T> JointFromRail1(const JoinedRailsSolution<T>& s) {
-  const T zero = ZeroLike(s.loads.front().P);
-  BeamResponse<T> r =
+RailResponse<T> JointFromRail1(const JoinedRailsSolution<T>& s) {
+  const T zero = detail::FoundationZero(s.loads.front().P);
+  RailResponse<T> r =
       detail::ParticularResponse(s.rails.rail1, s.loads, false, zero, LimitSide::kRight, zero);
   r += detail::HomogeneousResponse(s.rails.rail1, s.u1, s.t1, false, zero);
   return r;

@@ -12,9 +12,9 @@
 //     Order eps^n (n >= 1):  EI wn'''' + k wn = (H m_{n-1})'',   m_j = -EI wj''
 //     (the uniform rail under the load of the stiffness perturbation: a distributed couple
 //     density -H m_{n-1}). Integrating G against it by parts twice (no boundary terms):
-//       wn(x)     = int_0^inf G''(x - xi) m_{n-1}(xi) dxi = -(1/EI) int_0^inf g.moment(x-xi) m_{n-1}
-//       wn'(x)    = -(1/EI) int_0^inf g.shear(x - xi) m_{n-1}(xi) dxi
-//       m_n(x)    = k int_0^inf G(x - xi) m_{n-1}(xi) dxi - H(x) m_{n-1}(x)   (G'''' = (delta - kG)/EI)
+//       wn(x)     = int_0^inf G''(x - xi) m_{n-1}(xi) dxi = -(1/EI) int_0^inf g.moment(x-xi)
+//       m_{n-1} wn'(x)    = -(1/EI) int_0^inf g.shear(x - xi) m_{n-1}(xi) dxi m_n(x)    = k
+//       int_0^inf G(x - xi) m_{n-1}(xi) dxi - H(x) m_{n-1}(x)   (G'''' = (delta - kG)/EI)
 //     The true bending moment is -EI (1 + eps H) w'', so its order-n coefficient is
 //       Mn = m_n + H m_{n-1} = k int_0^inf G(x - xi) m_{n-1}(xi) dxi,  Vn = Mn' (kernel G').
 // (b) Foundation step k(x) = k (1 + eps H(x)) (the seed's eq. 49, eps = (c21 - c22)/c22):
@@ -58,15 +58,15 @@ inline constexpr double kSmallParameterReach = 36.0;
 /// eps^2 order[2] (w, slope, M, V, p; seed eq. 50).
 template <class T>
 struct SmallParameterExpansion {
-  std::array<BeamResponse<T>, 3> order;
+  std::array<RailResponse<T>, 3> order;
 
   /// The approximation of the given order (0, 1 or 2) at step size eps.
-  BeamResponse<T> Approximation(const T& eps, int up_to) const {
-    BeamResponse<T> r = order[0];
+  RailResponse<T> Approximation(const T& eps, int up_to) const {
+    RailResponse<T> r = order[0];
     T f = eps;
     for (int n = 1; n <= up_to; ++n) {
-      const BeamResponse<T>& c = order[n];
-      r += BeamResponse<T>{T(f * c.w), T(f * c.slope), T(f * c.moment), T(f * c.shear),
+      const RailResponse<T>& c = order[n];
+      r += RailResponse<T>{T(f * c.w), T(f * c.slope), T(f * c.moment), T(f * c.shear),
                            T(f * c.pressure)};
       f = f * eps;
     }
@@ -109,14 +109,14 @@ std::array<T, N> IntegrateHalfLine(F&& f, std::vector<T> cuts, const T& end, dou
 /// eqs. 49-53). Compare with SolveJoinedRails for rails {beam, stepped beam}.
 template <class T>
 SmallParameterExpansion<T> SmallParameterResponse(const WinklerBeam<T>& beam,
-                                                  const std::vector<PointLoad<T>>& loads,
+                                                  const std::vector<WheelLoad<T>>& loads,
                                                   StepKind kind, const T& x) {
-  const T zero = ZeroLike(loads.front().P);
-  const T beta = Beta(beam);
+  const T zero = detail::FoundationZero(loads.front().P);
+  const T beta = WinklerBeta(beam);
   const double panel = kSmallParameterPanel / Value(beta);
   std::vector<T> load_cuts;
   T last = zero;
-  for (const PointLoad<T>& l : loads) {
+  for (const WheelLoad<T>& l : loads) {
     load_cuts.push_back(l.x);
     if (Value(l.x) > Value(last)) last = l.x;
   }
@@ -124,7 +124,7 @@ SmallParameterExpansion<T> SmallParameterResponse(const WinklerBeam<T>& beam,
   auto unit = [&](const T& u) { return InfiniteBeamPointLoad(beam, T(1.0 + zero), u); };
   // Order-0 source on xi > 0: m_0 (EI step) or w_0 (k step).
   auto source0 = [&](const T& xi) {
-    const BeamResponse<T> r = InfiniteBeamResponse(beam, loads, xi);
+    const RailResponse<T> r = InfiniteBeamResponse(beam, loads, xi);
     return ei_step ? r.moment : r.w;
   };
   // Order-1 source at xi > 0 from one inner integral of G against the order-0 source.
@@ -133,8 +133,8 @@ SmallParameterExpansion<T> SmallParameterResponse(const WinklerBeam<T>& beam,
     cuts.push_back(xi);
     const T end = (Value(xi) > Value(last) ? xi : last) + kSmallParameterReach / beta;
     const std::array<T, 1> I = detail::IntegrateHalfLine<1>(
-        [&](const T& eta) { return std::array<T, 1>{T(unit(T(xi - eta)).w * source0(eta))}; },
-        cuts, end, panel, zero);
+        [&](const T& eta) { return std::array<T, 1>{T(unit(T(xi - eta)).w * source0(eta))}; }, cuts,
+        end, panel, zero);
     return ei_step ? T(beam.k * I[0] - source0(xi)) : T(-beam.k * I[0]);
   };
   // Order-n coefficients at x from the order-(n-1) source.
@@ -144,12 +144,12 @@ SmallParameterExpansion<T> SmallParameterResponse(const WinklerBeam<T>& beam,
     const T end = (Value(x) > Value(last) ? x : last) + kSmallParameterReach / beta;
     const std::array<T, 4> I = detail::IntegrateHalfLine<4>(
         [&](const T& xi) {
-          const BeamResponse<T> g = unit(T(x - xi));
+          const RailResponse<T> g = unit(T(x - xi));
           const T s = source(xi);
           return std::array<T, 4>{T(g.w * s), T(g.slope * s), T(g.moment * s), T(g.shear * s)};
         },
         cuts, end, panel, zero);
-    BeamResponse<T> r;
+    RailResponse<T> r;
     if (ei_step) {
       r.w = -I[2] / beam.EI;
       r.slope = -I[3] / beam.EI;
@@ -194,15 +194,15 @@ inline JoinedRails<double> SteppedRails(const WinklerBeam<double>& beam, StepKin
 
 /// Errors of the expansions `at` (evaluated at xs) against the exact joined solution.
 inline SmallParameterErrors CompareSmallParameter(
-    const WinklerBeam<double>& beam, const std::vector<PointLoad<double>>& loads, StepKind kind,
+    const WinklerBeam<double>& beam, const std::vector<WheelLoad<double>>& loads, StepKind kind,
     double eps, const std::vector<double>& xs,
     const std::vector<SmallParameterExpansion<double>>& at) {
   const JoinedRailsSolution<double> exact = SolveJoinedRails(SteppedRails(beam, kind, eps), loads);
   SmallParameterErrors e{};
   for (std::size_t i = 0; i < xs.size(); ++i) {
-    const BeamResponse<double> r = JoinedRailsResponse(exact, xs[i]);
+    const RailResponse<double> r = JoinedRailsResponse(exact, xs[i]);
     for (int n = 0; n < 3; ++n) {
-      const BeamResponse<double> a = at[i].Approximation(eps, n);
+      const RailResponse<double> a = at[i].Approximation(eps, n);
       e.w[n] = std::max(e.w[n], std::abs(a.w - r.w));
       e.moment[n] = std::max(e.moment[n], std::abs(a.moment - r.moment));
     }

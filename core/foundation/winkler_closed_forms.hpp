@@ -46,21 +46,21 @@ struct WinklerBeam {
 
 /// beta = (k / (4 EI))^(1/4) [1/m] (seed 002 eqs. 3-4, their alpha).
 template <class T>
-T Beta(const WinklerBeam<T>& beam) {
+T WinklerBeta(const WinklerBeam<T>& beam) {
   using std::sqrt;
   return sqrt(sqrt(beam.k / (4.0 * beam.EI)));
 }
 
 /// The static response at one point: w [m], slope [-], M [N m], V [N], p = k w [N/m].
 template <class T>
-struct BeamResponse {
+struct RailResponse {
   T w;
   T slope;
   T moment;
   T shear;
   T pressure;
 
-  BeamResponse& operator+=(const BeamResponse& o) {
+  RailResponse& operator+=(const RailResponse& o) {
     w = w + o.w;
     slope = slope + o.slope;
     moment = moment + o.moment;
@@ -72,7 +72,7 @@ struct BeamResponse {
 
 /// A point force P [N] at x [m] (a wheel load).
 template <class T>
-struct PointLoad {
+struct WheelLoad {
   T x;
   T P;
 };
@@ -80,11 +80,13 @@ struct PointLoad {
 /// Which one-sided limit is returned for V (and slope) exactly at a load: x -> x_P+ or x_P-.
 enum class LimitSide { kRight, kLeft };
 
+namespace detail {
 /// Zero with the derivative layout of `like` (no empty-derivative Duals in sums).
 template <class T>
-T ZeroLike(const T& like) {
+T FoundationZero(const T& like) {
   return like * 0.0;
 }
+}  // namespace detail
 
 /// Hetenyi's functions A, B, C, D of xi >= 0 (file comment).
 template <class T>
@@ -109,15 +111,15 @@ Hetenyi<T> HetenyiFunctions(const T& xi) {
 ///   V = -(P / 2) sgn(x) D,  p = k w,   with A..D at beta |x|.
 /// At x = 0, sgn is +1 for `side` kRight (the limit x -> 0+) and -1 for kLeft.
 template <class T>
-BeamResponse<T> InfiniteBeamPointLoad(const WinklerBeam<T>& beam, const T& P, const T& x,
+RailResponse<T> InfiniteBeamPointLoad(const WinklerBeam<T>& beam, const T& P, const T& x,
                                       LimitSide side = LimitSide::kRight) {
-  const T beta = Beta(beam);
+  const T beta = WinklerBeta(beam);
   const double xv = Value(x);
   const bool right = xv > 0.0 || (xv == 0.0 && side == LimitSide::kRight);
   const double s = right ? 1.0 : -1.0;
   const T xi = beta * x * s;
   const Hetenyi<T> h = HetenyiFunctions(xi);
-  BeamResponse<T> r;
+  RailResponse<T> r;
   r.w = P * beta / (2.0 * beam.k) * h.A;
   r.slope = -s * P * beta * beta / beam.k * h.B;
   r.moment = P / (4.0 * beta) * h.C;
@@ -132,16 +134,16 @@ BeamResponse<T> InfiniteBeamPointLoad(const WinklerBeam<T>& beam, const T& P, co
 ///   w = (C beta^2 / k) sgn(x) B,  slope = (C beta^3 / k) C_h,  M = (C / 2) sgn(x) D,
 ///   V = -(C beta / 2) A,  p = k w.
 template <class T>
-BeamResponse<T> InfiniteBeamPointMoment(const WinklerBeam<T>& beam, const T& C, const T& x,
+RailResponse<T> InfiniteBeamPointMoment(const WinklerBeam<T>& beam, const T& C, const T& x,
                                         LimitSide side = LimitSide::kRight) {
-  const T beta = Beta(beam);
+  const T beta = WinklerBeta(beam);
   const double xv = Value(x);
   const bool right = xv > 0.0 || (xv == 0.0 && side == LimitSide::kRight);
   const double s = right ? 1.0 : -1.0;
   const T xi = beta * x * s;
   const Hetenyi<T> h = HetenyiFunctions(xi);
   const T b2k = beta * beta / beam.k;
-  BeamResponse<T> r;
+  RailResponse<T> r;
   r.w = s * C * b2k * h.B;
   r.slope = C * b2k * beta * h.C;
   r.moment = 0.5 * s * C * h.D;
@@ -154,9 +156,9 @@ BeamResponse<T> InfiniteBeamPointMoment(const WinklerBeam<T>& beam, const T& C, 
 /// by superposition of InfiniteBeamPointLoad. `loads` must not be empty. At a load position
 /// V and the slope are the right-hand limits.
 template <class T>
-BeamResponse<T> InfiniteBeamResponse(const WinklerBeam<T>& beam,
-                                     const std::vector<PointLoad<T>>& loads, const T& x) {
-  BeamResponse<T> r = InfiniteBeamPointLoad(beam, loads.front().P, T(x - loads.front().x));
+RailResponse<T> InfiniteBeamResponse(const WinklerBeam<T>& beam,
+                                     const std::vector<WheelLoad<T>>& loads, const T& x) {
+  RailResponse<T> r = InfiniteBeamPointLoad(beam, loads.front().P, T(x - loads.front().x));
   for (std::size_t i = 1; i < loads.size(); ++i) {
     r += InfiniteBeamPointLoad(beam, loads[i].P, T(x - loads[i].x));
   }
@@ -172,12 +174,12 @@ BeamResponse<T> InfiniteBeamResponse(const WinklerBeam<T>& beam,
 ///   M = C0 A - (F0 / beta) B,  V = -F0 C_h - 2 beta C0 B.
 /// Hence w(0) = 2 beta F0 / k - 2 beta^2 C0 / k and slope(0) = -2 beta^2 F0 / k + 4 beta^3 C0 / k.
 template <class T>
-BeamResponse<T> SemiInfiniteBeamEndLoads(const WinklerBeam<T>& beam, const T& F0, const T& C0,
+RailResponse<T> SemiInfiniteBeamEndLoads(const WinklerBeam<T>& beam, const T& F0, const T& C0,
                                          const T& x) {
-  const T beta = Beta(beam);
+  const T beta = WinklerBeta(beam);
   const Hetenyi<T> h = HetenyiFunctions(T(beta * x));
   const T f = 2.0 * beta / beam.k;
-  BeamResponse<T> r;
+  RailResponse<T> r;
   r.w = f * (F0 * h.D - beta * C0 * h.C);
   r.slope = f * beta * (2.0 * beta * C0 * h.D - F0 * h.A);
   r.moment = C0 * h.A - F0 / beta * h.B;
@@ -193,10 +195,10 @@ BeamResponse<T> SemiInfiniteBeamEndLoads(const WinklerBeam<T>& beam, const T& F0
 /// SemiInfiniteBeamEndLoads cancel them, so the sum has M(0) = V(0) = 0. At a = 0 this is the
 /// end-loaded beam with w(0) = 2 P beta / k.
 template <class T>
-BeamResponse<T> SemiInfiniteBeamPointLoad(const WinklerBeam<T>& beam, const T& P, const T& a,
+RailResponse<T> SemiInfiniteBeamPointLoad(const WinklerBeam<T>& beam, const T& P, const T& a,
                                           const T& x) {
-  const BeamResponse<T> at_end = InfiniteBeamPointLoad(beam, P, T(-a), LimitSide::kLeft);
-  BeamResponse<T> r = InfiniteBeamPointLoad(beam, P, T(x - a));
+  const RailResponse<T> at_end = InfiniteBeamPointLoad(beam, P, T(-a), LimitSide::kLeft);
+  RailResponse<T> r = InfiniteBeamPointLoad(beam, P, T(x - a));
   r += SemiInfiniteBeamEndLoads(beam, at_end.shear, T(-at_end.moment), x);
   return r;
 }
@@ -219,13 +221,13 @@ T CriticalSpeed(const WinklerBeam<T>& beam, const T& m) {
 /// w(0) = P beta / (2 k sqrt(1 - alpha^2)): the dynamic amplification is 1 / sqrt(1 - alpha^2).
 /// Requires v < v_cr. At zeta = 0 slope and V are the limits zeta -> 0+.
 template <class T>
-BeamResponse<T> MovingLoadSteadyState(const WinklerBeam<T>& beam, const T& m, const T& P,
+RailResponse<T> MovingLoadSteadyState(const WinklerBeam<T>& beam, const T& m, const T& P,
                                       const T& v, const T& zeta) {
   using std::cos;
   using std::exp;
   using std::sin;
   using std::sqrt;
-  const T beta = Beta(beam);
+  const T beta = WinklerBeta(beam);
   const T alpha = v / CriticalSpeed(beam, m);
   const T alpha2 = alpha * alpha;
   const T a = sqrt(1.0 - alpha2);
@@ -241,7 +243,7 @@ BeamResponse<T> MovingLoadSteadyState(const WinklerBeam<T>& beam, const T& m, co
   const T p1 = -a * c1 + b * c2, q1 = -b * c1 - a * c2;  // first u-derivative (p1 = 0)
   const T p2 = -a * p1 + b * q1, q2 = -b * p1 - a * q1;  // second
   const T p3 = -a * p2 + b * q2, q3 = -b * p2 - a * q2;  // third
-  BeamResponse<T> r;
+  RailResponse<T> r;
   r.w = e * (c1 * cs + c2 * sn);
   r.slope = s * beta * e * (p1 * cs + q1 * sn);
   r.moment = -beam.EI * beta * beta * e * (p2 * cs + q2 * sn);

@@ -13,9 +13,9 @@
 namespace holzer {
 namespace {
 
-constexpr double kClosedForm = 1e-13;   // relative
-constexpr double kFarField = 1e-3;      // rectangle vs point load at r = 20 a (error ~ (a/r)^2)
-constexpr double kQuadrature = 1e-9;    // rectangle formula vs Gauss quadrature, relative
+constexpr double kClosedForm = 1e-13;  // relative
+constexpr double kFarField = 1e-3;     // rectangle vs point load at r = 20 a (error ~ (a/r)^2)
+constexpr double kQuadrature = 1e-9;   // rectangle formula vs Gauss quadrature, relative
 constexpr double kDualVsDouble = 1e-14;
 
 constexpr double kE = 1.2e8, kNu = 0.3, kF = 5e4;  // ballast / subgrade [Pa], [-], [N]
@@ -41,11 +41,12 @@ TYPED_TEST(HalfSpaceTyped, BoussinesqPointLoad) {
     EXPECT_NEAR(wt.derivatives()(2), w / kF, kClosedForm * w / kF);
   }
   // A rectangle through the same scalar path.
-  const SurfaceLoad<T> sq{test::Constant<T>(0.0), test::Constant<T>(0.0), P,
-                          test::Constant<T>(0.3), test::Constant<T>(0.3)};
+  const SurfaceLoad<T> sq{test::Constant<T>(0.0), test::Constant<T>(0.0), P, test::Constant<T>(0.3),
+                          test::Constant<T>(0.3)};
   const T c = SurfaceLoadSettlement(hs, sq, test::Constant<T>(0.1), test::Constant<T>(0.05));
   const HalfSpace<double> hd{kE, kNu};
-  EXPECT_NEAR(Value(c), SurfaceLoadSettlement(hd, SurfaceLoad<double>{0, 0, kF, 0.3, 0.3}, 0.1, 0.05),
+  EXPECT_NEAR(Value(c),
+              SurfaceLoadSettlement(hd, SurfaceLoad<double>{0, 0, kF, 0.3, 0.3}, 0.1, 0.05),
               kDualVsDouble * Value(c));
 }
 
@@ -57,7 +58,8 @@ TEST(HalfSpace, DecayAndSuperposition) {
     EXPECT_NEAR(SurfaceLoadSettlement(hs, p, 2 * r, 0.0), w1 / 2, kClosedForm * w1);
     EXPECT_NEAR(SurfaceLoadSettlement(hs, p, 0.6 * r, 0.8 * r), w1, kClosedForm * w1);  // |r|
   }
-  const std::vector<SurfaceLoad<double>> two{{-0.6, 0.0, kF, 0.0, 0.0}, {0.6, 0.0, 2 * kF, 0.0, 0.0}};
+  const std::vector<SurfaceLoad<double>> two{{-0.6, 0.0, kF, 0.0, 0.0},
+                                             {0.6, 0.0, 2 * kF, 0.0, 0.0}};
   const double w = HalfSpaceSettlement(hs, two, 0.1, 0.2);
   const double expected = BoussinesqSettlement(hs, kF, std::hypot(0.7, 0.2)) +
                           BoussinesqSettlement(hs, 2 * kF, std::hypot(0.5, 0.2));
@@ -127,7 +129,7 @@ TEST(HalfSpace, SleeperReactionsOfTheWinklerRail) {
   // The sleeper sum is a midpoint rule of int k w = P (spacing 0.6 m ~ 0.67 / beta).
   EXPECT_NEAR(sum, P, 1e-2 * P);
   const SleeperSettlement<double>& mid = s[15];
-  EXPECT_NEAR(mid.winkler_w, P * Beta(beam) / (2 * beam.k), kClosedForm * mid.winkler_w);
+  EXPECT_NEAR(mid.winkler_w, P * WinklerBeta(beam) / (2 * beam.k), kClosedForm * mid.winkler_w);
   EXPECT_NEAR(mid.reaction, beam.k * mid.winkler_w * spacing, kClosedForm * mid.reaction);
   std::vector<SurfaceLoad<double>> loads;
   for (const SleeperSettlement<double>& e : s) loads.push_back({e.x, 0.0, e.reaction, 0.3, 0.9});

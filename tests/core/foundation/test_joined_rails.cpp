@@ -48,12 +48,12 @@ double IntegrateSplit(const std::function<double(double)>& f, double reach,
 
 TEST(JoinedRails, EqualRailsAreTheInfiniteBeam) {
   const WinklerBeam<double> beam{kEI1, kK};
-  const double beta = Beta(beam), w0 = kP * beta / (2 * kK), M0 = kP / (4 * beta);
+  const double beta = WinklerBeta(beam), w0 = kP * beta / (2 * kK), M0 = kP / (4 * beta);
   for (double xp : {-2.0, -0.5, 0.0, 0.3, 1.7}) {
     const JoinedRailsSolution<double> s = SolveJoinedRails(Rails(kEI1, kEI1), {{xp, kP}});
     for (double x : {-3.0, -1.0, -0.2, 0.0, 0.25, 0.9, 2.5}) {
-      const BeamResponse<double> r = JoinedRailsResponse(s, x);
-      const BeamResponse<double> h = InfiniteBeamPointLoad(beam, kP, x - xp);
+      const RailResponse<double> r = JoinedRailsResponse(s, x);
+      const RailResponse<double> h = InfiniteBeamPointLoad(beam, kP, x - xp);
       EXPECT_NEAR(r.w, h.w, kUniformLimit * w0) << xp << ' ' << x;
       EXPECT_NEAR(r.slope, h.slope, kUniformLimit * w0 * beta) << xp << ' ' << x;
       EXPECT_NEAR(r.moment, h.moment, kUniformLimit * M0) << xp << ' ' << x;
@@ -67,15 +67,15 @@ TEST(JoinedRails, ContinuityAtTheJoint) {
        {Rails(kEI1, kEI2), Rails(kEI2, kEI1), Rails(kEI1, 0.1 * kEI1, 2e7, 9e7)}) {
     for (double xp : {-1.0, -0.1, 0.0, 0.4, 2.0}) {
       const JoinedRailsSolution<double> s = SolveJoinedRails(rails, {{xp, kP}});
-      const BeamResponse<double> a = s.joint, b = JointFromRail1(s);
-      const double beta = Beta(rails.rail1);
+      const RailResponse<double> a = s.joint, b = JointFromRail1(s);
+      const double beta = WinklerBeta(rails.rail1);
       const double w_scale = kP * beta / kK, m_scale = kP / beta;
       EXPECT_NEAR(a.w, b.w, kContinuity * w_scale) << xp;
       EXPECT_NEAR(a.slope, b.slope, kContinuity * w_scale * beta) << xp;
       EXPECT_NEAR(a.moment, b.moment, kContinuity * m_scale) << xp;
       EXPECT_NEAR(a.shear, b.shear, kContinuity * kP) << xp;
       // Evaluating just left of the joint approaches the same values.
-      const BeamResponse<double> l = JoinedRailsResponse(s, -1e-13);
+      const RailResponse<double> l = JoinedRailsResponse(s, -1e-13);
       EXPECT_NEAR(l.w, a.w, 1e-10 * w_scale) << xp;
       EXPECT_NEAR(l.moment, a.moment, 1e-10 * m_scale) << xp;
     }
@@ -89,7 +89,7 @@ TEST(JoinedRails, ContinuityAtTheJoint) {
 
 TEST(JoinedRails, EquilibriumOfTheFoundationReaction) {
   for (const JoinedRails<double>& rails : {Rails(kEI1, kEI2), Rails(kEI1, 0.2 * kEI1, 1e7, 8e7)}) {
-    const double reach = kReach / std::min(Beta(rails.rail1), Beta(rails.rail2));
+    const double reach = kReach / std::min(WinklerBeta(rails.rail1), WinklerBeta(rails.rail2));
     for (double xp : {-1.0, 0.0, 0.6}) {
       const JoinedRailsSolution<double> s = SolveJoinedRails(rails, {{xp, kP}});
       auto p = [&](double x) { return JoinedRailsResponse(s, x).pressure; };
@@ -100,9 +100,9 @@ TEST(JoinedRails, EquilibriumOfTheFoundationReaction) {
     }
   }
   // A wheel set across the joint.
-  const std::vector<PointLoad<double>> bogie{{-1.0, 9e4}, {0.8, 1.2e5}};
+  const std::vector<WheelLoad<double>> bogie{{-1.0, 9e4}, {0.8, 1.2e5}};
   const JoinedRailsSolution<double> s = SolveJoinedRails(Rails(kEI1, kEI2), bogie);
-  const double reach = kReach / Beta(WinklerBeam<double>{kEI1, kK});
+  const double reach = kReach / WinklerBeta(WinklerBeam<double>{kEI1, kK});
   auto p = [&](double x) { return JoinedRailsResponse(s, x).pressure; };
   EXPECT_NEAR(IntegrateSplit(p, reach, {-1.0, 0.8}), 2.1e5, kEquilibrium * 2.1e5);
 }
@@ -124,8 +124,8 @@ TEST(JoinedRails, SolvesTheOdeOnEachSide) {
   const JoinedRailsSolution<double> s = SolveJoinedRails(rails, {{0.5, kP}});
   for (double x : {-2.0, -0.4, 0.2, 1.1, 2.6}) {
     const WinklerBeam<double>& beam = x < 0 ? rails.rail1 : rails.rail2;
-    const double beta = Beta(beam), h = 1e-4 / beta, w_scale = kP * beta / beam.k;
-    const BeamResponse<double> c = JoinedRailsResponse(s, x), a = JoinedRailsResponse(s, x + h),
+    const double beta = WinklerBeta(beam), h = 1e-4 / beta, w_scale = kP * beta / beam.k;
+    const RailResponse<double> c = JoinedRailsResponse(s, x), a = JoinedRailsResponse(s, x + h),
                                b = JoinedRailsResponse(s, x - h);
     EXPECT_NEAR((a.w - b.w) / (2 * h), c.slope, kFiniteDifferenceOde * w_scale * beta) << x;
     EXPECT_NEAR(-beam.EI * (a.slope - b.slope) / (2 * h), c.moment,
@@ -149,8 +149,8 @@ TYPED_TEST(JoinedRailsTyped, DualValuesEqualDoubles) {
   const JoinedRailsSolution<double> d = SolveJoinedRails(Rails(kEI1, kEI2), {{0.7, kP}});
   EXPECT_NEAR(Value(s.joint.w), d.joint.w, kDualVsDouble * d.joint.w);
   EXPECT_NEAR(Value(s.joint.moment), d.joint.moment, kDualVsDouble * std::abs(d.joint.moment));
-  const BeamResponse<T> r = JoinedRailsResponse(s, test::Constant<T>(-0.9));
-  const BeamResponse<double> rd = JoinedRailsResponse(d, -0.9);
+  const RailResponse<T> r = JoinedRailsResponse(s, test::Constant<T>(-0.9));
+  const RailResponse<double> rd = JoinedRailsResponse(d, -0.9);
   EXPECT_NEAR(Value(r.w), rd.w, kDualVsDouble * std::abs(rd.w));
 }
 
@@ -186,16 +186,17 @@ TEST(JoinedRails, RailJointCaseNumbers) {
   // stiffer side carries the larger moment share when loaded at the joint.
   for (double xp : {0.0, 1.0, -1.0}) {
     const JoinedRailsSolution<double> s = SolveJoinedRails(Rails(kEI1, kEI2), {{xp, kP}});
-    const BeamResponse<double> u = JoinedRailsResponse(s, xp);
-    std::printf("rail_joint load_x %+.1f: joint w %.6e m M %.6e N m; under load w %.6e m M %.6e N m\n",
-                xp, s.joint.w, s.joint.moment, u.w, u.moment);
+    const RailResponse<double> u = JoinedRailsResponse(s, xp);
+    std::printf(
+        "rail_joint load_x %+.1f: joint w %.6e m M %.6e N m; under load w %.6e m M %.6e N m\n", xp,
+        s.joint.w, s.joint.moment, u.w, u.moment);
     EXPECT_GT(u.w, 0.0);
     EXPECT_GT(u.moment, 0.0);
   }
   // Loaded at the joint, w lies between the two uniform-rail values.
   const double w = SolveJoinedRails(Rails(kEI1, kEI2), {{0.0, kP}}).joint.w;
-  const double w1 = kP * Beta(WinklerBeam<double>{kEI1, kK}) / (2 * kK);
-  const double w2 = kP * Beta(WinklerBeam<double>{kEI2, kK}) / (2 * kK);
+  const double w1 = kP * WinklerBeta(WinklerBeam<double>{kEI1, kK}) / (2 * kK);
+  const double w2 = kP * WinklerBeta(WinklerBeam<double>{kEI2, kK}) / (2 * kK);
   EXPECT_GT(w, w1);
   EXPECT_LT(w, w2);
 }

@@ -13,15 +13,15 @@
 namespace holzer {
 namespace {
 
-constexpr double kFirstOrderVsAd = 1e-10;   // w1, M1 against d/d eps of the exact solution
-constexpr double kSecondOrderVsFd = 1e-6;   // w2 against a central difference of d/d eps
-constexpr double kOrderTolerance = 0.2;     // observed orders 2 and 3 within this
+constexpr double kFirstOrderVsAd = 1e-10;  // w1, M1 against d/d eps of the exact solution
+constexpr double kSecondOrderVsFd = 1e-6;  // w2 against a central difference of d/d eps
+constexpr double kOrderTolerance = 0.2;    // observed orders 2 and 3 within this
 constexpr double kEI = 6.4e6, kK = 4e7, kP = 1e5;
 
 const std::vector<double> kPoints{-2.0, -1.0, -0.3, 0.0, 0.3, 0.8, 2.0};
 
 // d/d eps (and its value) of the exact solution at eps = e0, by a one-direction Dual.
-BeamResponse<Dual> ExactInEps(StepKind kind, double e0, double xp, double x) {
+RailResponse<Dual> ExactInEps(StepKind kind, double e0, double xp, double x) {
   const Dual eps = MakeVariable(e0, 1, 0);
   const Dual EI = MakeConstant(kEI, 1), k = MakeConstant(kK, 1);
   const WinklerBeam<Dual> base{EI, k};
@@ -40,12 +40,12 @@ class SmallParameter : public ::testing::TestWithParam<StepKind> {};
 
 TEST_P(SmallParameter, CoefficientsAreTheEpsDerivativesOfTheExactSolution) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double beta = Beta(beam), w_scale = kP * beta / (2 * kK), m_scale = kP / (4 * beta);
+  const double beta = WinklerBeta(beam), w_scale = kP * beta / (2 * kK), m_scale = kP / (4 * beta);
   for (double xp : {-0.6, 0.0, 0.35}) {
     for (double x : kPoints) {
       const SmallParameterExpansion<double> e =
           SmallParameterResponse(beam, {{xp, kP}}, GetParam(), x);
-      const BeamResponse<Dual> d = ExactInEps(GetParam(), 0.0, xp, x);
+      const RailResponse<Dual> d = ExactInEps(GetParam(), 0.0, xp, x);
       EXPECT_NEAR(e.order[0].w, d.w.value(), 1e-14 * w_scale);
       EXPECT_NEAR(e.order[1].w, d.w.derivatives()(0), kFirstOrderVsAd * w_scale) << xp << ' ' << x;
       EXPECT_NEAR(e.order[1].slope, d.slope.derivatives()(0), kFirstOrderVsAd * w_scale * beta)
@@ -77,17 +77,17 @@ TEST_P(SmallParameter, ErrorDecreasesLikeEpsSquaredAndCubed) {
   const WinklerBeam<double> beam{kEI, kK};
   const char* name = GetParam() == StepKind::kBendingStiffness ? "EI" : "k";
   for (double xp : {-0.6, 0.35}) {
-    const std::vector<PointLoad<double>> loads{{xp, kP}};
+    const std::vector<WheelLoad<double>> loads{{xp, kP}};
     std::vector<SmallParameterExpansion<double>> at;
     for (double x : kPoints) at.push_back(SmallParameterResponse(beam, loads, GetParam(), x));
     std::array<SmallParameterErrors, 3> e;
     const double eps[3] = {0.1, 0.05, 0.025};
     for (int i = 0; i < 3; ++i) {
       e[i] = CompareSmallParameter(beam, loads, GetParam(), eps[i], kPoints, at);
-      std::printf("%s step, load at %+.2f m, eps %.3f: max |w error| order 0 %.3e, 1 %.3e, 2 %.3e m;"
-                  " max |M error| order 1 %.3e, 2 %.3e N m\n",
-                  name, xp, eps[i], e[i].w[0], e[i].w[1], e[i].w[2], e[i].moment[1],
-                  e[i].moment[2]);
+      std::printf(
+          "%s step, load at %+.2f m, eps %.3f: max |w error| order 0 %.3e, 1 %.3e, 2 %.3e m;"
+          " max |M error| order 1 %.3e, 2 %.3e N m\n",
+          name, xp, eps[i], e[i].w[0], e[i].w[1], e[i].w[2], e[i].moment[1], e[i].moment[2]);
     }
     for (int i = 0; i < 2; ++i) {
       for (int n = 0; n < 3; ++n) {

@@ -34,16 +34,16 @@ TYPED_TEST(WinklerTyped, HetenyiUnderTheLoad) {
   const WinklerBeam<T> beam{test::Input<T>(kEI, 0), test::Input<T>(kK, 1)};
   const T P = test::Input<T>(kP, 2);
   const double beta = std::pow(kK / (4 * kEI), 0.25);
-  const BeamResponse<T> r = InfiniteBeamPointLoad(beam, P, test::Constant<T>(0.0));
+  const RailResponse<T> r = InfiniteBeamPointLoad(beam, P, test::Constant<T>(0.0));
   const double w0 = kP * beta / (2 * kK), M0 = kP / (4 * beta);
   EXPECT_NEAR(Value(r.w), w0, kClosedForm * w0);
   EXPECT_NEAR(Value(r.moment), M0, kClosedForm * M0);
   EXPECT_NEAR(Value(r.pressure), kK * w0, kClosedForm * kK * w0);
   EXPECT_NEAR(Value(r.slope), 0.0, kClosedForm * w0 * beta);
   EXPECT_NEAR(Value(r.shear), -kP / 2, kClosedForm * kP);  // right-hand limit
-  EXPECT_NEAR(Value(Beta(beam)), beta, kClosedForm * beta);
+  EXPECT_NEAR(Value(WinklerBeta(beam)), beta, kClosedForm * beta);
   if constexpr (std::is_same_v<T, Dual>) {
-    const BeamResponse<double> d = InfiniteBeamPointLoad(WinklerBeam<double>{kEI, kK}, kP, 0.0);
+    const RailResponse<double> d = InfiniteBeamPointLoad(WinklerBeam<double>{kEI, kK}, kP, 0.0);
     EXPECT_NEAR(r.w.value(), d.w, kDualVsDouble * d.w);
     EXPECT_NEAR(r.moment.value(), d.moment, kDualVsDouble * d.moment);
     // w0 = P beta / 2k ~ P EI^-1/4 k^-3/4: dw/dEI = -w0 / (4 EI), dw/dk = -3 w0 / (4 k).
@@ -55,7 +55,7 @@ TYPED_TEST(WinklerTyped, HetenyiUnderTheLoad) {
 
 TEST(Hetenyi, ZerosDecayAndSymmetry) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double beta = Beta(beam), w0 = kP * beta / (2 * kK), M0 = kP / (4 * beta);
+  const double beta = WinklerBeta(beam), w0 = kP * beta / (2 * kK), M0 = kP / (4 * beta);
   // First zero of w at 3 pi / (4 beta), of M at pi / (4 beta); sign changes across them.
   const double xw = 3 * kPi / (4 * beta), xm = kPi / (4 * beta), dx = 1e-3 / beta;
   EXPECT_NEAR(InfiniteBeamPointLoad(beam, kP, xw).w, 0.0, kClosedForm * w0);
@@ -65,9 +65,9 @@ TEST(Hetenyi, ZerosDecayAndSymmetry) {
   EXPECT_GT(InfiniteBeamPointLoad(beam, kP, xm - dx).moment, 0.0);
   EXPECT_LT(InfiniteBeamPointLoad(beam, kP, xm + dx).moment, 0.0);
   for (double x : {0.1, 0.7, 1.9, 4.0}) {
-    const BeamResponse<double> r = InfiniteBeamPointLoad(beam, kP, x);
-    const BeamResponse<double> l = InfiniteBeamPointLoad(beam, kP, -x);
-    const BeamResponse<double> next = InfiniteBeamPointLoad(beam, kP, x + kPi / beta);
+    const RailResponse<double> r = InfiniteBeamPointLoad(beam, kP, x);
+    const RailResponse<double> l = InfiniteBeamPointLoad(beam, kP, -x);
+    const RailResponse<double> next = InfiniteBeamPointLoad(beam, kP, x + kPi / beta);
     // Decay by e^-pi per half wave length 2 pi / beta / 2, with a change of sign.
     EXPECT_NEAR(next.w, -std::exp(-kPi) * r.w, kClosedForm * w0) << x;
     EXPECT_NEAR(next.moment, -std::exp(-kPi) * r.moment, kClosedForm * M0) << x;
@@ -85,7 +85,7 @@ TEST(Hetenyi, ZerosDecayAndSymmetry) {
 
 TEST(Hetenyi, EquilibriumOfTheFoundationReaction) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double beta = Beta(beam), reach = kQuadratureReach / beta;
+  const double beta = WinklerBeta(beam), reach = kQuadratureReach / beta;
   auto p = [&](double x) { return InfiniteBeamPointLoad(beam, kP, x).pressure; };
   // Split at the load (kink of w''') and use panels of 1/(2 beta).
   const int n = static_cast<int>(2 * kQuadratureReach);
@@ -104,11 +104,11 @@ TEST(Hetenyi, EquilibriumOfTheFoundationReaction) {
 
 TEST(Hetenyi, OutputsAreConsistentDerivativesAndSolveTheOde) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double beta = Beta(beam), h = 1e-4 / beta;
+  const double beta = WinklerBeta(beam), h = 1e-4 / beta;
   const double w0 = kP * beta / (2 * kK);
   for (double x : {-3.1, -0.8, 0.35, 1.2, 2.7}) {
     auto at = [&](double y) { return InfiniteBeamPointLoad(beam, kP, y); };
-    const BeamResponse<double> r = at(x), a = at(x + h), b = at(x - h);
+    const RailResponse<double> r = at(x), a = at(x + h), b = at(x - h);
     EXPECT_NEAR((a.w - b.w) / (2 * h), r.slope, kFiniteDifferenceOde * w0 * beta) << x;
     EXPECT_NEAR(-kEI * (a.slope - b.slope) / (2 * h), r.moment, kFiniteDifferenceOde * kP / beta)
         << x;
@@ -120,7 +120,7 @@ TEST(Hetenyi, OutputsAreConsistentDerivativesAndSolveTheOde) {
   const double C = 2e4;
   for (double x : {-2.0, -0.3, 0.6, 1.7}) {
     auto at = [&](double y) { return InfiniteBeamPointMoment(beam, C, y); };
-    const BeamResponse<double> r = at(x), a = at(x + h), b = at(x - h);
+    const RailResponse<double> r = at(x), a = at(x + h), b = at(x - h);
     const double wc = C * beta * beta / kK;
     EXPECT_NEAR((a.w - b.w) / (2 * h), r.slope, kFiniteDifferenceOde * wc * beta) << x;
     EXPECT_NEAR(-kEI * (a.slope - b.slope) / (2 * h), r.moment, kFiniteDifferenceOde * C) << x;
@@ -132,11 +132,11 @@ TEST(Hetenyi, OutputsAreConsistentDerivativesAndSolveTheOde) {
 
 TEST(Hetenyi, PointMomentIsTheLimitOfAForceCouple) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double beta = Beta(beam), C = 1e4, a = 1e-4 / beta, P = C / a;
+  const double beta = WinklerBeta(beam), C = 1e4, a = 1e-4 / beta, P = C / a;
   for (double x : {-1.3, -0.2, 0.4, 2.2}) {
-    const BeamResponse<double> m = InfiniteBeamPointMoment(beam, C, x);
-    const double w = InfiniteBeamPointLoad(beam, P, x - a / 2).w -
-                     InfiniteBeamPointLoad(beam, P, x + a / 2).w;
+    const RailResponse<double> m = InfiniteBeamPointMoment(beam, C, x);
+    const double w =
+        InfiniteBeamPointLoad(beam, P, x - a / 2).w - InfiniteBeamPointLoad(beam, P, x + a / 2).w;
     const double M = InfiniteBeamPointLoad(beam, P, x - a / 2).moment -
                      InfiniteBeamPointLoad(beam, P, x + a / 2).moment;
     EXPECT_NEAR(w, m.w, 1e-7 * C * beta * beta / kK) << x;
@@ -150,26 +150,26 @@ TEST(Hetenyi, PointMomentIsTheLimitOfAForceCouple) {
 
 TEST(Hetenyi, WheelSetSuperposition) {
   const WinklerBeam<double> beam{kEI, kK};
-  const std::vector<PointLoad<double>> bogie{{-1.25, 9e4}, {1.25, 9e4}, {8.75, 1.1e5}};
+  const std::vector<WheelLoad<double>> bogie{{-1.25, 9e4}, {1.25, 9e4}, {8.75, 1.1e5}};
   for (double x : {-3.0, -1.25, 0.0, 0.8, 5.0, 8.75}) {
-    const BeamResponse<double> r = InfiniteBeamResponse(beam, bogie, x);
+    const RailResponse<double> r = InfiniteBeamResponse(beam, bogie, x);
     double w = 0, M = 0;
-    for (const PointLoad<double>& l : bogie) {
+    for (const WheelLoad<double>& l : bogie) {
       w += InfiniteBeamPointLoad(beam, l.P, x - l.x).w;
       M += InfiniteBeamPointLoad(beam, l.P, x - l.x).moment;
     }
     EXPECT_NEAR(r.w, w, kClosedForm * std::abs(w));
-    EXPECT_NEAR(r.moment, M, kClosedForm * kP / Beta(beam));
+    EXPECT_NEAR(r.moment, M, kClosedForm * kP / WinklerBeta(beam));
   }
   // Symmetric pair: slope zero at mid-span.
-  const std::vector<PointLoad<double>> pair{{-1.25, kP}, {1.25, kP}};
+  const std::vector<WheelLoad<double>> pair{{-1.25, kP}, {1.25, kP}};
   EXPECT_NEAR(InfiniteBeamResponse(beam, pair, 0.0).slope, 0.0, 1e-18);
 }
 
 TEST(SemiInfinite, EndLoadedBeam) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double beta = Beta(beam), F0 = 7e4, C0 = 2.5e4;
-  const BeamResponse<double> r = SemiInfiniteBeamEndLoads(beam, F0, C0, 0.0);
+  const double beta = WinklerBeta(beam), F0 = 7e4, C0 = 2.5e4;
+  const RailResponse<double> r = SemiInfiniteBeamEndLoads(beam, F0, C0, 0.0);
   // Hetenyi: w(0) = 2 beta (F0 - beta C0) / k, slope(0) = 2 beta^2 (2 beta C0 - F0) / k.
   EXPECT_NEAR(r.w, 2 * beta * (F0 - beta * C0) / kK, kClosedForm * 2 * beta * F0 / kK);
   EXPECT_NEAR(r.slope, 2 * beta * beta * (2 * beta * C0 - F0) / kK,
@@ -187,7 +187,7 @@ TEST(SemiInfinite, EndLoadedBeam) {
   const double h = 1e-4 / beta;
   for (double x : {0.3, 1.1, 2.5}) {
     auto at = [&](double y) { return SemiInfiniteBeamEndLoads(beam, F0, C0, y); };
-    const BeamResponse<double> c = at(x), a = at(x + h), b = at(x - h);
+    const RailResponse<double> c = at(x), a = at(x + h), b = at(x - h);
     EXPECT_NEAR((a.w - b.w) / (2 * h), c.slope, kFiniteDifferenceOde * F0 * beta * beta / kK);
     EXPECT_NEAR(-kEI * (a.slope - b.slope) / (2 * h), c.moment, kFiniteDifferenceOde * F0 / beta);
     EXPECT_NEAR((a.moment - b.moment) / (2 * h), c.shear, kFiniteDifferenceOde * F0);
@@ -197,17 +197,16 @@ TEST(SemiInfinite, EndLoadedBeam) {
 
 TEST(SemiInfinite, PointLoadNearAFreeEnd) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double beta = Beta(beam), reach_far = kQuadratureReach / beta;
+  const double beta = WinklerBeta(beam), reach_far = kQuadratureReach / beta;
   const int n = static_cast<int>(2 * kQuadratureReach);
   for (double a : {0.0, 0.4, 1.5, 3.0}) {
-    const BeamResponse<double> end = SemiInfiniteBeamPointLoad(beam, kP, a, 0.0);
+    const RailResponse<double> end = SemiInfiniteBeamPointLoad(beam, kP, a, 0.0);
     EXPECT_NEAR(end.moment, 0.0, kClosedForm * kP / beta) << a;
     EXPECT_NEAR(end.shear, a == 0.0 ? -kP : 0.0, kClosedForm * kP) << a;
     auto p = [&](double x) { return SemiInfiniteBeamPointLoad(beam, kP, a, x).pressure; };
     auto px = [&](double x) { return x * SemiInfiniteBeamPointLoad(beam, kP, a, x).pressure; };
     const double total = test::Integrate(p, 0.0, a, n) + test::Integrate(p, a, a + reach_far, n);
-    const double moment =
-        test::Integrate(px, 0.0, a, n) + test::Integrate(px, a, a + reach_far, n);
+    const double moment = test::Integrate(px, 0.0, a, n) + test::Integrate(px, a, a + reach_far, n);
     EXPECT_NEAR(total, kP, kEquilibrium * kP) << a;
     EXPECT_NEAR(moment, kP * a, kEquilibrium * kP / beta) << a;
   }
@@ -222,13 +221,13 @@ TEST(SemiInfinite, PointLoadNearAFreeEnd) {
 
 TEST(MovingLoad, CriticalSpeedAndSteadyState) {
   const WinklerBeam<double> beam{kEI, kK};
-  const double m = 60.0, beta = Beta(beam);  // rail mass [kg/m]
+  const double m = 60.0, beta = WinklerBeta(beam);  // rail mass [kg/m]
   const double v_cr = CriticalSpeed(beam, m);
   EXPECT_NEAR(std::pow(v_cr, 4), 4 * kK * kEI / (m * m), kClosedForm * std::pow(v_cr, 4));
   // v = 0: Hetenyi.
   for (double x : {-1.0, 0.0, 0.5, 2.0}) {
-    const BeamResponse<double> s = MovingLoadSteadyState(beam, m, kP, 0.0, x);
-    const BeamResponse<double> h = InfiniteBeamPointLoad(beam, kP, x);
+    const RailResponse<double> s = MovingLoadSteadyState(beam, m, kP, 0.0, x);
+    const RailResponse<double> h = InfiniteBeamPointLoad(beam, kP, x);
     EXPECT_NEAR(s.w, h.w, kClosedForm * h.w + 1e-20) << x;
     EXPECT_NEAR(s.moment, h.moment, kClosedForm * kP / beta) << x;
     EXPECT_NEAR(s.shear, h.shear, kClosedForm * kP) << x;
@@ -237,7 +236,7 @@ TEST(MovingLoad, CriticalSpeedAndSteadyState) {
   // EI w'''' + m v^2 w'' + k w = 0, i.e. -V' - m v^2 M / EI + k w = 0, away from the load.
   for (double ratio : {0.3, 0.7, 0.95}) {
     const double v = ratio * v_cr, a = std::sqrt(1 - ratio * ratio);
-    const BeamResponse<double> s = MovingLoadSteadyState(beam, m, kP, v, 0.0);
+    const RailResponse<double> s = MovingLoadSteadyState(beam, m, kP, v, 0.0);
     const double amp = MovingLoadAmplification(beam, m, v);
     EXPECT_NEAR(amp, 1 / a, kClosedForm / a);
     EXPECT_NEAR(s.w, amp * kP * beta / (2 * kK), kClosedForm * amp * kP * beta / kK);
@@ -246,11 +245,12 @@ TEST(MovingLoad, CriticalSpeedAndSteadyState) {
     const double h = 1e-4 / beta;
     for (double x : {-1.5, 0.4, 2.3}) {
       auto at = [&](double y) { return MovingLoadSteadyState(beam, m, kP, v, y); };
-      const BeamResponse<double> c = at(x), p = at(x + h), q = at(x - h);
+      const RailResponse<double> c = at(x), p = at(x + h), q = at(x - h);
       const double scale = kP * beta / a;
       EXPECT_NEAR((p.w - q.w) / (2 * h), c.slope, kFiniteDifferenceOde * scale * beta / kK);
       EXPECT_NEAR((p.moment - q.moment) / (2 * h), c.shear, kFiniteDifferenceOde * scale / beta);
-      const double residual = -(p.shear - q.shear) / (2 * h) - m * v * v * c.moment / kEI + c.pressure;
+      const double residual =
+          -(p.shear - q.shear) / (2 * h) - m * v * v * c.moment / kEI + c.pressure;
       EXPECT_NEAR(residual, 0.0, kFiniteDifferenceOde * scale) << ratio << ' ' << x;
     }
   }
@@ -263,13 +263,13 @@ TEST(WinklerGradients, DeflectionAndMomentAgainstCentralDifferences) {
   p0 << kEI, kK, kP, 0.37;
   for (int output = 0; output < 2; ++output) {
     auto f = [&](const Eigen::VectorXd& p) {
-      const BeamResponse<double> r =
+      const RailResponse<double> r =
           InfiniteBeamPointLoad(WinklerBeam<double>{p(0), p(1)}, p(2), -p(3));
       return output == 0 ? r.w : r.moment;
     };
     std::vector<Dual> d(4);
     for (int i = 0; i < 4; ++i) d[i] = MakeVariable(p0(i), 4, i);
-    const BeamResponse<Dual> r =
+    const RailResponse<Dual> r =
         InfiniteBeamPointLoad(WinklerBeam<Dual>{d[0], d[1]}, d[2], Dual(-d[3]));
     const Dual out = output == 0 ? r.w : r.moment;
     EXPECT_NEAR(out.value(), f(p0), kDualVsDouble * std::abs(f(p0)));
