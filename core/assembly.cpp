@@ -58,7 +58,8 @@ namespace {
 /// Members grouped into runs that can be merged exactly: consecutive members (b-end of one at
 /// the a-end of the next) with equal EI, m and k, meeting at a node that has exactly these two
 /// member ends, no body and no support.
-std::vector<std::vector<int>> UniformRuns(const Model<double>& model) {
+std::vector<std::vector<int>> UniformRuns(const Model<double>& model,
+                                          const std::vector<int>& kept_nodes) {
   const int n_nodes = static_cast<int>(model.nodes.size());
   std::vector<int> ends(n_nodes, 0), starts_at(n_nodes, -1);
   for (size_t i = 0; i < model.members.size(); ++i) {
@@ -69,7 +70,7 @@ std::vector<std::vector<int>> UniformRuns(const Model<double>& model) {
   std::vector<bool> plain(n_nodes, true);
   for (const Body<double>& b : model.bodies) plain[b.node] = false;
   for (const Support& s : model.supports) plain[s.node] = false;
-  std::vector<bool> continues(model.members.size(), false);  // member i continues into next
+  for (int node : kept_nodes) plain[node] = false;
   std::vector<int> next(model.members.size(), -1);
   std::vector<bool> has_previous(model.members.size(), false);
   for (size_t i = 0; i < model.members.size(); ++i) {
@@ -100,10 +101,15 @@ std::vector<std::vector<int>> UniformRuns(const Model<double>& model) {
 
 }  // namespace
 
-DynamicStiffnessOperator::DynamicStiffnessOperator(const Model<double>& model)
+DynamicStiffnessOperator::DynamicStiffnessOperator(const Model<double>& model,
+                                                   const std::vector<int>& kept_nodes)
     : model_(model), dofs_(NumberDofs(model_)) {
+  for (int node : kept_nodes)
+    if (node < 0 || node >= static_cast<int>(model_.nodes.size()))
+      throw std::invalid_argument("DynamicStiffnessOperator: kept node " + std::to_string(node) +
+                                  " out of range");
   // The merged model: one member per uniform run, its interior nodes dropped.
-  const std::vector<std::vector<int>> runs = UniformRuns(model_);
+  const std::vector<std::vector<int>> runs = UniformRuns(model_, kept_nodes);
   group_of_member_.assign(model_.members.size(), -1);
   offset_in_group_.assign(model_.members.size(), 0.0);
   std::vector<bool> interior(model_.nodes.size(), false);
@@ -306,7 +312,41 @@ Eigen::VectorXd DynamicStiffnessOperator::SolverNullVector(double omega,
 }
 
 Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relative_residual) {
-  const Eigen::VectorXd us = SolverNullVector(omega, relative_residual);
+  const Eigen::VectorXd u = ReadBack(omega, SolverNullVector(omega, relative_residual));
+  const double norm = u.norm();
+  return norm > 0 ? Eigen::VectorXd(u / norm) : u;
+}
+
+bool DynamicStiffnessOperator::SolveLoads(double omega, const Eigen::VectorXd& f_model,
+                                          Eigen::VectorXd* u_structure) {
+  if (f_model.size() != dofs_.n_dofs)
+    throw std::invalid_argument("SolveLoads: expected " + std::to_string(dofs_.n_dofs) +
+                                " load entries, got " + std::to_string(f_model.size()));
+  Assemble(omega, SolverCounts(omega));
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  for (size_t node = 0; node < dofs_.node_dof.size(); ++node)
+    for (int c = 0; c < 2; ++c) {
+      const int i = dofs_.node_dof[node][c];
+      if (i < 0 || f_model(i) == 0.0) continue;
+      const int solver_node = merged_node_[node];
+      if (solver_node < 0)
+        throw std::invalid_argument("SolveLoads: a load at node " + model_.nodes[node] +
+                                    ", which the solver merged away: keep it (kept_nodes)");
+      f(structure_.dofs.node_dof[solver_node][c]) += f_model(i);
+    }
+  if (!FactorStable()) return false;
+  const Eigen::VectorXd us = structure_.dofs.n_dofs > kDenseLuLimit
+                                 ? Eigen::VectorXd(sparse_lu_.solve(f))
+                                 : Eigen::VectorXd(dense_lu_.solve(f));
+  if (!us.allFinite()) return false;
+  // Pivoted LU of a (near-)singular K: omega at a natural frequency (resonance).
+  const double residual = (matrix_ * us - f).norm(), scale = f.norm();
+  if (!(residual <= 1e-8 * scale)) return false;
+  *u_structure = ReadBack(omega, us);
+  return true;
+}
+
+Eigen::VectorXd DynamicStiffnessOperator::ReadBack(double omega, const Eigen::VectorXd& us) {
   const Structure& solver = structure_;
   const Structure& user = StructureAt(omega);
   // Each node of the user structure lies on a member of the model at distance x from its
@@ -357,8 +397,7 @@ Eigen::VectorXd DynamicStiffnessOperator::NullVector(double omega, double* relat
     }
     piece += n;
   }
-  const double norm = u.norm();
-  return norm > 0 ? Eigen::VectorXd(u / norm) : u;
+  return u;
 }
 
 double DynamicStiffnessOperator::RootConditioning(double omega) {

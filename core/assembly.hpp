@@ -186,7 +186,9 @@ std::vector<int> SubdivisionCounts(const Model<double>& model, double omega);
 /// parameters keep their own pieces for derivatives.
 class DynamicStiffnessOperator {
  public:
-  explicit DynamicStiffnessOperator(const Model<double>& model);
+  /// kept_nodes: nodes the solver must not merge away (e.g. where loads act).
+  explicit DynamicStiffnessOperator(const Model<double>& model,
+                                    const std::vector<int>& kept_nodes = {});
 
   const Model<double>& model() const { return model_; }
   /// DOFs of the model's own nodes (the numbering of mode vectors returned to users).
@@ -219,6 +221,11 @@ class DynamicStiffnessOperator {
   /// solver's K.
   Eigen::VectorXd NullVector(double omega, double* relative_residual = nullptr);
 
+  /// Solves K(omega) u = f for nodal loads f on the model's own DOFs (force in +w, moment in
+  /// +theta at each node; every loaded node must be kept, see the constructor). u is on
+  /// StructureAt(omega). False when K(omega) is singular (omega a natural frequency).
+  bool SolveLoads(double omega, const Eigen::VectorXd& f_model, Eigen::VectorXd* u_structure);
+
   /// How well a root at omega can be located at all in double: the shift of K's eigenvalue
   /// that crosses zero caused by rounding K's entries, over its rate of change,
   ///   2 eps |u|^T |K| |u| / |u^T (dK/domega) u| / omega  (u the unit null vector),
@@ -236,6 +243,8 @@ class DynamicStiffnessOperator {
  private:
   void Rebuild(const std::vector<int>& solver_counts);
   void Assemble(double omega, const std::vector<int>& solver_counts);
+  /// A solver-structure vector read back onto StructureAt(omega) from its exact field.
+  Eigen::VectorXd ReadBack(double omega, const Eigen::VectorXd& u_solver);
   /// Unit null vector of the solver's K(omega) (its own DOF numbering).
   Eigen::VectorXd SolverNullVector(double omega, double* relative_residual);
 

@@ -1,0 +1,119 @@
+// Static and harmonic response to point loads: closed forms, Hetenyi's infinite beam,
+// reciprocity, and the modal expansion as an independent method.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/frequencies.hpp"
+#include "core/reference_models.hpp"
+#include "core/response.hpp"
+
+namespace holzer {
+namespace {
+
+constexpr double kClosedForm = 1e-12;
+constexpr double kReciprocity = 1e-11;
+
+TEST(Response, CantileverUnderATipForce) {
+  // w = P x^2 (3L - x) / (6 EI), theta = P x (2L - x) / (2 EI), M = EI w'' = P (L - x),
+  // V = EI w''' = -P (the force the root side exerts on the part beyond x, see notation).
+  const double L = 2.0, EI = 3.0, P = 0.7;
+  const Model<double> model = UniformCantilever(1, L, EI, 1.0);
+  const Response r = SolveResponse(model, {{0, L, P, 0.0}});
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  for (double x : {0.0, 0.3, 1.1, 2.0}) {
+    const Vector4<double> z = r.StateAt(0, x);
+    EXPECT_NEAR(z(0), P * x * x * (3 * L - x) / (6 * EI), kClosedForm);
+    EXPECT_NEAR(z(1), P * x * (2 * L - x) / (2 * EI), kClosedForm);
+    EXPECT_NEAR(z(2), P * (L - x), kClosedForm);
+    EXPECT_NEAR(z(3), -P, kClosedForm);
+  }
+}
+
+TEST(Response, SimplySupportedBeamUnderAnInteriorForceAndMoment) {
+  // Force P at a: w(a) = P a^2 b^2 / (3 EI L) (b = L - a); moment C at midspan: w(L/2) = 0 and
+  // theta(L/2) = C L / (12 EI).
+  const double L = 3.0, EI = 2.0, P = 1.3, a = 1.0, b = L - a, C = 0.4;
+  Model<double> model = UniformCantilever(2, L, EI, 1.0);
+  model.supports = {{0, SupportKind::kPinned}, {2, SupportKind::kPinned}};
+  const Response r = SolveResponse(model, {{0, a, P, 0.0}});
+  EXPECT_NEAR(r.StateAt(0, a)(0), P * a * a * b * b / (3 * EI * L), kClosedForm);
+  const Response rc = SolveResponse(model, {{1, 0.0, 0.0, C}});
+  EXPECT_NEAR(rc.StateAt(1, 0.0)(0), 0.0, kClosedForm);
+  EXPECT_NEAR(rc.StateAt(1, 0.0)(1), C * L / (12 * EI), kClosedForm);
+  EXPECT_NEAR(rc.StateAt(0, L / 2)(1), C * L / (12 * EI), kClosedForm);  // same point
+}
+
+TEST(Response, LongBeamOnWinklerIsHetenyisInfiniteBeam) {
+  // w = P beta / (2k) e^{-beta|x|} (cos beta|x| + sin beta|x|), beta = (k / 4EI)^(1/4);
+  // M = EI w'' = -P / (4 beta) e^{-beta|x|} (cos - sin) under an upward P (hogging, w'' < 0).
+  // A free beam of length 60 / beta with the load in the middle: the ends are e^-30 away.
+  const double EI = 6.4e6, k = 4e7, P = 1e5, beta = std::pow(k / (4 * EI), 0.25);
+  const double L = 60.0 / beta;
+  Model<double> model = UniformCantilever(1, L, EI, 60.0);
+  model.members[0].beam.k = k;
+  model.supports.clear();
+  const Response r = SolveResponse(model, {{0, L / 2, P, 0.0}});
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  double reaction = 0.0;
+  for (double s : {0.0, 0.3, 1.0, 2.5, 6.0}) {
+    const double x = s / beta, e = std::exp(-s);
+    const Vector4<double> z = r.StateAt(0, L / 2 + x);
+    EXPECT_NEAR(z(0), P * beta / (2 * k) * e * (std::cos(s) + std::sin(s)), 1e-10 * P * beta / k);
+    EXPECT_NEAR(z(2), -P / (4 * beta) * e * (std::cos(s) - std::sin(s)), 1e-9 * P / beta);
+    EXPECT_NEAR(r.FoundationPressure(0, L / 2 + x), k * z(0), 1e-6);
+  }
+  // Equilibrium: the foundation carries the load (Simpson over 12000 intervals).
+  const int n = 12000;
+  for (int i = 0; i <= n; ++i) {
+    const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+    reaction += w * r.FoundationPressure(0, L * i / n);
+  }
+  EXPECT_NEAR(reaction * L / n / 3.0, P, 1e-8 * P);
+}
+
+TEST(Response, ReciprocityStaticAndHarmonic) {
+  // Maxwell-Betti: w_A due to a unit force at B equals w_B due to a unit force at A, and the
+  // rotation due to a unit force equals the deflection due to a unit moment.
+  Model<double> model = MiniMastPlanar();
+  model.bodies[0].body.rL = 0.4;
+  model.bodies[1].body.rL = 0.8;
+  for (double omega : {0.0, 3.0, 25.0}) {
+    const Response a = SolveResponse(model, {{0, 11.0, 1.0, 0.0}}, omega);
+    const Response b = SolveResponse(model, {{1, 20.0, 1.0, 0.0}}, omega);
+    const Response c = SolveResponse(model, {{1, 20.0, 0.0, 1.0}}, omega);
+    ASSERT_EQ(a.status, ComputationStatus::kSuccess) << a.message;
+    const double wab = a.StateAt(1, 20.0)(0), wba = b.StateAt(0, 11.0)(0);
+    EXPECT_NEAR(wab, wba, kReciprocity * std::abs(wab)) << omega;
+    EXPECT_NEAR(b.StateAt(1, 20.0)(1), c.StateAt(1, 20.0)(0),
+                kReciprocity * std::abs(c.StateAt(1, 20.0)(0)));
+  }
+}
+
+TEST(Response, HarmonicResponseEqualsTheModalExpansion) {
+  // An independent method: w_B = F sum_i phi_i(A) phi_i(B) / (omega_i^2 - omega^2), with unit
+  // modal mass; 200 modes leave a tail below 1e-7 of the sum at these points.
+  const Model<double> model = UniformCantilever(1, 1.0, 1.0, 1.0);
+  DynamicStiffnessOperator op(model);
+  const FrequencyResult r = NaturalFrequencies(op, {200});
+  const double omega = 10.0, xa = 0.3, xb = 0.85;
+  double sum = 0.0;
+  for (double wi : r.omega) {
+    const Mode mode = ComputeMode(op, wi);
+    sum += ModeStateAt(mode, 0, xa)(0) * ModeStateAt(mode, 0, xb)(0) / (wi * wi - omega * omega);
+  }
+  const Response h = SolveResponse(model, {{0, xa, 1.0, 0.0}}, omega);
+  EXPECT_NEAR(h.StateAt(0, xb)(0), sum, 1e-7 * std::abs(sum));
+}
+
+TEST(Response, ResonanceAndBadLoadsAreReported) {
+  const Model<double> model = UniformCantilever(1, 1.0, 1.0, 1.0);
+  const double w1 = NaturalFrequencies(model, {1}).omega[0];
+  EXPECT_EQ(SolveResponse(model, {{0, 1.0, 1.0, 0.0}}, w1).status,
+            ComputationStatus::kNumericalIssue);
+  EXPECT_THROW(SolveResponse(model, {{0, 1.5, 1.0, 0.0}}), std::invalid_argument);
+  EXPECT_THROW(SolveResponse(model, {{3, 0.5, 1.0, 0.0}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace holzer
