@@ -155,29 +155,44 @@ TYPED_TEST(JoinedRailsTyped, DualValuesEqualDoubles) {
 }
 
 TEST(JoinedRailsGradients, JointAndUnderLoadAgainstCentralDifferences) {
-  // p = (EI1, EI2, k, P, x_P); outputs: joint w, joint M, w under the load, M at x = -0.6.
-  Eigen::VectorXd p0(5);
-  p0 << kEI1, kEI2, kK, kP, 0.45;
-  for (int output = 0; output < 4; ++output) {
-    auto pick = [output](const auto& s, const auto& under, const auto& at) {
-      using U = std::decay_t<decltype(under.w)>;
-      const U values[4] = {s.joint.w, s.joint.moment, under.w, at.moment};
-      return values[output];
-    };
-    auto f = [&](const Eigen::VectorXd& p) {
-      const JoinedRailsSolution<double> s =
-          SolveJoinedRails(Rails(p(0), p(1), p(2), p(2)), {{p(4), p(3)}});
-      return pick(s, JoinedRailsResponse(s, p(4)), JoinedRailsResponse(s, -0.6));
-    };
-    std::vector<Dual> d(5);
-    for (int i = 0; i < 5; ++i) d[i] = MakeVariable(p0(i), 5, i);
-    const JoinedRails<Dual> rails{{d[0], d[2]}, {d[1], d[2]}};
-    const JoinedRailsSolution<Dual> s = SolveJoinedRails(rails, {{d[4], d[3]}});
-    const Dual out =
-        pick(s, JoinedRailsResponse(s, d[4]), JoinedRailsResponse(s, MakeConstant(-0.6, 5)));
-    EXPECT_NEAR(out.value(), f(p0), kDualVsDouble * std::abs(f(p0)) + 1e-300) << output;
-    const GradientCheck check = CheckGradient(f, p0, out.derivatives(), kGradient);
-    EXPECT_TRUE(check.ok) << output << '\n' << check.report;
+  // p = (EI1, EI2, k1, k2, P, x_P), or (EI1, EI2, k, P, x_P) with one k under both rails;
+  // outputs: joint w, joint M, w under the load, M at x = -0.6 and at x = 0.8; the load on
+  // either side of the joint.
+  for (bool shared_k : {true, false}) {
+    for (double xp : {0.45, -0.45}) {
+      const int n = shared_k ? 5 : 6;
+      Eigen::VectorXd p0(n);
+      if (shared_k) {
+        p0 << kEI1, kEI2, kK, kP, xp;
+      } else {
+        p0 << kEI1, kEI2, kK, 0.6 * kK, kP, xp;
+      }
+      for (int output = 0; output < 5; ++output) {
+        auto pick = [output](const auto& s, const auto& under, const auto& at1, const auto& at2) {
+          using U = std::decay_t<decltype(under.w)>;
+          const U values[5] = {s.joint.w, s.joint.moment, under.w, at1.moment, at2.moment};
+          return values[output];
+        };
+        auto f = [&](const Eigen::VectorXd& p) {
+          const double k2 = shared_k ? p(2) : p(3);
+          const double P = p(n - 2), x = p(n - 1);
+          const JoinedRailsSolution<double> s =
+              SolveJoinedRails(Rails(p(0), p(1), p(2), k2), {{x, P}});
+          return pick(s, JoinedRailsResponse(s, x), JoinedRailsResponse(s, -0.6),
+                      JoinedRailsResponse(s, 0.8));
+        };
+        std::vector<Dual> d(n);
+        for (int i = 0; i < n; ++i) d[i] = MakeVariable(p0(i), n, i);
+        const JoinedRails<Dual> rails{{d[0], d[2]}, {d[1], shared_k ? d[2] : d[3]}};
+        const JoinedRailsSolution<Dual> s = SolveJoinedRails(rails, {{d[n - 1], d[n - 2]}});
+        const Dual out =
+            pick(s, JoinedRailsResponse(s, d[n - 1]), JoinedRailsResponse(s, MakeConstant(-0.6, n)),
+                 JoinedRailsResponse(s, MakeConstant(0.8, n)));
+        EXPECT_NEAR(out.value(), f(p0), kDualVsDouble * std::abs(f(p0)) + 1e-300) << output;
+        const GradientCheck check = CheckGradient(f, p0, out.derivatives(), kGradient);
+        EXPECT_TRUE(check.ok) << shared_k << ' ' << xp << ' ' << output << '\n' << check.report;
+      }
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "core/foundation/small_parameter.hpp"
@@ -104,7 +105,12 @@ TEST_P(SmallParameter, ErrorDecreasesLikeEpsSquaredAndCubed) {
 
 INSTANTIATE_TEST_SUITE_P(Steps, SmallParameter,
                          ::testing::Values(StepKind::kBendingStiffness,
-                                           StepKind::kFoundationModulus));
+                                           StepKind::kFoundationModulus),
+                         [](const ::testing::TestParamInfo<StepKind>& info) {
+                           return std::string(info.param == StepKind::kBendingStiffness
+                                                  ? "BendingStiffness"
+                                                  : "FoundationModulus");
+                         });
 
 }  // namespace
 }  // namespace holzer
