@@ -23,17 +23,17 @@ namespace holzer {
 
 namespace {
 
-/// Directions of the named parameters: per member (L, EI, m, k), per body (m, J, rL, rR); -1 for
-/// parameters that are not seeded. Direction k + 1 belongs to names[k] (0 is omega).
+/// Directions of the named parameters: per member (L, EI, m, k), per body (m, J, rL, rR, kw, kt);
+/// -1 for parameters that are not seeded. Direction k + 1 belongs to names[k] (0 is omega).
 struct Seeds {
   std::vector<std::array<int, 4>> member;
-  std::vector<std::array<int, 4>> body;
+  std::vector<std::array<int, 6>> body;
 };
 
 Seeds SeedDirections(const Model<double>& model, const std::vector<std::string>& names) {
   Seeds seeds;
   seeds.member.assign(model.members.size(), {-1, -1, -1, -1});
-  seeds.body.assign(model.bodies.size(), {-1, -1, -1, -1});
+  seeds.body.assign(model.bodies.size(), {-1, -1, -1, -1, -1, -1});
   for (size_t k = 0; k < names.size(); ++k) {
     const size_t dot = names[k].rfind('.');
     const std::string owner = names[k].substr(0, dot), property = names[k].substr(dot + 1);
@@ -46,8 +46,8 @@ Seeds SeedDirections(const Model<double>& model, const std::vector<std::string>&
     }
     for (size_t i = 0; i < model.bodies.size(); ++i) {
       if (model.bodies[i].name != owner) continue;
-      const char* props[4] = {"m", "J", "rL", "rR"};
-      for (int j = 0; j < 4; ++j)
+      const char* props[6] = {"m", "J", "rL", "rR", "kw", "kt"};
+      for (int j = 0; j < 6; ++j)
         if (property == props[j]) seeds.body[i][j] = direction;
     }
   }
@@ -128,10 +128,12 @@ Dual SeededQuadraticForm(DynamicStiffnessOperator& op, double omega,
     const Eigen::Vector2d wt = node_motion(s.model.bodies[b].node);
     const BodyProperties<double>& body = model.bodies[b].body;
     const double w2 = wt(0) * wt(0), t2 = wt(1) * wt(1);
-    value -= omega * omega * (body.m * w2 + body.J * t2);
+    value += (body.kw - omega * omega * body.m) * w2 + (body.kt - omega * omega * body.J) * t2;
     total(0) -= 2.0 * omega * (body.m * w2 + body.J * t2);
     if (seeds.body[b][0] >= 0) total(seeds.body[b][0]) -= omega * omega * w2;
     if (seeds.body[b][1] >= 0) total(seeds.body[b][1]) -= omega * omega * t2;
+    if (seeds.body[b][4] >= 0) total(seeds.body[b][4]) += w2;
+    if (seeds.body[b][5] >= 0) total(seeds.body[b][5]) += t2;
   }
   return Dual(value, total);
 }

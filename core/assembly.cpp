@@ -227,8 +227,8 @@ void DynamicStiffnessOperator::Assemble(double omega, const std::vector<int>& co
   }
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     const BodyProperties<double>& body = model.bodies[b].body;
-    if (body_slots_[b][0]) *body_slots_[b][0] -= omega * omega * body.m;
-    if (body_slots_[b][1]) *body_slots_[b][1] -= omega * omega * body.J;
+    if (body_slots_[b][0]) *body_slots_[b][0] += body.kw - omega * omega * body.m;
+    if (body_slots_[b][1]) *body_slots_[b][1] += body.kt - omega * omega * body.J;
   }
 }
 

@@ -76,7 +76,8 @@ T DynamicStiffnessQuadraticForm(const Model<T>& model, const DofMap& dofs, const
     const double w = iw >= 0 ? u(iw) : 0.0;
     const double th = it >= 0 ? u(it) : 0.0;
     const BodyProperties<T>& body = model.bodies[b].body;
-    sum -= omega * omega * (body.m * (w * w) + body.J * (th * th));
+    sum += (body.kw - omega * omega * body.m) * (w * w) +
+           (body.kt - omega * omega * body.J) * (th * th);
   }
   return sum;
 }
@@ -112,8 +113,8 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(const Mod
   }
   for (const Body<T>& b : model.bodies) {
     const int iw = dofs.node_dof[b.node][0], it = dofs.node_dof[b.node][1];
-    if (iw >= 0) K(iw, iw) -= omega * omega * b.body.m;
-    if (it >= 0) K(it, it) -= omega * omega * b.body.J;
+    if (iw >= 0) K(iw, iw) += b.body.kw - omega * omega * b.body.m;
+    if (it >= 0) K(it, it) += b.body.kt - omega * omega * b.body.J;
   }
   return K;
 }

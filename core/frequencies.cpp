@@ -63,6 +63,17 @@ int RigidBodyModeCount(const Model<double>& model) {
     if (founded[p]) continue;
     // Constraint rows on (a, b): w = a + b x held -> [1 x]; theta = b held -> [0 1].
     Eigen::MatrixXd rows(0, 2);
+    for (const Body<double>& b : model.bodies) {  // grounding springs restrain like supports
+      if (part[b.node] != p) continue;
+      if (b.body.kw > 0.0) {
+        rows.conservativeResize(rows.rows() + 1, 2);
+        rows.row(rows.rows() - 1) << 1.0, x[b.node];
+      }
+      if (b.body.kt > 0.0) {
+        rows.conservativeResize(rows.rows() + 1, 2);
+        rows.row(rows.rows() - 1) << 0.0, 1.0;
+      }
+    }
     for (const Support& s : model.supports) {
       if (part[s.node] != p) continue;
       const bool hold_w = s.kind == SupportKind::kClamped || s.kind == SupportKind::kPinned;

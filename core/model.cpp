@@ -51,7 +51,7 @@ std::vector<std::string> Model<T>::ParameterNames() const {
   for (const Member<T>& m : members)
     for (const char* p : {"L", "EI", "m", "k"}) names.push_back(m.name + "." + p);
   for (const Body<T>& b : bodies)
-    for (const char* p : {"m", "J", "rL", "rR"}) names.push_back(b.name + "." + p);
+    for (const char* p : {"m", "J", "rL", "rR", "kw", "kt"}) names.push_back(b.name + "." + p);
   return names;
 }
 
@@ -74,6 +74,8 @@ T* FindParameter(ModelT& model, const std::string& parameter_name) {
     if (b.name != owner) continue;
     if (property == "m") return &b.body.m;
     if (property == "J") return &b.body.J;
+    if (property == "kw") return &b.body.kw;
+    if (property == "kt") return &b.body.kt;
     if (property == "rL") return &b.body.rL;
     if (property == "rR") return &b.body.rR;
     return nullptr;
@@ -140,6 +142,8 @@ void Model<T>::Validate() const {
     if (++body_at[b.node] > 1) fail("node " + nodes[b.node] + " carries more than one body");
     check_non_negative(b.name + ".m", b.body.m);
     check_non_negative(b.name + ".J", b.body.J);
+    check_non_negative(b.name + ".kw", b.body.kw);
+    check_non_negative(b.name + ".kt", b.body.kt);
     if (!std::isfinite(Value(b.body.rL)) || !std::isfinite(Value(b.body.rR)))
       fail("body " + b.name + ": offsets rL, rR must be finite");
   }
@@ -157,7 +161,7 @@ Model<Dual> SeedParameters(const Model<double>& model, const std::vector<std::st
     for (Dual* v : {&m.beam.L, &m.beam.EI, &m.beam.m, &m.beam.k})
       v->derivatives() = DualVector::Zero(n_directions);
   for (Body<Dual>& b : out.bodies)
-    for (Dual* v : {&b.body.m, &b.body.J, &b.body.rL, &b.body.rR})
+    for (Dual* v : {&b.body.m, &b.body.J, &b.body.rL, &b.body.rR, &b.body.kw, &b.body.kt})
       v->derivatives() = DualVector::Zero(n_directions);
   if (first_direction < 0 || first_direction + static_cast<int>(names.size()) > n_directions)
     throw std::invalid_argument("SeedParameters: " + std::to_string(names.size()) +

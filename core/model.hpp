@@ -62,6 +62,7 @@ struct Model {
   int FindNode(const std::string& node_name) const;
 
   /// All parameter names, "member.L", "member.EI", "member.m", "member.k", "body.m", "body.J",
+  /// "body.kw", "body.kt",
   /// "body.rL", "body.rR", in model order.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
@@ -93,10 +94,11 @@ Model<U> Model<T>::Cast() const {
                             ScalarCast<U>(m.beam.m), ScalarCast<U>(m.beam.k)}});
   }
   for (const Body<T>& b : bodies) {
-    out.bodies.push_back({b.name,
-                          b.node,
-                          {ScalarCast<U>(b.body.m), ScalarCast<U>(b.body.J),
-                           ScalarCast<U>(b.body.rL), ScalarCast<U>(b.body.rR)}});
+    out.bodies.push_back(
+        {b.name,
+         b.node,
+         {ScalarCast<U>(b.body.m), ScalarCast<U>(b.body.J), ScalarCast<U>(b.body.rL),
+          ScalarCast<U>(b.body.rR), ScalarCast<U>(b.body.kw), ScalarCast<U>(b.body.kt)}});
   }
   return out;
 }

@@ -62,11 +62,17 @@ double ModalMassProduct(const Model<double>& model, const Mode& a, const Mode& b
 }
 
 double ModalStiffnessProduct(const Model<double>& model, const Mode& a, const Mode& b) {
-  return IntegrateProduct(
+  double sum = IntegrateProduct(
       model, a, b,
       [](const Vector4<double>& za, const Vector4<double>& zb, const BeamProperties<double>& beam) {
         return za(2) * zb(2) / beam.EI + beam.k * za(0) * zb(0);
       });
+  for (size_t k = 0; k < model.bodies.size(); ++k) {  // grounding springs
+    const Eigen::Vector2d wa = BodyMotion(a, static_cast<int>(k));
+    const Eigen::Vector2d wb = BodyMotion(b, static_cast<int>(k));
+    sum += model.bodies[k].body.kw * wa(0) * wb(0) + model.bodies[k].body.kt * wa(1) * wb(1);
+  }
+  return sum;
 }
 
 Mode ComputeMode(DynamicStiffnessOperator& op, double omega) {

@@ -61,7 +61,8 @@ Eigen::Vector2d BodyMotion(const Mode& mode, int body);
 /// normalised mode it is 1; distinct modes are orthogonal.
 double ModalMassProduct(const Model<double>& model, const Mode& a, const Mode& b);
 
-/// Generalised stiffness product sum_members int (M_i M_j / EI + k w_i w_j) dx
+/// Generalised stiffness product sum_members int (M_i M_j / EI + k w_i w_j) dx plus the bodies'
+/// grounding springs kw w_i w_j + kt th_i th_j
 /// (= omega^2 delta_ij; k the members' Winkler foundation).
 double ModalStiffnessProduct(const Model<double>& model, const Mode& a, const Mode& b);
 

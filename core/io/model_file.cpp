@@ -718,8 +718,8 @@ Model<double> BuildModel(const Source& source, const YAML::Node& root,
     std::map<int, Where> body_at;
     for (size_t i = 0; i < items.size(); ++i) {
       const MapView item(source, items[i], ItemWhere(list, items[i], i, "bodies"),
-                         "a body (a mapping with name, at, m and optionally J, rL, rR)");
-      item.CheckKeys({"name", "at", "m", "J", "rL", "rR"}, "for a rigid body");
+                         "a body (a mapping with name, at, m and optionally J, rL, rR, kw, kt)");
+      item.CheckKeys({"name", "at", "m", "J", "rL", "rR", "kw", "kt"}, "for a rigid body");
       for (const char* k : {"name", "at", "m"})
         if (!item.Has(k)) item.Missing(k, "every body has name, at, m");
       Body<double> body;
@@ -742,6 +742,8 @@ Model<double> BuildModel(const Source& source, const YAML::Node& root,
       };
       body.body.m = optional("m", 0.0);
       body.body.J = optional("J", 0.0);
+      body.body.kw = optional("kw", 0.0);
+      body.body.kt = optional("kt", 0.0);
       body.body.rL = optional("rL", 0.0);
       body.body.rR = optional("rR", 0.0);
       body_records.push_back(record);

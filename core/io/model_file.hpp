@@ -30,6 +30,8 @@
 //                             #   arriving at the node (the member whose `to` is this node)
 //       rR: 0.0               # optional, default 0: the member leaving the node (whose `from`
 //                             #   is this node) starts rR after the c.g.
+//       kw: 0.0               # optional, default 0: grounding spring on w_cg (a sleeper, a
+//       kt: 0.0               #   mount; m: 0 makes a pure spring) and on the rotation
 //   supports:                 # optional list, at most one per node; unsupported nodes are free
 //     - at: root              # required: a node that some member touches
 //       type: clamped         # required: clamped | pinned | sliding | free
