@@ -1,3 +1,15 @@
+// Response to loads (derivation).
+//
+// Each piece carries EI w'''' + (k - m omega^2) w = q, i.e. z' = A z + (0, 0, 0, q), with
+// b4 = (m omega^2 - k) / EI and q_x = b4 x^4. The particular solution with zero state at the
+// piece's start is a Krylov series like the field matrix's:
+//   w_p = (q / EI) x^4 P4(q_x),  theta_p = (q / EI) x^3 Vr(q_x),
+//   M_p = q x^2 Ur(q_x),         V_p = q x Tr(q_x),        P4 = sum q^k / (4k + 4)!,   (1)
+// (check: V_p' = q S(q_x) = q + (m omega^2 - k) w_p, the load and the inertia/foundation).
+// The total field is the homogeneous one through the end displacements d - d_p plus (1); the
+// piece's end forces are K (d - d_p) + F_p, F_p = (V_p(0), -M_p(0), -V_p(L), M_p(L)), so
+// nodal equilibrium reads K d = f + sum_pieces E^T (K d_p - F_p).                       (2)
+// Pieces have |q_L| <= kKrylovSeriesLimitQ, so (1) is summed, never cancels.
 #include "core/response.hpp"
 
 #include <algorithm>
@@ -5,38 +17,80 @@
 
 namespace holzer {
 
+namespace {
+
+/// Particular state (1) at x of a piece under uniform q.
+Vector4<double> ParticularState(const BeamProperties<double>& beam, double omega, double q,
+                                double x) {
+  if (q == 0.0) return Vector4<double>::Zero();
+  const double b4 = (beam.m * omega * omega - beam.k) / beam.EI;
+  const double x2 = x * x, qx = b4 * x2 * x2;
+  const Krylov<double> k = KrylovFunctions(qx);
+  // P4 = sum q^k / (4k + 4)!, summed directly (|qx| <= kKrylovSeriesLimitQ on a piece).
+  double p4 = 0.0, term = 1.0 / 24.0;
+  for (int n = 0; n < 16; ++n) {
+    p4 += term;
+    term *= qx / ((4.0 * n + 5) * (4.0 * n + 6) * (4.0 * n + 7) * (4.0 * n + 8));
+  }
+  Vector4<double> z;
+  z << q / beam.EI * x2 * x2 * p4, q / beam.EI * x2 * x * k.Vr, q * x2 * k.Ur, q * x * k.Tr;
+  return z;
+}
+
+}  // namespace
+
 Vector4<double> Response::StateAt(int member, double x) const {
   if (member < 0 || member >= static_cast<int>(parts.size()))
     throw std::invalid_argument("Response::StateAt: member index " + std::to_string(member) +
                                 " out of range");
-  const auto& pieces = parts[member];
+  const auto& list = parts[member];
   size_t k = 0;
-  while (k + 1 < pieces.size() && x >= pieces[k + 1].first) ++k;
-  return ModeStateAt(field, pieces[k].second, x - pieces[k].first);
+  while (k + 1 < list.size() && x >= list[k + 1].first) ++k;
+  const int p = list[k].second;
+  const double local = x - list[k].first;
+  const BeamProperties<double>& beam = pieces.members[p].beam;
+  Vector4<double> d = MemberEndDisplacements(pieces, dofs, p, u);
+  Vector4<double> dp = Vector4<double>::Zero();
+  const Vector4<double> end = ParticularState(beam, omega, q[p], beam.L);
+  dp(2) = end(0), dp(3) = end(1);
+  return BeamStateAt(beam, omega, Vector4<double>(d - dp), local) +
+         ParticularState(beam, omega, q[p], local);
 }
 
 double Response::FoundationPressure(int member, double x) const {
-  const int m = parts.at(member).front().second;
-  return loaded_model.members[m].beam.k * StateAt(member, x)(0);
+  const int p = parts.at(member).front().second;
+  return pieces.members[p].beam.k * StateAt(member, x)(0);
 }
 
 Response SolveResponse(const Model<double>& model, const std::vector<PointLoad>& loads,
                        double omega) {
+  return SolveResponse(model, LoadSet{loads, {}}, omega);
+}
+
+Response SolveResponse(const Model<double>& model, const LoadSet& loads, double omega) {
   model.Validate();
-  Response r;
-  Model<double>& lm = r.loaded_model;
-  lm.name = model.name;
-  lm.units = model.units;
-  lm.nodes = model.nodes;
-  lm.bodies = model.bodies;
-  lm.supports = model.supports;
-  // Cut points of each member (interior load positions), and the nodal loads.
-  std::vector<std::vector<double>> cuts(model.members.size());
-  for (const PointLoad& load : loads) {
-    if (load.member < 0 || load.member >= static_cast<int>(model.members.size()))
-      throw std::invalid_argument("load: member index " + std::to_string(load.member) +
-                                  " out of range (the model has " +
-                                  std::to_string(model.members.size()) + " members)");
+  const int n_members = static_cast<int>(model.members.size());
+  auto check_member = [&](int member, const char* what) {
+    if (member < 0 || member >= n_members)
+      throw std::invalid_argument(std::string(what) + ": member index " + std::to_string(member) +
+                                  " out of range (the model has " + std::to_string(n_members) +
+                                  " members)");
+  };
+  std::vector<double> q_member(n_members, 0.0);
+  for (const DistributedLoad& load : loads.distributed) {
+    check_member(load.member, "distributed load");
+    q_member[load.member] += load.q;
+  }
+  // 1. Cut the members at the interior point loads.
+  Model<double> cut;
+  cut.name = model.name;
+  cut.units = model.units;
+  cut.nodes = model.nodes;
+  cut.bodies = model.bodies;
+  cut.supports = model.supports;
+  std::vector<std::vector<double>> cuts(n_members);
+  for (const PointLoad& load : loads.points) {
+    check_member(load.member, "point load");
     const double L = model.members[load.member].beam.L;
     if (!(load.x >= 0.0 && load.x <= L))
       throw std::invalid_argument("load on member " + model.members[load.member].name +
@@ -44,9 +98,10 @@ Response SolveResponse(const Model<double>& model, const std::vector<PointLoad>&
                                   std::to_string(load.x));
     if (load.x > 0.0 && load.x < L) cuts[load.member].push_back(load.x);
   }
-  r.parts.resize(model.members.size());
-  std::vector<std::vector<std::pair<double, int>>> cut_nodes(model.members.size());
-  for (size_t i = 0; i < model.members.size(); ++i) {
+  std::vector<std::vector<std::pair<double, int>>> cut_parts(n_members);
+  std::vector<std::vector<std::pair<double, int>>> cut_nodes(n_members);
+  std::vector<double> q_cut;
+  for (int i = 0; i < n_members; ++i) {
     std::vector<double>& c = cuts[i];
     std::sort(c.begin(), c.end());
     c.erase(std::unique(c.begin(), c.end()), c.end());
@@ -56,45 +111,75 @@ Response SolveResponse(const Model<double>& model, const std::vector<PointLoad>&
     for (size_t k = 0; k <= c.size(); ++k) {
       const bool last = k == c.size();
       const double end = last ? m.beam.L : c[k];
-      const int next = last ? m.node_b : lm.AddNode(m.name + "@" + std::to_string(k + 1));
+      const int next = last ? m.node_b : cut.AddNode(m.name + "@" + std::to_string(k + 1));
       Member<double> piece = m;
       piece.name = c.empty() ? m.name : m.name + "@" + std::to_string(k);
       piece.node_a = previous;
       piece.node_b = next;
       piece.beam.L = end - start;
-      r.parts[i].emplace_back(start, static_cast<int>(lm.members.size()));
-      lm.members.push_back(piece);
+      cut_parts[i].emplace_back(start, static_cast<int>(cut.members.size()));
+      cut.members.push_back(piece);
+      q_cut.push_back(q_member[i]);
       if (!last) cut_nodes[i].emplace_back(end, next);
       previous = next;
       start = end;
     }
   }
-  // Nodal loads on the loaded model's DOFs; every loaded node is kept by the solver.
-  DofMap dofs = NumberDofs(lm);
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs.n_dofs);
-  std::vector<int> kept;
-  for (const PointLoad& load : loads) {
-    const Member<double>& m = model.members[load.member];
-    int node = -1;
-    double moment = load.moment;
-    if (load.x == 0.0 || load.x == m.beam.L) {
-      node = load.x == 0.0 ? m.node_a : m.node_b;
-      // An end load acts at the member end, offset from the body's c.g.: moment e F there.
-      const int part =
-          load.x == 0.0 ? r.parts[load.member].front().second : r.parts[load.member].back().second;
-      moment += EndOffset(lm, dofs, part, load.x == 0.0 ? 0 : 1) * load.force;
-    } else {
-      for (const auto& [x, n] : cut_nodes[load.member])
-        if (x == load.x) node = n;
+  // 2. Split into pieces with |beta L| <= kSubdivisionLambda; the solver keeps every node.
+  Response r;
+  r.omega = omega;
+  const std::vector<int> counts = SubdivisionCounts(cut, omega);
+  r.pieces = Subdivide(cut, counts);
+  r.dofs = NumberDofs(r.pieces);
+  r.parts.resize(n_members);
+  std::vector<int> first_piece(cut.members.size() + 1, 0);
+  for (size_t c = 0; c < cut.members.size(); ++c)
+    first_piece[c + 1] = first_piece[c] + std::max(1, counts[c]);
+  for (size_t c = 0; c < cut.members.size(); ++c)
+    for (int k = 0; k < std::max(1, counts[c]); ++k) r.q.push_back(q_cut[c]);
+  for (int i = 0; i < n_members; ++i)
+    for (const auto& [start, c] : cut_parts[i]) {
+      const int n = std::max(1, counts[c]);
+      const double h = cut.members[c].beam.L / n;
+      for (int k = 0; k < n; ++k) r.parts[i].emplace_back(start + k * h, first_piece[c] + k);
     }
-    kept.push_back(node);
-    const int iw = dofs.node_dof[node][0], it = dofs.node_dof[node][1];
-    if (iw >= 0) f(iw) += load.force;
+  // 3. Loads: point loads at their nodes, distributed loads by (2).
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(r.dofs.n_dofs);
+  auto add = [&](int node, double force, double moment) {
+    const int iw = r.dofs.node_dof[node][0], it = r.dofs.node_dof[node][1];
+    if (iw >= 0) f(iw) += force;
     if (it >= 0) f(it) += moment;
+  };
+  for (const PointLoad& load : loads.points) {
+    const Member<double>& m = model.members[load.member];
+    if (load.x == 0.0 || load.x == m.beam.L) {
+      const bool at_a = load.x == 0.0;
+      // An end load acts at the member end, offset from the body's c.g.: moment e F there.
+      const int piece =
+          at_a ? r.parts[load.member].front().second : r.parts[load.member].back().second;
+      const double e = EndOffset(r.pieces, r.dofs, piece, at_a ? 0 : 1);
+      add(at_a ? m.node_a : m.node_b, load.force, load.moment + e * load.force);
+    } else {
+      for (const auto& [x, node] : cut_nodes[load.member])
+        if (x == load.x) add(node, load.force, load.moment);
+    }
   }
-  DynamicStiffnessOperator op(lm, kept);
-  r.field.omega = omega;
-  r.field.generalized_mass = 0.0;
+  for (size_t p = 0; p < r.pieces.members.size(); ++p) {
+    if (r.q[p] == 0.0) continue;
+    const Member<double>& piece = r.pieces.members[p];
+    const Vector4<double> end = ParticularState(piece.beam, omega, r.q[p], piece.beam.L);
+    const Vector4<double> dp(0.0, 0.0, end(0), end(1));
+    const Vector4<double> Fp(0.0, 0.0, -end(3), end(2));  // (V_p(0), -M_p(0), -V_p(L), M_p(L))
+    Matrix4<double> E = Matrix4<double>::Identity();
+    E(0, 1) = EndOffset(r.pieces, r.dofs, static_cast<int>(p), 0);
+    E(2, 3) = EndOffset(r.pieces, r.dofs, static_cast<int>(p), 1);
+    const Vector4<double> feq = E.transpose() * (DynamicStiffness(piece.beam, omega) * dp - Fp);
+    add(piece.node_a, feq(0), feq(1));
+    add(piece.node_b, feq(2), feq(3));
+  }
+  std::vector<int> all(r.pieces.nodes.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  DynamicStiffnessOperator op(r.pieces, all);
   Eigen::VectorXd u;
   if (!op.SolveLoads(omega, f, &u)) {
     r.status = ComputationStatus::kNumericalIssue;
@@ -102,9 +187,7 @@ Response SolveResponse(const Model<double>& model, const std::vector<PointLoad>&
                 " rad/s: a natural frequency (resonance) or an under-constrained model";
     return r;
   }
-  r.field.u = u;
-  r.field.structure =
-      std::make_shared<const DynamicStiffnessOperator::Structure>(op.StructureAt(omega));
+  r.u = op.RestrictToModelDofs(omega, u);
   return r;
 }
 

@@ -1,11 +1,12 @@
-// Static (omega = 0) and steady harmonic response of a model to concentrated loads anywhere
-// along its members: deflection, slope, bending moment, shear and foundation pressure.
+// Static (omega = 0) and steady harmonic response of a model to concentrated and distributed
+// loads: deflection, slope, bending moment, shear and foundation pressure anywhere.
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "core/modes.hpp"
+#include "core/assembly.hpp"
 #include "core/status.hpp"
 
 namespace holzer {
@@ -20,26 +21,41 @@ struct PointLoad {
   double moment = 0.0;
 };
 
-/// The response field: the model with its members cut at the load points, and the DOF
-/// vector on the solver's user-facing structure.
+/// A uniform distributed force q (force per length, +w direction) over the whole member.
+struct DistributedLoad {
+  int member = 0;
+  double q = 0.0;
+};
+
+struct LoadSet {
+  std::vector<PointLoad> points;
+  std::vector<DistributedLoad> distributed;
+};
+
+/// The response field on the model cut at the load points and split into pieces with
+/// |beta L| <= kSubdivisionLambda (so every piece is evaluated by stable series).
 struct Response {
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
-  Model<double> loaded_model;  ///< members cut at the load points; nodes "member@k" added
-  Mode field;                  ///< omega, structure and u of the response (not normalised)
-  /// Per member of the original model: the loaded-model members it was cut into, with the
-  /// distance of each one's start from the original member's start.
+  double omega = 0.0;
+  Model<double> pieces;   ///< the model cut at the loads and subdivided
+  DofMap dofs;            ///< DOFs of `pieces`
+  Eigen::VectorXd u;      ///< nodal response on `pieces`
+  std::vector<double> q;  ///< distributed load on each piece
+  /// Per member of the original model: its pieces with their start along the member.
   std::vector<std::vector<std::pair<double, int>>> parts;
 
   /// (w, theta, M, V) at x along member `member` of the original model.
   Vector4<double> StateAt(int member, double x) const;
-  /// Foundation pressure k w at x (force per length, in the -w direction on the beam).
+  /// Foundation pressure k w at x (force per length on the foundation, in the +w direction).
   double FoundationPressure(int member, double x) const;
 };
 
-/// Solves K(omega) u = f for the loads; throws std::invalid_argument for a load off its member
-/// or on an unknown member, and reports a singular K (omega at a natural frequency) as status
-/// kNumericalIssue. Loads at a member end act at that end (an offset body feels the moment).
+/// Solves K(omega) u = f for the loads. Throws std::invalid_argument for a load off its
+/// member or on an unknown member; a singular K (omega at a natural frequency) comes back as
+/// status kNumericalIssue. Point loads at a member end act at that end (an offset body feels
+/// the moment).
+Response SolveResponse(const Model<double>& model, const LoadSet& loads, double omega = 0.0);
 Response SolveResponse(const Model<double>& model, const std::vector<PointLoad>& loads,
                        double omega = 0.0);
 

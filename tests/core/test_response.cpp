@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/frequencies.hpp"
+#include "core/modes.hpp"
 #include "core/reference_models.hpp"
 #include "core/response.hpp"
 
@@ -113,6 +114,48 @@ TEST(Response, ResonanceAndBadLoadsAreReported) {
             ComputationStatus::kNumericalIssue);
   EXPECT_THROW(SolveResponse(model, {{0, 1.5, 1.0, 0.0}}), std::invalid_argument);
   EXPECT_THROW(SolveResponse(model, {{3, 0.5, 1.0, 0.0}}), std::invalid_argument);
+}
+
+TEST(Response, UniformLoadOnACantileverAndASimplySupportedBeam) {
+  // Cantilever: w = q x^2 (6L^2 - 4Lx + x^2) / (24 EI), M = q (L - x)^2 / 2, V = -q (L - x).
+  const double L = 2.0, EI = 3.0, q = 0.9;
+  const Model<double> cantilever = UniformCantilever(1, L, EI, 1.0);
+  const Response c = SolveResponse(cantilever, LoadSet{{}, {{0, q}}});
+  ASSERT_EQ(c.status, ComputationStatus::kSuccess) << c.message;
+  for (double x : {0.0, 0.5, 1.3, 2.0}) {
+    const Vector4<double> z = c.StateAt(0, x);
+    EXPECT_NEAR(z(0), q * x * x * (6 * L * L - 4 * L * x + x * x) / (24 * EI), kClosedForm);
+    EXPECT_NEAR(z(2), q * (L - x) * (L - x) / 2, kClosedForm);
+    EXPECT_NEAR(z(3), -q * (L - x), kClosedForm);
+  }
+  // Simply supported in three members: w(L/2) = 5 q L^4 / (384 EI), M(L/2) = -q L^2 / 8.
+  Model<double> ss = UniformCantilever(3, 3.0, EI, 1.0);
+  for (int i = 1; i < 3; i += 2) ss.members[i].beam.EI = EI * (1 + 1e-15);  // keep 3 members
+  ss.supports = {{0, SupportKind::kPinned}, {3, SupportKind::kPinned}};
+  const Response s = SolveResponse(ss, LoadSet{{}, {{0, q}, {1, q}, {2, q}}});
+  EXPECT_NEAR(s.StateAt(1, 0.5)(0), 5 * q * 81.0 / (384 * EI), 1e-12);
+  EXPECT_NEAR(s.StateAt(1, 0.5)(2), -q * 9.0 / 8.0, 1e-12);
+}
+
+TEST(Response, UniformLoadOnALongBeamOnWinklerSettlesUniformly) {
+  // Far from the free ends a uniformly loaded beam on a foundation settles by q / k without
+  // bending; the distributed load and a point load superpose.
+  const double EI = 6.4e6, k = 4e7, q = -2e4, P = 1e5, beta = std::pow(k / (4 * EI), 0.25);
+  const double L = 60.0 / beta;
+  Model<double> model = UniformCantilever(1, L, EI, 60.0);
+  model.members[0].beam.k = k;
+  model.supports.clear();
+  const Response r = SolveResponse(model, LoadSet{{}, {{0, q}}});
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  for (double x : {L / 2, L / 3, 2 * L / 3}) {
+    EXPECT_NEAR(r.StateAt(0, x)(0), q / k, 1e-12 * std::abs(q / k));
+    EXPECT_NEAR(r.StateAt(0, x)(2), 0.0, 1e-9 * std::abs(q) / (beta * beta));
+  }
+  const Response both = SolveResponse(model, LoadSet{{{0, L / 2, P, 0.0}}, {{0, q}}});
+  const Response point = SolveResponse(model, {{0, L / 2, P, 0.0}});
+  for (double x : {L / 2, L / 2 + 1.0 / beta})
+    EXPECT_NEAR(both.StateAt(0, x)(0), point.StateAt(0, x)(0) + r.StateAt(0, x)(0),
+                1e-15 + 1e-12 * std::abs(q / k));
 }
 
 }  // namespace
