@@ -25,3 +25,13 @@ target_link_libraries(holzer_studies
 add_executable(minimast_tmm minimast_tmm_main.cpp)
 target_link_libraries(minimast_tmm PRIVATE holzer_studies holzer_warnings)
 install(TARGETS minimast_tmm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# rail_joint: seed 002's rail joint (exact joined rails, network cross-check, small parameter).
+add_library(holzer_rail_joint STATIC rail_joint.cpp)
+target_include_directories(holzer_rail_joint PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holzer_rail_joint
+  PUBLIC holzer_studies
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+add_executable(rail_joint rail_joint_main.cpp)
+target_link_libraries(rail_joint PRIVATE holzer_rail_joint holzer_warnings)
+install(TARGETS rail_joint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

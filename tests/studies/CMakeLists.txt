@@ -8,3 +8,7 @@ target_compile_definitions(test_studies PRIVATE
 holzer_add_test(test_minimast_tmm
   SOURCES test_minimast_tmm.cpp
   LIBS holzer_studies nlohmann_json::nlohmann_json)
+
+holzer_add_test(test_rail_joint
+  SOURCES test_rail_joint.cpp
+  LIBS holzer_rail_joint nlohmann_json::nlohmann_json)
