@@ -288,7 +288,7 @@ int RunRailJoint(int argc, const char* const* argv, std::ostream& out, std::ostr
                      {}};
     Panel moment{"bending moment (positive sagging)", "x (m)", "M (kN m)", {}};
     for (std::size_t c = 0; c < cases.size(); ++c) {
-      const std::string label = fmt::format("load at x = {:+g} m", cases[c].load_x);
+      const std::string label = fmt::format("load at x = {:g} m", cases[c].load_x);
       std::vector<double> wmm, mk;
       for (double v : w[c]) wmm.push_back(1e3 * v);
       for (double v : M[c]) mk.push_back(1e-3 * v);
