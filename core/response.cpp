@@ -17,28 +17,6 @@
 
 namespace holzer {
 
-namespace {
-
-/// Particular state (1) at x of a piece under uniform q.
-Vector4<double> ParticularState(const BeamProperties<double>& beam, double omega, double q,
-                                double x) {
-  if (q == 0.0) return Vector4<double>::Zero();
-  const double b4 = (beam.m * omega * omega - beam.k) / beam.EI;
-  const double x2 = x * x, qx = b4 * x2 * x2;
-  const Krylov<double> k = KrylovFunctions(qx);
-  // P4 = sum q^k / (4k + 4)!, summed directly (|qx| <= kKrylovSeriesLimitQ on a piece).
-  double p4 = 0.0, term = 1.0 / 24.0;
-  for (int n = 0; n < 16; ++n) {
-    p4 += term;
-    term *= qx / ((4.0 * n + 5) * (4.0 * n + 6) * (4.0 * n + 7) * (4.0 * n + 8));
-  }
-  Vector4<double> z;
-  z << q / beam.EI * x2 * x2 * p4, q / beam.EI * x2 * x * k.Vr, q * x2 * k.Ur, q * x * k.Tr;
-  return z;
-}
-
-}  // namespace
-
 Vector4<double> Response::StateAt(int member, double x) const {
   if (member < 0 || member >= static_cast<int>(parts.size()))
     throw std::invalid_argument("Response::StateAt: member index " + std::to_string(member) +
@@ -88,29 +66,33 @@ Response SolveResponse(const Model<double>& model, const LoadSet& loads, double 
   cut.nodes = model.nodes;
   cut.bodies = model.bodies;
   cut.supports = model.supports;
-  std::vector<std::vector<double>> cuts(n_members);
-  for (const PointLoad& load : loads.points) {
+  std::vector<std::vector<std::pair<double, int>>> cuts(n_members);  // (x, load index)
+  for (size_t j = 0; j < loads.points.size(); ++j) {
+    const PointLoad& load = loads.points[j];
     check_member(load.member, "point load");
     const double L = model.members[load.member].beam.L;
     if (!(load.x >= 0.0 && load.x <= L))
       throw std::invalid_argument("load on member " + model.members[load.member].name +
                                   ": expected 0 <= x <= L = " + std::to_string(L) + ", got " +
                                   std::to_string(load.x));
-    if (load.x > 0.0 && load.x < L) cuts[load.member].push_back(load.x);
+    if (load.x > 0.0 && load.x < L) cuts[load.member].emplace_back(load.x, static_cast<int>(j));
   }
   std::vector<std::vector<std::pair<double, int>>> cut_parts(n_members);
   std::vector<std::vector<std::pair<double, int>>> cut_nodes(n_members);
   std::vector<double> q_cut;
+  std::vector<PieceOrigin> cut_origin;
   for (int i = 0; i < n_members; ++i) {
-    std::vector<double>& c = cuts[i];
+    std::vector<std::pair<double, int>>& c = cuts[i];
     std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
+    c.erase(std::unique(c.begin(), c.end(),
+                        [](const auto& a, const auto& b) { return a.first == b.first; }),
+            c.end());
     const Member<double>& m = model.members[i];
     int previous = m.node_a;
     double start = 0.0;
     for (size_t k = 0; k <= c.size(); ++k) {
       const bool last = k == c.size();
-      const double end = last ? m.beam.L : c[k];
+      const double end = last ? m.beam.L : c[k].first;
       const int next = last ? m.node_b : cut.AddNode(m.name + "@" + std::to_string(k + 1));
       Member<double> piece = m;
       piece.name = c.empty() ? m.name : m.name + "@" + std::to_string(k);
@@ -120,6 +102,7 @@ Response SolveResponse(const Model<double>& model, const LoadSet& loads, double 
       cut_parts[i].emplace_back(start, static_cast<int>(cut.members.size()));
       cut.members.push_back(piece);
       q_cut.push_back(q_member[i]);
+      cut_origin.push_back({i, k == 0 ? -1 : c[k - 1].second, last ? -1 : c[k].second, 0, 1});
       if (!last) cut_nodes[i].emplace_back(end, next);
       previous = next;
       start = end;
@@ -136,7 +119,13 @@ Response SolveResponse(const Model<double>& model, const LoadSet& loads, double 
   for (size_t c = 0; c < cut.members.size(); ++c)
     first_piece[c + 1] = first_piece[c] + std::max(1, counts[c]);
   for (size_t c = 0; c < cut.members.size(); ++c)
-    for (int k = 0; k < std::max(1, counts[c]); ++k) r.q.push_back(q_cut[c]);
+    for (int k = 0; k < std::max(1, counts[c]); ++k) {
+      r.q.push_back(q_cut[c]);
+      PieceOrigin origin = cut_origin[c];
+      origin.k = k;
+      origin.n = std::max(1, counts[c]);
+      r.origin.push_back(origin);
+    }
   for (int i = 0; i < n_members; ++i)
     for (const auto& [start, c] : cut_parts[i]) {
       const int n = std::max(1, counts[c]);
@@ -158,10 +147,12 @@ Response SolveResponse(const Model<double>& model, const LoadSet& loads, double 
       const int piece =
           at_a ? r.parts[load.member].front().second : r.parts[load.member].back().second;
       const double e = EndOffset(r.pieces, r.dofs, piece, at_a ? 0 : 1);
-      add(at_a ? m.node_a : m.node_b, load.force, load.moment + e * load.force);
+      r.load_node.push_back(at_a ? m.node_a : m.node_b);
+      add(r.load_node.back(), load.force, load.moment + e * load.force);
     } else {
       for (const auto& [x, node] : cut_nodes[load.member])
-        if (x == load.x) add(node, load.force, load.moment);
+        if (x == load.x) r.load_node.push_back(node);
+      add(r.load_node.back(), load.force, load.moment);
     }
   }
   for (size_t p = 0; p < r.pieces.members.size(); ++p) {

@@ -32,16 +32,48 @@ struct LoadSet {
   std::vector<DistributedLoad> distributed;
 };
 
+/// Particular solution of one piece under uniform q with zero state at its start (scalar T):
+/// (w, theta, M, V) at x, a Krylov series in q_x = (m omega^2 - k) x^4 / EI (see response.cpp).
+template <class T>
+Vector4<T> ParticularState(const BeamProperties<T>& beam, const T& omega, const T& q, const T& x) {
+  const T b4 = (beam.m * omega * omega - beam.k) / beam.EI;
+  const T x2 = x * x;
+  const T qx = b4 * x2 * x2;
+  const Krylov<T> k = KrylovFunctions(qx);
+  // P4 = sum q^k / (4k + 4)!, summed directly (|qx| <= kKrylovSeriesLimitQ on a piece).
+  T p4(0.0), term(1.0 / 24.0);
+  for (int n = 0; n < 16; ++n) {
+    p4 += term;
+    term = term * qx / ((4.0 * n + 5) * (4.0 * n + 6) * (4.0 * n + 7) * (4.0 * n + 8));
+  }
+  Vector4<T> z;
+  z << q / beam.EI * x2 * x2 * p4, q / beam.EI * x2 * x * k.Vr, q * x2 * k.Ur, q * x * k.Tr;
+  return z;
+}
+
+/// Where a piece of a Response lies: member `member` of the original model, between the cut
+/// made by point load `left_load` (-1: the member's start) and by `right_load` (-1: its end),
+/// the k-th of n equal pieces there.
+struct PieceOrigin {
+  int member = 0;
+  int left_load = -1;
+  int right_load = -1;
+  int k = 0;
+  int n = 1;
+};
+
 /// The response field on the model cut at the load points and split into pieces with
 /// |beta L| <= kSubdivisionLambda (so every piece is evaluated by stable series).
 struct Response {
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
   double omega = 0.0;
-  Model<double> pieces;   ///< the model cut at the loads and subdivided
-  DofMap dofs;            ///< DOFs of `pieces`
-  Eigen::VectorXd u;      ///< nodal response on `pieces`
-  std::vector<double> q;  ///< distributed load on each piece
+  Model<double> pieces;             ///< the model cut at the loads and subdivided
+  DofMap dofs;                      ///< DOFs of `pieces`
+  Eigen::VectorXd u;                ///< nodal response on `pieces`
+  std::vector<double> q;            ///< distributed load on each piece
+  std::vector<PieceOrigin> origin;  ///< where each piece lies (for derivatives)
+  std::vector<int> load_node;       ///< the node each point load acts on
   /// Per member of the original model: its pieces with their start along the member.
   std::vector<std::vector<std::pair<double, int>>> parts;
 

@@ -1,1 +1,2 @@
-holzer_add_test(test_ad SOURCES test_frequency_gradients.cpp test_mode_gradients.cpp LIBS holzer::ad)
+holzer_add_test(test_ad SOURCES test_frequency_gradients.cpp test_mode_gradients.cpp
+                        test_response_gradients.cpp LIBS holzer::ad)

@@ -1,0 +1,191 @@
+// Implicit differentiation of a response (derivation).
+//
+// The response solves K(omega; p) u = f(p) on the pieces of core/response.cpp. Along a
+// parameter p (a model property, a load value or a load position):
+//   K u' = f' - K' u,                                                                   (1)
+// solved with the LU of K in double. K' and f' come from one Dual assembly of K and f in which
+// the pieces' properties are functions of the seeded model (member L / n, EI, m, k; bodies)
+// and of the loads (a load's position x moves the cut: the pieces on either side have lengths
+// (x - x_left) / n and (x_right - x) / n). The state at the point is then evaluated once on
+// Duals with u + u' eps.
+#include "ad/response_gradients.hpp"
+
+#include <Eigen/LU>
+#include <array>
+#include <stdexcept>
+
+namespace holzer {
+
+namespace {
+
+/// Direction of each parameter (-1: not seeded).
+struct LoadSeeds {
+  std::vector<std::array<int, 3>> point;  // force, moment, x
+  std::vector<int> distributed;           // q
+};
+
+}  // namespace
+
+StateGradient ResponseStateGradient(const Model<double>& model, const LoadSet& loads, double omega,
+                                    int member, double x, const std::vector<std::string>& names,
+                                    int at_load) {
+  const int n = static_cast<int>(names.size());
+  if (n > kMaxDerivatives)
+    throw std::invalid_argument("ResponseStateGradient: expected at most " +
+                                std::to_string(kMaxDerivatives) + " names, got " +
+                                std::to_string(n));
+  if (at_load >= static_cast<int>(loads.points.size()))
+    throw std::invalid_argument("ResponseStateGradient: no point load " + std::to_string(at_load));
+  // Seeds: model parameters directly; load parameters by name.
+  Model<Dual> md = SeedParameters(model, {}, n);
+  LoadSeeds seeds;
+  seeds.point.assign(loads.points.size(), {-1, -1, -1});
+  seeds.distributed.assign(loads.distributed.size(), -1);
+  for (int k = 0; k < n; ++k) {
+    const std::string& name = names[k];
+    const size_t dot = name.rfind('.');
+    const std::string owner = dot == std::string::npos ? name : name.substr(0, dot);
+    const std::string property = dot == std::string::npos ? "" : name.substr(dot + 1);
+    auto index_after = [&](const std::string& prefix, size_t count) -> int {
+      if (owner.rfind(prefix, 0) != 0) return -1;
+      const std::string digits = owner.substr(prefix.size());
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+      const int j = std::stoi(digits);
+      return j < static_cast<int>(count) ? j : -2;
+    };
+    const int pj = index_after("load", loads.points.size());
+    const int dj = index_after("dload", loads.distributed.size());
+    if (pj >= 0 && (property == "force" || property == "moment" || property == "x")) {
+      seeds.point[pj][property == "force" ? 0 : property == "moment" ? 1 : 2] = k;
+    } else if (dj >= 0 && property == "q") {
+      seeds.distributed[dj] = k;
+    } else if (pj == -2 || dj == -2) {
+      throw std::invalid_argument("unknown load in parameter '" + name + "'");
+    } else {
+      md.Parameter(name).derivatives()(k) = 1.0;  // throws with the known names if absent
+    }
+  }
+  StateGradient out;
+  out.d_state = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, n);
+  const Response r = SolveResponse(model, loads, omega);
+  if (r.status != ComputationStatus::kSuccess) {
+    out.status = r.status;
+    out.message = r.message;
+    return out;
+  }
+  auto seeded = [n](double v, int direction) {
+    Dual d = MakeConstant(v, n);
+    if (direction >= 0) d.derivatives()(direction) = 1.0;
+    return d;
+  };
+  std::vector<Dual> force, moment, position, q_load;
+  for (size_t j = 0; j < loads.points.size(); ++j) {
+    force.push_back(seeded(loads.points[j].force, seeds.point[j][0]));
+    moment.push_back(seeded(loads.points[j].moment, seeds.point[j][1]));
+    position.push_back(seeded(loads.points[j].x, seeds.point[j][2]));
+  }
+  std::vector<Dual> q_member(model.members.size(), MakeConstant(0.0, n));
+  for (size_t j = 0; j < loads.distributed.size(); ++j)
+    q_member[loads.distributed[j].member] += seeded(loads.distributed[j].q, seeds.distributed[j]);
+  // The pieces on Duals: lengths from the seeded member lengths and load positions.
+  Model<Dual> pd = SeedParameters(r.pieces, {}, n);
+  for (size_t b = 0; b < pd.bodies.size(); ++b) pd.bodies[b].body = md.bodies[b].body;
+  std::vector<Dual> start(r.pieces.members.size());
+  for (size_t p = 0; p < r.pieces.members.size(); ++p) {
+    const PieceOrigin& o = r.origin[p];
+    const Dual left = o.left_load < 0 ? MakeConstant(0.0, n) : position[o.left_load];
+    const Dual right = o.right_load < 0 ? md.members[o.member].beam.L : position[o.right_load];
+    BeamProperties<Dual> beam = md.members[o.member].beam;
+    beam.L = (right - left) / double(o.n);
+    start[p] = left + double(o.k) * beam.L;
+    pd.members[p].beam = beam;
+  }
+  const Dual w = MakeConstant(omega, n);
+  // f on Duals (point loads, end-offset moments, distributed loads by eq. (2) of response.cpp).
+  Eigen::Matrix<Dual, Eigen::Dynamic, 1> f(r.dofs.n_dofs);
+  for (int i = 0; i < r.dofs.n_dofs; ++i) f(i) = MakeConstant(0.0, n);
+  auto add = [&](int node, const Dual& fw, const Dual& ft) {
+    const int iw = r.dofs.node_dof[node][0], it = r.dofs.node_dof[node][1];
+    if (iw >= 0) f(iw) += fw;
+    if (it >= 0) f(it) += ft;
+  };
+  for (size_t j = 0; j < loads.points.size(); ++j) {
+    const PointLoad& load = loads.points[j];
+    Dual c = moment[j];
+    const double L = model.members[load.member].beam.L;
+    if (load.x == 0.0 || load.x == L) {
+      const bool at_a = load.x == 0.0;
+      const int piece =
+          at_a ? r.parts[load.member].front().second : r.parts[load.member].back().second;
+      c += EndOffset(pd, r.dofs, piece, at_a ? 0 : 1) * force[j];
+    }
+    add(r.load_node[j], force[j], c);
+  }
+  for (size_t p = 0; p < pd.members.size(); ++p) {
+    const Dual& q = q_member[r.origin[p].member];
+    if (q.value() == 0.0 && q.derivatives().isZero()) continue;
+    const BeamProperties<Dual>& beam = pd.members[p].beam;
+    const Vector4<Dual> end = ParticularState(beam, w, q, beam.L);
+    Vector4<Dual> dp, Fp;
+    dp << MakeConstant(0.0, n), MakeConstant(0.0, n), end(0), end(1);
+    Fp << MakeConstant(0.0, n), MakeConstant(0.0, n), -end(3), end(2);
+    Matrix4<Dual> E = Matrix4<Dual>::Identity();
+    E(0, 1) = EndOffset(pd, r.dofs, static_cast<int>(p), 0);
+    E(2, 3) = EndOffset(pd, r.dofs, static_cast<int>(p), 1);
+    const Vector4<Dual> feq = E.transpose() * (DynamicStiffness(beam, w) * dp - Fp);
+    add(pd.members[p].node_a, feq(0), feq(1));
+    add(pd.members[p].node_b, feq(2), feq(3));
+  }
+  // (1): K u' = f' - K' u with K from the double values of the Dual assembly.
+  const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Kd =
+      DenseDynamicStiffness(pd, r.dofs, w);
+  const int m = r.dofs.n_dofs;
+  // Entries K never touches keep empty derivative vectors: read derivatives only where
+  // present (AutoDiff cannot mix lengths inside one expression).
+  Eigen::MatrixXd K(m, m), residual(m, n);
+  for (int i = 0; i < m; ++i) {
+    Eigen::VectorXd ri = f(i).derivatives().size() == n ? Eigen::VectorXd(f(i).derivatives())
+                                                        : Eigen::VectorXd::Zero(n);
+    for (int j = 0; j < m; ++j) {
+      K(i, j) = Kd(i, j).value();
+      if (r.u(j) != 0.0 && Kd(i, j).derivatives().size() == n)
+        ri -= Kd(i, j).derivatives() * r.u(j);
+    }
+    residual.row(i) = ri.transpose();
+  }
+  const Eigen::MatrixXd du = Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(residual);
+  Eigen::Matrix<Dual, Eigen::Dynamic, 1> ud(m);
+  for (int i = 0; i < m; ++i) ud(i) = Dual(r.u(i), DualVector(du.row(i).transpose()));
+  // The state at the point on Duals.
+  const int target_member = at_load >= 0 ? loads.points[at_load].member : member;
+  const double xv = at_load >= 0 ? loads.points[at_load].x : x;
+  const auto& list = r.parts.at(target_member);
+  size_t k = 0;
+  while (k + 1 < list.size() && xv >= list[k + 1].first) ++k;
+  const int p = list[k].second;
+  const Dual xd = at_load >= 0 ? position[at_load] : MakeConstant(x, n);
+  const Dual local = xd - start[p];
+  const BeamProperties<Dual>& beam = pd.members[p].beam;
+  const Dual& q = q_member[r.origin[p].member];
+  Vector4<Dual> d;
+  const Member<Dual>& pm = pd.members[p];
+  for (int end = 0; end < 2; ++end) {
+    const int node = end == 0 ? pm.node_a : pm.node_b;
+    const int iw = r.dofs.node_dof[node][0], it = r.dofs.node_dof[node][1];
+    const Dual wn = iw >= 0 ? ud(iw) : MakeConstant(0.0, n);
+    const Dual tn = it >= 0 ? ud(it) : MakeConstant(0.0, n);
+    d(2 * end) = wn + EndOffset(pd, r.dofs, p, end) * tn;
+    d(2 * end + 1) = tn;
+  }
+  const Vector4<Dual> end_state = ParticularState(beam, w, q, beam.L);
+  d(2) -= end_state(0);
+  d(3) -= end_state(1);
+  const Vector4<Dual> z = BeamStateAt(beam, w, d, local) + ParticularState(beam, w, q, local);
+  for (int i = 0; i < 4; ++i) {
+    out.state(i) = z(i).value();
+    if (z(i).derivatives().size() == n) out.d_state.row(i) = z(i).derivatives().transpose();
+  }
+  return out;
+}
+
+}  // namespace holzer

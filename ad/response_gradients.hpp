@@ -1,0 +1,32 @@
+// Exact derivatives of static and harmonic responses (deflection, slope, moment, shear at a
+// point) with respect to model parameters and to the loads themselves.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/response.hpp"
+
+namespace holzer {
+
+/// A response quantity's value and gradient: state = (w, theta, M, V); d_state(i, k) is
+/// d state_i / d names_k.
+struct StateGradient {
+  ComputationStatus status = ComputationStatus::kSuccess;
+  std::string message;
+  Vector4<double> state = Vector4<double>::Zero();
+  Eigen::Matrix<double, 4, Eigen::Dynamic> d_state;
+};
+
+/// The state at x along member `member` (or, with at_load = j >= 0, under point load j, which
+/// moves with the load) and its derivatives with respect to `names` (at most kMaxDerivatives):
+/// model parameters NAME.PROPERTY, and "load<j>.force", "load<j>.moment", "load<j>.x" of point
+/// load j, "dload<j>.q" of distributed load j. Implicit differentiation of K u = f at the
+/// solution: du/dp = K^-1 (df/dp - dK/dp u), then one Dual evaluation of the state.
+/// Throws std::invalid_argument for an unknown name or too many names.
+StateGradient ResponseStateGradient(const Model<double>& model, const LoadSet& loads, double omega,
+                                    int member, double x, const std::vector<std::string>& names,
+                                    int at_load = -1);
+
+}  // namespace holzer
