@@ -9,6 +9,7 @@
 #include "core/euler_beam.hpp"
 #include "core/krylov.hpp"
 #include "core/rigid_body.hpp"
+#include "tests/core/field_stiffness.hpp"
 
 namespace holzer {
 namespace {
@@ -66,21 +67,7 @@ TEST(FieldMatrix, StaticCantileverDeflection) {
   EXPECT_NEAR(z(1), -V0 * p.L * p.L / (2 * p.EI), 1e-14);
 }
 
-/// Dynamic stiffness recovered from the field matrix: solve F for the end forces.
-Matrix4<double> StiffnessFromField(const BeamProperties<double>& p, double omega) {
-  const Matrix4<double> F = FieldMatrix(p, omega, p.L);
-  Matrix4<double> K;
-  for (int c = 0; c < 4; ++c) {
-    Vector4<double> d = Vector4<double>::Zero();
-    d(c) = 1.0;
-    // (wL, thL) = Fdd (w0, th0) + Fdf (M0, V0)
-    const Eigen::Vector2d rhs = d.tail<2>() - F.block<2, 2>(0, 0) * d.head<2>();
-    const Eigen::Vector2d mv = F.block<2, 2>(0, 2).partialPivLu().solve(rhs);
-    const Eigen::Vector2d end = F.block<2, 2>(2, 0) * d.head<2>() + F.block<2, 2>(2, 2) * mv;
-    K.col(c) << mv(1), -mv(0), -end(1), end(0);
-  }
-  return K;
-}
+using testing::StiffnessFromField;
 
 TEST(DynamicStiffness, MatchesFieldMatrixInBothBranches) {
   const BeamProperties<double> p{1.3, 2.0, 0.8};

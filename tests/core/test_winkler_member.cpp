@@ -10,6 +10,7 @@
 #include "core/frequencies.hpp"
 #include "core/modes.hpp"
 #include "core/reference_models.hpp"
+#include "tests/core/field_stiffness.hpp"
 
 namespace holzer {
 namespace {
@@ -74,16 +75,7 @@ TEST(WinklerMember, BelowCutoffStiffnessMatchesTheFieldMatrixAndDecays) {
     ASSERT_LT(q, -kKrylovSeriesLimitQ);
     const Matrix4<double> K = DynamicStiffness(p, omega);
     // From the field matrix (exact at this moderate |q|): end forces of unit end displacements.
-    const Matrix4<double> F = FieldMatrix(p, omega, p.L);
-    Matrix4<double> Kf;
-    for (int c = 0; c < 4; ++c) {
-      Vector4<double> d = Vector4<double>::Zero();
-      d(c) = 1.0;
-      const Eigen::Vector2d rhs = d.tail<2>() - F.block<2, 2>(0, 0) * d.head<2>();
-      const Eigen::Vector2d mv = F.block<2, 2>(0, 2).partialPivLu().solve(rhs);
-      const Eigen::Vector2d end = F.block<2, 2>(2, 0) * d.head<2>() + F.block<2, 2>(2, 2) * mv;
-      Kf.col(c) << mv(1), -mv(0), -end(1), end(0);
-    }
+    const Matrix4<double> Kf = testing::StiffnessFromField(p, omega);
     EXPECT_LT((K - Kf).cwiseAbs().maxCoeff(), 1e-10 * K.cwiseAbs().maxCoeff()) << omega;
     // Static and below the cut-off K is positive definite (the foundation holds the beam).
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix4<double>>(K).eigenvalues().minCoeff(), 0.0);
