@@ -13,6 +13,7 @@
 #include "core/response.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace holzer {
@@ -180,6 +181,25 @@ Response SolveResponse(const Model<double>& model, const LoadSet& loads, double 
   }
   r.u = op.RestrictToModelDofs(omega, u);
   return r;
+}
+
+std::vector<Vector4<double>> InfluenceLine(const Model<double>& model, const MemberPoint& point,
+                                           const std::vector<MemberPoint>& positions, double omega,
+                                           const LoadSet& loads, std::string* message) {
+  std::vector<Vector4<double>> line;
+  line.reserve(positions.size());
+  for (const MemberPoint& at : positions) {
+    LoadSet set = loads;
+    set.points.push_back({at.member, at.x, 1.0, 0.0});
+    const Response r = SolveResponse(model, set, omega);
+    if (r.status != ComputationStatus::kSuccess) {
+      if (message) *message = r.message;
+      line.push_back(Vector4<double>::Constant(std::numeric_limits<double>::quiet_NaN()));
+      continue;
+    }
+    line.push_back(r.StateAt(point.member, point.x));
+  }
+  return line;
 }
 
 }  // namespace holzer

@@ -91,4 +91,19 @@ Response SolveResponse(const Model<double>& model, const LoadSet& loads, double 
 Response SolveResponse(const Model<double>& model, const std::vector<PointLoad>& loads,
                        double omega = 0.0);
 
+/// A point along a member of the model.
+struct MemberPoint {
+  int member = 0;
+  double x = 0.0;
+};
+
+/// Influence line: the state (w, theta, M, V) at `point` for a unit force (+w) placed at each
+/// of `positions` in turn (static, or harmonic at omega), with `loads` acting as well (e.g. the
+/// other wheels of a set; leave empty for the pure influence line). Entry i is NaN-filled with
+/// a message in *message if that solve reports a non-success status.
+std::vector<Vector4<double>> InfluenceLine(const Model<double>& model, const MemberPoint& point,
+                                           const std::vector<MemberPoint>& positions,
+                                           double omega = 0.0, const LoadSet& loads = {},
+                                           std::string* message = nullptr);
+
 }  // namespace holzer

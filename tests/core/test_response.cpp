@@ -158,5 +158,26 @@ TEST(Response, UniformLoadOnALongBeamOnWinklerSettlesUniformly) {
                 1e-15 + 1e-12 * std::abs(q / k));
 }
 
+TEST(Response, InfluenceLineIsTheDeflectionLineOfAUnitLoadAtThePoint) {
+  // Maxwell: the influence line of w at A (unit load moving) equals the deflection line of a
+  // unit load standing at A.
+  Model<double> model = MiniMastPlanar();
+  model.bodies[1].body.kw = 500.0;
+  const MemberPoint a{1, 12.0};
+  std::vector<MemberPoint> positions;
+  for (double x : {3.0, 20.0, 36.0}) positions.push_back({0, x});
+  for (double x : {5.0, 12.0, 29.0}) positions.push_back({1, x});
+  for (double omega : {0.0, 2.0}) {
+    const std::vector<Vector4<double>> line = InfluenceLine(model, a, positions, omega);
+    const Response at_a = SolveResponse(model, {{a.member, a.x, 1.0, 0.0}}, omega);
+    for (size_t i = 0; i < positions.size(); ++i) {
+      const double w = at_a.StateAt(positions[i].member, positions[i].x)(0);
+      // A unit load 0.44 ft from the tip cuts a piece with 12 EI / l^3 ~ 4e9 beside O(1e3)
+      // stiffness terms: the two solves (different cuts) carry ~1e-10 relative rounding.
+      EXPECT_NEAR(line[i](0), w, 2e-9 * std::abs(w)) << i << " omega " << omega;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace holzer
