@@ -15,6 +15,7 @@
 #include "ad/frequency_gradients.hpp"
 #include "core/frequencies.hpp"
 #include "core/io/model_file.hpp"
+#include "core/response.hpp"
 
 namespace holzer {
 namespace {
@@ -116,6 +117,130 @@ Json UnitsJson(const Model<double>& model) {
 
 /// A double as JSON: null when not finite (an undefined derivative).
 Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+// --- holzer response -------------------------------------------------------------------------
+
+struct ResponseOptions {
+  std::vector<std::string> forces, moments, distributed, at;
+  double omega = 0.0;
+};
+
+int MemberIndex(const Model<double>& model, const std::string& name, const std::string& option) {
+  for (size_t i = 0; i < model.members.size(); ++i)
+    if (model.members[i].name == name) return static_cast<int>(i);
+  std::string known;
+  for (const Member<double>& m : model.members) known += " " + m.name;
+  throw std::invalid_argument(option + ": expected a member name, one of" + known + ", got '" +
+                              name + "'");
+}
+
+/// "MEMBER@X" -> (member, x), x in the member's length unit from its `from` end.
+MemberPoint ParsePoint(const Model<double>& model, const std::string& text,
+                       const std::string& option) {
+  const size_t at = text.find('@');
+  if (at == std::string::npos)
+    throw std::invalid_argument(option + ": expected MEMBER@X, got '" + text + "'");
+  MemberPoint p;
+  p.member = MemberIndex(model, Trim(text.substr(0, at)), option);
+  try {
+    p.x = EvaluateArithmetic(text.substr(at + 1));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(option + " " + text + ": " + e.what());
+  }
+  const double L = model.members[p.member].beam.L;
+  if (!(p.x >= 0.0 && p.x <= L))
+    throw std::invalid_argument(option + " " + text + ": expected 0 <= X <= L = " +
+                                fmt::format("{:g}", L) + ", got " + fmt::format("{:g}", p.x));
+  return p;
+}
+
+/// "LEFT=VALUE" -> (LEFT, value).
+std::pair<std::string, double> SplitValue(const std::string& text, const std::string& option) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw std::invalid_argument(option + ": expected ...=VALUE, got '" + text + "'");
+  try {
+    return {Trim(text.substr(0, eq)), EvaluateArithmetic(text.substr(eq + 1))};
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(option + " " + text + ": " + e.what());
+  }
+}
+
+int RunResponse(const ModelOptions& options, const ResponseOptions& response, std::ostream& out,
+                std::ostream& err) {
+  const Model<double> model = LoadModel(options);
+  LoadSet loads;
+  for (const std::string& f : response.forces) {
+    const auto [where, value] = SplitValue(f, "--force");
+    const MemberPoint p = ParsePoint(model, where, "--force");
+    loads.points.push_back({p.member, p.x, value, 0.0});
+  }
+  for (const std::string& c : response.moments) {
+    const auto [where, value] = SplitValue(c, "--moment");
+    const MemberPoint p = ParsePoint(model, where, "--moment");
+    loads.points.push_back({p.member, p.x, 0.0, value});
+  }
+  for (const std::string& q : response.distributed) {
+    const auto [name, value] = SplitValue(q, "--q");
+    loads.distributed.push_back({MemberIndex(model, name, "--q"), value});
+  }
+  if (loads.points.empty() && loads.distributed.empty())
+    throw std::invalid_argument("expected at least one load (--force, --moment or --q)");
+  if (response.at.empty()) throw std::invalid_argument("expected at least one --at MEMBER@X");
+  std::vector<MemberPoint> points;
+  for (const std::string& a : response.at) points.push_back(ParsePoint(model, a, "--at"));
+  const Response r = SolveResponse(model, loads, response.omega);
+  if (r.status != ComputationStatus::kSuccess) {
+    err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
+    return 1;
+  }
+  struct Row {
+    std::string member;
+    double x;
+    Vector4<double> z;
+    double pressure;
+  };
+  std::vector<Row> rows;
+  for (const MemberPoint& p : points)
+    rows.push_back({model.members[p.member].name, p.x, r.StateAt(p.member, p.x),
+                    r.FoundationPressure(p.member, p.x)});
+  if (options.format == "json") {
+    Json doc;
+    doc["model"] = model.name;
+    doc["units"] = UnitsJson(model);
+    doc["omega_rad_s"] = response.omega;
+    Json list = Json::array();
+    for (const Row& row : rows)
+      list.push_back({{"member", row.member},
+                      {"x", row.x},
+                      {"w", row.z(0)},
+                      {"theta", row.z(1)},
+                      {"M", row.z(2)},
+                      {"V", row.z(3)},
+                      {"pressure", row.pressure}});
+    doc["points"] = list;
+    out << doc.dump(2) << "\n";
+    return 0;
+  }
+  if (options.format == "csv") {
+    out << "member,x,w,theta,M,V,pressure\n";
+    for (const Row& row : rows)
+      out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", row.member, row.x,
+                         row.z(0), row.z(1), row.z(2), row.z(3), row.pressure);
+    return 0;
+  }
+  out << fmt::format("model {} ({}), {} response at omega = {:g} rad/s\n", model.name,
+                     UnitsText(model), response.omega == 0.0 ? "static" : "harmonic",
+                     response.omega);
+  out << fmt::format("{:>12} {:>12} {:>16} {:>16} {:>16} {:>16} {:>16}\n", "member", "x", "w",
+                     "theta", "M", "V", "pressure");
+  for (const Row& row : rows)
+    out << fmt::format("{:>12} {:>12.6g} {:>16.9g} {:>16.9g} {:>16.9g} {:>16.9g} {:>16.9g}\n",
+                       row.member, row.x, row.z(0), row.z(1), row.z(2), row.z(3), row.pressure);
+  out << "w and theta in the +w direction; M = EI d2w/dx2, V = EI d3w/dx3 (README, Notation);\n"
+         "pressure = k w.\n";
+  return 0;
+}
 
 // --- holzer params ---------------------------------------------------------------------------
 
@@ -286,6 +411,29 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "Example: holzer modes studies/models/cantilever.yaml --count 5 --wrt beam.EI,beam.m\n" +
       std::string(kExitStatus));
 
+  ModelOptions response_model;
+  ResponseOptions response;
+  CLI::App* response_command = app.add_subcommand(
+      "response",
+      "Static (default) or harmonic response to point forces, moments and uniform\n"
+      "distributed loads: w, theta, M, V and foundation pressure at chosen points.");
+  AddModelOptions(*response_command, response_model);
+  response_command
+      ->add_option("--force", response.forces, "force MEMBER@X=F in the +w direction; repeatable")
+      ->allow_extra_args(false);
+  response_command->add_option("--moment", response.moments, "moment MEMBER@X=C; repeatable")
+      ->allow_extra_args(false);
+  response_command
+      ->add_option("--q", response.distributed, "uniform load MEMBER=Q per length; repeatable")
+      ->allow_extra_args(false);
+  response_command->add_option("--at", response.at, "output point MEMBER@X; repeatable")
+      ->allow_extra_args(false);
+  response_command->add_option("--omega", response.omega, "harmonic frequency in rad/s (0: static)")
+      ->check(CLI::NonNegativeNumber);
+  response_command->footer(
+      "Example: holzer response studies/models/cantilever.yaml --force beam@1=-1 --at beam@1\n" +
+      std::string(kExitStatus));
+
   ModelOptions params_model;
   CLI::App* params_command =
       app.add_subcommand("params", "Every parameter NAME.PROPERTY of the model with its value.");
@@ -295,8 +443,8 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   std::vector<const char*> args(argv, argv + argc);
   if (args.empty()) args.push_back("holzer");
   if (args.size() > 1 && args[1][0] != '-' && std::string(args[1]) != "modes" &&
-      std::string(args[1]) != "params") {
-    err << "holzer: expected a subcommand (modes, params), got '" << args[1]
+      std::string(args[1]) != "params" && std::string(args[1]) != "response") {
+    err << "holzer: expected a subcommand (modes, response, params), got '" << args[1]
         << "'\nRun 'holzer --help' for the subcommands.\n";
     return 2;
   }
@@ -307,9 +455,12 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     return code == 0 ? 0 : 2;
   }
 
-  const std::string command = modes_command->parsed() ? "modes" : "params";
+  const std::string command = modes_command->parsed()      ? "modes"
+                              : response_command->parsed() ? "response"
+                                                           : "params";
   try {
     if (modes_command->parsed()) return RunModes(modes_model, modes, out, err);
+    if (response_command->parsed()) return RunResponse(response_model, response, out, err);
     return RunParams(params_model, out);
   } catch (const std::invalid_argument& e) {
     err << "holzer " << command << ": " << e.what() << "\nRun 'holzer " << command

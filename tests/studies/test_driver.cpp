@@ -327,5 +327,40 @@ TEST(Driver, ExitCodes) {
   EXPECT_EQ(RunDriver({"modes", model}).code, 0);
 }
 
+TEST(Driver, ResponseOfTheCantilever) {
+  // Tip force F = -2 (down) and a uniform q = 0.3 on the unit cantilever (EI = L = 1):
+  // w(1) = F / 3 + q / 8, theta(1) = F / 2 + q / 6.
+  const nlohmann::json doc =
+      RunJson({"response", ModelPath("cantilever.yaml"), "--force", "beam@1=-2", "--q", "beam=0.3",
+               "--at", "beam@1", "--at", "beam@0"});
+  ASSERT_EQ(doc["points"].size(), 2u);
+  const double F = -2.0, q = 0.3;
+  EXPECT_NEAR(doc["points"][0]["w"].get<double>(), F / 3.0 + q / 8.0, 1e-13);
+  EXPECT_NEAR(doc["points"][0]["theta"].get<double>(), F / 2.0 + q / 6.0, 1e-13);
+  // M = EI w'' at the root: F L (tip force) + q L^2 / 2 (uniform load).
+  EXPECT_NEAR(doc["points"][1]["M"].get<double>(), F + q / 2.0, 1e-13);
+  EXPECT_NEAR(doc["points"][1]["V"].get<double>(), -(F + q), 1e-13);
+}
+
+TEST(Driver, ResponseBadInputExitsTwo) {
+  const std::string model = ModelPath("cantilever.yaml");
+  EXPECT_EQ(RunDriver({"response", model, "--at", "beam@0.5"}).code, 2);       // no load
+  EXPECT_EQ(RunDriver({"response", model, "--force", "beam@0.5=1"}).code, 2);  // no --at
+  EXPECT_EQ(RunDriver({"response", model, "--force", "beam@2=1", "--at", "beam@0"}).code, 2);
+  EXPECT_EQ(RunDriver({"response", model, "--force", "rod@0.5=1", "--at", "beam@0"}).code, 2);
+  EXPECT_EQ(RunDriver({"response", model, "--force", "beam@0.5", "--at", "beam@0"}).code, 2);
+  EXPECT_EQ(RunDriver({"response", model, "--q", "beam=x", "--at", "beam@0"}).code, 2);
+  // At a natural frequency the harmonic response does not exist: status, exit 1.
+  const nlohmann::json modes = RunJson({"modes", model, "--count", "1"});
+  std::ostringstream w1;
+  w1.precision(17);
+  w1 << modes["modes"][0]["rad_s"].get<double>();
+  EXPECT_EQ(
+      RunDriver({"response", model, "--force", "beam@1=1", "--at", "beam@0", "--omega", w1.str()})
+          .code,
+      1);
+  EXPECT_EQ(RunDriver({"response", "--help"}).code, 0);
+}
+
 }  // namespace
 }  // namespace holzer
