@@ -31,4 +31,13 @@ Model<double> MiniMastPlanar() {
   return model;
 }
 
+Model<double> MiniMastPlanarWithOffsets() {
+  Model<double> model = MiniMastPlanar();
+  model.name = "minimast_planar with offsets";
+  model.bodies[0].body.rL = 0.4;
+  model.bodies[0].body.rR = 0.3;
+  model.bodies[1].body.rL = 0.8;
+  return model;
+}
+
 }  // namespace holzer

@@ -16,4 +16,8 @@ Model<double> UniformCantilever(int n_members, double L, double EI, double m);
 /// huge mass, only represents the clamp).
 Model<double> MiniMastPlanar();
 
+/// The same with the bodies' c.g. off their attachments (bay10: rL = 0.4, rR = 0.3 ft; tip:
+/// rL = 0.8 ft): exercises the offset kinematics in tests.
+Model<double> MiniMastPlanarWithOffsets();
+
 }  // namespace holzer

@@ -16,20 +16,11 @@ namespace {
 constexpr double kRelative = 1e-5;
 constexpr double kNoise = 1e-6;
 
-/// The planar Mini-MAST with its bodies' c.g. off the attachment points.
-Model<double> MiniMastWithOffsets() {
-  Model<double> model = MiniMastPlanar();
-  model.bodies[0].body.rL = 0.4;
-  model.bodies[0].body.rR = 0.3;
-  model.bodies[1].body.rL = 0.8;
-  return model;
-}
-
 const std::vector<std::string> kNames = {"beam1.EI", "beam1.m",  "beam1.L", "beam2.EI", "beam2.L",
                                          "bay10.m",  "bay10.rR", "tip.m",   "tip.J"};
 
 TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
-  const Model<double> model = MiniMastWithOffsets();
+  const Model<double> model = MiniMastPlanarWithOffsets();
   DynamicStiffnessOperator op(model);
   const FrequencyResult r = NaturalFrequencies(op, {5});
   const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, {1, 20.0}, kNames);
@@ -42,7 +33,7 @@ TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
 }
 
 TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
-  const Model<double> model = MiniMastWithOffsets();
+  const Model<double> model = MiniMastPlanarWithOffsets();
   DynamicStiffnessOperator op(model);
   const FrequencyResult r = NaturalFrequencies(op, {4});
   const SensorLocation sensor{1, 29.0};  // near the tip on beam2
@@ -67,7 +58,7 @@ TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
 }
 
 TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
-  const Model<double> model = MiniMastWithOffsets();
+  const Model<double> model = MiniMastPlanarWithOffsets();
   DynamicStiffnessOperator op(model);
   const FrequencyResult r = NaturalFrequencies(op, {3});
   const SensorLocation sensor{1, 29.0};
@@ -95,7 +86,7 @@ TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
 }
 
 TEST(ModeGradients, BadSensorThrows) {
-  DynamicStiffnessOperator op(MiniMastWithOffsets());
+  DynamicStiffnessOperator op(MiniMastPlanarWithOffsets());
   EXPECT_THROW(SensorModeValues(op, {1.0}, {2, 0.0}), std::invalid_argument);
   EXPECT_THROW(SensorModeValues(op, {1.0}, {0, -1.0}), std::invalid_argument);
 }

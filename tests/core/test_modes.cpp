@@ -52,17 +52,8 @@ TEST(Modes, UniformCantileverShapesMatchClosedForm) {
   }
 }
 
-/// The planar Mini-MAST with its bodies' c.g. off the attachment points.
-Model<double> MiniMastWithOffsets() {
-  Model<double> model = MiniMastPlanar();
-  model.bodies[0].body.rL = 0.4;
-  model.bodies[0].body.rR = 0.3;
-  model.bodies[1].body.rL = 0.8;
-  return model;
-}
-
 TEST(Modes, DistinctModesAreOrthogonalIncludingBodies) {
-  const Model<double> model = MiniMastWithOffsets();
+  const Model<double> model = MiniMastPlanarWithOffsets();
   DynamicStiffnessOperator op(model);
   const FrequencyResult r = NaturalFrequencies(op, {12});
   std::vector<Mode> modes;
@@ -85,7 +76,7 @@ TEST(Modes, DistinctModesAreOrthogonalIncludingBodies) {
 
 TEST(Modes, BodyFollowsTheMemberEnds) {
   // The beam end at the tip body lies rL before its c.g.: w_end = w_cg - rL theta.
-  const Model<double> model = MiniMastWithOffsets();
+  const Model<double> model = MiniMastPlanarWithOffsets();
   DynamicStiffnessOperator op(model);
   const double w = NaturalFrequencies(op, {2}).omega[1];
   const Mode mode = ComputeMode(op, w);
