@@ -124,15 +124,7 @@ StateGradient ResponseStateGradient(const Model<double>& model, const LoadSet& l
   for (size_t p = 0; p < pd.members.size(); ++p) {
     const Dual& q = q_member[r.origin[p].member];
     if (q.value() == 0.0 && q.derivatives().isZero()) continue;
-    const BeamProperties<Dual>& beam = pd.members[p].beam;
-    const Vector4<Dual> end = ParticularState(beam, w, q, beam.L);
-    Vector4<Dual> dp, Fp;
-    dp << MakeConstant(0.0, n), MakeConstant(0.0, n), end(0), end(1);
-    Fp << MakeConstant(0.0, n), MakeConstant(0.0, n), -end(3), end(2);
-    Matrix4<Dual> E = Matrix4<Dual>::Identity();
-    E(0, 1) = EndOffset(pd, r.dofs, static_cast<int>(p), 0);
-    E(2, 3) = EndOffset(pd, r.dofs, static_cast<int>(p), 1);
-    const Vector4<Dual> feq = E.transpose() * (DynamicStiffness(beam, w) * dp - Fp);
+    const Vector4<Dual> feq = DistributedLoadNodalForces(pd, r.dofs, static_cast<int>(p), w, q);
     add(pd.members[p].node_a, feq(0), feq(1));
     add(pd.members[p].node_b, feq(2), feq(3));
   }
@@ -165,22 +157,7 @@ StateGradient ResponseStateGradient(const Model<double>& model, const LoadSet& l
   const int p = list[k].second;
   const Dual xd = at_load >= 0 ? position[at_load] : MakeConstant(x, n);
   const Dual local = xd - start[p];
-  const BeamProperties<Dual>& beam = pd.members[p].beam;
-  const Dual& q = q_member[r.origin[p].member];
-  Vector4<Dual> d;
-  const Member<Dual>& pm = pd.members[p];
-  for (int end = 0; end < 2; ++end) {
-    const int node = end == 0 ? pm.node_a : pm.node_b;
-    const int iw = r.dofs.node_dof[node][0], it = r.dofs.node_dof[node][1];
-    const Dual wn = iw >= 0 ? ud(iw) : MakeConstant(0.0, n);
-    const Dual tn = it >= 0 ? ud(it) : MakeConstant(0.0, n);
-    d(2 * end) = wn + EndOffset(pd, r.dofs, p, end) * tn;
-    d(2 * end + 1) = tn;
-  }
-  const Vector4<Dual> end_state = ParticularState(beam, w, q, beam.L);
-  d(2) -= end_state(0);
-  d(3) -= end_state(1);
-  const Vector4<Dual> z = BeamStateAt(beam, w, d, local) + ParticularState(beam, w, q, local);
+  const Vector4<Dual> z = PieceState(pd, r.dofs, ud, w, q_member[r.origin[p].member], p, local);
   for (int i = 0; i < 4; ++i) {
     out.state(i) = z(i).value();
     if (z(i).derivatives().size() == n) out.d_state.row(i) = z(i).derivatives().transpose();

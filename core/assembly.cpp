@@ -429,10 +429,6 @@ Eigen::VectorXd DynamicStiffnessOperator::RestrictToModelDofs(double omega,
   return u;
 }
 
-Eigen::MatrixXd DynamicStiffnessOperator::DenseMatrix(double omega) const {
-  return DenseDynamicStiffness(model_, dofs_, omega);
-}
-
 template double DynamicStiffnessQuadraticForm(const Model<double>&, const DofMap&, const double&,
                                               const Eigen::VectorXd&);
 template Dual DynamicStiffnessQuadraticForm(const Model<Dual>&, const DofMap&, const Dual&,

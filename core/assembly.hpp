@@ -39,22 +39,32 @@ T EndOffset(const Model<T>& model, const DofMap& dofs, int member, int end) {
   return end == 0 ? T(b.rR) : T(-b.rL);
 }
 
-/// The member's end displacements (w_a, theta_a, w_b, theta_b) from the global vector u.
-template <class T>
+/// The member's end displacements (w_a, theta_a, w_b, theta_b) from the global vector u (of
+/// double, or of the model's scalar when u carries derivatives too).
+template <class T, class U = double>
 Vector4<T> MemberEndDisplacements(const Model<T>& model, const DofMap& dofs, int member,
-                                  const Eigen::VectorXd& u) {
+                                  const Eigen::Matrix<U, Eigen::Dynamic, 1>& u) {
   const Member<T>& mem = model.members[member];
   Vector4<T> d;
   for (int end = 0; end < 2; ++end) {
     const int node = end == 0 ? mem.node_a : mem.node_b;
     const int iw = dofs.node_dof[node][0], it = dofs.node_dof[node][1];
-    const double w = iw >= 0 ? u(iw) : 0.0;
-    const double th = it >= 0 ? u(it) : 0.0;
-    const T e = EndOffset(model, dofs, member, end);
-    d(2 * end) = T(w) + e * th;
-    d(2 * end + 1) = T(th);
+    const T w = iw >= 0 ? T(u(iw)) : T(0.0);
+    const T th = it >= 0 ? T(u(it)) : T(0.0);
+    d(2 * end) = w + EndOffset(model, dofs, member, end) * th;
+    d(2 * end + 1) = th;
   }
   return d;
+}
+
+/// Kinematics of member i's ends on its nodes' DOFs: d = E u_nodes with
+/// E = blockdiag([1 ea; 0 1], [1 eb; 0 1]), ea, eb the body offsets at its ends.
+template <class T>
+Matrix4<T> EndOffsetMatrix(const Model<T>& model, const DofMap& dofs, int i) {
+  Matrix4<T> E = Matrix4<T>::Identity();
+  E(0, 1) = EndOffset(model, dofs, i, 0);
+  E(2, 3) = EndOffset(model, dofs, i, 1);
+  return E;
 }
 
 /// u^T K(omega; p) u, summed member by member and body by body on the scalar T: with T = Dual
@@ -86,9 +96,7 @@ T DynamicStiffnessQuadraticForm(const Model<T>& model, const DofMap& dofs, const
 /// d = E u_nodes and K_nodes = E^T K E, E = blockdiag([1 ea; 0 1], [1 eb; 0 1]).
 template <class T>
 Matrix4<T> MemberBlock(const Model<T>& model, const DofMap& dofs, int i, const T& omega) {
-  Matrix4<T> E = Matrix4<T>::Identity();
-  E(0, 1) = EndOffset(model, dofs, i, 0);
-  E(2, 3) = EndOffset(model, dofs, i, 1);
+  const Matrix4<T> E = EndOffsetMatrix(model, dofs, i);
   return E.transpose() * DynamicStiffness(model.members[i].beam, omega) * E;
 }
 
@@ -237,9 +245,6 @@ class DynamicStiffnessOperator {
 
   /// The entries of a vector of StructureAt(omega) on the model's own DOFs.
   Eigen::VectorXd RestrictToModelDofs(double omega, const Eigen::VectorXd& u_structure);
-
-  /// K(omega) of the model's own DOFs (members not subdivided), dense; for tests.
-  Eigen::MatrixXd DenseMatrix(double omega) const;
 
  private:
   void Rebuild(const std::vector<int>& solver_counts);

@@ -37,17 +37,8 @@ template <class T, class U>
 Vector4<T> StructureStateAt(const Model<T>& sub_model, const DofMap& sub_dofs,
                             const Eigen::Matrix<U, Eigen::Dynamic, 1>& u, const T& omega, int piece,
                             const T& x_local) {
-  const Member<T>& mem = sub_model.members[piece];
-  Vector4<T> d;
-  for (int end = 0; end < 2; ++end) {
-    const int node = end == 0 ? mem.node_a : mem.node_b;
-    const int iw = sub_dofs.node_dof[node][0], it = sub_dofs.node_dof[node][1];
-    const T w = iw >= 0 ? T(u(iw)) : T(0.0);
-    const T th = it >= 0 ? T(u(it)) : T(0.0);
-    d(2 * end) = w + EndOffset(sub_model, sub_dofs, piece, end) * th;
-    d(2 * end + 1) = th;
-  }
-  return BeamStateAt(mem.beam, omega, d, x_local);
+  return BeamStateAt(sub_model.members[piece].beam, omega,
+                     MemberEndDisplacements(sub_model, sub_dofs, piece, u), x_local);
 }
 
 /// Mode state (w, theta, M, V) at x (0 <= x <= L) along member `member` of the model.

@@ -26,14 +26,7 @@ Vector4<double> Response::StateAt(int member, double x) const {
   size_t k = 0;
   while (k + 1 < list.size() && x >= list[k + 1].first) ++k;
   const int p = list[k].second;
-  const double local = x - list[k].first;
-  const BeamProperties<double>& beam = pieces.members[p].beam;
-  Vector4<double> d = MemberEndDisplacements(pieces, dofs, p, u);
-  Vector4<double> dp = Vector4<double>::Zero();
-  const Vector4<double> end = ParticularState(beam, omega, q[p], beam.L);
-  dp(2) = end(0), dp(3) = end(1);
-  return BeamStateAt(beam, omega, Vector4<double>(d - dp), local) +
-         ParticularState(beam, omega, q[p], local);
+  return PieceState(pieces, dofs, u, omega, q[p], p, x - list[k].first);
 }
 
 double Response::FoundationPressure(int member, double x) const {
@@ -158,16 +151,10 @@ Response SolveResponse(const Model<double>& model, const LoadSet& loads, double 
   }
   for (size_t p = 0; p < r.pieces.members.size(); ++p) {
     if (r.q[p] == 0.0) continue;
-    const Member<double>& piece = r.pieces.members[p];
-    const Vector4<double> end = ParticularState(piece.beam, omega, r.q[p], piece.beam.L);
-    const Vector4<double> dp(0.0, 0.0, end(0), end(1));
-    const Vector4<double> Fp(0.0, 0.0, -end(3), end(2));  // (V_p(0), -M_p(0), -V_p(L), M_p(L))
-    Matrix4<double> E = Matrix4<double>::Identity();
-    E(0, 1) = EndOffset(r.pieces, r.dofs, static_cast<int>(p), 0);
-    E(2, 3) = EndOffset(r.pieces, r.dofs, static_cast<int>(p), 1);
-    const Vector4<double> feq = E.transpose() * (DynamicStiffness(piece.beam, omega) * dp - Fp);
-    add(piece.node_a, feq(0), feq(1));
-    add(piece.node_b, feq(2), feq(3));
+    const Vector4<double> feq =
+        DistributedLoadNodalForces(r.pieces, r.dofs, static_cast<int>(p), omega, r.q[p]);
+    add(r.pieces.members[p].node_a, feq(0), feq(1));
+    add(r.pieces.members[p].node_b, feq(2), feq(3));
   }
   std::vector<int> all(r.pieces.nodes.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);

@@ -51,6 +51,35 @@ Vector4<T> ParticularState(const BeamProperties<T>& beam, const T& omega, const 
   return z;
 }
 
+/// Equivalent nodal loads of a uniform q on piece p, E^T (K d_p - F_p) on the piece's nodes'
+/// (w_a, theta_a, w_b, theta_b) (eq. (2) of response.cpp).
+template <class T>
+Vector4<T> DistributedLoadNodalForces(const Model<T>& pieces, const DofMap& dofs, int p,
+                                      const T& omega, const T& q) {
+  const BeamProperties<T>& beam = pieces.members[p].beam;
+  const Vector4<T> end = ParticularState(beam, omega, q, beam.L);
+  const T zero = 0.0 * q;  // carries q's derivative length
+  Vector4<T> dp, Fp;       // particular end displacements and end forces (V(0), -M(0), -V, M)
+  dp << zero, zero, end(0), end(1);
+  Fp << zero, zero, -end(3), end(2);
+  return EndOffsetMatrix(pieces, dofs, p).transpose() * (DynamicStiffness(beam, omega) * dp - Fp);
+}
+
+/// State (w, theta, M, V) at `local` along piece p of a response: the homogeneous field through
+/// the end displacements less the particular ones, plus the particular field (u of double or
+/// of the scalar T).
+template <class T, class U>
+Vector4<T> PieceState(const Model<T>& pieces, const DofMap& dofs,
+                      const Eigen::Matrix<U, Eigen::Dynamic, 1>& u, const T& omega, const T& q,
+                      int p, const T& local) {
+  const BeamProperties<T>& beam = pieces.members[p].beam;
+  Vector4<T> d = MemberEndDisplacements(pieces, dofs, p, u);
+  const Vector4<T> end = ParticularState(beam, omega, q, beam.L);
+  d(2) -= end(0);
+  d(3) -= end(1);
+  return BeamStateAt(beam, omega, d, local) + ParticularState(beam, omega, q, local);
+}
+
 /// Where a piece of a Response lies: member `member` of the original model, between the cut
 /// made by point load `left_load` (-1: the member's start) and by `right_load` (-1: its end),
 /// the k-th of n equal pieces there.

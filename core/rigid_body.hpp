@@ -13,9 +13,6 @@
 
 namespace holzer {
 
-template <class T>
-using Matrix2 = Eigen::Matrix<T, 2, 2>;
-
 /// Inertial properties and attachment offsets of a planar rigid body.
 template <class T>
 struct BodyProperties {
@@ -46,23 +43,6 @@ Matrix4<T> PointMatrix(const BodyProperties<T>& b, const T& omega) {
       translation * b.rR, translation * b.rL * b.rR - rotation, one, r,  //
       translation, translation * b.rL, zero, one;
   return P;
-}
-
-/// Mass matrix of the body in its own degrees of freedom (w_cg, theta): diag(m, J).
-template <class T>
-Matrix2<T> BodyMassMatrix(const BodyProperties<T>& b) {
-  Matrix2<T> M;
-  M << b.m, T(0.0), T(0.0), b.J;
-  return M;
-}
-
-/// Kinematics of an attachment at signed distance e along the axis from a reference point:
-/// (w, theta)_end = E (w, theta)_ref with E = [1 e; 0 1].
-template <class T>
-Matrix2<T> OffsetMatrix(const T& e) {
-  Matrix2<T> E;
-  E << T(1.0), e, T(0.0), T(1.0);
-  return E;
 }
 
 }  // namespace holzer
