@@ -30,4 +30,12 @@ NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net
                                                       const NetworkModes& modes,
                                                       const std::vector<std::string>& names);
 
+/// The same for np directions carried by a network whose parameters are Duals of width np + 1
+/// (any functions of np unknowns, e.g. several members sharing one estimated EI; the last
+/// direction is reserved for omega); `net` is its value. d_omega is n_modes x np.
+Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
+                                                  const Network<Dual>& seeded, int np,
+                                                  const NetworkModes& modes,
+                                                  std::vector<bool>* directional = nullptr);
+
 }  // namespace holzer

@@ -80,7 +80,8 @@ inline void CheckProperties(double L, double EI, double kGA, double m, double rI
   if (!(L > 0.0) || !std::isfinite(L)) bad("L", "a finite length > 0", L);
   if (!(EI > 0.0) || !std::isfinite(EI)) bad("EI", "a finite bending stiffness > 0", EI);
   if (!(kGA > 0.0) || !std::isfinite(kGA)) bad("kGA", "a finite shear stiffness > 0", kGA);
-  if (!(m > 0.0) || !std::isfinite(m)) bad("m", "a finite mass per length > 0", m);
+  // m <= 0 is an effective mass (core/network/member3d.hpp EffectiveSection, band gap).
+  if (!std::isfinite(m)) bad("m", "a finite (effective) mass per length", m);
   if (!(rI >= 0.0) || !std::isfinite(rI)) bad("rI", "a finite rotary inertia per length >= 0", rI);
   if (!(omega >= 0.0) || !std::isfinite(omega)) bad("omega", "a finite frequency >= 0", omega);
 }
@@ -96,9 +97,20 @@ void CheckProperties(const TimoshenkoProperties<T>& p, const T& omega, const cha
 struct SpectrumValues {
   double sqrt_d, alpha2, eps;
 };
+/// With a negative mass (an appendage's band gap, c < 0) Dh may be negative: the four roots are
+/// then complex, |s|^4 = |b|, and only the series (entire in a, b) is used: alpha2 = 0 marks it
+/// (callers keep |b| small by subdividing; beyond |b| = 81 the series would lose accuracy).
 inline SpectrumValues Spectrum(double r, double s, double c) {
   SpectrumValues v;
-  v.sqrt_d = std::sqrt((r - s) * (r - s) + 4.0 * c);
+  const double dh = (r - s) * (r - s) + 4.0 * c;
+  if (dh < 0.0) {
+    if (std::abs(c - r * s) > 81.0)
+      throw std::domain_error(
+          "Timoshenko member with negative effective mass: |q (1 - rho sigma)| > 81 (subdivide "
+          "the member)");
+    return {0.0, 0.0, 0.0};
+  }
+  v.sqrt_d = std::sqrt(dh);
   v.alpha2 = 0.5 * (r + s + v.sqrt_d);
   v.eps = v.alpha2 > 0.0 ? (c - r * s) / v.alpha2 : 0.0;
   return v;
@@ -428,7 +440,8 @@ inline void HalfMemberSigns(double q, double rho, double sigma, int* sign_anti, 
 /// the classical static Timoshenko stiffness EI / ((1 + Phi) L^3) [12, 6L, -12, 6L; 6L,
 /// (4 + Phi) L^2, -6L, (2 - Phi) L^2; ...], Phi = 12 EI / (kGA L^2); symmetric; exact below, at
 /// and above omega_c and at any frequency without overflow. Throws std::invalid_argument for
-/// L, EI, kGA, m not finite > 0, rI not finite >= 0 or omega not finite >= 0.
+/// L, EI, kGA not finite > 0, m not finite (m <= 0: an effective mass, series only), rI not finite
+/// >= 0 or omega not finite >= 0.
 template <class T>
 Matrix4<T> TimoshenkoDynamicStiffness(const TimoshenkoProperties<T>& p, const T& omega) {
   timoshenko_detail::CheckProperties(p, omega, "TimoshenkoDynamicStiffness");

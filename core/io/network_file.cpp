@@ -131,7 +131,8 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     const MapView item(source, members[i], ItemWhere(member_list, members[i], i, "members"),
                        "a member (a mapping)");
     std::vector<std::string> allowed = required;
-    for (const char* k : {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy"})
+    for (const char* k : {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy",
+                          "phi_a", "omega_a"})
       allowed.push_back(k);
     item.CheckKeys(allowed, "for a network member");
     for (const std::string& k : required)
@@ -146,6 +147,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     s.F0 = Optional(item, "F0", 0.0), s.kGAx = Optional(item, "kGAx", 0.0);
     s.kGAy = Optional(item, "kGAy", 0.0), s.rIx = Optional(item, "rIx", 0.0);
     s.rIy = Optional(item, "rIy", 0.0);
+    s.phi_a = Optional(item, "phi_a", 0.0), s.omega_a = Optional(item, "omega_a", 0.0);
     m.offset_a =
         item.Has("offset_from") ? Vector(source, item, "offset_from") : Eigen::Vector3d::Zero();
     m.offset_b =

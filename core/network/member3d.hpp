@@ -48,25 +48,74 @@ struct Section {
   T kGAy = T(0.0);  ///< shear stiffness for deflection along e_y; 0: Euler-Bernoulli (rigid)
   T rIx = T(0.0);   ///< rotary inertia per length of the x-z bending rotation (Timoshenko)
   T rIy = T(0.0);   ///< rotary inertia per length of the y-z bending rotation (Timoshenko)
+  /// Appendage (EffectiveSection): fraction of m and Ip carried by distributed absorbers
+  /// (0 <= phi_a < 1) and their natural frequency omega_a [rad/s]; omega_a = 0: none.
+  T phi_a = T(0.0);
+  T omega_a = T(0.0);
 };
+
+/// True when the member carries an appendage (distributed absorbers).
+template <class T>
+bool HasAppendage(const Section<T>& s) {
+  return Value(s.omega_a) > 0.0;
+}
+
+/// The section the member's motions see at omega with its appendage: seed 001's "secondary
+/// mass" (the Mini-MAST diagonals and hinges, near 15 Hz) as distributed mass-spring absorbers.
+/// An absorber of mass dM = phi_a m dz on a spring k_a = dM omega_a^2, driven by the member's
+/// displacement u, moves as y = u / (1 - r^2), r = omega / omega_a, and pushes on the member with
+/// k_a (y - u) = dM omega^2 u / (1 - r^2) (own derivation); the member equations therefore keep
+/// their form with the inertia per length
+///   m_eff(omega) = m (1 - phi_a + phi_a / (1 - r^2)),   Ip_eff = Ip (same factor)
+/// (the absorbers move with the translations and with the torsional rotation; the section's
+/// rotary inertia rIx, rIy is the primary structure's). m_eff omega^2 increases strictly with
+/// omega on each side of omega_a (d/dr [r^2 / (1 - r^2)] = 2 r / (1 - r^2)^2 > 0), so K(omega)
+/// decreases there and the Wittrick-Williams count holds on each branch; m_eff < 0 in the band
+/// gap omega_a < omega < omega_a / sqrt(1 - phi_a) (no waves: the member behaves as if on a
+/// foundation). The absorbers clamped to a fixed member all vibrate at omega_a: infinitely many
+/// roots accumulate at omega_a from below, and no frequency window may contain it.
+template <class T>
+Section<T> EffectiveSection(const Section<T>& s, const T& omega) {
+  if (!HasAppendage(s)) return s;
+  const T r2 = (omega * omega) / (s.omega_a * s.omega_a);
+  const T f = 1.0 - s.phi_a + s.phi_a / (1.0 - r2);
+  Section<T> e = s;
+  e.m = s.m * f;
+  e.Ip = s.Ip * f;
+  return e;
+}
+
+/// Count offset of one appendage above its omega_a: the roots accumulated at omega_a, which are
+/// infinitely many; the count above omega_a is only meaningful relative to another frequency
+/// above it (windows), and this constant keeps it monotone across omega_a.
+inline constexpr int kAppendageAccumulatedRoots = 1 << 20;
 
 /// The motions of a 3-D member, for energy bookkeeping (mode kinds).
 enum class MemberMotion { kBendingX = 0, kBendingY = 1, kTorsion = 2, kAxial = 3 };
 inline constexpr int kMemberMotions = 4;
 
-/// x cot x and x csc x as functions of s = x^2 >= 0 (smooth at 0: series below s = 1e-4,
-/// error below 1e-22 relative there; closed forms above).
+/// x cot x and x csc x as functions of s = x^2 (smooth at 0: series for |s| < 1e-4, error
+/// below 1e-22 relative there; closed forms above; for s < 0, x = i y, they are y coth y and
+/// y csch y, written with e^{-2y} so that nothing overflows).
 template <class T>
 void RodCoefficients(const T& s, T* x_cot, T* x_csc) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (Value(s) < 1e-4) {
+  if (std::abs(Value(s)) < 1e-4) {
     // x cot x = 1 - s/3 - s^2/45 - 2 s^3/945 - s^4/4725,
     // x csc x = 1 + s/6 + 7 s^2/360 + 31 s^3/15120 + 127 s^4/604800.
     *x_cot = 1.0 - s * (1.0 / 3.0 + s * (1.0 / 45.0 + s * (2.0 / 945.0 + s / 4725.0)));
     *x_csc =
         1.0 + s * (1.0 / 6.0 + s * (7.0 / 360.0 + s * (31.0 / 15120.0 + s * 127.0 / 604800.0)));
+    return;
+  }
+  if (Value(s) < 0.0) {
+    using std::exp;
+    const T y = sqrt(-s);
+    const T e = exp(-2.0 * y);
+    *x_cot = y * (1.0 + e) / (1.0 - e);
+    *x_csc = 2.0 * y * sqrt(e) / (1.0 - e);
     return;
   }
   const T x = sqrt(s);
@@ -78,7 +127,8 @@ void RodCoefficients(const T& s, T* x_cot, T* x_csc) {
 /// Dynamic stiffness of a rod in axial or torsional motion: S u'' + mu omega^2 u = 0 with
 /// S = EA (or GJ) and mu = m (or Ip); end forces (-S u'(0), S u'(L)) = K (u_a, u_b),
 ///   K = (S / L) [x cot x, -x csc x; -x csc x, x cot x],  x = omega L sqrt(mu / S)
-/// (u = A cos(kz) + B sin(kz)); K(0) = (S / L) [1 -1; -1 1].
+/// (u = A cos(kz) + B sin(kz)); K(0) = (S / L) [1 -1; -1 1]. mu < 0 (an appendage's band gap)
+/// gives the hyperbolic rod (u = A cosh(kz) + B sinh(kz)).
 template <class T>
 Matrix2<T> RodDynamicStiffness(const T& S, const T& mu, const T& L, const T& omega) {
   const T s = mu * omega * omega * L * L / S;
@@ -91,8 +141,9 @@ Matrix2<T> RodDynamicStiffness(const T& S, const T& mu, const T& L, const T& ome
 }
 
 /// Clamped-clamped count of a rod: its fixed-fixed frequencies are x = n pi (n >= 1), so
-/// J0 = number of n >= 1 with n pi < x.
+/// J0 = number of n >= 1 with n pi < x (none for mu <= 0: the hyperbolic rod is positive).
 inline int RodClampedEndCount(double S, double mu, double L, double omega) {
+  if (!(mu > 0.0)) return 0;
   const double x = std::abs(omega) * L * std::sqrt(mu / S);
   if (x <= M_PI) return 0;
   return static_cast<int>(std::ceil(x / M_PI)) - 1;
@@ -136,8 +187,18 @@ Matrix4<T> BendingDynamicStiffness(const T& L, const T& EI, const T& kGA, const 
   return DynamicStiffness(BeamProperties<T>{L, EI, m, T(0.0) * m, F0, T(0.0) * m}, omega);
 }
 
+/// For m <= 0 (an appendage's band gap) a Timoshenko plane has no clamped-clamped frequency
+/// while rI omega^2 L^2 / EI < pi^2: its energy EI psi'^2 + kGA (w' - psi)^2 + |m| omega^2 w^2
+/// - rI omega^2 psi^2 is then positive (psi clamped: int psi'^2 >= (pi / L)^2 int psi^2);
+/// pieces are always that short (MemberWaveLength <= 2.5), longer ones are rejected.
 inline int BendingClampedEndCount(double L, double EI, double kGA, double m, double rI, double F0,
                                   double omega) {
+  if (IsTimoshenko(kGA) && !(m > 0.0)) {
+    if (rI * omega * omega * L * L / EI < M_PI * M_PI) return 0;
+    throw std::domain_error(
+        "Timoshenko member with an appendage in its band gap: rI omega^2 L^2 / EI >= pi^2 "
+        "(subdivide the member)");
+  }
   if (IsTimoshenko(kGA))
     return TimoshenkoClampedEndCount(TimoshenkoProperties<double>{L, EI, kGA, m, rI}, omega);
   return ClampedEndCount(BeamProperties<double>{L, EI, m, 0.0, F0, 0.0}, omega);
@@ -145,8 +206,9 @@ inline int BendingClampedEndCount(double L, double EI, double kGA, double m, dou
 
 /// The block of one motion at omega (4x4 for bending, 2x2 in its top-left for rods).
 template <class T>
-Matrix4<T> MotionDynamicStiffness(const Section<T>& s, const T& L, const T& omega,
+Matrix4<T> MotionDynamicStiffness(const Section<T>& section, const T& L, const T& omega,
                                   MemberMotion motion) {
+  const Section<T> s = EffectiveSection(section, omega);
   Matrix4<T> K;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) K(r, c) = T(0.0);
@@ -198,8 +260,10 @@ Vector4<T> MotionDisplacements(MemberMotion motion, const Vector12<T>& d_local) 
 }
 
 /// Wittrick-Williams clamped-end count of the whole member: the four motions decouple when
-/// both ends are clamped, so J0 is the sum of theirs.
-inline int LocalClampedEndCount(const Section<double>& s, double L, double omega) {
+/// both ends are clamped, so J0 is the sum of theirs (of the effective section with an
+/// appendage; the roots accumulated at omega_a are not included: NetworkOperator adds them).
+inline int LocalClampedEndCount(const Section<double>& section, double L, double omega) {
+  const Section<double> s = EffectiveSection(section, omega);
   return BendingClampedEndCount(L, s.EIx, s.kGAx, s.m, s.rIx, s.F0, omega) +
          BendingClampedEndCount(L, s.EIy, s.kGAy, s.m, s.rIy, s.F0, omega) +
          RodClampedEndCount(s.EA, s.m, L, omega) + RodClampedEndCount(s.GJ, s.Ip, L, omega);
@@ -207,7 +271,11 @@ inline int LocalClampedEndCount(const Section<double>& s, double L, double omega
 
 /// The largest wavenumber times length of the member's motions at omega (beta L for bending,
 /// k L for the rods): the measure the solver subdivides members by.
-inline double MemberWaveLength(const Section<double>& s, double L, double omega) {
+/// With an appendage the effective section's |m|, |Ip| are used.
+inline double MemberWaveLength(const Section<double>& section, double L, double omega) {
+  Section<double> s = EffectiveSection(section, omega);
+  s.m = std::abs(s.m);
+  s.Ip = std::abs(s.Ip);
   const double w2 = omega * omega;
   // Bending: the larger root k^2 of EI k^4 - F0 k^2 - m w^2 = 0 (Euler with preload), and for
   // Timoshenko planes also the shear and rotary wavenumbers w sqrt(m / kGA), w sqrt(rI / EI),

@@ -17,8 +17,9 @@ struct NamedScalar {
 };
 
 const char* const kNodeFields[] = {"x", "y", "z"};
-const char* const kMemberFields[] = {"EA", "GJ",   "EIx",  "EIy", "m",  "Ip",
-                                     "F0", "kGAx", "kGAy", "rIx", "rIy"};
+const char* const kMemberFields[] = {"EA",   "GJ",   "EIx", "EIy", "m",     "Ip",     "F0",
+                                     "kGAx", "kGAy", "rIx", "rIy", "phi_a", "omega_a"};
+constexpr int kMemberFieldCount = sizeof(kMemberFields) / sizeof(kMemberFields[0]);
 const char* const kBodyFields[] = {"m", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz", "cx", "cy", "cz"};
 const char* const kSpringFields[] = {"kx", "ky", "kz", "krx", "kry", "krz"};
 
@@ -29,7 +30,8 @@ T* Field(Network<T>& net, int kind, int index, int field) {
       return &net.nodes[index].x(field);
     case 1: {
       Section<T>& s = net.members[index].section;
-      T* f[] = {&s.EA, &s.GJ, &s.EIx, &s.EIy, &s.m, &s.Ip, &s.F0, &s.kGAx, &s.kGAy, &s.rIx, &s.rIy};
+      T* f[] = {&s.EA,   &s.GJ,   &s.EIx, &s.EIy, &s.m,     &s.Ip,     &s.F0,
+                &s.kGAx, &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a};
       return f[field];
     }
     case 2: {
@@ -49,7 +51,7 @@ std::vector<NamedScalar> AllParameters(const Network<T>& net) {
     for (int f = 0; f < 3; ++f)
       out.push_back({net.nodes[i].name + "." + kNodeFields[f], 0, static_cast<int>(i), f});
   for (size_t i = 0; i < net.members.size(); ++i)
-    for (int f = 0; f < 11; ++f)
+    for (int f = 0; f < kMemberFieldCount; ++f)
       out.push_back({net.members[i].name + "." + kMemberFields[f], 1, static_cast<int>(i), f});
   for (size_t i = 0; i < net.bodies.size(); ++i)
     for (int f = 0; f < 10; ++f)
@@ -131,6 +133,14 @@ void Network<T>::Validate() const {
       if (!(Value(v) >= 0.0) || !finite(v))
         fail(where + ": expected " + key + " >= 0 (finite), got " + std::to_string(Value(v)));
     if (!finite(s.F0)) fail(where + ": expected a finite F0");
+    if (!(Value(s.omega_a) >= 0.0) || !finite(s.omega_a))
+      fail(where + ": expected omega_a >= 0 (finite; 0: no appendage), got " +
+           std::to_string(Value(s.omega_a)));
+    if (!(Value(s.phi_a) >= 0.0 && Value(s.phi_a) < 1.0))
+      fail(where + ": expected the appendage mass fraction 0 <= phi_a < 1, got " +
+           std::to_string(Value(s.phi_a)));
+    if (Value(s.phi_a) > 0.0 && !(Value(s.omega_a) > 0.0))
+      fail(where + ": an appendage (phi_a > 0) needs its natural frequency omega_a > 0");
     if ((Value(s.rIx) > 0.0 && !(Value(s.kGAx) > 0.0)) ||
         (Value(s.rIy) > 0.0 && !(Value(s.kGAy) > 0.0)))
       fail(where +

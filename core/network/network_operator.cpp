@@ -2,8 +2,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "core/root_finder.hpp"
 
@@ -66,6 +69,11 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   for (size_t m = 0; m < structure_.net.members.size(); ++m)
     inertia.clamped_count += LocalClampedEndCount(
         structure_.net.members[m].section, Geometry(structure_.net, static_cast<int>(m)).L, omega);
+  // The roots accumulated below each appendage frequency, once per member of the model (not per
+  // piece: the offset must not depend on the subdivision).
+  for (const NetworkMember<double>& m : net_.members)
+    if (HasAppendage(m.section) && omega > m.section.omega_a)
+      inertia.clamped_count += kAppendageAccumulatedRoots;
   if (structure_.dofs.n_dofs == 0) return inertia;
   if (!ldlt_analyzed_) {
     ldlt_.analyzePattern(matrix_);
@@ -172,7 +180,42 @@ double NetworkOperator::RootConditioning(double omega) {
   return std::isfinite(bound) ? bound : 1.0;
 }
 
+std::vector<double> AppendageFrequencies(const Network<double>& net) {
+  std::vector<double> out;
+  for (const NetworkMember<double>& m : net.members)
+    if (HasAppendage(m.section)) out.push_back(m.section.omega_a);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void CheckAppendageWindow(const Network<double>& net, const FrequencyRequest& request) {
+  const std::vector<double> wa = AppendageFrequencies(net);
+  if (wa.empty()) return;
+  char text[400];
+  if (!(request.max_omega > 0.0)) {
+    std::snprintf(text, sizeof(text),
+                  "network '%s' has appendages (roots accumulate at omega_a = %.6g rad/s): "
+                  "request a window (max_omega, optionally min_omega) on one side of each "
+                  "omega_a, not a number of roots",
+                  net.name.c_str(), wa.front());
+    throw std::invalid_argument(text);
+  }
+  for (const double w : wa)
+    if (request.min_omega <= w * (1.0 + kAppendageWindowMargin) &&
+        request.max_omega >= w * (1.0 - kAppendageWindowMargin)) {
+      std::snprintf(text, sizeof(text),
+                    "network '%s': the window [%.6g, %.6g] rad/s reaches the appendage frequency "
+                    "omega_a = %.6g rad/s, where infinitely many roots accumulate: keep each "
+                    "window at least %.0e relative away from it, on one side",
+                    net.name.c_str(), request.min_omega, request.max_omega, w,
+                    kAppendageWindowMargin);
+      throw std::invalid_argument(text);
+    }
+}
+
 FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRequest& request) {
+  CheckAppendageWindow(op.network(), request);
   return FindNaturalFrequencies(op, request, NetworkCharacteristicFrequency(op.network()),
                                 NetworkRigidBodyModeCount(op.network()));
 }

@@ -63,7 +63,19 @@ class NetworkOperator {
   bool lu_analyzed_ = false;
 };
 
-/// Natural frequencies of a network (Wittrick-Williams, core/root_finder.hpp).
+/// The distinct appendage frequencies omega_a of the network's members, ascending.
+std::vector<double> AppendageFrequencies(const Network<double>& net);
+
+/// A window must stay this far (relative) from every appendage frequency.
+inline constexpr double kAppendageWindowMargin = 1e-4;
+
+/// Throws std::invalid_argument unless the request can be answered for a network with
+/// appendages: a window [min_omega, max_omega] that stays on one side of every omega_a (roots
+/// accumulate there, EffectiveSection). Nothing is required without appendages.
+void CheckAppendageWindow(const Network<double>& net, const FrequencyRequest& request);
+
+/// Natural frequencies of a network (Wittrick-Williams, core/root_finder.hpp); with appendages
+/// only in windows that pass CheckAppendageWindow.
 FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRequest& request);
 FrequencyResult NetworkNaturalFrequencies(const Network<double>& net,
                                           const FrequencyRequest& request);
