@@ -112,8 +112,13 @@ class RootFinder {
   /// det K comes from a pivoted LU here: the unpivoted LDL^T that counts is not backward
   /// stable and its sign is noise within ~1e-10 of some roots.
   std::pair<double, double> Refine(const Trial& lo_trial, const Trial& hi_trial) {
-    // One subdivision for the whole bracket keeps det K one continuous function in it.
-    const std::vector<int> counts = op_.SolverCounts(hi_trial.omega);
+    // One subdivision for the whole bracket keeps det K one continuous function in it: the finer
+    // of its ends' (the wave numbers are largest at an end: they grow with omega, or with an
+    // appendage first fall and then grow).
+    std::vector<int> counts = op_.SolverCounts(hi_trial.omega);
+    const std::vector<int> lo_counts = op_.SolverCounts(lo_trial.omega);
+    if (lo_counts.size() == counts.size())
+      for (size_t i = 0; i < counts.size(); ++i) counts[i] = std::max(counts[i], lo_counts[i]);
     struct Point {
       double omega;
       int sign;

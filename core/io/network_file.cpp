@@ -132,7 +132,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
                        "a member (a mapping)");
     std::vector<std::string> allowed = required;
     for (const char* k : {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy",
-                          "phi_a", "omega_a"})
+                          "phi_a", "omega_a", "phi_t", "omega_t"})
       allowed.push_back(k);
     item.CheckKeys(allowed, "for a network member");
     for (const std::string& k : required)
@@ -148,6 +148,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     s.kGAy = Optional(item, "kGAy", 0.0), s.rIx = Optional(item, "rIx", 0.0);
     s.rIy = Optional(item, "rIy", 0.0);
     s.phi_a = Optional(item, "phi_a", 0.0), s.omega_a = Optional(item, "omega_a", 0.0);
+    s.phi_t = Optional(item, "phi_t", 0.0), s.omega_t = Optional(item, "omega_t", 0.0);
     m.offset_a =
         item.Has("offset_from") ? Vector(source, item, "offset_from") : Eigen::Vector3d::Zero();
     m.offset_b =

@@ -48,16 +48,26 @@ struct Section {
   T kGAy = T(0.0);  ///< shear stiffness for deflection along e_y; 0: Euler-Bernoulli (rigid)
   T rIx = T(0.0);   ///< rotary inertia per length of the x-z bending rotation (Timoshenko)
   T rIy = T(0.0);   ///< rotary inertia per length of the y-z bending rotation (Timoshenko)
-  /// Appendage (EffectiveSection): fraction of m and Ip carried by distributed absorbers
-  /// (0 <= phi_a < 1) and their natural frequency omega_a [rad/s]; omega_a = 0: none.
+  /// Appendage (EffectiveSection): fraction of m carried by distributed absorbers moving with
+  /// the translations (0 <= phi_a < 1) and their natural frequency omega_a [rad/s]; omega_a = 0:
+  /// none. phi_t, omega_t: the same for Ip and the torsional rotation.
   T phi_a = T(0.0);
   T omega_a = T(0.0);
+  T phi_t = T(0.0);
+  T omega_t = T(0.0);
 };
 
-/// True when the member carries an appendage (distributed absorbers).
+/// True when the member carries absorbers on m (translations) or on Ip (torsion).
 template <class T>
 bool HasAppendage(const Section<T>& s) {
-  return Value(s.omega_a) > 0.0;
+  return Value(s.omega_a) > 0.0 || Value(s.omega_t) > 0.0;
+}
+
+/// The factor 1 - phi + phi / (1 - omega^2 / omega_0^2) of EffectiveSection (1 without absorbers).
+template <class T>
+T AbsorberFactor(const T& phi, const T& omega_0, const T& omega) {
+  const T r2 = (omega * omega) / (omega_0 * omega_0);
+  return 1.0 - phi + phi / (1.0 - r2);
 }
 
 /// The section the member's motions see at omega with its appendage: seed 001's "secondary
@@ -66,22 +76,19 @@ bool HasAppendage(const Section<T>& s) {
 /// displacement u, moves as y = u / (1 - r^2), r = omega / omega_a, and pushes on the member with
 /// k_a (y - u) = dM omega^2 u / (1 - r^2) (own derivation); the member equations therefore keep
 /// their form with the inertia per length
-///   m_eff(omega) = m (1 - phi_a + phi_a / (1 - r^2)),   Ip_eff = Ip (same factor)
-/// (the absorbers move with the translations and with the torsional rotation; the section's
-/// rotary inertia rIx, rIy is the primary structure's). m_eff omega^2 increases strictly with
-/// omega on each side of omega_a (d/dr [r^2 / (1 - r^2)] = 2 r / (1 - r^2)^2 > 0), so K(omega)
+///   m_eff(omega) = m (1 - phi_a + phi_a / (1 - r^2)),
+/// and Ip_eff likewise with phi_t, omega_t (absorbers turning with the torsional rotation; the
+/// section's rotary inertia rIx, rIy is the primary structure's). m_eff omega^2 increases strictly
+/// with omega on each side of omega_a (d/dr [r^2 / (1 - r^2)] = 2 r / (1 - r^2)^2 > 0), so K(omega)
 /// decreases there and the Wittrick-Williams count holds on each branch; m_eff < 0 in the band
 /// gap omega_a < omega < omega_a / sqrt(1 - phi_a) (no waves: the member behaves as if on a
 /// foundation). The absorbers clamped to a fixed member all vibrate at omega_a: infinitely many
 /// roots accumulate at omega_a from below, and no frequency window may contain it.
 template <class T>
 Section<T> EffectiveSection(const Section<T>& s, const T& omega) {
-  if (!HasAppendage(s)) return s;
-  const T r2 = (omega * omega) / (s.omega_a * s.omega_a);
-  const T f = 1.0 - s.phi_a + s.phi_a / (1.0 - r2);
   Section<T> e = s;
-  e.m = s.m * f;
-  e.Ip = s.Ip * f;
+  if (Value(s.omega_a) > 0.0) e.m = s.m * AbsorberFactor(s.phi_a, s.omega_a, omega);
+  if (Value(s.omega_t) > 0.0) e.Ip = s.Ip * AbsorberFactor(s.phi_t, s.omega_t, omega);
   return e;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 namespace holzer {
 
@@ -17,8 +18,9 @@ struct NamedScalar {
 };
 
 const char* const kNodeFields[] = {"x", "y", "z"};
-const char* const kMemberFields[] = {"EA",   "GJ",   "EIx", "EIy", "m",     "Ip",     "F0",
-                                     "kGAx", "kGAy", "rIx", "rIy", "phi_a", "omega_a"};
+const char* const kMemberFields[] = {"EA",  "GJ",    "EIx",     "EIy",   "m",
+                                     "Ip",  "F0",    "kGAx",    "kGAy",  "rIx",
+                                     "rIy", "phi_a", "omega_a", "phi_t", "omega_t"};
 constexpr int kMemberFieldCount = sizeof(kMemberFields) / sizeof(kMemberFields[0]);
 const char* const kBodyFields[] = {"m", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz", "cx", "cy", "cz"};
 const char* const kSpringFields[] = {"kx", "ky", "kz", "krx", "kry", "krz"};
@@ -30,8 +32,8 @@ T* Field(Network<T>& net, int kind, int index, int field) {
       return &net.nodes[index].x(field);
     case 1: {
       Section<T>& s = net.members[index].section;
-      T* f[] = {&s.EA,   &s.GJ,   &s.EIx, &s.EIy, &s.m,     &s.Ip,     &s.F0,
-                &s.kGAx, &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a};
+      T* f[] = {&s.EA,   &s.GJ,  &s.EIx, &s.EIy,   &s.m,       &s.Ip,    &s.F0,     &s.kGAx,
+                &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t, &s.omega_t};
       return f[field];
     }
     case 2: {
@@ -133,14 +135,17 @@ void Network<T>::Validate() const {
       if (!(Value(v) >= 0.0) || !finite(v))
         fail(where + ": expected " + key + " >= 0 (finite), got " + std::to_string(Value(v)));
     if (!finite(s.F0)) fail(where + ": expected a finite F0");
-    if (!(Value(s.omega_a) >= 0.0) || !finite(s.omega_a))
-      fail(where + ": expected omega_a >= 0 (finite; 0: no appendage), got " +
-           std::to_string(Value(s.omega_a)));
-    if (!(Value(s.phi_a) >= 0.0 && Value(s.phi_a) < 1.0))
-      fail(where + ": expected the appendage mass fraction 0 <= phi_a < 1, got " +
-           std::to_string(Value(s.phi_a)));
-    if (Value(s.phi_a) > 0.0 && !(Value(s.omega_a) > 0.0))
-      fail(where + ": an appendage (phi_a > 0) needs its natural frequency omega_a > 0");
+    for (auto [phi, omega, pn, on] : {std::tuple{s.phi_a, s.omega_a, "phi_a", "omega_a"},
+                                      std::tuple{s.phi_t, s.omega_t, "phi_t", "omega_t"}}) {
+      if (!(Value(omega) >= 0.0) || !finite(omega))
+        fail(where + ": expected " + on + " >= 0 (finite; 0: no appendage), got " +
+             std::to_string(Value(omega)));
+      if (!(Value(phi) >= 0.0 && Value(phi) < 1.0))
+        fail(where + ": expected the appendage fraction 0 <= " + pn + " < 1, got " +
+             std::to_string(Value(phi)));
+      if (Value(phi) > 0.0 && !(Value(omega) > 0.0))
+        fail(where + ": an appendage (" + pn + " > 0) needs its natural frequency " + on + " > 0");
+    }
     if ((Value(s.rIx) > 0.0 && !(Value(s.kGAx) > 0.0)) ||
         (Value(s.rIy) > 0.0 && !(Value(s.kGAy) > 0.0)))
       fail(where +

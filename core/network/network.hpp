@@ -79,8 +79,8 @@ struct Network {
 
   int FindNode(const std::string& node_name) const;
   /// All parameter names in model order: node x, y, z; member EA, GJ, EIx, EIy, m, Ip, F0,
-  /// kGAx, kGAy, rIx, rIy, phi_a, omega_a; body m, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring
-  /// kx, ky, kz, krx, kry, krz.
+  /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t; body m, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz,
+  /// cx, cy, cz; spring kx, ky, kz, krx, kry, krz.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
   T& Parameter(const std::string& parameter_name);
@@ -210,11 +210,11 @@ Network<U> Network<T>::Cast() const {
   for (const auto& n : nodes) out.nodes.push_back({n.name, v3(n.x)});
   for (const auto& m : members) {
     const Section<T>& s = m.section;
-    Section<U> t{ScalarCast<U>(s.EA),     ScalarCast<U>(s.GJ),   ScalarCast<U>(s.EIx),
-                 ScalarCast<U>(s.EIy),    ScalarCast<U>(s.m),    ScalarCast<U>(s.Ip),
-                 ScalarCast<U>(s.F0),     ScalarCast<U>(s.kGAx), ScalarCast<U>(s.kGAy),
-                 ScalarCast<U>(s.rIx),    ScalarCast<U>(s.rIy),  ScalarCast<U>(s.phi_a),
-                 ScalarCast<U>(s.omega_a)};
+    Section<U> t{ScalarCast<U>(s.EA),      ScalarCast<U>(s.GJ),    ScalarCast<U>(s.EIx),
+                 ScalarCast<U>(s.EIy),     ScalarCast<U>(s.m),     ScalarCast<U>(s.Ip),
+                 ScalarCast<U>(s.F0),      ScalarCast<U>(s.kGAx),  ScalarCast<U>(s.kGAy),
+                 ScalarCast<U>(s.rIx),     ScalarCast<U>(s.rIy),   ScalarCast<U>(s.phi_a),
+                 ScalarCast<U>(s.omega_a), ScalarCast<U>(s.phi_t), ScalarCast<U>(s.omega_t)};
     out.members.push_back(
         {m.name, m.node_a, m.node_b, t, v3(m.ref), v3(m.offset_a), v3(m.offset_b)});
   }

@@ -41,9 +41,9 @@ std::array<Eigen::MatrixXd, 4> MotionStrainEnergies(const Network<double>& struc
       d[i] = Tm * MemberNodeDisplacements(structure, dofs, static_cast<int>(m),
                                           Eigen::VectorXd(U.col(i)));
     const Section<double>& s = structure.members[m].section;
-    const Section<Dual> s1{c(s.EA),  c(s.GJ),    c(s.EIx),    c(s.EIy),  c(s.m),
-                           c(s.Ip),  c(s.F0),    c(s.kGAx),   c(s.kGAy), c(s.rIx),
-                           c(s.rIy), c(s.phi_a), c(s.omega_a)};
+    const Section<Dual> s1{c(s.EA),  c(s.GJ),    c(s.EIx),     c(s.EIy),   c(s.m),
+                           c(s.Ip),  c(s.F0),    c(s.kGAx),    c(s.kGAy),  c(s.rIx),
+                           c(s.rIy), c(s.phi_a), c(s.omega_a), c(s.phi_t), c(s.omega_t)};
     for (int p = 0; p < kMemberMotions; ++p) {
       const auto motion = static_cast<MemberMotion>(p);
       const Matrix4<Dual> K = MotionDynamicStiffness(s1, c(g.L), w, motion);

@@ -72,8 +72,8 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   // The roots accumulated below each appendage frequency, once per member of the model (not per
   // piece: the offset must not depend on the subdivision).
   for (const NetworkMember<double>& m : net_.members)
-    if (HasAppendage(m.section) && omega > m.section.omega_a)
-      inertia.clamped_count += kAppendageAccumulatedRoots;
+    for (double w0 : {m.section.omega_a, m.section.omega_t})
+      if (w0 > 0.0 && omega > w0) inertia.clamped_count += kAppendageAccumulatedRoots;
   if (structure_.dofs.n_dofs == 0) return inertia;
   if (!ldlt_analyzed_) {
     ldlt_.analyzePattern(matrix_);
@@ -183,9 +183,24 @@ double NetworkOperator::RootConditioning(double omega) {
 std::vector<double> AppendageFrequencies(const Network<double>& net) {
   std::vector<double> out;
   for (const NetworkMember<double>& m : net.members)
-    if (HasAppendage(m.section)) out.push_back(m.section.omega_a);
+    for (double w0 : {m.section.omega_a, m.section.omega_t})
+      if (w0 > 0.0) out.push_back(w0);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<AppendageBand> AppendageBands(const Network<double>& net) {
+  std::vector<AppendageBand> out;
+  for (const double w0 : AppendageFrequencies(net)) {
+    AppendageBand band{w0, w0};
+    for (const NetworkMember<double>& m : net.members) {
+      const Section<double>& s = m.section;
+      for (auto [phi, omega] : {std::pair{s.phi_a, s.omega_a}, std::pair{s.phi_t, s.omega_t}})
+        if (omega == w0) band.gap_top = std::max(band.gap_top, w0 / std::sqrt(1.0 - phi));
+    }
+    out.push_back(band);
+  }
   return out;
 }
 

@@ -63,8 +63,18 @@ class NetworkOperator {
   bool lu_analyzed_ = false;
 };
 
-/// The distinct appendage frequencies omega_a of the network's members, ascending.
+/// The distinct appendage frequencies omega_a, omega_t of the network's members, ascending.
 std::vector<double> AppendageFrequencies(const Network<double>& net);
+
+/// An absorber frequency and the top of its band gap, the largest omega_0 / sqrt(1 - phi) of
+/// the absorbers tuned to it: between the two the effective mass (or Ip) of those members is
+/// negative, no waves travel in them, and the model's roots there are local modes of the bodies
+/// on the locked members.
+struct AppendageBand {
+  double omega_0 = 0.0, gap_top = 0.0;
+};
+/// One band per distinct absorber frequency, ascending.
+std::vector<AppendageBand> AppendageBands(const Network<double>& net);
 
 /// A window must stay this far (relative) from every appendage frequency.
 inline constexpr double kAppendageWindowMargin = 1e-4;

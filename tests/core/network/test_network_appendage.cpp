@@ -42,6 +42,8 @@ Section<double> EulerSection() {
   Section<double> s{50.0, 3.0, 1.0, 2.0, 1.0, 0.5};
   s.phi_a = 0.3;
   s.omega_a = 20.0;
+  s.phi_t = 0.2;  // torsion: its own fraction, the same frequency
+  s.omega_t = 20.0;
   return s;
 }
 
@@ -62,13 +64,17 @@ std::vector<double> EulerSpectrum(const Section<double>& s, double lo, double hi
   struct Motion {
     double stiffness, inertia;
     int power;
+    double phi, omega_0;
   };
-  const Motion motions[] = {{s.EIx, s.m, 4}, {s.EIy, s.m, 4}, {s.EA, s.m, 2}, {s.GJ, s.Ip, 2}};
+  const Motion motions[] = {{s.EIx, s.m, 4, s.phi_a, s.omega_a},
+                            {s.EIy, s.m, 4, s.phi_a, s.omega_a},
+                            {s.EA, s.m, 2, s.phi_a, s.omega_a},
+                            {s.GJ, s.Ip, 2, s.phi_t, s.omega_t}};
   for (const Motion& motion : motions)
     for (int n = 1; n < 100000; ++n) {
       const double k = n * M_PI / kL;
       const double E = motion.stiffness * std::pow(k, motion.power) / motion.inertia;
-      const auto [lower, upper] = AppendageRoots(E, s.phi_a, s.omega_a);
+      const auto [lower, upper] = AppendageRoots(E, motion.phi, motion.omega_0);
       for (double w : {std::sqrt(lower), std::sqrt(upper)})
         if (w >= lo && w <= hi) out.push_back(w);
       if (std::sqrt(lower) > hi) break;
@@ -95,7 +101,9 @@ void ExpectSpectrum(const FrequencyResult& r, const std::vector<double>& expecte
 TEST(NetworkAppendage, EulerMemberHasAcousticAndOpticalBranchesOfTheClosedForm) {
   const Section<double> s = EulerSection();
   const Network<double> net = SimplySupported(s);
-  const double gap_top = s.omega_a / std::sqrt(1.0 - s.phi_a);  // 23.9 rad/s
+  // The lower of the two band-gap tops (torsion: 22.4 rad/s; bending and axial: 23.9).
+  const double gap_top = std::min(s.omega_a / std::sqrt(1.0 - s.phi_a),
+                                  s.omega_t / std::sqrt(1.0 - s.phi_t));
   // Below omega_a: the acoustic roots of every n up to 0.999 omega_a (they accumulate at it).
   const double below = 0.999 * s.omega_a;
   const std::vector<double> lower = EulerSpectrum(s, 0.0, below);
@@ -107,6 +115,16 @@ TEST(NetworkAppendage, EulerMemberHasAcousticAndOpticalBranchesOfTheClosedForm) 
   EXPECT_GT(upper.front(), gap_top);
   ExpectSpectrum(Window(net, 1.001 * s.omega_a, 300.0), upper, 1e-10);
   EXPECT_TRUE(Window(net, 1.001 * s.omega_a, gap_top * 0.9999).omega.empty());
+}
+
+TEST(NetworkAppendage, TorsionAbsorbersOfTheirOwnFrequencyMakeASecondAccumulationPoint) {
+  Section<double> s = EulerSection();
+  s.omega_t = 50.0;
+  const Network<double> net = SimplySupported(s);
+  EXPECT_EQ(AppendageFrequencies(net), (std::vector<double>{20.0, 50.0}));
+  for (auto [lo, hi] : {std::pair{0.0, 19.98}, std::pair{20.02, 49.95}, std::pair{50.05, 300.0}})
+    ExpectSpectrum(Window(net, lo, hi), EulerSpectrum(s, lo, hi), 1e-10);
+  EXPECT_THROW(Window(net, 20.02, 60.0), std::invalid_argument);
 }
 
 /// Determinant of the simply supported Timoshenko plane at wavenumber k (w = W sin kz,
@@ -183,12 +201,16 @@ TEST(NetworkAppendage, RequestsThatReachTheAccumulationPointAreRejected) {
   bad.members[0].section.phi_a = 0.2;
   bad.members[0].section.omega_a = 0.0;
   EXPECT_THROW(bad.Validate(), std::invalid_argument);
+  bad = net;
+  bad.members[0].section.phi_t = -0.1;
+  EXPECT_THROW(bad.Validate(), std::invalid_argument);
 }
 
 TEST(NetworkAppendage, GradientsOfBothBranchesAgreeWithTheClosedForm) {
   const Section<double> s = EulerSection();
   const Network<double> net = SimplySupported(s);
-  const std::vector<std::string> names = {"beam.phi_a", "beam.omega_a", "beam.m", "beam.EIx"};
+  const std::vector<std::string> names = {"beam.phi_a", "beam.omega_a", "beam.m", "beam.EIx",
+                                          "beam.phi_t"};
   // First bending-x root of each branch (n = 1): the closed form as a function of the
   // parameters, differentiated by central differences.
   auto closed = [&](const std::vector<double>& p, bool upper_branch) {
@@ -196,7 +218,7 @@ TEST(NetworkAppendage, GradientsOfBothBranchesAgreeWithTheClosedForm) {
     const auto [lower, upper] = AppendageRoots(E, p[0], p[1]);
     return std::sqrt(upper_branch ? upper : lower);
   };
-  const std::vector<double> p0 = {s.phi_a, s.omega_a, s.m, s.EIx};
+  const std::vector<double> p0 = {s.phi_a, s.omega_a, s.m, s.EIx, s.phi_t};
   for (bool upper_branch : {false, true}) {
     const double w0 = closed(p0, upper_branch);
     FrequencyRequest request;
