@@ -65,3 +65,13 @@ target_link_libraries(holzer_rail_moving_load
 add_executable(rail_moving_load rail_moving_load_main.cpp)
 target_link_libraries(rail_moving_load PRIVATE holzer_rail_moving_load holzer_warnings)
 install(TARGETS rail_moving_load RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# minimast_estimation: seed 001's Bayesian updating of the 3-D Mini-MAST (issue 4).
+add_library(holzer_minimast_estimation STATIC minimast_estimation.cpp)
+target_include_directories(holzer_minimast_estimation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holzer_minimast_estimation
+  PUBLIC holzer::optim holzer::core holzer_studies
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+add_executable(minimast_estimation minimast_estimation_main.cpp)
+target_link_libraries(minimast_estimation PRIVATE holzer_minimast_estimation holzer_warnings)
+install(TARGETS minimast_estimation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

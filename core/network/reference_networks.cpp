@@ -32,6 +32,16 @@ Network<double> MiniMastNetwork() {
   return net;
 }
 
+Network<double> ClampedMiniMastNetwork() {
+  Network<double> net = MiniMastNetwork();
+  net.bodies.erase(net.bodies.begin());
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
+  return net;
+}
+
 Network<double> SpaceTrussTower(int bays, double a) {
   if (bays < 1) throw std::invalid_argument("SpaceTrussTower: expected bays >= 1");
   Network<double> net;

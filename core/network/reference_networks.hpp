@@ -11,6 +11,10 @@ namespace holzer {
 /// body 3 (10.36 slug, 1.5 ft); Izz = Ixx + Iyy. English units (ft, slug, s, lbf).
 Network<double> MiniMastNetwork();
 
+/// The same Mini-MAST clamped at the base instead of the heavy base body (agrees with it to
+/// 1e-7 in the elastic roots; has no rigid-body modes, so it also has static deflections).
+Network<double> ClampedMiniMastNetwork();
+
 /// A space truss tower of `bays` cubic bays (side a): four legs along z, horizontal and
 /// diagonal members on each face, every joint rigid, clamped at the base; all members the
 /// same tube. For benchmarks and stress tests of the count.

@@ -7,3 +7,7 @@ holzer_add_test(test_optim
 holzer_add_test(test_optim_minimize
   SOURCES test_minimize.cpp
   LIBS holzer::optim)
+
+holzer_add_test(test_optim_network_estimation
+  SOURCES test_network_estimation.cpp
+  LIBS holzer::optim)

@@ -24,3 +24,7 @@ target_compile_definitions(test_network_file PRIVATE
 holzer_add_test(test_rail_moving_load
   SOURCES test_rail_moving_load.cpp
   LIBS holzer_rail_moving_load nlohmann_json::nlohmann_json)
+
+holzer_add_test(test_minimast_estimation
+  SOURCES test_minimast_estimation.cpp
+  LIBS holzer_minimast_estimation nlohmann_json::nlohmann_json)
