@@ -39,6 +39,7 @@ struct ModelOptions {
 struct ModesOptions {
   int count = 0;
   double fmax_hz = 0.0;
+  double fmin_hz = 0.0;
   std::vector<std::string> wrt;
 };
 
@@ -474,9 +475,15 @@ int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostrea
     throw std::invalid_argument("--fmax: expected a frequency > 0 in Hz, got " +
                                 fmt::format("{}", modes.fmax_hz));
   }
+  if (modes.fmin_hz != 0.0 &&
+      !(modes.fmin_hz > 0.0 && modes.fmax_hz > modes.fmin_hz && std::isfinite(modes.fmin_hz))) {
+    throw std::invalid_argument("--fmin: expected 0 < fmin < fmax (Hz, with --fmax), got " +
+                                fmt::format("{}", modes.fmin_hz));
+  }
   FrequencyRequest request;
   if (modes.fmax_hz > 0.0) {
     request.max_omega = kTwoPi * modes.fmax_hz;
+    request.min_omega = kTwoPi * modes.fmin_hz;
   } else {
     request.count = modes.count > 0 ? modes.count : kDefaultCount;
   }
@@ -587,6 +594,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
           ->check(CLI::Range(1, kMaxCount));
   modes_command->add_option("--fmax", modes.fmax_hz, "all natural frequencies below HZ")
       ->excludes(count);
+  modes_command->add_option("--fmin", modes.fmin_hz,
+                            "with --fmax: only those above HZ (a window; a network with "
+                            "appendages needs windows on one side of each absorber frequency)");
   modes_command
       ->add_option("--wrt", modes.wrt,
                    "derivatives d Hz / d p for the parameters NAME.PROPERTY[,NAME.PROPERTY...] "

@@ -294,6 +294,7 @@ TEST(Driver, ExitCodes) {
       {{"modes", model, "--wrt", "beam.EI,beam.EI"}, "twice"},
       {{"modes", model, "--count", "0"}, "--count"},
       {{"modes", model, "--fmax", "-1"}, "--fmax"},
+      {{"modes", model, "--fmax", "10", "--fmin", "20"}, "--fmin"},
       {{"modes", model, "--format", "xml"}, "xml"},
       {{"modes"}, "MODEL"},
       {{}, "subcommand"},
@@ -422,6 +423,31 @@ TEST(Driver, InfluenceBadInputExitsTwoAndResonanceOne) {
   w1 << modes["modes"][0]["rad_s"].get<double>();
   EXPECT_EQ(RunDriver({"influence", model, "--at", "beam@0", "--omega", w1.str()}).code, 1);
   EXPECT_EQ(RunDriver({"influence", "--help"}).code, 0);
+}
+
+TEST(Driver, NetworkWithAppendagesIsAskedForInWindows) {
+  // The Mini-MAST file with absorbers on both beams at 15 Hz (94.25 rad/s): a count is refused
+  // with the reason, windows on either side of the absorber frequency work.
+  std::ifstream in(ModelPath("minimast.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string absorbers = "    phi_a: 0.375\n    omega_a: 94.2477796\n";
+  for (size_t at = yaml.find("    Ip: 0.27"); at != std::string::npos;
+       at = yaml.find("    Ip: 0.27", at + absorbers.size() + 1))
+    yaml.insert(at, absorbers);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "holzer_driver_appendage.yaml").string();
+  std::ofstream(path) << yaml;
+  const RunResult refused = RunDriver({"modes", path});
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("appendages"), std::string::npos) << refused.err;
+  const std::vector<double> below = Hz(RunJson({"modes", path, "--fmax", "10"}));
+  const std::vector<double> above = Hz(RunJson({"modes", path, "--fmin", "19", "--fmax", "40"}));
+  ASSERT_FALSE(below.empty());
+  ASSERT_FALSE(above.empty());
+  for (double f : below) EXPECT_LT(f, 10.0);
+  for (double f : above) EXPECT_GT(f, 19.0);
 }
 
 }  // namespace
