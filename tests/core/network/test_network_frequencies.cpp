@@ -1,10 +1,15 @@
 // Natural frequencies of 3-D networks against closed forms: a cantilever in any orientation
 // carries four decoupled spectra (bending in x and y, torsion, axial); free structures have six
-// rigid-body modes; supports and springs remove them one by one.
+// rigid-body modes; supports and springs remove them one by one; a skew pinned-pinned line of
+// members with axial preload (tension, compression up to the Euler load) or Timoshenko shear
+// (both spectra, above the cut-off) has the simply supported closed forms.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "core/network/network_operator.hpp"
@@ -120,6 +125,216 @@ TEST(NetworkFrequencies, FreeFreeHasSixRigidModesAndSupportsRemoveThem) {
   EXPECT_EQ(r2.rigid_body_modes, 1);
   // Pinned-pinned bending: (n pi)^2 sqrt(EI / m L^4).
   EXPECT_NEAR(r2.omega[1] / (M_PI * M_PI / (L * L)), 1.0, 1e-10);
+}
+
+/// A straight skew line of members from `from` to `to` split at the given fractions (empty: one
+/// member), all with section s and reference vector ref, both end nodes pinned (ux, uy, uz held,
+/// rotations free): in each bending plane simply supported, torsion free-free (one rigid mode,
+/// the rotation about the axis), axial fixed-fixed.
+Network<double> PinnedLine(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                           const std::vector<double>& cuts, const Eigen::Vector3d& ref,
+                           const Section<double>& s) {
+  Network<double> net;
+  std::vector<double> t = {0.0};
+  t.insert(t.end(), cuts.begin(), cuts.end());
+  t.push_back(1.0);
+  for (size_t i = 0; i < t.size(); ++i)
+    net.nodes.push_back({"n" + std::to_string(i), from + t[i] * (to - from)});
+  for (size_t i = 0; i + 1 < t.size(); ++i)
+    net.members.push_back({"m" + std::to_string(i), static_cast<int>(i), static_cast<int>(i + 1), s,
+                           ref, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  NetworkSupport pin;
+  pin.fixed = {true, true, true, false, false, false};
+  pin.node = 0;
+  net.supports.push_back(pin);
+  pin.node = static_cast<int>(t.size()) - 1;
+  net.supports.push_back(pin);
+  return net;
+}
+
+/// The rod spectra of PinnedLine below max_omega: torsion free-free n pi sqrt(GJ / Ip) / L and
+/// axial fixed-fixed n pi sqrt(EA / m) / L (n >= 1), and the rigid rotation about the axis (0).
+std::vector<double> PinnedLineRodSpectrum(const Section<double>& s, double L, double max_omega) {
+  std::vector<double> w = {0.0};
+  for (double c : {std::sqrt(s.GJ / s.Ip), std::sqrt(s.EA / s.m)})
+    for (int n = 1; n * M_PI * c / L < max_omega; ++n) w.push_back(n * M_PI * c / L);
+  return w;
+}
+
+/// Simply supported Euler-Bernoulli bending with axial preload F0 (tension > 0), w = sin(k z),
+/// k = n pi / L, in EI w'''' - F0 w'' - m omega^2 w = 0 (seed 001 eq. 1 with GA rigid):
+/// m omega^2 = EI k^4 + F0 k^2, n = 1, 2, ... below max_omega.
+std::vector<double> PreloadedSimplySupported(double EI, double m, double F0, double L,
+                                             double max_omega) {
+  std::vector<double> w;
+  for (int n = 1;; ++n) {
+    const double k = n * M_PI / L;
+    const double omega = std::sqrt((std::pow(k, 4) * EI + F0 * k * k) / m);
+    if (omega >= max_omega) break;
+    w.push_back(omega);
+  }
+  return w;
+}
+
+/// Compares a result with the sorted closed-form list: the count, then each root to tol
+/// relative (zeros exactly); returns the worst relative error.
+double WorstRelativeError(const FrequencyResult& r, std::vector<double> expected, double tol) {
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(r.omega.size(), expected.size());
+  double worst = 0.0;
+  for (size_t i = 0; i < std::min(r.omega.size(), expected.size()); ++i) {
+    if (expected[i] == 0.0) {
+      EXPECT_EQ(r.omega[i], 0.0) << "root " << i;
+      continue;
+    }
+    const double e = std::abs(r.omega[i] / expected[i] - 1.0);
+    worst = std::max(worst, e);
+    EXPECT_LT(e, tol) << "root " << i << ": " << r.omega[i] << " vs " << expected[i];
+  }
+  return worst;
+}
+
+/// The relative distance from omega to the nearest entry of the list.
+double Clearance(const std::vector<double>& list, double omega) {
+  double d = std::numeric_limits<double>::infinity();
+  for (double w : list) d = std::min(d, std::abs(w / omega - 1.0));
+  return d;
+}
+
+TEST(NetworkFrequencies, PreloadedSkewPinnedLineHasTheSimplySupportedClosedForms) {
+  // Two members of unequal length on a skew axis (the transformation, the interior joint and
+  // the principal axes all enter); bending planes EIx != EIy.
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7, EIx = 1.0, EIy = 2.3, m = 1.0;
+  const double euler_x = M_PI * M_PI * EIx / (L * L);  // the weaker plane's Euler load
+  for (double F0 : {3.0, -0.5 * euler_x}) {
+    Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
+    s.F0 = F0;
+    const Network<double> net =
+        PinnedLine(from, from + L * dir, {0.37}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+    EXPECT_EQ(NetworkRigidBodyModeCount(net), 1);
+    // Ten modes or more of the stiffer plane: max_omega half-way to its eleventh.
+    const double k10 = 10.5 * M_PI / L;
+    const double max_omega = std::sqrt((std::pow(k10, 4) * EIy + F0 * k10 * k10) / m);
+    std::vector<double> expected = PinnedLineRodSpectrum(s, L, max_omega);
+    for (double EI : {EIx, EIy}) {
+      const std::vector<double> bending = PreloadedSimplySupported(EI, m, F0, L, max_omega);
+      ASSERT_GE(bending.size(), 10u);
+      expected.insert(expected.end(), bending.begin(), bending.end());
+    }
+    ASSERT_GT(Clearance(expected, max_omega), 1e-3);
+    FrequencyRequest request;
+    request.max_omega = max_omega;
+    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    EXPECT_EQ(r.rigid_body_modes, 1);
+    const double worst = WorstRelativeError(r, expected, 1e-10);
+    std::printf("F0 = %g: %zu roots, worst relative error %.2e\n", F0, r.omega.size(), worst);
+  }
+}
+
+TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero) {
+  // omega_1^2 = (EI k^4 - P k^2) / m = (1 - P / P_E) EI k^4 / m with k = pi / L, P_E = EI k^2.
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7, EIx = 1.0, EIy = 2.3, m = 1.0;
+  const double k = M_PI / L, euler_x = EIx * k * k;
+  const double omega_free = std::sqrt(EIx * std::pow(k, 4) / m);
+  double previous = omega_free;
+  for (double f : {0.9, 0.99, 0.999, 0.9999}) {
+    Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
+    s.F0 = -f * euler_x;
+    const Network<double> net =
+        PinnedLine(from, from + L * dir, {0.37}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+    FrequencyRequest request;
+    request.count = 3;  // the rigid rotation, the first x and the first y mode
+    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+    ASSERT_EQ(r.omega.size(), 3u);
+    EXPECT_EQ(r.omega[0], 0.0);
+    const double expected = omega_free * std::sqrt(1.0 - f);
+    const double error = std::abs(r.omega[1] / expected - 1.0);
+    if (f < 0.9995) {
+      ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+      EXPECT_LT(error, 1e-10) << "P / P_E = " << f;
+    } else {
+      // So close to buckling the stiffness cancels to 1e-4 of its terms: the rounding bound
+      // (RootConditioning, ~ eps / (1 - P / P_E)) exceeds the 1e-10 tolerance and the result
+      // says so, with a precision that still holds.
+      EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
+      EXPECT_NE(r.message.find("root 2 is located only to"), std::string::npos) << r.message;
+      EXPECT_GT(r.relative_precision[1], 1e-10);
+      EXPECT_LT(r.relative_precision[1], 1e-8);
+      EXPECT_LT(error, r.relative_precision[1]);
+    }
+    EXPECT_LT(r.omega[1], previous);
+    // The stiffer plane is still far from buckling: its first root stays finite.
+    const double expected_y = std::sqrt((EIy * std::pow(k, 4) + s.F0 * k * k) / m);
+    EXPECT_NEAR(r.omega[2] / expected_y, 1.0, 1e-10);
+    std::printf("P / P_E = %g: omega_1 = %.10g (closed form %.10g, rel. error %.2e, stated %.1e)\n",
+                f, r.omega[1], expected, error, r.relative_precision[1]);
+    previous = r.omega[1];
+  }
+  EXPECT_LT(previous, 0.011 * omega_free);
+}
+
+/// The two simply supported Timoshenko frequencies of mode n (w = W sin kz, psi = P cos kz,
+/// k = n pi / L; own derivation): the equations (kGA (w' - psi))' + m omega^2 w = 0 and
+/// EI psi'' + kGA (w' - psi) + rI omega^2 psi = 0 give
+///   [kGA k^2 - m l, -kGA k; kGA k, -(EI k^2 + kGA - rI l)] (W, P) = 0,  l = omega^2,
+/// whose determinant is
+///   m rI l^2 - (m EI k^2 + m kGA + rI kGA k^2) l + kGA EI k^4 = 0.
+/// The lower root is the first spectrum, the upper the second (above omega_c = sqrt(kGA / rI));
+/// n = 0 gives only the upper, omega_c itself: w = 0, psi = const, the thickness-shear mode
+/// that pinned ends (w held, psi free, M = EI psi' = 0) admit. *upper: how many are upper.
+std::vector<double> TimoshenkoSimplySupported(double EI, double kGA, double m, double rI, double L,
+                                              double max_omega, int* upper) {
+  std::vector<double> w;
+  *upper = 0;
+  for (int n = 0;; ++n) {
+    const double k = n * M_PI / L, k2 = k * k;
+    const double a = m * rI, b = m * EI * k2 + m * kGA + rI * kGA * k2, c = kGA * EI * k2 * k2;
+    const double root = std::sqrt(b * b - 4.0 * a * c);
+    // l_lo l_hi = c / a: the lower root without cancellation.
+    const double l_hi = (b + root) / (2.0 * a), l_lo = c / (a * l_hi);
+    if (n > 0 && std::sqrt(l_lo) < max_omega) w.push_back(std::sqrt(l_lo));
+    if (std::sqrt(l_hi) < max_omega) w.push_back(std::sqrt(l_hi)), ++*upper;
+    if (std::sqrt(l_lo) >= max_omega) break;
+  }
+  return w;
+}
+
+TEST(NetworkFrequencies, TimoshenkoPinnedLineHasBothSpectraAboveTheCutoff) {
+  // Shear-deformable planes with different cut-offs (63.2 and 67.7 rad/s); every root below
+  // about 3.7 times them, on both spectra, with torsion and axial roots among them.
+  Section<double> s{2.0e3, 3.0, 1.0, 1.7, 1.0, 0.002};
+  s.kGAx = 40.0, s.kGAy = 55.0, s.rIx = 0.01, s.rIy = 0.012;
+  const double L = 1.0, max_omega = 250.0;
+  std::vector<double> expected = PinnedLineRodSpectrum(s, L, max_omega);
+  int second_spectrum = 0;
+  for (int plane = 0; plane < 2; ++plane) {
+    const double EI = plane ? s.EIy : s.EIx, kGA = plane ? s.kGAy : s.kGAx;
+    const double rI = plane ? s.rIy : s.rIx;
+    int upper = 0;
+    const std::vector<double> w = TimoshenkoSimplySupported(EI, kGA, s.m, rI, L, max_omega, &upper);
+    second_spectrum += upper;
+    expected.insert(expected.end(), w.begin(), w.end());
+  }
+  EXPECT_GE(second_spectrum, 8);
+  ASSERT_GT(Clearance(expected, max_omega), 1e-3);
+  // The beam along x as one member, then on a skew axis as three unequal members.
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const Network<double> nets[] = {
+      PinnedLine(Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0, 0), {}, {0, 1, 0}, s),
+      PinnedLine(from, from + L * dir, {0.29, 0.71}, Eigen::Vector3d(0.2, 1.0, 3.0), s)};
+  for (const Network<double>& net : nets) {
+    FrequencyRequest request;
+    request.max_omega = max_omega;
+    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    EXPECT_EQ(r.rigid_body_modes, 1);
+    const double worst = WorstRelativeError(r, expected, 1e-10);
+    std::printf("%zu member(s): %zu roots (%d on the second spectra), worst rel. error %.2e\n",
+                net.members.size(), r.omega.size(), second_spectrum, worst);
+  }
 }
 
 }  // namespace
