@@ -22,16 +22,50 @@ NetworkDofMap NumberNetworkDofs(const Network<double>& net) {
   return dofs;
 }
 
+double NetworkBendingWaveLength(const Section<double>& s, double L, double omega) {
+  const double w2 = omega * omega;
+  // As MemberWaveLength (core/network/member3d.hpp) without the rods: the larger root k^2 of
+  // EI k^4 - F0 k^2 - m w^2 = 0 (Euler with preload), and for Timoshenko planes the largest of
+  // the Euler, shear and rotary wavenumbers (m w^2 / EI)^(1/4), w sqrt(m / kGA),
+  // w sqrt(rI / EI), which bound both of its spectra's.
+  auto bending = [&](double EI, double kGA, double rI) {
+    if (IsTimoshenko(kGA))
+      return std::max(
+          {std::pow(s.m * w2 / EI, 0.25), std::sqrt(s.m * w2 / kGA), std::sqrt(rI * w2 / EI)});
+    const double k2 = (s.F0 + std::sqrt(s.F0 * s.F0 + 4.0 * EI * s.m * w2)) / (2.0 * EI);
+    return std::sqrt(std::abs(k2));
+  };
+  return L * std::max(bending(s.EIx, s.kGAx, s.rIx), bending(s.EIy, s.kGAy, s.rIy));
+}
+
 std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega) {
   std::vector<int> counts;
   counts.reserve(net.members.size());
   for (size_t i = 0; i < net.members.size(); ++i) {
     const MemberGeometry<double> g = Geometry(net, static_cast<int>(i));
-    const double lambda = MemberWaveLength(net.members[i].section, g.L, omega);
+    const double lambda = NetworkBendingWaveLength(net.members[i].section, g.L, omega);
     const double pieces = std::ceil(lambda / kNetworkSubdivisionLambda);
     counts.push_back(static_cast<int>(std::clamp(pieces, 1.0, double(kNetworkMaxSubdivisions))));
   }
   return counts;
+}
+
+std::pair<int, double> NetworkRodDeterminant(const Network<double>& net, double omega) {
+  int sign = 1;
+  double log_abs = 0.0;
+  for (size_t i = 0; i < net.members.size(); ++i) {
+    const Section<double>& s = net.members[i].section;
+    const double L = Geometry(net, static_cast<int>(i)).L;
+    for (const double x : {std::abs(omega) * L * std::sqrt(s.m / s.EA),
+                           std::abs(omega) * L * std::sqrt(s.Ip / s.GJ)}) {
+      if (x < 1e-4) continue;  // sin x / x = 1 - x^2 / 6 + ...: log below 2e-9, positive
+      const double f = std::sin(x) / x;
+      if (f == 0.0) return {0, -std::numeric_limits<double>::infinity()};
+      if (f < 0.0) sign = -sign;
+      log_abs += std::log(std::abs(f));
+    }
+  }
+  return {sign, log_abs};
 }
 
 std::array<int, 12> MemberDofIndices(const Network<double>& net, const NetworkDofMap& dofs,

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/network/network.hpp"
@@ -21,13 +22,39 @@ struct NetworkDofMap {
 
 NetworkDofMap NumberNetworkDofs(const Network<double>& net);
 
-/// beta L (or k L) above which a member is split into equal pieces for the factorisation, and
-/// the most pieces per member (as for planar models, core/assembly.hpp).
+/// beta L above which a member is split into equal pieces for the factorisation, and the most
+/// pieces per member (as for planar models, core/assembly.hpp).
+///
+/// Only bending decides the pieces. The split keeps every piece below its first clamped-clamped
+/// bending frequency (beta L = 4.73), where cantilever-like roots come within e^-(beta L) of a
+/// member pole and a near-pole impedance would make the unpivoted count unreliable. The rods
+/// (axial, torsion) are left whole: their stiffness (S / L) [x cot x, -x csc x; ...] is exact at
+/// any x = k L, J0 counts their poles x = n pi, their roots keep away from those poles (no
+/// exponential approach: cantilever roots lie half-way between them), and det K loses the poles
+/// once multiplied by their clamped-clamped determinants (NetworkRodDeterminant). Splitting the
+/// rods too (k L <= 2.5) made members with fast torsion reach the cap, after which the capped
+/// pieces all crossed their first pole together: det K got a pole of order 256 next to the
+/// roots, regula falsi stalled and roots came out 0.4 % wrong (a cantilever with 578 torsion
+/// roots below 4000 rad/s, root 314 onwards).
 inline constexpr double kNetworkSubdivisionLambda = 2.5;
 inline constexpr int kNetworkMaxSubdivisions = 256;
 
-/// Pieces per member at omega: every piece has MemberWaveLength <= kNetworkSubdivisionLambda.
+/// The largest bending wavenumber times length of a member at omega (both planes; the bending
+/// part of MemberWaveLength, core/network/member3d.hpp).
+double NetworkBendingWaveLength(const Section<double>& s, double L, double omega);
+
+/// Pieces per member at omega: every piece has NetworkBendingWaveLength <=
+/// kNetworkSubdivisionLambda (at most kNetworkMaxSubdivisions pieces).
 std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega);
+
+/// The product over the members' rods (axial x = omega L sqrt(m / EA), torsion
+/// x = omega L sqrt(Ip / GJ)) of their clamped-clamped determinants sin x / x, as (sign,
+/// log|.|); sign 0 at a zero. Each rod's K = (S / L) / sin x [x cos x, -x; -x, x cos x] has a
+/// simple pole there whose residue has rank 1 (det of the bracket = -x^2 sin^2 x), so it raises
+/// the order of det K's pole by one at most: det K times this product has no rod poles (the
+/// Wittrick-Williams frequency determinant, up to the bending factors, which are positive on
+/// pieces with beta L <= 2.5). Its sign is (-1)^(rod J0).
+std::pair<int, double> NetworkRodDeterminant(const Network<double>& net, double omega);
 
 /// The network with member i split into counts[i] equal pieces "name#k" along the straight
 /// line between its end points; the new nodes "name#k" (k = 1..n-1) are appended after the

@@ -66,6 +66,12 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   for (size_t m = 0; m < structure_.net.members.size(); ++m)
     inertia.clamped_count += LocalClampedEndCount(
         structure_.net.members[m].section, Geometry(structure_.net, static_cast<int>(m)).L, omega);
+  // The determinant reported is det K times the rods' clamped-clamped determinants (no rod
+  // poles), as StableDeterminant's.
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, omega);
+  if (rod_sign == 0) inertia.singular = true;
+  inertia.det_sign *= rod_sign == 0 ? 1 : rod_sign;
+  inertia.log_abs_det += rod_log;
   if (structure_.dofs.n_dofs == 0) return inertia;
   if (!ldlt_analyzed_) {
     ldlt_.analyzePattern(matrix_);
@@ -90,6 +96,15 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
 
 std::pair<int, double> NetworkOperator::StableDeterminant(double omega,
                                                           const std::vector<int>& counts) {
+  const auto [sign, log_abs] = StableDeterminantOfK(omega, counts);
+  if (sign == 0) return {sign, log_abs};
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, omega);
+  if (rod_sign == 0) return {0, -std::numeric_limits<double>::infinity()};
+  return {sign * rod_sign, log_abs + rod_log};
+}
+
+std::pair<int, double> NetworkOperator::StableDeterminantOfK(double omega,
+                                                             const std::vector<int>& counts) {
   Rebuild(counts);
   Assemble(omega);
   const int n = structure_.dofs.n_dofs;

@@ -17,9 +17,12 @@
 namespace holzer {
 
 /// The solver works on the network with every member split at omega into pieces with
-/// MemberWaveLength <= kNetworkSubdivisionLambda (no clamped-end pole of a piece near the
-/// working range, as for planar models); J0 of the pieces plus the negative pivots of an
-/// unpivoted LDL^T (any symmetric ordering: Sylvester's law of inertia) is the count.
+/// NetworkBendingWaveLength <= kNetworkSubdivisionLambda (no clamped-end bending pole of a
+/// piece near the working range, as for planar models; rods whole, see network_assembly.hpp);
+/// J0 of the pieces plus the negative pivots of an unpivoted LDL^T (any symmetric ordering:
+/// Sylvester's law of inertia) is the count. The determinants it reports (Factor's det_sign
+/// and log_abs_det, StableDeterminant) are det K times NetworkRodDeterminant: continuous
+/// through the rods' poles, so regula falsi sees one smooth function next to them.
 class NetworkOperator {
  public:
   explicit NetworkOperator(const Network<double>& net);
@@ -37,6 +40,7 @@ class NetworkOperator {
   std::vector<int> SolverCounts(double omega) const;
   Inertia Factor(double omega);
   Inertia Factor(double omega, const std::vector<int>& counts);
+  /// (sign, log|.|) of det K(omega) NetworkRodDeterminant(omega), det K by a pivoted LU.
   std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
   double RootConditioning(double omega);
 
@@ -50,6 +54,7 @@ class NetworkOperator {
 
  private:
   void Rebuild(const std::vector<int>& counts);
+  std::pair<int, double> StableDeterminantOfK(double omega, const std::vector<int>& counts);
   void Assemble(double omega);
 
   static constexpr int kDenseLuLimit = 60;

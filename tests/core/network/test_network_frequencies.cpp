@@ -17,6 +17,17 @@
 namespace holzer {
 namespace {
 
+/// Roots of cos x cosh x = 1 (clamped-clamped, x > 0), by Newton from the asymptote.
+double ClampedClampedRoot(int n) {
+  double x = (n + 0.5) * M_PI;
+  for (int it = 0; it < 60; ++it) {
+    const double f = std::cos(x) * std::cosh(x) - 1.0;
+    const double df = -std::sin(x) * std::cosh(x) + std::cos(x) * std::sinh(x);
+    x -= f / df;
+  }
+  return x;
+}
+
 /// Roots of cos x cosh x = -1 (cantilever), by Newton from the asymptote.
 double CantileverRoot(int n) {
   double x = n == 1 ? 1.875 : (n - 0.5) * M_PI;
@@ -335,6 +346,67 @@ TEST(NetworkFrequencies, TimoshenkoPinnedLineHasBothSpectraAboveTheCutoff) {
     std::printf("%zu member(s): %zu roots (%d on the second spectra), worst rel. error %.2e\n",
                 net.members.size(), r.omega.size(), second_spectrum, worst);
   }
+}
+
+TEST(NetworkFrequencies, HundredsOfTorsionRootsOfASkewCantilever) {
+  // Slow torsion waves: about 580 torsion roots below 4000 rad/s, with the bending and axial
+  // roots among them; the member is k L ~ 1800 long in torsion there.
+  const Section<double> s{2.0e3, 0.7, 1.0, 2.3, 1.0, 0.05};
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7;
+  const Network<double> net = Cantilever(from, from + L * dir, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  const double max_omega = 4000.0;
+  const std::vector<double> expected = CantileverSpectrum(s, L, max_omega);
+  ASSERT_GT(Clearance(expected, max_omega), 1e-6);
+  int torsion = 0;
+  for (int n = 1; (2 * n - 1) * M_PI / 2.0 * std::sqrt(s.GJ / s.Ip) / L < max_omega; ++n) ++torsion;
+  EXPECT_GT(torsion, 500);
+  FrequencyRequest request;
+  request.max_omega = max_omega;
+  const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+  EXPECT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  const double worst = WorstRelativeError(r, expected, 1e-10);
+  std::printf("%zu roots (%d torsion), worst relative error %.2e, %d evaluations\n", r.omega.size(),
+              torsion, worst, r.evaluations);
+}
+
+TEST(NetworkFrequencies, RodRootsAtTheMembersOwnPolesOfAFixedFixedRod) {
+  // A clamped-clamped skew member of two equal halves: the even torsion and axial modes
+  // n pi sqrt(S / mu) / L leave the middle node at rest, so each of them lies exactly at a
+  // clamped-clamped pole of both halves (the halves are whole rods now, not split). About 290
+  // of the 580 torsion roots below 4000 rad/s are of that kind.
+  const Section<double> s{2.0e3, 0.7, 1.0, 2.3, 1.0, 0.05};
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7, max_omega = 4000.0;
+  Network<double> net = PinnedLine(from, from + L * dir, {0.5}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  for (NetworkSupport& support : net.supports) support.fixed.fill(true);
+  std::vector<double> expected;
+  for (double EI : {s.EIx, s.EIy})
+    for (int n = 1;; ++n) {
+      const double x = ClampedClampedRoot(n);
+      const double omega = x * x * std::sqrt(EI / (s.m * std::pow(L, 4)));
+      if (omega > max_omega) break;
+      expected.push_back(omega);
+    }
+  int at_poles = 0;
+  for (double c : {std::sqrt(s.GJ / s.Ip), std::sqrt(s.EA / s.m)})
+    for (int n = 1; n * M_PI * c / L < max_omega; ++n) {
+      expected.push_back(n * M_PI * c / L);
+      at_poles += n % 2 == 0;
+    }
+  ASSERT_GT(Clearance(expected, max_omega), 1e-6);
+  EXPECT_GT(at_poles, 280);
+  FrequencyRequest request;
+  request.max_omega = max_omega;
+  const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+  EXPECT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  const double worst = WorstRelativeError(r, expected, 1e-10);
+  double stated = 0.0;
+  for (double p : r.relative_precision) stated = std::max(stated, p);
+  std::printf(
+      "%zu roots (%d at the halves' poles), worst relative error %.2e (stated %.1e), "
+      "%d evaluations\n",
+      r.omega.size(), at_poles, worst, stated, r.evaluations);
 }
 
 }  // namespace
