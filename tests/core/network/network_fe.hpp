@@ -2,6 +2,10 @@
 // (tests/support/frame_fe.hpp): the independent method the exact network is checked against.
 #pragma once
 
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+
 #include "core/network/network.hpp"
 #include "tests/support/frame_fe.hpp"
 
@@ -49,6 +53,23 @@ inline Eigen::VectorXd ExtrapolatedFe(const Network<double>& net, int n, int cou
   const Eigen::VectorXd fine = test::FeNaturalFrequencies(ToFe(net, 2 * n), count, false).omega;
   const double f = std::pow(2.0, order);
   return (f * fine - coarse) / (f - 1.0);
+}
+
+/// FE frequencies on three meshes (n[0] < n[1] < n[2] elements per member) extrapolated with
+/// the error model w_n = w + a h^2 + b h^4, h = 1 / n (Richardson in two orders at once): for
+/// networks whose modes stretch or twist the members (linear elements, order 2) and bend them
+/// (cubic elements, order 4) alike, where one two-mesh formula leaves the other order behind.
+/// The residual is O(h^6).
+inline Eigen::VectorXd ExtrapolatedFe3(const Network<double>& net, const std::array<int, 3>& n,
+                                       int count) {
+  Eigen::Matrix3d A;
+  Eigen::MatrixXd y(3, count);
+  for (int r = 0; r < 3; ++r) {
+    const double h2 = 1.0 / (double(n[r]) * n[r]);
+    A.row(r) << 1.0, h2, h2 * h2;
+    y.row(r) = test::FeNaturalFrequencies(ToFe(net, n[r]), count, false).omega.transpose();
+  }
+  return A.partialPivLu().solve(y).row(0).transpose();
 }
 
 }  // namespace holzer

@@ -1,9 +1,11 @@
 // Networks against an independent converged finite-element model built from the same data
-// (tests/support/frame_fe.hpp), mode kinds and repeated roots, and the 3-D Mini-MAST against
-// seed 001 Table 1.
+// (tests/support/frame_fe.hpp), mode kinds and repeated roots, a space truss tower, and the 3-D
+// Mini-MAST against seed 001 Table 1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/network/network_modes.hpp"
@@ -210,6 +212,46 @@ TEST(NetworkModes, NafemsFv5DeepBeamMatchesThePublishedClosedForms) {
   // The same model as converged finite elements (Timoshenko elements converge at order 2).
   const Eigen::VectorXd fe = ExtrapolatedFe(net, 32, 9);
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(modes.modes[i].omega / fe(i), 1.0, 2e-6) << i;
+}
+
+}  // namespace
+}  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(NetworkModes, SpaceTrussTowerAgreesWithConvergedFiniteElements) {
+  // Two cubic bays, 28 rigid-jointed members that stretch, twist and bend together in every
+  // mode; the square plan makes the sway and twist-free pairs double roots.
+  const Network<double> net = SpaceTrussTower(2);
+  FrequencyRequest request;
+  request.count = 12;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  ASSERT_EQ(modes.modes.size(), 12u);
+  // The linear axial / torsion elements (order 2) and the cubic bending ones (order 4) both
+  // matter here: three meshes remove both terms.
+  const Eigen::VectorXd fe = ExtrapolatedFe3(net, {5, 6, 8}, 12);
+  double worst = 0.0;
+  for (int i = 0; i < 12; ++i) {
+    const double e = std::abs(modes.modes[i].omega / fe(i) - 1.0);
+    worst = std::max(worst, e);
+    EXPECT_LT(e, 2e-6) << "mode " << i;
+  }
+  // The FE pair of each double root is equal too (symmetry, not the code under test).
+  int doubles = 0;
+  for (int i = 0; i + 1 < 12; ++i)
+    if (modes.modes[i].multiplicity == 2) {
+      EXPECT_EQ(modes.modes[i + 1].omega, modes.modes[i].omega);
+      EXPECT_NEAR(fe(i + 1) / fe(i), 1.0, 1e-9) << "mode " << i;
+      ++doubles;
+      ++i;
+    }
+  EXPECT_GE(doubles, 3);
+  std::printf(
+      "space truss, 2 bays: 12 modes (%d double roots), worst relative difference to "
+      "the extrapolated FE %.2e\n",
+      doubles, worst);
 }
 
 }  // namespace
