@@ -1,6 +1,7 @@
 #include "core/network/network_assembly.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -78,9 +79,17 @@ std::array<int, 12> MemberDofIndices(const Network<double>& net, const NetworkDo
   return g;
 }
 
-int NetworkRigidBodyModeCount(const Network<double>& net) {
+namespace {
+
+/// The parts' nodes by union-find over the members (ordered by first node) and, per node,
+/// which DOFs supports or springs (stiffness > 0) hold.
+struct Topology {
+  std::vector<std::vector<int>> parts;
+  std::vector<std::array<bool, 6>> held;
+};
+
+Topology FindTopology(const Network<double>& net) {
   const int n = static_cast<int>(net.nodes.size());
-  // Connected parts by union-find over the members.
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int i) {
@@ -88,38 +97,117 @@ int NetworkRigidBodyModeCount(const Network<double>& net) {
     return i;
   };
   for (const auto& m : net.members) parent[find(m.node_a)] = find(m.node_b);
-  std::vector<std::array<bool, 6>> held(n, std::array<bool, 6>{});
+  Topology t;
+  t.held.assign(n, std::array<bool, 6>{});
   for (const auto& s : net.supports)
-    for (int k = 0; k < 6; ++k) held[s.node][k] = held[s.node][k] || s.fixed[k];
+    for (int k = 0; k < 6; ++k) t.held[s.node][k] = t.held[s.node][k] || s.fixed[k];
   for (const auto& s : net.springs)
-    for (int k = 0; k < 6; ++k) held[s.node][k] = held[s.node][k] || s.k(k) > 0.0;
-  int rigid = 0;
-  for (int root = 0; root < n; ++root) {
-    if (find(root) != root) continue;
-    // Rows: each held DOF of a node of this part, as a function of the rigid motion
-    // (a, theta): u = a + theta x x, r = theta.
-    std::vector<Eigen::Matrix<double, 1, 6>> rows;
-    double scale = 1.0;
-    for (int i = 0; i < n; ++i)
-      if (find(i) == root) scale = std::max(scale, net.nodes[i].x.cwiseAbs().maxCoeff());
-    for (int i = 0; i < n; ++i) {
-      if (find(i) != root) continue;
-      Eigen::Matrix<double, 6, 6> map = Eigen::Matrix<double, 6, 6>::Identity();
-      map.topRightCorner<3, 3>() = -Skew(Eigen::Vector3d(net.nodes[i].x / scale));
-      for (int k = 0; k < 6; ++k)
-        if (held[i][k]) rows.push_back(map.row(k));
+    for (int k = 0; k < 6; ++k) t.held[s.node][k] = t.held[s.node][k] || s.k(k) > 0.0;
+  std::vector<int> part_of_root(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int root = find(i);
+    if (part_of_root[root] < 0) {
+      part_of_root[root] = static_cast<int>(t.parts.size());
+      t.parts.emplace_back();
     }
-    int rank = 0;
-    if (!rows.empty()) {
-      Eigen::MatrixXd C(rows.size(), 6);
-      for (size_t r = 0; r < rows.size(); ++r) C.row(r) = rows[r];
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(C);
-      lu.setThreshold(1e-12);
-      rank = static_cast<int>(lu.rank());
-    }
-    rigid += 6 - rank;
+    t.parts[part_of_root[root]].push_back(i);
   }
+  return t;
+}
+
+/// The rigid motions of one part that its held DOFs leave free, as columns (a, theta) of a
+/// 6 x r matrix: node i moves by u = a + theta x x_i, r = theta. The held DOFs give the rows
+/// of C (a, theta') = 0 with theta' = s theta, s the part's size (rows of one scale); r = 6 -
+/// rank C, the kernel by full-pivoting LU with threshold 1e-12.
+Eigen::MatrixXd FreeRigidMotions(const Network<double>& net, const std::vector<int>& nodes,
+                                 const std::vector<std::array<bool, 6>>& held) {
+  double scale = 1.0;
+  for (int i : nodes) scale = std::max(scale, net.nodes[i].x.cwiseAbs().maxCoeff());
+  std::vector<Eigen::Matrix<double, 1, 6>> rows;
+  for (int i : nodes) {
+    Eigen::Matrix<double, 6, 6> map = Eigen::Matrix<double, 6, 6>::Identity();
+    map.topRightCorner<3, 3>() = -Skew(Eigen::Vector3d(net.nodes[i].x / scale));
+    for (int k = 0; k < 6; ++k)
+      if (held[i][k]) rows.push_back(map.row(k));
+  }
+  Eigen::MatrixXd kernel = Eigen::MatrixXd::Identity(6, 6);
+  if (!rows.empty()) {
+    Eigen::MatrixXd C(rows.size(), 6);
+    for (size_t r = 0; r < rows.size(); ++r) C.row(r) = rows[r];
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(C);
+    lu.setThreshold(1e-12);
+    kernel = lu.rank() == 6 ? Eigen::MatrixXd(6, 0) : Eigen::MatrixXd(lu.kernel());
+  }
+  kernel.bottomRows<3>() /= scale;  // theta = theta' / s
+  return kernel;
+}
+
+}  // namespace
+
+std::vector<NetworkPart> NetworkParts(const Network<double>& net) {
+  const Topology t = FindTopology(net);
+  std::vector<NetworkPart> parts;
+  for (const std::vector<int>& nodes : t.parts)
+    parts.push_back({nodes, static_cast<int>(FreeRigidMotions(net, nodes, t.held).cols())});
+  return parts;
+}
+
+Eigen::MatrixXd NetworkRigidMotions(const Network<double>& net, const NetworkDofMap& dofs) {
+  const Topology t = FindTopology(net);
+  std::vector<Eigen::VectorXd> columns;
+  for (const std::vector<int>& nodes : t.parts) {
+    const Eigen::MatrixXd motions = FreeRigidMotions(net, nodes, t.held);
+    for (Eigen::Index j = 0; j < motions.cols(); ++j) {
+      const Eigen::Vector3d a = motions.col(j).head<3>(), theta = motions.col(j).tail<3>();
+      Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs.n_dofs);
+      for (int i : nodes) {
+        Eigen::Matrix<double, 6, 1> d;
+        d << a + theta.cross(Eigen::Vector3d(net.nodes[i].x)), theta;
+        for (int k = 0; k < 6; ++k)
+          if (dofs.node_dof[i][k] >= 0) u(dofs.node_dof[i][k]) = d(k);
+      }
+      columns.push_back(u);
+    }
+  }
+  Eigen::MatrixXd U(dofs.n_dofs, columns.size());
+  for (size_t j = 0; j < columns.size(); ++j) U.col(j) = columns[j];
+  if (U.cols() == 0) return U;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(U);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(dofs.n_dofs, U.cols());
+}
+
+int NetworkRigidBodyModeCount(const Network<double>& net) {
+  int rigid = 0;
+  for (const NetworkPart& part : NetworkParts(net)) rigid += part.rigid_body_modes;
   return rigid;
+}
+
+std::string NetworkTopologyNote(const Network<double>& net) {
+  const std::vector<NetworkPart> parts = NetworkParts(net);
+  auto modes = [](int r) {
+    return std::to_string(r) + (r == 1 ? " rigid-body mode (a zero frequency)"
+                                       : " rigid-body modes (zero frequencies)");
+  };
+  auto state = [&](int r) {
+    if (r == 0) return std::string("held");
+    return std::string(r == 6 ? "free: " : "under-constrained: ") + modes(r);
+  };
+  if (parts.size() == 1) {
+    const int r = parts[0].rigid_body_modes;
+    return r == 0 ? std::string() : "the network is " + state(r);
+  }
+  constexpr size_t kNamesShown = 8;
+  std::string note = "the network has " + std::to_string(parts.size()) + " disconnected parts";
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const std::vector<int>& nodes = parts[p].nodes;
+    std::string names;
+    for (size_t k = 0; k < std::min(nodes.size(), kNamesShown); ++k)
+      names += (k ? ", " : "") + net.nodes[nodes[k]].name;
+    if (nodes.size() > kNamesShown) names += ", ... (" + std::to_string(nodes.size()) + " nodes)";
+    note += "; part " + std::to_string(p + 1) + " (node" + (nodes.size() > 1 ? "s " : " ") + names +
+            ") is " + state(parts[p].rigid_body_modes);
+  }
+  return note;
 }
 
 double NetworkCharacteristicFrequency(const Network<double>& net) {

@@ -225,9 +225,35 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearForms(const Netw
   return Q;
 }
 
-/// Number of rigid-body modes of the network: the dimension of the rigid motions
-/// u = a + theta x x (per connected part) that the supports and springs leave free.
+/// A connected part of a network: nodes joined by members (supports and springs hold a part to
+/// the ground; they join no parts).
+struct NetworkPart {
+  std::vector<int> nodes;    ///< ascending
+  int rigid_body_modes = 0;  ///< 6 - rank of the part's held DOFs on its rigid motions
+};
+
+/// The connected parts of the network (union-find over the members), ordered by their first
+/// node, each with the dimension of the rigid motions u = a + theta x x, r = theta that its
+/// supports and springs (stiffness > 0) leave free: 6 for a free part, 0 for a held one.
+std::vector<NetworkPart> NetworkParts(const Network<double>& net);
+
+/// An orthonormal basis (columns, on the DOFs of dofs) of the network's free rigid motions:
+/// per part the motions u = a + theta x x, r = theta of NetworkParts, exact null vectors of
+/// K(0) (members and springs do not strain under them, the held DOFs do not move). Its
+/// columns number NetworkRigidBodyModeCount.
+Eigen::MatrixXd NetworkRigidMotions(const Network<double>& net, const NetworkDofMap& dofs);
+
+/// Number of rigid-body modes of the network: the sum of its parts' (NetworkParts).
 int NetworkRigidBodyModeCount(const Network<double>& net);
+
+/// What the user should know about the network's topology, empty for a connected network
+/// without rigid-body modes. Information, not an error: such a model still computes, with its
+/// rigid-body modes as zero frequencies. For example
+///   "the network is under-constrained: 1 rigid-body mode (a zero frequency)"
+///   "the network has 2 disconnected parts; part 1 (nodes a0, a1) is held; part 2 (nodes b0,
+///    b1) is free: 6 rigid-body modes (zero frequencies)"
+/// (at most 8 node names per part, then "... (n nodes)").
+std::string NetworkTopologyNote(const Network<double>& net);
 
 /// A frequency scale of the network: the smallest of its members' first clamped-clamped
 /// bending, torsion and axial frequency scales (rad/s).

@@ -79,8 +79,30 @@ namespace {
 /// the rigid modes a frequency far below every elastic one).
 std::vector<NetworkMode> RootModes(NetworkOperator& op, double omega, double omega_eval, int r,
                                    bool rigid, double* residual) {
-  Eigen::MatrixXd U = op.NullSpace(omega_eval, r, residual);
+  // Rigid modes: their exact geometric basis (inverse iteration at a frequency far below every
+  // elastic one would divide by eigenvalues -omega^2 m that are below the rounding of K).
+  Eigen::MatrixXd U;
+  if (rigid) {
+    const NetworkOperator::Structure& s = op.StructureAt(omega_eval);
+    U = NetworkRigidMotions(s.net, s.dofs);
+    *residual = 0.0;
+  } else {
+    U = op.NullSpace(omega_eval, r, residual);
+  }
   const NetworkOperator::Structure& s = op.StructureAt(omega_eval);
+  if (!U.allFinite()) {
+    // No null space found (*residual is infinite, the status says so): NaN shapes.
+    std::vector<NetworkMode> failed(r);
+    for (NetworkMode& mode : failed) {
+      mode.omega = omega;
+      mode.multiplicity = r;
+      mode.u = Eigen::VectorXd::Constant(s.dofs.n_dofs, std::nan(""));
+      mode.counts = s.counts;
+      mode.node_displacements =
+          Eigen::MatrixXd::Constant(op.network().nodes.size(), 6, std::nan(""));
+    }
+    return failed;
+  }
   const Eigen::MatrixXd B = GeneralisedMass(s.net, s.dofs, omega_eval, U);
   const std::array<Eigen::MatrixXd, 4> S = MotionStrainEnergies(s.net, s.dofs, omega_eval, U);
   // A basis of the subspace that diagonalises a weighted sum of the motions' energies
@@ -149,6 +171,8 @@ NetworkModes ComputeNetworkModes(NetworkOperator& op, const FrequencyRequest& re
   out.frequencies = NetworkNaturalFrequencies(op, request);
   out.status = out.frequencies.status;
   out.message = out.frequencies.message;
+  out.parts = NetworkParts(op.network());
+  out.note = NetworkTopologyNote(op.network());
   const FrequencyResult& f = out.frequencies;
   const double w_low = 1e-6 * NetworkCharacteristicFrequency(op.network());
   double worst = 0.0;

@@ -39,6 +39,10 @@ struct NetworkMode {
 struct NetworkModes {
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
+  /// NetworkTopologyNote: disconnected parts and rigid-body modes, whatever the status
+  /// (information for the user, not an error; empty for a connected, held network).
+  std::string note;
+  std::vector<NetworkPart> parts;  ///< NetworkParts
   FrequencyResult frequencies;
   std::vector<NetworkMode> modes;  ///< one per entry of frequencies.omega
 };

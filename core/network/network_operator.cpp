@@ -155,6 +155,11 @@ Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* 
   }
   for (int it = 0; it < 4; ++it) {
     X = lu.solve(X);
+    if (!X.allFinite()) {
+      // No usable factorisation beside the root: report, do not iterate on NaNs.
+      if (relative_residual) *relative_residual = std::numeric_limits<double>::infinity();
+      return X;
+    }
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(X);
     X = qr.householderQ() * Eigen::MatrixXd::Identity(n, dimension);
   }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
 
 namespace holzer {
@@ -407,6 +408,104 @@ TEST(NetworkFrequencies, RodRootsAtTheMembersOwnPolesOfAFixedFixedRod) {
       "%zu roots (%d at the halves' poles), worst relative error %.2e (stated %.1e), "
       "%d evaluations\n",
       r.omega.size(), at_poles, worst, stated, r.evaluations);
+}
+
+TEST(NetworkFrequencies, DisconnectedAndUnderConstrainedNetworksAreReported) {
+  // Two members that share no node: two parts, each free (six rigid motions).
+  const Section<double> s{5.0e3, 80.0, 1.0, 1.7, 1.0, 0.05};
+  Network<double> net;
+  net.nodes = {{"a0", Eigen::Vector3d(0, 0, 0)},
+               {"a1", Eigen::Vector3d(0.4, 1.0, 0.3)},
+               {"b0", Eigen::Vector3d(2, 0, 0)},
+               {"b1", Eigen::Vector3d(2, 0, 1.5)}};
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  net.members.push_back({"a", 0, 1, s, Eigen::Vector3d::UnitZ(), zero, zero});
+  net.members.push_back({"b", 2, 3, s, Eigen::Vector3d::UnitX(), zero, zero});
+  const std::vector<NetworkPart> parts = NetworkParts(net);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].nodes, (std::vector<int>{0, 1}));
+  EXPECT_EQ(parts[1].nodes, (std::vector<int>{2, 3}));
+  EXPECT_EQ(parts[0].rigid_body_modes, 6);
+  EXPECT_EQ(parts[1].rigid_body_modes, 6);
+  EXPECT_EQ(NetworkRigidBodyModeCount(net), 12);
+  FrequencyRequest request;
+  request.count = 14;
+  const NetworkModes free_parts = ComputeNetworkModes(net, request);
+  ASSERT_EQ(free_parts.status, ComputationStatus::kSuccess) << free_parts.message;
+  EXPECT_EQ(free_parts.note,
+            "the network has 2 disconnected parts; part 1 (nodes a0, a1) is free: 6 rigid-body "
+            "modes (zero frequencies); part 2 (nodes b0, b1) is free: 6 rigid-body modes (zero "
+            "frequencies)");
+  EXPECT_EQ(free_parts.parts.size(), 2u);
+  // It still computes: twelve zeros (with shapes), then member b's free-free bending
+  // 4.73004^2 sqrt(EI / m) / L^2 in x and in y (member a is shorter, so stiffer).
+  ASSERT_EQ(free_parts.modes.size(), 14u);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_EQ(free_parts.modes[i].omega, 0.0);
+    EXPECT_EQ(free_parts.modes[i].kind, ModeKind::kRigid);
+  }
+  // The rigid shapes (the parts' rigid motions) have unit generalised mass and are mutually
+  // orthogonal.
+  {
+    NetworkOperator op(net);
+    const double w_low = 1e-6 * NetworkCharacteristicFrequency(net);
+    const NetworkOperator::Structure& st = op.StructureAt(w_low);
+    Eigen::MatrixXd U(free_parts.modes[0].u.size(), 12);
+    for (int i = 0; i < 12; ++i) U.col(i) = free_parts.modes[i].u;
+    const Eigen::MatrixXd B = GeneralisedMass(st.net, st.dofs, w_low, U);
+    EXPECT_LT((B - Eigen::MatrixXd::Identity(12, 12)).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  const double x_ff = 4.730040744862704, Lb = 1.5;
+  EXPECT_NEAR(free_parts.modes[12].omega / (x_ff * x_ff / (Lb * Lb)), 1.0, 1e-10);
+  EXPECT_NEAR(free_parts.modes[13].omega / (x_ff * x_ff * std::sqrt(1.7) / (Lb * Lb)), 1.0, 1e-10);
+  // Clamping a0 holds part 1; part 2 stays free. The first elastic root is member a's
+  // cantilever root 1.8751^2 sqrt(EI / m) / L^2.
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
+  const NetworkModes one_held = ComputeNetworkModes(net, request);
+  ASSERT_EQ(one_held.status, ComputationStatus::kSuccess) << one_held.message;
+  EXPECT_EQ(one_held.note,
+            "the network has 2 disconnected parts; part 1 (nodes a0, a1) is held; part 2 "
+            "(nodes b0, b1) is free: 6 rigid-body modes (zero frequencies)");
+  EXPECT_EQ(one_held.frequencies.rigid_body_modes, 6);
+  EXPECT_EQ(one_held.modes[5].omega, 0.0);
+  const double La = net.nodes[1].x.norm();
+  EXPECT_NEAR(one_held.modes[6].omega / std::pow(CantileverRoot(1) / La, 2), 1.0, 1e-10);
+}
+
+TEST(NetworkFrequencies, PinnedNetworksNameTheirRigidModes) {
+  const Section<double> s{5.0e3, 80.0, 1.0, 1.7, 1.0, 0.05};
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), to(1.3, 0.8, 0.6);
+  // Pinned at both ends: one part, free to turn about the line through the pins.
+  Network<double> net = PinnedLine(from, to, {0.5}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  ASSERT_EQ(NetworkParts(net).size(), 1u);
+  EXPECT_EQ(NetworkParts(net)[0].rigid_body_modes, 1);
+  EXPECT_EQ(NetworkTopologyNote(net),
+            "the network is under-constrained: 1 rigid-body mode (a zero frequency)");
+  FrequencyRequest request;
+  request.count = 2;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  EXPECT_EQ(modes.note, NetworkTopologyNote(net));
+  EXPECT_EQ(modes.modes[0].omega, 0.0);
+  const double L = (to - from).norm();
+  EXPECT_NEAR(modes.modes[1].omega / (M_PI * M_PI / (L * L)), 1.0, 1e-10);  // pinned-pinned
+  // One pin: three rotations about it.
+  net.supports.pop_back();
+  EXPECT_EQ(NetworkTopologyNote(net),
+            "the network is under-constrained: 3 rigid-body modes (zero frequencies)");
+  // No support: free; a clamp: nothing to say.
+  net.supports.clear();
+  EXPECT_EQ(NetworkTopologyNote(net), "the network is free: 6 rigid-body modes (zero frequencies)");
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
+  EXPECT_EQ(NetworkTopologyNote(net), "");
+  EXPECT_EQ(NetworkParts(net)[0].rigid_body_modes, 0);
+  EXPECT_EQ(ComputeNetworkModes(net, request).note, "");
 }
 
 }  // namespace
