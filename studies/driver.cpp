@@ -432,10 +432,21 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
     }
     doc["modes"] = list;
     doc["evaluations"] = result.frequencies.evaluations;
+    Json parts = Json::array();
+    for (const NetworkPart& part : result.parts) {
+      Json nodes = Json::array();
+      for (int i : part.nodes) nodes.push_back(net.nodes[i].name);
+      parts.push_back({{"nodes", nodes}, {"rigid_body_modes", part.rigid_body_modes}});
+    }
+    doc["parts"] = parts;
+    if (!result.note.empty()) doc["note"] = result.note;
     out << doc.dump(2) << "\n";
     return 0;
   }
+  // Text and CSV: the topology note goes with the table (text) or to the error stream (CSV,
+  // which stays machine-readable); it is information, the exit code stays 0.
   if (options.format == "csv") {
+    if (!result.note.empty()) err << "holzer modes: note: " << result.note << "\n";
     out << "n,hz,rad_s,kind,multiplicity";
     for (const std::string& name : wrt) out << ",d_hz(" << name << ")";
     out << "\n";
@@ -465,6 +476,7 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
   if (!wrt.empty())
     out << "d Hz/d p: Hz per unit of p in the file's units. *: a repeated root's directional\n"
            "derivatives (the rates of its branches, ascending), not derivatives of one mode.\n";
+  if (!result.note.empty()) out << "note: " << result.note << "\n";
   return 0;
 }
 

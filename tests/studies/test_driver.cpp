@@ -424,5 +424,41 @@ TEST(Driver, InfluenceBadInputExitsTwoAndResonanceOne) {
   EXPECT_EQ(RunDriver({"influence", "--help"}).code, 0);
 }
 
+TEST(Driver, NetworkModesReportDisconnectedParts) {
+  // Two members sharing no node, one clamped: a note, not an error.
+  const TemporaryModel model("two_parts.yaml", R"(kind: network
+name: two_parts
+nodes:
+  - {name: a0, x: 0, y: 0, z: 0}
+  - {name: a1, x: 1, y: 0, z: 0}
+  - {name: b0, x: 0, y: 2, z: 0}
+  - {name: b1, x: 1.5, y: 2, z: 0}
+members:
+  - {name: a, from: a0, to: a1, EA: 5000, GJ: 80, EIx: 1, EIy: 1.7, m: 1, Ip: 0.05}
+  - {name: b, from: b0, to: b1, EA: 5000, GJ: 80, EIx: 1, EIy: 1.7, m: 1, Ip: 0.05}
+supports:
+  - {at: a0, type: clamped}
+)");
+  const std::string note =
+      "the network has 2 disconnected parts; part 1 (nodes a0, a1) is held; part 2 (nodes b0, "
+      "b1) is free: 6 rigid-body modes (zero frequencies)";
+  const RunResult text = RunDriver({"modes", model.path(), "--count", "8"});
+  EXPECT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("note: " + note + "\n"), std::string::npos) << text.out;
+  const nlohmann::json doc = RunJson({"modes", model.path(), "--count", "8"});
+  ASSERT_TRUE(doc.contains("note"));
+  EXPECT_EQ(doc["note"], note);
+  ASSERT_EQ(doc["parts"].size(), 2u);
+  EXPECT_EQ(doc["parts"][0]["nodes"], nlohmann::json({"a0", "a1"}));
+  EXPECT_EQ(doc["parts"][0]["rigid_body_modes"], 0);
+  EXPECT_EQ(doc["parts"][1]["rigid_body_modes"], 6);
+  ASSERT_EQ(doc["modes"].size(), 8u);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(doc["modes"][i]["kind"], "rigid");
+  EXPECT_GT(doc["modes"][6]["hz"].get<double>(), 0.0);
+  const RunResult csv = RunDriver({"modes", model.path(), "--count", "8", "--format", "csv"});
+  EXPECT_EQ(csv.code, 0);
+  EXPECT_EQ(csv.err, "holzer modes: note: " + note + "\n");
+}
+
 }  // namespace
 }  // namespace holzer
