@@ -197,7 +197,7 @@ Matrix4<T> BendingDynamicStiffness(const T& L, const T& EI, const T& kGA, const 
 /// For m <= 0 (an appendage's band gap) a Timoshenko plane has no clamped-clamped frequency
 /// while rI omega^2 L^2 / EI < pi^2: its energy EI psi'^2 + kGA (w' - psi)^2 + |m| omega^2 w^2
 /// - rI omega^2 psi^2 is then positive (psi clamped: int psi'^2 >= (pi / L)^2 int psi^2);
-/// pieces are always that short (MemberWaveLength <= 2.5), longer ones are rejected.
+/// pieces are always that short (NetworkBendingWaveLength <= 2.5), longer ones are rejected.
 inline int BendingClampedEndCount(double L, double EI, double kGA, double m, double rI, double F0,
                                   double omega) {
   if (IsTimoshenko(kGA) && !(m > 0.0)) {
@@ -274,29 +274,6 @@ inline int LocalClampedEndCount(const Section<double>& section, double L, double
   return BendingClampedEndCount(L, s.EIx, s.kGAx, s.m, s.rIx, s.F0, omega) +
          BendingClampedEndCount(L, s.EIy, s.kGAy, s.m, s.rIy, s.F0, omega) +
          RodClampedEndCount(s.EA, s.m, L, omega) + RodClampedEndCount(s.GJ, s.Ip, L, omega);
-}
-
-/// The largest wavenumber times length of the member's motions at omega (beta L for bending,
-/// k L for the rods): the measure the solver subdivides members by.
-/// With an appendage the effective section's |m|, |Ip| are used.
-inline double MemberWaveLength(const Section<double>& section, double L, double omega) {
-  Section<double> s = EffectiveSection(section, omega);
-  s.m = std::abs(s.m);
-  s.Ip = std::abs(s.Ip);
-  const double w2 = omega * omega;
-  // Bending: the larger root k^2 of EI k^4 - F0 k^2 - m w^2 = 0 (Euler with preload), and for
-  // Timoshenko planes also the shear and rotary wavenumbers w sqrt(m / kGA), w sqrt(rI / EI),
-  // which bound its second spectrum's.
-  auto bending = [&](double EI, double kGA, double rI) {
-    if (IsTimoshenko(kGA))
-      return std::max(
-          {std::pow(s.m * w2 / EI, 0.25), std::sqrt(s.m * w2 / kGA), std::sqrt(rI * w2 / EI)});
-    const double k2 = (s.F0 + std::sqrt(s.F0 * s.F0 + 4.0 * EI * s.m * w2)) / (2.0 * EI);
-    return std::sqrt(std::abs(k2));
-  };
-  const double bx = bending(s.EIx, s.kGAx, s.rIx), by = bending(s.EIy, s.kGAy, s.rIy);
-  const double ka = std::sqrt(s.m * w2 / s.EA), kt = std::sqrt(s.Ip * w2 / s.GJ);
-  return L * std::max(std::max(bx, by), std::max(ka, kt));
 }
 
 }  // namespace holzer

@@ -74,6 +74,12 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   for (const NetworkMember<double>& m : net_.members)
     for (double w0 : {m.section.omega_a, m.section.omega_t})
       if (w0 > 0.0 && omega > w0) inertia.clamped_count += kAppendageAccumulatedRoots;
+  // The determinant reported is det K times the rods' clamped-clamped determinants (no rod
+  // poles), as StableDeterminant's.
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, omega);
+  if (rod_sign == 0) inertia.singular = true;
+  inertia.det_sign *= rod_sign == 0 ? 1 : rod_sign;
+  inertia.log_abs_det += rod_log;
   if (structure_.dofs.n_dofs == 0) return inertia;
   if (!ldlt_analyzed_) {
     ldlt_.analyzePattern(matrix_);
@@ -98,6 +104,15 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
 
 std::pair<int, double> NetworkOperator::StableDeterminant(double omega,
                                                           const std::vector<int>& counts) {
+  const auto [sign, log_abs] = StableDeterminantOfK(omega, counts);
+  if (sign == 0) return {sign, log_abs};
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, omega);
+  if (rod_sign == 0) return {0, -std::numeric_limits<double>::infinity()};
+  return {sign * rod_sign, log_abs + rod_log};
+}
+
+std::pair<int, double> NetworkOperator::StableDeterminantOfK(double omega,
+                                                             const std::vector<int>& counts) {
   Rebuild(counts);
   Assemble(omega);
   const int n = structure_.dofs.n_dofs;
@@ -148,6 +163,11 @@ Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* 
   }
   for (int it = 0; it < 4; ++it) {
     X = lu.solve(X);
+    if (!X.allFinite()) {
+      // No usable factorisation beside the root: report, do not iterate on NaNs.
+      if (relative_residual) *relative_residual = std::numeric_limits<double>::infinity();
+      return X;
+    }
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(X);
     X = qr.householderQ() * Eigen::MatrixXd::Identity(n, dimension);
   }

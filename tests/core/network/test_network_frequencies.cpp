@@ -1,16 +1,33 @@
 // Natural frequencies of 3-D networks against closed forms: a cantilever in any orientation
 // carries four decoupled spectra (bending in x and y, torsion, axial); free structures have six
-// rigid-body modes; supports and springs remove them one by one.
+// rigid-body modes; supports and springs remove them one by one; a skew pinned-pinned line of
+// members with axial preload (tension, compression up to the Euler load) or Timoshenko shear
+// (both spectra, above the cut-off) has the simply supported closed forms.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
 #include <vector>
 
+#include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
 
 namespace holzer {
 namespace {
+
+/// Roots of cos x cosh x = 1 (clamped-clamped, x > 0), by Newton from the asymptote.
+double ClampedClampedRoot(int n) {
+  double x = (n + 0.5) * M_PI;
+  for (int it = 0; it < 60; ++it) {
+    const double f = std::cos(x) * std::cosh(x) - 1.0;
+    const double df = -std::sin(x) * std::cosh(x) + std::cos(x) * std::sinh(x);
+    x -= f / df;
+  }
+  return x;
+}
 
 /// Roots of cos x cosh x = -1 (cantilever), by Newton from the asymptote.
 double CantileverRoot(int n) {
@@ -120,6 +137,375 @@ TEST(NetworkFrequencies, FreeFreeHasSixRigidModesAndSupportsRemoveThem) {
   EXPECT_EQ(r2.rigid_body_modes, 1);
   // Pinned-pinned bending: (n pi)^2 sqrt(EI / m L^4).
   EXPECT_NEAR(r2.omega[1] / (M_PI * M_PI / (L * L)), 1.0, 1e-10);
+}
+
+/// A straight skew line of members from `from` to `to` split at the given fractions (empty: one
+/// member), all with section s and reference vector ref, both end nodes pinned (ux, uy, uz held,
+/// rotations free): in each bending plane simply supported, torsion free-free (one rigid mode,
+/// the rotation about the axis), axial fixed-fixed.
+Network<double> PinnedLine(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                           const std::vector<double>& cuts, const Eigen::Vector3d& ref,
+                           const Section<double>& s) {
+  Network<double> net;
+  std::vector<double> t = {0.0};
+  t.insert(t.end(), cuts.begin(), cuts.end());
+  t.push_back(1.0);
+  for (size_t i = 0; i < t.size(); ++i)
+    net.nodes.push_back({"n" + std::to_string(i), from + t[i] * (to - from)});
+  for (size_t i = 0; i + 1 < t.size(); ++i)
+    net.members.push_back({"m" + std::to_string(i), static_cast<int>(i), static_cast<int>(i + 1), s,
+                           ref, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  NetworkSupport pin;
+  pin.fixed = {true, true, true, false, false, false};
+  pin.node = 0;
+  net.supports.push_back(pin);
+  pin.node = static_cast<int>(t.size()) - 1;
+  net.supports.push_back(pin);
+  return net;
+}
+
+/// The rod spectra of PinnedLine below max_omega: torsion free-free n pi sqrt(GJ / Ip) / L and
+/// axial fixed-fixed n pi sqrt(EA / m) / L (n >= 1), and the rigid rotation about the axis (0).
+std::vector<double> PinnedLineRodSpectrum(const Section<double>& s, double L, double max_omega) {
+  std::vector<double> w = {0.0};
+  for (double c : {std::sqrt(s.GJ / s.Ip), std::sqrt(s.EA / s.m)})
+    for (int n = 1; n * M_PI * c / L < max_omega; ++n) w.push_back(n * M_PI * c / L);
+  return w;
+}
+
+/// Simply supported Euler-Bernoulli bending with axial preload F0 (tension > 0), w = sin(k z),
+/// k = n pi / L, in EI w'''' - F0 w'' - m omega^2 w = 0 (seed 001 eq. 1 with GA rigid):
+/// m omega^2 = EI k^4 + F0 k^2, n = 1, 2, ... below max_omega.
+std::vector<double> PreloadedSimplySupported(double EI, double m, double F0, double L,
+                                             double max_omega) {
+  std::vector<double> w;
+  for (int n = 1;; ++n) {
+    const double k = n * M_PI / L;
+    const double omega = std::sqrt((std::pow(k, 4) * EI + F0 * k * k) / m);
+    if (omega >= max_omega) break;
+    w.push_back(omega);
+  }
+  return w;
+}
+
+/// Compares a result with the sorted closed-form list: the count, then each root to tol
+/// relative (zeros exactly); returns the worst relative error.
+double WorstRelativeError(const FrequencyResult& r, std::vector<double> expected, double tol) {
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(r.omega.size(), expected.size());
+  double worst = 0.0;
+  for (size_t i = 0; i < std::min(r.omega.size(), expected.size()); ++i) {
+    if (expected[i] == 0.0) {
+      EXPECT_EQ(r.omega[i], 0.0) << "root " << i;
+      continue;
+    }
+    const double e = std::abs(r.omega[i] / expected[i] - 1.0);
+    worst = std::max(worst, e);
+    EXPECT_LT(e, tol) << "root " << i << ": " << r.omega[i] << " vs " << expected[i];
+  }
+  return worst;
+}
+
+/// The relative distance from omega to the nearest entry of the list.
+double Clearance(const std::vector<double>& list, double omega) {
+  double d = std::numeric_limits<double>::infinity();
+  for (double w : list) d = std::min(d, std::abs(w / omega - 1.0));
+  return d;
+}
+
+TEST(NetworkFrequencies, PreloadedSkewPinnedLineHasTheSimplySupportedClosedForms) {
+  // Two members of unequal length on a skew axis (the transformation, the interior joint and
+  // the principal axes all enter); bending planes EIx != EIy.
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7, EIx = 1.0, EIy = 2.3, m = 1.0;
+  const double euler_x = M_PI * M_PI * EIx / (L * L);  // the weaker plane's Euler load
+  for (double F0 : {3.0, -0.5 * euler_x}) {
+    Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
+    s.F0 = F0;
+    const Network<double> net =
+        PinnedLine(from, from + L * dir, {0.37}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+    EXPECT_EQ(NetworkRigidBodyModeCount(net), 1);
+    // Ten modes or more of the stiffer plane: max_omega half-way to its eleventh.
+    const double k10 = 10.5 * M_PI / L;
+    const double max_omega = std::sqrt((std::pow(k10, 4) * EIy + F0 * k10 * k10) / m);
+    std::vector<double> expected = PinnedLineRodSpectrum(s, L, max_omega);
+    for (double EI : {EIx, EIy}) {
+      const std::vector<double> bending = PreloadedSimplySupported(EI, m, F0, L, max_omega);
+      ASSERT_GE(bending.size(), 10u);
+      expected.insert(expected.end(), bending.begin(), bending.end());
+    }
+    ASSERT_GT(Clearance(expected, max_omega), 1e-3);
+    FrequencyRequest request;
+    request.max_omega = max_omega;
+    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    EXPECT_EQ(r.rigid_body_modes, 1);
+    const double worst = WorstRelativeError(r, expected, 1e-10);
+    std::printf("F0 = %g: %zu roots, worst relative error %.2e\n", F0, r.omega.size(), worst);
+  }
+}
+
+TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero) {
+  // omega_1^2 = (EI k^4 - P k^2) / m = (1 - P / P_E) EI k^4 / m with k = pi / L, P_E = EI k^2.
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7, EIx = 1.0, EIy = 2.3, m = 1.0;
+  const double k = M_PI / L, euler_x = EIx * k * k;
+  const double omega_free = std::sqrt(EIx * std::pow(k, 4) / m);
+  double previous = omega_free;
+  for (double f : {0.9, 0.99, 0.999, 0.9999}) {
+    Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
+    s.F0 = -f * euler_x;
+    const Network<double> net =
+        PinnedLine(from, from + L * dir, {0.37}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+    FrequencyRequest request;
+    request.count = 3;  // the rigid rotation, the first x and the first y mode
+    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+    ASSERT_EQ(r.omega.size(), 3u);
+    EXPECT_EQ(r.omega[0], 0.0);
+    const double expected = omega_free * std::sqrt(1.0 - f);
+    const double error = std::abs(r.omega[1] / expected - 1.0);
+    if (f < 0.9995) {
+      ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+      EXPECT_LT(error, 1e-10) << "P / P_E = " << f;
+    } else {
+      // So close to buckling the stiffness cancels to 1e-4 of its terms: the rounding bound
+      // (RootConditioning, ~ eps / (1 - P / P_E)) exceeds the 1e-10 tolerance and the result
+      // says so, with a precision that still holds.
+      EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
+      EXPECT_NE(r.message.find("root 2 is located only to"), std::string::npos) << r.message;
+      EXPECT_GT(r.relative_precision[1], 1e-10);
+      EXPECT_LT(r.relative_precision[1], 1e-8);
+      EXPECT_LT(error, r.relative_precision[1]);
+    }
+    EXPECT_LT(r.omega[1], previous);
+    // The stiffer plane is still far from buckling: its first root stays finite.
+    const double expected_y = std::sqrt((EIy * std::pow(k, 4) + s.F0 * k * k) / m);
+    EXPECT_NEAR(r.omega[2] / expected_y, 1.0, 1e-10);
+    std::printf("P / P_E = %g: omega_1 = %.10g (closed form %.10g, rel. error %.2e, stated %.1e)\n",
+                f, r.omega[1], expected, error, r.relative_precision[1]);
+    previous = r.omega[1];
+  }
+  EXPECT_LT(previous, 0.011 * omega_free);
+}
+
+/// The two simply supported Timoshenko frequencies of mode n (w = W sin kz, psi = P cos kz,
+/// k = n pi / L; own derivation): the equations (kGA (w' - psi))' + m omega^2 w = 0 and
+/// EI psi'' + kGA (w' - psi) + rI omega^2 psi = 0 give
+///   [kGA k^2 - m l, -kGA k; kGA k, -(EI k^2 + kGA - rI l)] (W, P) = 0,  l = omega^2,
+/// whose determinant is
+///   m rI l^2 - (m EI k^2 + m kGA + rI kGA k^2) l + kGA EI k^4 = 0.
+/// The lower root is the first spectrum, the upper the second (above omega_c = sqrt(kGA / rI));
+/// n = 0 gives only the upper, omega_c itself: w = 0, psi = const, the thickness-shear mode
+/// that pinned ends (w held, psi free, M = EI psi' = 0) admit. *upper: how many are upper.
+std::vector<double> TimoshenkoSimplySupported(double EI, double kGA, double m, double rI, double L,
+                                              double max_omega, int* upper) {
+  std::vector<double> w;
+  *upper = 0;
+  for (int n = 0;; ++n) {
+    const double k = n * M_PI / L, k2 = k * k;
+    const double a = m * rI, b = m * EI * k2 + m * kGA + rI * kGA * k2, c = kGA * EI * k2 * k2;
+    const double root = std::sqrt(b * b - 4.0 * a * c);
+    // l_lo l_hi = c / a: the lower root without cancellation.
+    const double l_hi = (b + root) / (2.0 * a), l_lo = c / (a * l_hi);
+    if (n > 0 && std::sqrt(l_lo) < max_omega) w.push_back(std::sqrt(l_lo));
+    if (std::sqrt(l_hi) < max_omega) w.push_back(std::sqrt(l_hi)), ++*upper;
+    if (std::sqrt(l_lo) >= max_omega) break;
+  }
+  return w;
+}
+
+TEST(NetworkFrequencies, TimoshenkoPinnedLineHasBothSpectraAboveTheCutoff) {
+  // Shear-deformable planes with different cut-offs (63.2 and 67.7 rad/s); every root below
+  // about 3.7 times them, on both spectra, with torsion and axial roots among them.
+  Section<double> s{2.0e3, 3.0, 1.0, 1.7, 1.0, 0.002};
+  s.kGAx = 40.0, s.kGAy = 55.0, s.rIx = 0.01, s.rIy = 0.012;
+  const double L = 1.0, max_omega = 250.0;
+  std::vector<double> expected = PinnedLineRodSpectrum(s, L, max_omega);
+  int second_spectrum = 0;
+  for (int plane = 0; plane < 2; ++plane) {
+    const double EI = plane ? s.EIy : s.EIx, kGA = plane ? s.kGAy : s.kGAx;
+    const double rI = plane ? s.rIy : s.rIx;
+    int upper = 0;
+    const std::vector<double> w = TimoshenkoSimplySupported(EI, kGA, s.m, rI, L, max_omega, &upper);
+    second_spectrum += upper;
+    expected.insert(expected.end(), w.begin(), w.end());
+  }
+  EXPECT_GE(second_spectrum, 8);
+  ASSERT_GT(Clearance(expected, max_omega), 1e-3);
+  // The beam along x as one member, then on a skew axis as three unequal members.
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const Network<double> nets[] = {
+      PinnedLine(Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0, 0), {}, {0, 1, 0}, s),
+      PinnedLine(from, from + L * dir, {0.29, 0.71}, Eigen::Vector3d(0.2, 1.0, 3.0), s)};
+  for (const Network<double>& net : nets) {
+    FrequencyRequest request;
+    request.max_omega = max_omega;
+    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    EXPECT_EQ(r.rigid_body_modes, 1);
+    const double worst = WorstRelativeError(r, expected, 1e-10);
+    std::printf("%zu member(s): %zu roots (%d on the second spectra), worst rel. error %.2e\n",
+                net.members.size(), r.omega.size(), second_spectrum, worst);
+  }
+}
+
+TEST(NetworkFrequencies, HundredsOfTorsionRootsOfASkewCantilever) {
+  // Slow torsion waves: about 580 torsion roots below 4000 rad/s, with the bending and axial
+  // roots among them; the member is k L ~ 1800 long in torsion there.
+  const Section<double> s{2.0e3, 0.7, 1.0, 2.3, 1.0, 0.05};
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7;
+  const Network<double> net = Cantilever(from, from + L * dir, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  const double max_omega = 4000.0;
+  const std::vector<double> expected = CantileverSpectrum(s, L, max_omega);
+  ASSERT_GT(Clearance(expected, max_omega), 1e-6);
+  int torsion = 0;
+  for (int n = 1; (2 * n - 1) * M_PI / 2.0 * std::sqrt(s.GJ / s.Ip) / L < max_omega; ++n) ++torsion;
+  EXPECT_GT(torsion, 500);
+  FrequencyRequest request;
+  request.max_omega = max_omega;
+  const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+  EXPECT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  const double worst = WorstRelativeError(r, expected, 1e-10);
+  std::printf("%zu roots (%d torsion), worst relative error %.2e, %d evaluations\n", r.omega.size(),
+              torsion, worst, r.evaluations);
+}
+
+TEST(NetworkFrequencies, RodRootsAtTheMembersOwnPolesOfAFixedFixedRod) {
+  // A clamped-clamped skew member of two equal halves: the even torsion and axial modes
+  // n pi sqrt(S / mu) / L leave the middle node at rest, so each of them lies exactly at a
+  // clamped-clamped pole of both halves (the halves are whole rods now, not split). About 290
+  // of the 580 torsion roots below 4000 rad/s are of that kind.
+  const Section<double> s{2.0e3, 0.7, 1.0, 2.3, 1.0, 0.05};
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const double L = 1.7, max_omega = 4000.0;
+  Network<double> net = PinnedLine(from, from + L * dir, {0.5}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  for (NetworkSupport& support : net.supports) support.fixed.fill(true);
+  std::vector<double> expected;
+  for (double EI : {s.EIx, s.EIy})
+    for (int n = 1;; ++n) {
+      const double x = ClampedClampedRoot(n);
+      const double omega = x * x * std::sqrt(EI / (s.m * std::pow(L, 4)));
+      if (omega > max_omega) break;
+      expected.push_back(omega);
+    }
+  int at_poles = 0;
+  for (double c : {std::sqrt(s.GJ / s.Ip), std::sqrt(s.EA / s.m)})
+    for (int n = 1; n * M_PI * c / L < max_omega; ++n) {
+      expected.push_back(n * M_PI * c / L);
+      at_poles += n % 2 == 0;
+    }
+  ASSERT_GT(Clearance(expected, max_omega), 1e-6);
+  EXPECT_GT(at_poles, 280);
+  FrequencyRequest request;
+  request.max_omega = max_omega;
+  const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+  EXPECT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  const double worst = WorstRelativeError(r, expected, 1e-10);
+  double stated = 0.0;
+  for (double p : r.relative_precision) stated = std::max(stated, p);
+  std::printf(
+      "%zu roots (%d at the halves' poles), worst relative error %.2e (stated %.1e), "
+      "%d evaluations\n",
+      r.omega.size(), at_poles, worst, stated, r.evaluations);
+}
+
+TEST(NetworkFrequencies, DisconnectedAndUnderConstrainedNetworksAreReported) {
+  // Two members that share no node: two parts, each free (six rigid motions).
+  const Section<double> s{5.0e3, 80.0, 1.0, 1.7, 1.0, 0.05};
+  Network<double> net;
+  net.nodes = {{"a0", Eigen::Vector3d(0, 0, 0)},
+               {"a1", Eigen::Vector3d(0.4, 1.0, 0.3)},
+               {"b0", Eigen::Vector3d(2, 0, 0)},
+               {"b1", Eigen::Vector3d(2, 0, 1.5)}};
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  net.members.push_back({"a", 0, 1, s, Eigen::Vector3d::UnitZ(), zero, zero});
+  net.members.push_back({"b", 2, 3, s, Eigen::Vector3d::UnitX(), zero, zero});
+  const std::vector<NetworkPart> parts = NetworkParts(net);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].nodes, (std::vector<int>{0, 1}));
+  EXPECT_EQ(parts[1].nodes, (std::vector<int>{2, 3}));
+  EXPECT_EQ(parts[0].rigid_body_modes, 6);
+  EXPECT_EQ(parts[1].rigid_body_modes, 6);
+  EXPECT_EQ(NetworkRigidBodyModeCount(net), 12);
+  FrequencyRequest request;
+  request.count = 14;
+  const NetworkModes free_parts = ComputeNetworkModes(net, request);
+  ASSERT_EQ(free_parts.status, ComputationStatus::kSuccess) << free_parts.message;
+  EXPECT_EQ(free_parts.note,
+            "the network has 2 disconnected parts; part 1 (nodes a0, a1) is free: 6 rigid-body "
+            "modes (zero frequencies); part 2 (nodes b0, b1) is free: 6 rigid-body modes (zero "
+            "frequencies)");
+  EXPECT_EQ(free_parts.parts.size(), 2u);
+  // It still computes: twelve zeros (with shapes), then member b's free-free bending
+  // 4.73004^2 sqrt(EI / m) / L^2 in x and in y (member a is shorter, so stiffer).
+  ASSERT_EQ(free_parts.modes.size(), 14u);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_EQ(free_parts.modes[i].omega, 0.0);
+    EXPECT_EQ(free_parts.modes[i].kind, ModeKind::kRigid);
+  }
+  // The rigid shapes (the parts' rigid motions) have unit generalised mass and are mutually
+  // orthogonal.
+  {
+    NetworkOperator op(net);
+    const double w_low = 1e-6 * NetworkCharacteristicFrequency(net);
+    const NetworkOperator::Structure& st = op.StructureAt(w_low);
+    Eigen::MatrixXd U(free_parts.modes[0].u.size(), 12);
+    for (int i = 0; i < 12; ++i) U.col(i) = free_parts.modes[i].u;
+    const Eigen::MatrixXd B = GeneralisedMass(st.net, st.dofs, w_low, U);
+    EXPECT_LT((B - Eigen::MatrixXd::Identity(12, 12)).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  const double x_ff = 4.730040744862704, Lb = 1.5;
+  EXPECT_NEAR(free_parts.modes[12].omega / (x_ff * x_ff / (Lb * Lb)), 1.0, 1e-10);
+  EXPECT_NEAR(free_parts.modes[13].omega / (x_ff * x_ff * std::sqrt(1.7) / (Lb * Lb)), 1.0, 1e-10);
+  // Clamping a0 holds part 1; part 2 stays free. The first elastic root is member a's
+  // cantilever root 1.8751^2 sqrt(EI / m) / L^2.
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
+  const NetworkModes one_held = ComputeNetworkModes(net, request);
+  ASSERT_EQ(one_held.status, ComputationStatus::kSuccess) << one_held.message;
+  EXPECT_EQ(one_held.note,
+            "the network has 2 disconnected parts; part 1 (nodes a0, a1) is held; part 2 "
+            "(nodes b0, b1) is free: 6 rigid-body modes (zero frequencies)");
+  EXPECT_EQ(one_held.frequencies.rigid_body_modes, 6);
+  EXPECT_EQ(one_held.modes[5].omega, 0.0);
+  const double La = net.nodes[1].x.norm();
+  EXPECT_NEAR(one_held.modes[6].omega / std::pow(CantileverRoot(1) / La, 2), 1.0, 1e-10);
+}
+
+TEST(NetworkFrequencies, PinnedNetworksNameTheirRigidModes) {
+  const Section<double> s{5.0e3, 80.0, 1.0, 1.7, 1.0, 0.05};
+  const Eigen::Vector3d from(0.3, -0.2, 0.1), to(1.3, 0.8, 0.6);
+  // Pinned at both ends: one part, free to turn about the line through the pins.
+  Network<double> net = PinnedLine(from, to, {0.5}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  ASSERT_EQ(NetworkParts(net).size(), 1u);
+  EXPECT_EQ(NetworkParts(net)[0].rigid_body_modes, 1);
+  EXPECT_EQ(NetworkTopologyNote(net),
+            "the network is under-constrained: 1 rigid-body mode (a zero frequency)");
+  FrequencyRequest request;
+  request.count = 2;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  EXPECT_EQ(modes.note, NetworkTopologyNote(net));
+  EXPECT_EQ(modes.modes[0].omega, 0.0);
+  const double L = (to - from).norm();
+  EXPECT_NEAR(modes.modes[1].omega / (M_PI * M_PI / (L * L)), 1.0, 1e-10);  // pinned-pinned
+  // One pin: three rotations about it.
+  net.supports.pop_back();
+  EXPECT_EQ(NetworkTopologyNote(net),
+            "the network is under-constrained: 3 rigid-body modes (zero frequencies)");
+  // No support: free; a clamp: nothing to say.
+  net.supports.clear();
+  EXPECT_EQ(NetworkTopologyNote(net), "the network is free: 6 rigid-body modes (zero frequencies)");
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
+  EXPECT_EQ(NetworkTopologyNote(net), "");
+  EXPECT_EQ(NetworkParts(net)[0].rigid_body_modes, 0);
+  EXPECT_EQ(ComputeNetworkModes(net, request).note, "");
 }
 
 }  // namespace
