@@ -254,6 +254,10 @@ void PrintStage(const EstimationStage& s, std::ostream& out) {
 
 }  // namespace
 
+optim::NetworkEstimationData MinimastEstimationData(bool improved) {
+  return improved ? Data(true, kEraHz, true) : Data(false, kFrequencyResponseHz, true);
+}
+
 std::vector<EstimationStage> RunMinimastEstimationStages() {
   std::vector<EstimationStage> stages;
   stages.push_back(Stage("a priori Euler model", "none (a priori); measured: frequency response",

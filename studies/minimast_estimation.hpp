@@ -8,7 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "optim/network_estimation.hpp"
+
 namespace holzer::studies {
+
+/// The built-in estimation problem of a stage: the Euler model on the frequency-response set
+/// (improved = false) or the Timoshenko + appendage model on the ERA set, each with the static
+/// tip deflection datum.
+optim::NetworkEstimationData MinimastEstimationData(bool improved);
 
 struct EstimationParameterRow {
   std::string name;

@@ -13,4 +13,5 @@ function(holzer_add_benchmark name)
 endfunction()
 
 holzer_add_benchmark(bench_frequencies SOURCES bench_frequencies.cpp LIBS holzer::ad)
-holzer_add_benchmark(bench_network SOURCES bench_network.cpp LIBS holzer::ad)
+holzer_add_benchmark(bench_network SOURCES bench_network.cpp
+  LIBS holzer::ad holzer::optim holzer_minimast_estimation)

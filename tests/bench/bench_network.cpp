@@ -7,6 +7,10 @@
 //   BM_TrussFrequencies/BAYS    first 10 roots of SpaceTrussTower(BAYS) (12 members per bay);
 //                               counter per_root (CPU seconds per root)
 //   BM_TrussGradients/BAYS      the same with modes and gradients in 10 parameters
+//   BM_EstimationResiduals/I    the residuals of minimast_estimation's problem at the prior
+//                               (I = 0: Euler, 9 unknowns; 1: Timoshenko + appendage, 12
+//                               unknowns, two windows around the absorber frequency)
+//   BM_EstimationJacobian/I     the same with the exact Jacobian
 // main prints the gradient-to-value ratios after the runs.
 #include <benchmark/benchmark.h>
 
@@ -17,6 +21,8 @@
 
 #include "ad/network_gradients.hpp"
 #include "core/network/reference_networks.hpp"
+#include "optim/network_estimation.hpp"
+#include "studies/minimast_estimation.hpp"
 
 namespace holzer {
 namespace {
@@ -84,6 +90,29 @@ void BM_TrussGradients(benchmark::State& state) {
 }
 BENCHMARK(BM_TrussGradients)->Arg(5)->Arg(25)->Unit(benchmark::kMillisecond);
 
+void BM_EstimationResiduals(benchmark::State& state) {
+  const optim::NetworkEstimationProblem problem(
+      studies::MinimastEstimationData(state.range(0) == 1));
+  const Eigen::VectorXd x = optim::InitialPoint(problem);
+  Eigen::VectorXd r;
+  std::string error;
+  for (auto _ : state)
+    if (!problem.Residuals(x, r, &error)) state.SkipWithError(error.c_str());
+}
+BENCHMARK(BM_EstimationResiduals)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_EstimationJacobian(benchmark::State& state) {
+  const optim::NetworkEstimationProblem problem(
+      studies::MinimastEstimationData(state.range(0) == 1));
+  const Eigen::VectorXd x = optim::InitialPoint(problem);
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  std::string error;
+  for (auto _ : state)
+    if (!problem.Jacobian(x, r, J, &error)) state.SkipWithError(error.c_str());
+}
+BENCHMARK(BM_EstimationJacobian)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
@@ -113,6 +142,8 @@ int main(int argc, char** argv) {
   ratio("BM_MiniMast3DGradients", "BM_MiniMast3D");
   ratio("BM_TrussGradients/5", "BM_TrussFrequencies/5");
   ratio("BM_TrussGradients/25", "BM_TrussFrequencies/25");
+  ratio("BM_EstimationJacobian/0", "BM_EstimationResiduals/0");
+  ratio("BM_EstimationJacobian/1", "BM_EstimationResiduals/1");
   benchmark::Shutdown();
   return 0;
 }
