@@ -57,12 +57,6 @@ struct Section {
   T omega_t = T(0.0);
 };
 
-/// True when the member carries absorbers on m (translations) or on Ip (torsion).
-template <class T>
-bool HasAppendage(const Section<T>& s) {
-  return Value(s.omega_a) > 0.0 || Value(s.omega_t) > 0.0;
-}
-
 /// The factor 1 - phi + phi / (1 - omega^2 / omega_0^2) of EffectiveSection (1 without absorbers).
 template <class T>
 T AbsorberFactor(const T& phi, const T& omega_0, const T& omega) {
