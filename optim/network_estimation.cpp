@@ -197,26 +197,27 @@ bool PredictObservations(const NetworkEstimationData& data, const Eigen::VectorX
   // Statics: K(0) u = f, d = e^T u, d d / d c = -v^T K_c u with K v = e.
   out->static_values.assign(data.statics.size(), 0.0);
   out->d_static = Eigen::MatrixXd::Zero(data.statics.size(), n);
+  if (data.statics.empty()) return true;
+  const NetworkStaticSolver solver(net);  // K(0) factorised once for every case and adjoint
+  const NetworkOperator::Structure& structure = solver.structure();
   for (size_t s = 0; s < data.statics.size(); ++s) {
     const StaticObservation& obs = data.statics[s];
-    NetworkOperator op(net);
-    const NetworkOperator::Structure& structure = op.StructureAt(0.0);
-    const NetworkStatics st = NetworkStaticDeflection(net, obs.loads);
-    if (st.status != ComputationStatus::kSuccess) {
-      *error = "static case '" + obs.label + "': " + st.message;
-      return false;
-    }
-    out->static_values[s] = st.node_displacements(obs.node, obs.dof);
-    if (!with_derivatives) continue;
     const int g = structure.dofs.node_dof[obs.node][obs.dof];
     if (g < 0) continue;  // a supported DOF does not move
-    op.Factor(0.0, structure.counts);
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu(op.Matrix());
+    Eigen::MatrixXd UV = Eigen::MatrixXd::Zero(structure.dofs.n_dofs, 2);
+    Eigen::VectorXd x;
+    if (solver.Solve(NetworkLoadVector(structure.net, structure.dofs, obs.loads), &x, error) !=
+        ComputationStatus::kSuccess) {
+      *error = "static case '" + obs.label + "': " + *error;
+      return false;
+    }
+    UV.col(0) = x;
+    out->static_values[s] = x(g);
+    if (!with_derivatives) continue;
     Eigen::VectorXd e = Eigen::VectorXd::Zero(structure.dofs.n_dofs);
     e(g) = 1.0;
-    Eigen::MatrixXd UV(structure.dofs.n_dofs, 2);
-    UV.col(0) = st.u;
-    UV.col(1) = lu.solve(e);
+    if (solver.Solve(e, &x, error) != ComputationStatus::kSuccess) return false;
+    UV.col(1) = x;
     const auto Q = NetworkBilinearForms(SubdivideNetwork(seeded, structure.counts), structure.dofs,
                                         MakeConstant(0.0, n + 1), UV);
     const DualVector& dq = Q(0, 1).derivatives();

@@ -1,6 +1,5 @@
 #include "core/network/network_static.hpp"
 
-#include <Eigen/SparseLU>
 #include <stdexcept>
 
 namespace holzer {
@@ -24,40 +23,49 @@ Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const Networ
   return f;
 }
 
-NetworkStatics NetworkStaticDeflection(const Network<double>& net,
-                                       const std::vector<NodeLoad>& loads) {
-  NetworkOperator op(net);
+NetworkStaticSolver::NetworkStaticSolver(const Network<double>& net) : name_(net.name), op_(net) {
   const int rigid = NetworkRigidBodyModeCount(net);
   if (rigid > 0)
     throw std::invalid_argument("network '" + net.name + "' has " + std::to_string(rigid) +
                                 " rigid-body modes: a static deflection needs supports that "
                                 "hold every rigid motion");
-  NetworkStatics out;
-  const NetworkOperator::Structure& s = op.StructureAt(0.0);
-  // The first nodes of the subdivided structure are the network's own (SubdivideNetwork).
-  const Eigen::VectorXd f = NetworkLoadVector(s.net, s.dofs, loads);
-  out.counts = s.counts;
-  out.node_displacements = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
-  out.u = Eigen::VectorXd::Zero(s.dofs.n_dofs);
-  if (s.dofs.n_dofs > 0) {
-    op.Factor(0.0, s.counts);  // assembles K(0)
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu(op.Matrix());
-    if (lu.info() != Eigen::Success) {
-      out.status = ComputationStatus::kNumericalIssue;
-      out.message = "network '" + net.name + "': K(0) is singular (" + lu.lastErrorMessage() + ")";
-      return out;
-    }
-    out.u = lu.solve(f);
-    const double residual = (op.Matrix() * out.u - f).norm();
-    if (!out.u.allFinite() || residual > 1e-8 * (f.norm() + 1e-300)) {
-      out.status = ComputationStatus::kNumericalIssue;
-      out.message = "network '" + net.name + "': K(0) u = f solved only to a relative residual " +
-                    std::to_string(residual / (f.norm() + 1e-300));
-    }
+  structure_ = op_.StructureAt(0.0);
+  if (structure_.dofs.n_dofs > 0) {
+    op_.Factor(0.0, structure_.counts);  // assembles K(0)
+    lu_.compute(op_.Matrix());
   }
+}
+
+ComputationStatus NetworkStaticSolver::Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x,
+                                             std::string* message) const {
+  *x = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  if (structure_.dofs.n_dofs == 0) return ComputationStatus::kSuccess;
+  if (lu_.info() != Eigen::Success) {
+    *message = "network '" + name_ + "': K(0) is singular";
+    return ComputationStatus::kNumericalIssue;
+  }
+  *x = lu_.solve(f);
+  const double scale = f.norm() + 1e-300;
+  const double residual = (op_.Matrix() * *x - f).norm() / scale;
+  if (!x->allFinite() || residual > 1e-8) {
+    *message = "network '" + name_ + "': K(0) u = f solved only to a relative residual " +
+               std::to_string(residual);
+    return ComputationStatus::kNumericalIssue;
+  }
+  return ComputationStatus::kSuccess;
+}
+
+NetworkStatics NetworkStaticDeflection(const Network<double>& net,
+                                       const std::vector<NodeLoad>& loads) {
+  const NetworkStaticSolver solver(net);
+  const NetworkOperator::Structure& s = solver.structure();
+  NetworkStatics out;
+  Eigen::VectorXd u;
+  out.status = solver.Solve(NetworkLoadVector(s.net, s.dofs, loads), &u, &out.message);
+  out.node_displacements = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
+  if (out.status != ComputationStatus::kSuccess) return out;
   for (size_t n = 0; n < net.nodes.size(); ++n)
-    out.node_displacements.row(n) =
-        NodeDisplacements(s.dofs, static_cast<int>(n), out.u).transpose();
+    out.node_displacements.row(n) = NodeDisplacements(s.dofs, static_cast<int>(n), u).transpose();
   return out;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SparseLU>
 #include <string>
 #include <vector>
 
@@ -19,20 +20,40 @@ struct NodeLoad {
   Eigen::Matrix<double, 6, 1> load = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
+/// K(0) of a supported network, factorised once (sparse LU) for any number of right-hand sides
+/// (loads, and the adjoint unit vectors of derivatives).
+class NetworkStaticSolver {
+ public:
+  /// Throws std::invalid_argument on a bad network and on one with rigid-body modes (not
+  /// enough supports: no static solution for general loads).
+  explicit NetworkStaticSolver(const Network<double>& net);
+  NetworkStaticSolver(const NetworkStaticSolver&) = delete;
+  NetworkStaticSolver& operator=(const NetworkStaticSolver&) = delete;
+
+  /// The structure at omega = 0 the vectors live on (its first nodes are the network's).
+  const NetworkOperator::Structure& structure() const { return structure_; }
+
+  /// x with K(0) x = f (f on structure()'s DOFs); kNumericalIssue and a message when K(0) is
+  /// singular or the solve leaves a relative residual above 1e-8.
+  ComputationStatus Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x, std::string* message) const;
+
+ private:
+  std::string name_;
+  NetworkOperator op_;
+  NetworkOperator::Structure structure_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+};
+
 struct NetworkStatics {
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
   /// (ux, uy, uz, rx, ry, rz) of every node (rows), global axes; supported DOFs are 0.
   Eigen::MatrixXd node_displacements;
-  /// The solution on the solver's structure at omega = 0 (StructureAt(0)) and its
-  /// discretisation, for derivatives.
-  Eigen::VectorXd u;
-  std::vector<int> counts;
 };
 
-/// K(0) u = f by sparse LU. Throws std::invalid_argument on a load at a node that does not
-/// exist and on a network with rigid-body modes (not enough supports: no static solution for
-/// general loads); a singular factorisation comes back as kNumericalIssue.
+/// The deflection under `loads` (NetworkStaticSolver). Throws std::invalid_argument on a load
+/// at a node that does not exist and as NetworkStaticSolver does; a singular factorisation
+/// comes back as kNumericalIssue.
 NetworkStatics NetworkStaticDeflection(const Network<double>& net,
                                        const std::vector<NodeLoad>& loads);
 
