@@ -57,75 +57,76 @@ constexpr double kRequiredRms = 7.5, kRequiredPriorSigmas = 3.0;
 /// The static test: a tip force along x [lbf].
 constexpr double kTipForce = 100.0;
 
-/// Seed 001's a-priori Mini-MAST clamped at the base (the 1e9 slug base body of the PDEMOD
-/// input stands for this; the two agree to 1e-7, tests/core/network/test_network_modes.cpp).
-Network<double> ClampedMiniMast() { return ClampedMiniMastNetwork(); }
-
 struct Unknown {
   EstimatedParameter p;
   std::vector<ParameterMap> targets;
 };
 
-/// A member property shared by both beams.
-Unknown BeamProperty(const std::string& name, double prior, double rel_sigma,
-                     std::vector<std::string> fields, int index, double coefficient = 1.0) {
-  Unknown u{{name, prior, rel_sigma * prior, 0.2 * prior, 5.0 * prior}, {}};
-  for (const char* beam : {"beam1", "beam2"})
-    for (const std::string& f : fields)
-      u.targets.push_back({std::string(beam) + "." + f, coefficient, {{index, 1.0}}});
-  return u;
+/// Appends an unknown with a prior sigma rel_sigma * prior and bounds [0.2, 5] x prior, mapped
+/// to `targets` (network parameters = coefficient * c); returns its index.
+int Add(std::vector<Unknown>* u, const std::string& name, double prior, double rel_sigma,
+        const std::vector<std::string>& targets, double coefficient = 1.0) {
+  const int j = static_cast<int>(u->size());
+  Unknown x;
+  x.p.name = name;
+  x.p.prior = prior;
+  x.p.sigma = rel_sigma * prior;
+  x.p.lower = 0.2 * prior;
+  x.p.upper = 5.0 * prior;
+  for (const std::string& target : targets) {
+    ParameterMap m;
+    m.target = target;
+    m.coefficient = coefficient;
+    m.factors = {{j, 1.0}};
+    x.targets.push_back(m);
+  }
+  u->push_back(x);
+  return j;
 }
 
-/// A body's mass (1 % prior).
-Unknown BodyMass(const std::string& name, double prior, const std::string& target, int index) {
-  Unknown u;
-  u.p.name = name;
-  u.p.prior = prior;
-  u.p.sigma = 0.01 * prior;
-  u.p.lower = 0.2 * prior;
-  u.p.upper = 5.0 * prior;
-  ParameterMap m;
-  m.target = target;
-  m.factors = {{index, 1.0}};
-  u.targets.push_back(m);
-  return u;
+/// The fields of both beams.
+std::vector<std::string> Beams(const std::vector<std::string>& fields) {
+  std::vector<std::string> out;
+  for (const char* beam : {"beam1", "beam2"})
+    for (const std::string& f : fields) out.push_back(std::string(beam) + "." + f);
+  return out;
+}
+
+/// A body's radius of gyration r (4 % prior): Jxx = Jyy = m r^2, Jzz = 2 m r^2 (seed 001's
+/// input), m the unknown at mass_index.
+void AddRadius(std::vector<Unknown>* u, const std::string& name, double prior,
+               const std::string& body, int mass_index) {
+  const int j = Add(u, name, prior, 0.04, {});
+  for (auto [field, c] : {std::pair{"Jxx", 1.0}, std::pair{"Jyy", 1.0}, std::pair{"Jzz", 2.0}})
+    (*u)[j].targets.push_back({body + "." + field, c, {{mass_index, 1.0}, {j, 2.0}}});
 }
 
 /// The unknowns of seed 001 (EI, EA, GJ, m/L, m18, m10, I_psi/L, r18, r10) and, for the
 /// improved model, the shear stiffness GA and the appendage (mass fraction, frequency).
 std::vector<Unknown> Unknowns(bool improved) {
   std::vector<Unknown> u;
-  u.push_back(BeamProperty("EI", 27565000.0, 0.02, {"EIx", "EIy"}, 0));
-  u.push_back(BeamProperty("EA", 10530000.0, 0.02, {"EA"}, 1));
-  u.push_back(BeamProperty("GJ", 2163465.0, 0.02, {"GJ"}, 2));
-  u.push_back(BeamProperty("m/L", 0.1075, 0.01, {"m"}, 3));
-  u.push_back(BodyMass("m18", 10.36, "body3.m", 4));
-  u.push_back(BodyMass("m10", 3.391, "body2.m", 5));
-  u.push_back(BeamProperty("I_psi/L", 0.27, 0.01, {"Ip"}, 6));
-  // Bodies: Jxx = Jyy = m r^2, Jzz = 2 m r^2 (seed 001's input).
-  auto radius = [](const char* name, double prior, const char* body, int m_index, int index) {
-    Unknown r{{name, prior, 0.04 * prior, 0.2 * prior, 5.0 * prior}, {}};
-    for (auto [field, c] : {std::pair{"Jxx", 1.0}, std::pair{"Jyy", 1.0}, std::pair{"Jzz", 2.0}})
-      r.targets.push_back({std::string(body) + "." + field, c, {{m_index, 1.0}, {index, 2.0}}});
-    return r;
-  };
-  u.push_back(radius("r18", 1.5, "body3", 4, 7));
-  u.push_back(radius("r10", 0.5, "body2", 5, 8));
+  Add(&u, "EI", 27565000.0, 0.02, Beams({"EIx", "EIy"}));
+  Add(&u, "EA", 10530000.0, 0.02, Beams({"EA"}));
+  Add(&u, "GJ", 2163465.0, 0.02, Beams({"GJ"}));
+  Add(&u, "m/L", 0.1075, 0.01, Beams({"m"}));
+  const int m18 = Add(&u, "m18", 10.36, 0.01, {"body3.m"});
+  const int m10 = Add(&u, "m10", 3.391, 0.01, {"body2.m"});
+  const int ip = Add(&u, "I_psi/L", 0.27, 0.01, Beams({"Ip"}));
+  AddRadius(&u, "r18", 1.5, "body3", m18);
+  AddRadius(&u, "r10", 0.5, "body2", m10);
   if (!improved) return u;
   // Timoshenko: shear stiffness of both planes; the section's rotary inertia is half the polar
   // one (a section symmetric in x and y), mapped from I_psi/L.
-  Unknown ga = BeamProperty("GA", 5.0e6, 0.5, {"kGAx", "kGAy"}, 9);
-  ga.p.lower = 1e5;
-  ga.p.upper = 1e9;
-  u.push_back(ga);
-  for (const char* beam : {"beam1", "beam2"})
-    for (const char* f : {"rIx", "rIy"})
-      u[6].targets.push_back({std::string(beam) + "." + f, 0.5, {{6, 1.0}}});
+  const int ga = Add(&u, "GA", 5.0e6, 0.5, Beams({"kGAx", "kGAy"}));
+  u[ga].p.lower = 1e5;
+  u[ga].p.upper = 1e9;
+  for (const std::string& target : Beams({"rIx", "rIy"}))
+    u[ip].targets.push_back({target, 0.5, {{ip, 1.0}}});
   // Appendage: diagonals and hinges, about 37.5 % of the truss weight, near 15 Hz, coupled to
   // bending, axial and torsion (seed 001): one absorber fraction and frequency for m and Ip.
-  u.push_back(BeamProperty("phi_a", 0.375, 0.1, {"phi_a", "phi_t"}, 10));
-  u.back().p.upper = 0.9;
-  u.push_back(BeamProperty("f_a", 15.0, 0.1, {"omega_a", "omega_t"}, 11, 2.0 * M_PI));
+  const int phi = Add(&u, "phi_a", 0.375, 0.1, Beams({"phi_a", "phi_t"}));
+  u[phi].p.upper = 0.9;
+  Add(&u, "f_a", 15.0, 0.1, Beams({"omega_a", "omega_t"}), 2.0 * M_PI);
   return u;
 }
 
@@ -133,7 +134,9 @@ std::vector<Unknown> Unknowns(bool improved) {
 NetworkEstimationData Data(bool improved, const double* measured_hz, bool with_static,
                            bool bounded = false) {
   NetworkEstimationData d;
-  d.base = ClampedMiniMast();
+  // Clamped at the base: the 1e9 slug base body of the PDEMOD input stands for this (the two
+  // agree to 1e-7, tests/core/network/test_network_modes.cpp), and statics need supports.
+  d.base = ClampedMiniMastNetwork();
   for (Unknown& u : Unknowns(improved)) {
     if (bounded) {
       u.p.lower = std::max(u.p.lower, u.p.prior - kRequiredPriorSigmas * u.p.sigma);
@@ -157,7 +160,8 @@ NetworkEstimationData Data(bool improved, const double* measured_hz, bool with_s
     s.loads = {load};
     s.node = 2;
     s.dof = 0;
-    s.measured = NetworkStaticDeflection(ClampedMiniMast(), s.loads).node_displacements(2, 0);
+    s.measured =
+        NetworkStaticDeflection(ClampedMiniMastNetwork(), s.loads).node_displacements(2, 0);
     s.sigma = 0.02 * s.measured;
     d.statics.push_back(s);
   }
@@ -174,12 +178,12 @@ std::string ModeLabel(int k) {
   return std::string(optim::ToString(kModes[k].family)) + " " + std::to_string(kModes[k].order);
 }
 
-std::vector<double> Predict(const NetworkEstimationData& d, const Eigen::VectorXd& c) {
+optim::NetworkPrediction Predict(const NetworkEstimationData& d, const Eigen::VectorXd& c) {
   optim::NetworkPrediction p;
   std::string error;
   if (!optim::PredictObservations(d, c, false, &p, &error))
     throw std::runtime_error("model evaluation failed: " + error);
-  return p.hz;
+  return p;
 }
 
 Eigen::VectorXd Priors(const NetworkEstimationData& d) {
@@ -207,7 +211,9 @@ EstimationStage Stage(const std::string& name, const std::string& data_name,
     covariance = e.covariance;
     s.solver_summary = e.report.Summary();
   }
-  const std::vector<double> model = Predict(d, c), prior_model = Predict(d, prior);
+  const optim::NetworkPrediction at_estimate = Predict(d, c);
+  const std::vector<double>& model = at_estimate.hz;
+  const std::vector<double> prior_model = Predict(d, prior).hz;
   for (size_t j = 0; j < d.parameters.size(); ++j) {
     const EstimatedParameter& p = d.parameters[j];
     s.parameters.push_back({p.name, p.prior, c(j), sd(j), (c(j) - p.prior) / p.sigma});
@@ -222,10 +228,7 @@ EstimationStage Stage(const std::string& name, const std::string& data_name,
     for (Eigen::Index j = 0; j < corr.cols(); ++j) s.correlation.back().push_back(corr(i, j));
   }
   if (!d.statics.empty()) {
-    optim::NetworkPrediction p;
-    std::string error;
-    optim::PredictObservations(d, c, false, &p, &error);
-    s.static_model = p.static_values.empty() ? 0.0 : p.static_values[0];
+    s.static_model = at_estimate.static_values[0];
     s.static_measured = d.statics[0].measured;
   }
   return s;
