@@ -39,7 +39,8 @@ TEST(MinimastEstimation, StagesFollowThePaperAndImproveTheirFit) {
   for (size_t s = 1; s < stages.size(); ++s) {
     EXPECT_NEAR(stages[s].rms_percent, Rms(stages[s]), 1e-9);
     // The posterior is at least as certain as the prior (data only add information).
-    const std::vector<EstimationParameterRow>& prior = stages[0].parameters;  // the 9 shared unknowns
+    const std::vector<EstimationParameterRow>& prior =
+        stages[0].parameters;  // the 9 shared unknowns
     for (size_t j = 0; j < stages[s].parameters.size() && j < prior.size(); ++j)
       EXPECT_LE(stages[s].parameters[j].std, prior[j].std * (1.0 + 1e-9))
           << stages[s].parameters[j].name;

@@ -102,8 +102,8 @@ TEST(NetworkAppendage, EulerMemberHasAcousticAndOpticalBranchesOfTheClosedForm) 
   const Section<double> s = EulerSection();
   const Network<double> net = SimplySupported(s);
   // The lower of the two band-gap tops (torsion: 22.4 rad/s; bending and axial: 23.9).
-  const double gap_top = std::min(s.omega_a / std::sqrt(1.0 - s.phi_a),
-                                  s.omega_t / std::sqrt(1.0 - s.phi_t));
+  const double gap_top =
+      std::min(s.omega_a / std::sqrt(1.0 - s.phi_a), s.omega_t / std::sqrt(1.0 - s.phi_t));
   // Below omega_a: the acoustic roots of every n up to 0.999 omega_a (they accumulate at it).
   const double below = 0.999 * s.omega_a;
   const std::vector<double> lower = EulerSpectrum(s, 0.0, below);
