@@ -8,6 +8,7 @@ add_library(holzer_optim STATIC
   nlopt_solver.cpp
   minimize.cpp
   network_estimation.cpp
+  multistart.cpp
   detail/evaluation.cpp)
 add_library(holzer::optim ALIAS holzer_optim)
 set_target_properties(holzer_optim PROPERTIES EXPORT_NAME optim)
@@ -21,4 +22,4 @@ install(TARGETS holzer_optim EXPORT holzerTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES problem.hpp report.hpp levenberg_marquardt.hpp ipopt_solver.hpp nlopt_solver.hpp
-        minimize.hpp network_estimation.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holzer/optim)
+        minimize.hpp network_estimation.hpp multistart.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holzer/optim)

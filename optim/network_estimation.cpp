@@ -259,8 +259,8 @@ NetworkEstimationProblem::NetworkEstimationProblem(NetworkEstimationData data)
 }
 
 int NetworkEstimationProblem::NumResiduals() const {
-  return static_cast<int>(data_.parameters.size() + data_.frequencies.size() +
-                          data_.statics.size());
+  return static_cast<int>((data_.priors_in_cost ? data_.parameters.size() : 0) +
+                          data_.frequencies.size() + data_.statics.size());
 }
 
 bool NetworkEstimationProblem::Residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r,
@@ -291,7 +291,7 @@ bool NetworkEstimationProblem::Evaluate(const Eigen::VectorXd& x, bool jacobian,
   r.resize(NumResiduals());
   if (J) J->setZero(NumResiduals(), n);
   int row = 0;
-  for (int j = 0; j < n; ++j, ++row) {
+  for (int j = 0; j < (data_.priors_in_cost ? n : 0); ++j, ++row) {
     const EstimatedParameter& prior = data_.parameters[j];
     r(row) = (x(j) - prior.prior) / prior.sigma;
     if (J) (*J)(row, j) = 1.0 / prior.sigma;

@@ -82,6 +82,9 @@ struct NetworkEstimationData {
   std::vector<ParameterMap> map;
   std::vector<FrequencyObservation> frequencies;
   std::vector<StaticObservation> statics;
+  /// false: maximum likelihood, the cost is the data misfit alone (no prior terms in (1));
+  /// the priors then only start the search and scale the unknowns, and the bounds still hold.
+  bool priors_in_cost = true;
 };
 
 /// The model's predictions at c, with their derivatives when asked.
@@ -103,7 +106,8 @@ Network<Dual> MapNetworkSeeded(const NetworkEstimationData& data, const Eigen::V
 bool PredictObservations(const NetworkEstimationData& data, const Eigen::VectorXd& c,
                          bool with_derivatives, NetworkPrediction* out, std::string* error);
 
-/// (1) as a least-squares problem: residuals ordered priors, frequencies, statics.
+/// (1) as a least-squares problem: residuals ordered priors (when priors_in_cost), frequencies,
+/// statics.
 class NetworkEstimationProblem : public LeastSquaresProblem {
  public:
   /// Throws std::invalid_argument on bad data (sigma <= 0, unknown target, bad index, a prior

@@ -210,6 +210,37 @@ TEST(optim_NetworkEstimation, SolversAgreeOnOneProblem) {
   EXPECT_NEAR(ip.report.final_cost / lm.report.final_cost, 1.0, 1e-8);
 }
 
+TEST(optim_NetworkEstimation, MaximumLikelihoodWithoutPriorsRecoversNoiseFreeTruth) {
+  // priors_in_cost = false: the residuals are the data alone (5 frequencies, 3 unknowns), so
+  // noise-free data of a model inside the bounds give back that model with zero cost, even
+  // when it lies 4 prior sigmas away (a prior term would pull the estimate back).
+  NetworkEstimationData d = Cantilever();
+  d.priors_in_cost = false;
+  Eigen::VectorXd truth(3);
+  for (int j = 0; j < 3; ++j) truth(j) = d.parameters[j].prior + 4.0 * d.parameters[j].sigma;
+  NetworkPrediction p;
+  std::string error;
+  ASSERT_TRUE(PredictObservations(d, truth, false, &p, &error)) << error;
+  for (size_t k = 0; k < d.frequencies.size(); ++k) {
+    d.frequencies[k].hz = p.hz[k];
+    d.frequencies[k].sigma = 0.01 * p.hz[k];
+  }
+  const NetworkEstimationProblem problem(d);
+  EXPECT_EQ(problem.NumResiduals(), 5);
+  const Estimate e = SolveLevenbergMarquardt(problem);
+  ASSERT_TRUE(e.report.Converged()) << e.report.message;
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(e.x(j) / truth(j), 1.0, 1e-8) << j;
+  EXPECT_LT(e.report.final_cost, 1e-16);
+  // With the priors the same data give a compromise: the truth costs 0.5 * 3 * 4^2 = 24 (prior
+  // terms alone), the a-posteriori estimate less but not zero, and away from the truth.
+  d.priors_in_cost = true;
+  const Estimate bayes = SolveLevenbergMarquardt(NetworkEstimationProblem(d));
+  ASSERT_TRUE(bayes.report.Converged()) << bayes.report.message;
+  EXPECT_GT(bayes.report.final_cost, 1e-3);
+  EXPECT_LT(bayes.report.final_cost, 24.0);
+  EXPECT_GT((bayes.x - truth).cwiseQuotient(truth).cwiseAbs().maxCoeff(), 1e-4);
+}
+
 TEST(optim_NetworkEstimation, MonteCarloCoverageOfTheOneSigmaIntervalIsNear68Percent) {
   // Truth from the prior, data with the stated noise: for a near-linear model the posterior
   // covariance (J^T J)^-1 makes |estimate - truth| <= std hold 68.3 % of the time. 150 trials x
