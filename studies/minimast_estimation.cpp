@@ -14,6 +14,7 @@
 #include "core/network/reference_networks.hpp"
 #include "optim/ipopt_solver.hpp"
 #include "optim/levenberg_marquardt.hpp"
+#include "optim/multistart.hpp"
 #include "optim/network_estimation.hpp"
 #include "optim/nlopt_solver.hpp"
 #include "studies/svg_plot.hpp"
@@ -192,8 +193,18 @@ Eigen::VectorXd Priors(const NetworkEstimationData& d) {
   return c;
 }
 
+/// How a stage obtains its parameters.
+enum class Fit {
+  kPrior,     ///< the a-priori values
+  kBayes,     ///< the maximum a-posteriori estimate (1) by Levenberg-Marquardt from the prior
+  kLeastRms,  ///< the least misfit inside the bounds (no prior terms), multistart
+};
+
+/// Latin-hypercube starts of the least-misfit stage, besides the prior.
+constexpr int kMultistarts = 8;
+
 EstimationStage Stage(const std::string& name, const std::string& data_name,
-                      const NetworkEstimationData& d, const double* measured, bool estimate) {
+                      const NetworkEstimationData& d, const double* measured, Fit fit) {
   EstimationStage s;
   s.name = name;
   s.data = data_name;
@@ -201,15 +212,27 @@ EstimationStage Stage(const std::string& name, const std::string& data_name,
   Eigen::VectorXd c = prior, sd(prior.size());
   for (size_t j = 0; j < d.parameters.size(); ++j) sd(j) = d.parameters[j].sigma;
   Eigen::MatrixXd covariance = sd.cwiseAbs2().asDiagonal();
-  if (estimate) {
+  if (fit != Fit::kPrior) {
     const optim::NetworkEstimationProblem problem(d);
-    const optim::Estimate e = optim::SolveLevenbergMarquardt(problem);
+    optim::Estimate e;
+    if (fit == Fit::kBayes) {
+      e = optim::SolveLevenbergMarquardt(problem);
+      s.solver_summary = e.report.Summary();
+    } else {
+      optim::MultistartOptions options;
+      options.starts = kMultistarts;
+      const optim::MultistartResult m = optim::SolveMultistart(problem, options);
+      e = m.best;
+      s.solver_summary = fmt::format(
+          "multistart from the prior and {} Latin-hypercube points: {} "
+          "of {} reached the best; best {}",
+          kMultistarts, m.reached_best, m.solves.size(), e.report.Summary());
+    }
     if (e.x.size() == 0 || !e.report.Converged())
       throw std::runtime_error(name + ": " + e.report.Summary() + " " + e.report.message);
     c = e.x;
     sd = e.standard_deviation;
     covariance = e.covariance;
-    s.solver_summary = e.report.Summary();
   }
   const optim::NetworkPrediction at_estimate = Predict(d, c);
   const std::vector<double>& model = at_estimate.hz;
@@ -264,14 +287,20 @@ optim::NetworkEstimationData MinimastEstimationData(bool improved) {
 std::vector<EstimationStage> RunMinimastEstimationStages() {
   std::vector<EstimationStage> stages;
   stages.push_back(Stage("a priori Euler model", "none (a priori); measured: frequency response",
-                         Data(false, kFrequencyResponseHz, true), kFrequencyResponseHz, false));
+                         Data(false, kFrequencyResponseHz, true), kFrequencyResponseHz,
+                         Fit::kPrior));
   stages.push_back(Stage("Euler model estimated", "frequency response + static",
-                         Data(false, kFrequencyResponseHz, true), kFrequencyResponseHz, true));
+                         Data(false, kFrequencyResponseHz, true), kFrequencyResponseHz,
+                         Fit::kBayes));
   stages.push_back(Stage("Timoshenko + appendage model estimated", "ERA + static",
-                         Data(true, kEraHz, true), kEraHz, true));
-  // Diagnostic: the same with every unknown held within 3 prior sigmas.
-  stages.push_back(Stage("Timoshenko + appendage model, bounded to 3 prior sigmas", "ERA + static",
-                         Data(true, kEraHz, true, true), kEraHz, true));
+                         Data(true, kEraHz, true), kEraHz, Fit::kBayes));
+  // Diagnostic: the least RMS error any parameter set reaches with every unknown held within
+  // 3 prior sigmas (the condition as bounds; frequencies alone, no prior terms).
+  NetworkEstimationData bounded = Data(true, kEraHz, false, true);
+  bounded.priors_in_cost = false;
+  stages.push_back(Stage("Timoshenko + appendage model, least RMS within 3 prior sigmas",
+                         "ERA (maximum likelihood inside the bounds)", bounded, kEraHz,
+                         Fit::kLeastRms));
   return stages;
 }
 
@@ -334,9 +363,9 @@ int RunMinimastEstimation(int argc, const char* const* argv, std::ostream& out, 
     out << fmt::format(
         "\nRMS vs the paper: first estimate {:.2f} % (paper {:.1f} %), improved {:.2f} % vs ERA "
         "(paper {:.1f} %; its finite element model {:.1f} %); largest change {:.2f} prior "
-        "sigmas\n",
+        "sigmas; the least RMS with every unknown within 3 prior sigmas is {:.2f} %\n",
         stages[1].rms_percent, kPaperRmsFirst, last.rms_percent, kPaperRmsImproved,
-        kPaperRmsFiniteElement, worst_sigmas);
+        kPaperRmsFiniteElement, worst_sigmas, stages[3].rms_percent);
   }
   if (!svg.empty()) {
     std::vector<Panel> panels;
@@ -372,8 +401,10 @@ int RunMinimastEstimation(int argc, const char* const* argv, std::ostream& out, 
   if (!met) {
     err << fmt::format(
         "minimast_estimation: requirement missed: RMS {:.2f} % (need < {:.1f} %), largest change "
-        "{:.2f} prior sigmas (need <= {:.0f})\n",
-        last.rms_percent, kRequiredRms, worst_sigmas, kRequiredPriorSigmas);
+        "{:.2f} prior sigmas (need <= {:.0f}); within {:.0f} prior sigmas the least RMS is {:.2f} "
+        "%\n",
+        last.rms_percent, kRequiredRms, worst_sigmas, kRequiredPriorSigmas, kRequiredPriorSigmas,
+        stages[3].rms_percent);
     return 1;
   }
   return 0;

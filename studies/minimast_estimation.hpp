@@ -36,8 +36,10 @@ struct EstimationStage {
   double static_model = 0.0, static_measured = 0.0;  ///< tip deflection [ft]
 };
 
-/// Runs the three stages on the built-in data, then the last one again with every unknown held
-/// within 3 prior sigmas (a diagnostic); throws std::runtime_error when a stage fails.
+/// Runs the three stages on the built-in data, then a diagnostic: the least RMS error against
+/// the ERA set that the last stage's model reaches with every unknown held within 3 prior
+/// sigmas (maximum likelihood inside those bounds, multistart); throws std::runtime_error when
+/// a stage fails.
 std::vector<EstimationStage> RunMinimastEstimationStages();
 
 /// Runs the study; argv as for main ([--format table|json] [--svg FILE]). Returns 0, or 1 when

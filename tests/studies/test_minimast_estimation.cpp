@@ -36,8 +36,9 @@ TEST(MinimastEstimation, StagesFollowThePaperAndImproveTheirFit) {
   // Each estimate fits its data better than the a-priori model does, and is more certain.
   EXPECT_LT(stages[1].rms_percent, stages[0].rms_percent);
   EXPECT_LT(stages[2].rms_era_percent, stages[1].rms_era_percent);
-  for (size_t s = 1; s < stages.size(); ++s) {
+  for (size_t s = 1; s < stages.size(); ++s)
     EXPECT_NEAR(stages[s].rms_percent, Rms(stages[s]), 1e-9);
+  for (size_t s = 1; s <= 2; ++s) {  // the Bayesian stages
     // The posterior is at least as certain as the prior (data only add information).
     const std::vector<EstimationParameterRow>& prior =
         stages[0].parameters;  // the 9 shared unknowns
@@ -52,9 +53,16 @@ TEST(MinimastEstimation, StagesFollowThePaperAndImproveTheirFit) {
       for (double v : c[i]) EXPECT_LE(std::abs(v), 1.0 + 1e-12);
     }
   }
-  // The bounded diagnostic keeps every unknown within 3 prior sigmas.
+  // The least-RMS diagnostic keeps every unknown within 3 prior sigmas, and fits the ERA set
+  // at least as well as the a-priori model it starts from (which lies inside those bounds).
   for (const EstimationParameterRow& p : stages[3].parameters)
     EXPECT_LE(std::abs(p.prior_sigmas), 3.0 + 1e-9) << p.name;
+  std::vector<double> prior_model;
+  for (const EstimationModeRow& m : stages[3].modes) prior_model.push_back(m.prior_model_hz);
+  double prior_sum = 0.0;
+  for (size_t k = 0; k < prior_model.size(); ++k)
+    prior_sum += std::pow(prior_model[k] / stages[3].modes[k].measured_hz - 1.0, 2);
+  EXPECT_LT(stages[3].rms_percent, 100.0 * std::sqrt(prior_sum / prior_model.size()));
 }
 
 TEST(MinimastEstimation, JsonHasTheIssuesShape) {
