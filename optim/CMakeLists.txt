@@ -18,8 +18,18 @@ target_link_libraries(holzer_optim
   PUBLIC holzer::ad Eigen3::Eigen
   PRIVATE NLopt::nlopt PkgConfig::IPOPT holzer_warnings)
 
-install(TARGETS holzer_optim EXPORT holzerTargets
+# Estimation files (YAML) -> NetworkEstimationData; yaml-cpp stays private.
+add_library(holzer_estimation_file STATIC estimation_file.cpp)
+add_library(holzer::estimation_file ALIAS holzer_estimation_file)
+set_target_properties(holzer_estimation_file PROPERTIES EXPORT_NAME estimation_file)
+target_include_directories(holzer_estimation_file PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/holzer>)
+target_link_libraries(holzer_estimation_file
+  PUBLIC holzer::optim holzer::io PRIVATE yaml-cpp holzer_warnings)
+
+install(TARGETS holzer_optim holzer_estimation_file EXPORT holzerTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES problem.hpp report.hpp levenberg_marquardt.hpp ipopt_solver.hpp nlopt_solver.hpp
-        minimize.hpp network_estimation.hpp multistart.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holzer/optim)
+        minimize.hpp network_estimation.hpp multistart.hpp estimation_file.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/holzer/optim)

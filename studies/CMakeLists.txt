@@ -1,10 +1,10 @@
 # studies: the general driver `holzer` and one executable per seed study.
 
 # The driver's logic as a library (tested through RunHolzer in tests/studies).
-add_library(holzer_driver STATIC driver.cpp)
+add_library(holzer_driver STATIC driver.cpp estimate_command.cpp)
 target_include_directories(holzer_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_driver
-  PUBLIC holzer::io holzer::ad
+  PUBLIC holzer::io holzer::ad holzer::estimation_file
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 
 # holzer SUBCOMMAND MODEL.yaml [options]

@@ -18,6 +18,7 @@
 #include "core/io/model_file.hpp"
 #include "core/io/network_file.hpp"
 #include "core/response.hpp"
+#include "studies/estimate_command.hpp"
 
 namespace holzer {
 namespace {
@@ -673,13 +674,36 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   AddModelOptions(*params_command, params_model);
   params_command->footer(kExitStatus);
 
+  EstimateOptions estimate;
+  CLI::App* estimate_command = app.add_subcommand(
+      "estimate",
+      "Bayesian updating of a network model from measured frequencies and static\n"
+      "displacements (estimation file: optim/estimation_file.hpp).");
+  estimate_command
+      ->add_option("ESTIMATION", estimate.path,
+                   "estimation file (YAML: model, unknowns with priors, measurements)")
+      ->required();
+  estimate_command->add_option("--solver", estimate.solver, "lm, ipopt or nlopt (SLSQP)")
+      ->check(CLI::IsMember({"lm", "ipopt", "nlopt"}))
+      ->capture_default_str();
+  estimate_command
+      ->add_option("--starts", estimate.starts,
+                   "multistart: Levenberg-Marquardt also from N Latin-hypercube points inside "
+                   "the bounds (every unknown needs finite bounds)")
+      ->check(CLI::Range(1, 1000));
+  estimate_command->add_option("--format", estimate.format, "output format")
+      ->check(CLI::IsMember({"table", "json"}))
+      ->capture_default_str();
+  estimate_command->footer("Example: holzer estimate studies/models/minimast_estimation.yaml\n" +
+                           std::string(kExitStatus));
+
   std::vector<const char*> args(argv, argv + argc);
   if (args.empty()) args.push_back("holzer");
-  if (args.size() > 1 && args[1][0] != '-' && std::string(args[1]) != "modes" &&
-      std::string(args[1]) != "params" && std::string(args[1]) != "response" &&
-      std::string(args[1]) != "influence") {
-    err << "holzer: expected a subcommand (modes, response, influence, params), got '" << args[1]
-        << "'\nRun 'holzer --help' for the subcommands.\n";
+  const std::set<std::string> subcommands = {"modes", "params", "response", "influence",
+                                             "estimate"};
+  if (args.size() > 1 && args[1][0] != '-' && !subcommands.count(args[1])) {
+    err << "holzer: expected a subcommand (modes, response, influence, params, estimate), got '"
+        << args[1] << "'\nRun 'holzer --help' for the subcommands.\n";
     return 2;
   }
   try {
@@ -692,11 +716,13 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   const std::string command = modes_command->parsed()       ? "modes"
                               : response_command->parsed()  ? "response"
                               : influence_command->parsed() ? "influence"
+                              : estimate_command->parsed()  ? "estimate"
                                                             : "params";
   try {
     if (modes_command->parsed()) return RunModes(modes_model, modes, out, err);
     if (response_command->parsed()) return RunResponse(response_model, response, out, err);
     if (influence_command->parsed()) return RunInfluence(influence_model, influence, out, err);
+    if (estimate_command->parsed()) return RunEstimate(estimate, out, err);
     return RunParams(params_model, out);
   } catch (const std::invalid_argument& e) {
     err << "holzer " << command << ": " << e.what() << "\nRun 'holzer " << command

@@ -11,6 +11,9 @@
 //       positions along each member of --along (default all), static or harmonic.
 //   holzer params MODEL [--set NAME=VALUE]... [--format table|json|csv]
 //       every parameter NAME.PROPERTY with its value.
+//   holzer estimate ESTIMATION [--solver lm|ipopt|nlopt] [--starts N] [--format table|json]
+//       Bayesian updating of a network model from measured frequencies and static
+//       displacements (studies/estimate_command.hpp; file schema in optim/estimation_file.hpp).
 //
 // --set values are numbers or arithmetic as in model files ("2*27565000"). The program never
 // converts units: the file's declared units are reported as given.

@@ -43,24 +43,6 @@ bool IsNetworkText(const std::string& yaml_text) {
 
 namespace {
 
-Eigen::Vector3d Vector(const Source& source, const MapView& map, const std::string& key) {
-  const YAML::Node node = map.Get(key);
-  const Where where = map.ValueWhere(key);
-  if (!node.IsSequence() || node.size() != 3)
-    source.Fail(where, "expected a list of three numbers [x, y, z], got " + Describe(node));
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    const YAML::Node item = node[i];
-    if (!item.IsScalar()) source.Fail(where, "expected a number, got " + Describe(item));
-    try {
-      v(i) = EvaluateArithmetic(item.Scalar());
-    } catch (const std::invalid_argument& e) {
-      source.Fail(where, e.what());
-    }
-  }
-  return v;
-}
-
 double Optional(const MapView& map, const std::string& key, double fallback) {
   return map.Has(key) ? map.Number(key) : fallback;
 }
@@ -71,11 +53,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
   top.CheckKeys(
       {"holzer", "kind", "name", "units", "nodes", "members", "bodies", "springs", "supports"},
       "at the top of a network file");
-  if (top.Has("holzer") && top.Number("holzer") != 1.0)
-    source.Fail(top.ValueWhere("holzer"),
-                "expected schema version 1, got " + Describe(top.Get("holzer")));
-  if (top.String("kind", "'network'") != "network")
-    source.Fail(top.ValueWhere("kind"), "expected 'network', got " + Describe(top.Get("kind")));
+  CheckVersionAndKind(source, top, "network");
   Network<double> net;
   net.name = top.Has("name") ? top.Name("name", "a model name")
                              : std::filesystem::path(source_name).stem().string();
@@ -270,12 +248,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
 
 Network<double> ParseNetwork(const std::string& yaml_text, const std::string& source_name) {
   const Source source(source_name);
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    source.Fail(e.mark, "", "expected valid YAML, got a syntax error: " + e.msg);
-  }
+  const YAML::Node doc = LoadYaml(source, yaml_text);
   if (!doc.IsMap())
     source.Fail(YAML::Mark(), "", "expected a mapping of model keys, got " + Describe(doc));
   return BuildNetwork(source, doc, source_name);

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cctype>
 #include <string>
@@ -219,6 +220,44 @@ inline Where ItemWhere(const Where& list, const YAML::Node& item, size_t index,
   Where w{list.mark, key + "[" + std::to_string(index) + "]"};
   if (!item.IsNull() && item.Mark().line >= 0) w.mark = item.Mark();
   return w;
+}
+
+/// The YAML document of text; a syntax error fails with its position.
+inline YAML::Node LoadYaml(const Source& source, const std::string& text) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    source.Fail(e.mark, "", "expected valid YAML, got a syntax error: " + e.msg);
+  }
+}
+
+/// The top mapping's optional `holzer: 1` and required `kind: KIND`.
+inline void CheckVersionAndKind(const Source& source, const MapView& top, const std::string& kind) {
+  if (top.Has("holzer") && top.Number("holzer") != 1.0)
+    source.Fail(top.ValueWhere("holzer"),
+                "expected schema version 1, got " + Describe(top.Get("holzer")));
+  if (top.String("kind", "'" + kind + "'") != kind)
+    source.Fail(top.ValueWhere("kind"),
+                "expected '" + kind + "', got " + Describe(top.Get("kind")));
+}
+
+/// A list of three numbers [x, y, z] under key of map.
+inline Eigen::Vector3d Vector(const Source& source, const MapView& map, const std::string& key) {
+  const YAML::Node node = map.Get(key);
+  const Where where = map.ValueWhere(key);
+  if (!node.IsSequence() || node.size() != 3)
+    source.Fail(where, "expected a list of three numbers [x, y, z], got " + Describe(node));
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    const YAML::Node item = node[i];
+    if (!item.IsScalar()) source.Fail(where, "expected a number, got " + Describe(item));
+    try {
+      v(i) = EvaluateArithmetic(item.Scalar());
+    } catch (const std::invalid_argument& e) {
+      source.Fail(where, e.what());
+    }
+  }
+  return v;
 }
 
 }  // namespace holzer::io_detail

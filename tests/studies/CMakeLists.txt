@@ -28,3 +28,9 @@ holzer_add_test(test_rail_moving_load
 holzer_add_test(test_minimast_estimation
   SOURCES test_minimast_estimation.cpp
   LIBS holzer_minimast_estimation nlohmann_json::nlohmann_json)
+
+holzer_add_test(test_estimation_file
+  SOURCES test_estimation_file.cpp
+  LIBS holzer_driver holzer_minimast_estimation nlohmann_json::nlohmann_json)
+target_compile_definitions(test_estimation_file PRIVATE
+  HOLZER_MODELS_DIR="${PROJECT_SOURCE_DIR}/studies/models")
