@@ -40,6 +40,15 @@ int NodeIndex(const Source& source, const MapView& item, const std::string& key,
               "expected a node of the model (" + JoinNames(names) + "), got '" + name + "'");
 }
 
+/// The DOF named under "dof": 0..5 for ux, uy, uz, rx, ry, rz.
+int Dof(const Source& source, const MapView& item) {
+  const char* names[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  const std::string dof = item.String("dof", "ux, uy, uz, rx, ry or rz");
+  for (int k = 0; k < 6; ++k)
+    if (dof == names[k]) return k;
+  source.Fail(item.ValueWhere("dof"), "expected ux, uy, uz, rx, ry or rz, got '" + dof + "'");
+}
+
 void ReadUnknowns(const Source& source, const MapView& top, NetworkEstimationData* d) {
   const std::vector<YAML::Node> items = ListOf(source, top, "unknowns", "unknowns");
   if (items.empty()) source.Fail(top.ValueWhere("unknowns"), "expected at least one unknown");
@@ -114,7 +123,7 @@ void ReadFrequencies(const Source& source, const MapView& top, NetworkEstimation
   for (size_t i = 0; i < items.size(); ++i) {
     const MapView item(source, items[i], ItemWhere(list, items[i], i, "frequencies"),
                        "a measured mode (mode, order, hz, sigma or rel_sigma)");
-    item.CheckKeys({"mode", "order", "hz", "sigma", "rel_sigma"}, "in a measured mode");
+    item.CheckKeys({"mode", "order", "hz", "sigma", "rel_sigma", "shape"}, "in a measured mode");
     FrequencyObservation f;
     const std::string mode = item.String("mode", "bending, torsion or axial");
     if (mode == "bending") {
@@ -137,6 +146,16 @@ void ReadFrequencies(const Source& source, const MapView& top, NetworkEstimation
       source.Fail(item.ValueWhere("hz"),
                   "expected a frequency > 0 [Hz], got " + Describe(item.Get("hz")));
     f.sigma = Sigma(source, item, f.hz);
+    if (item.Has("shape")) {
+      const std::vector<YAML::Node> parts = ListOf(source, item, "shape", "shape components");
+      const Where where = item.ValueWhere("shape");
+      for (size_t k = 0; k < parts.size(); ++k) {
+        const MapView c(source, parts[k], ItemWhere(where, parts[k], k, where.key),
+                        "a shape component {at, dof, value}");
+        c.CheckKeys({"at", "dof", "value"}, "in a shape component");
+        f.shape.push_back({NodeIndex(source, c, "at", d->base), Dof(source, c), c.Number("value")});
+      }
+    }
     d->frequencies.push_back(f);
   }
 }
@@ -145,7 +164,6 @@ void ReadStatics(const Source& source, const MapView& top, NetworkEstimationData
   if (!top.Has("statics")) return;
   const std::vector<YAML::Node> items = ListOf(source, top, "statics", "static measurements");
   const Where list = top.ValueWhere("statics");
-  const std::vector<std::string> dofs = {"ux", "uy", "uz", "rx", "ry", "rz"};
   for (size_t i = 0; i < items.size(); ++i) {
     const MapView item(source, items[i], ItemWhere(list, items[i], i, "statics"),
                        "a static measurement (name, loads, at, dof, measured, sigma)");
@@ -167,11 +185,7 @@ void ReadStatics(const Source& source, const MapView& top, NetworkEstimationData
       s.loads.push_back(l);
     }
     s.node = NodeIndex(source, item, "at", d->base);
-    const std::string dof = item.String("dof", "ux, uy, uz, rx, ry or rz");
-    for (size_t k = 0; k < dofs.size(); ++k)
-      if (dofs[k] == dof) s.dof = static_cast<int>(k);
-    if (dofs[s.dof] != dof)
-      source.Fail(item.ValueWhere("dof"), "expected ux, uy, uz, rx, ry or rz, got '" + dof + "'");
+    s.dof = Dof(source, item);
     s.measured = item.Number("measured");
     s.sigma = Sigma(source, item, s.measured);
     d->statics.push_back(s);

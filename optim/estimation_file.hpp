@@ -24,6 +24,8 @@
 //         - {parameter: body3.Jxx, coefficient: 1, powers: {m18: 1, r18: 2}}
 //   frequencies:                # measured natural frequencies
 //     - {mode: bending, order: 1, hz: 0.864, rel_sigma: 0.01}   # mode: bending|torsion|axial
+//       # optional measured shape: the model mode of the family with the largest MAC is
+//       # matched instead of the order-th: shape: [{at: bay18, dof: ux, value: 1}, ...]
 //   statics:                    # optional measured static displacements
 //     - name: tip deflection
 //       loads: [{at: bay18, force: [100, 0, 0], moment: [0, 0, 0]}]  # force, moment optional

@@ -1,8 +1,10 @@
 #include "optim/network_estimation.hpp"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -82,6 +84,23 @@ bool ComputeWindow(const Network<double>& net, double lo, double hi, WindowModes
   return true;
 }
 
+/// MAC of a measured shape with the span of a root group's shapes at the measured DOFs.
+double GroupMac(const std::vector<ShapeComponent>& shape, const std::vector<NetworkMode>& modes,
+                size_t first, int r) {
+  Eigen::VectorXd y(shape.size());
+  Eigen::MatrixXd phi(shape.size(), r);
+  for (size_t i = 0; i < shape.size(); ++i) {
+    y(i) = shape[i].value;
+    for (int k = 0; k < r; ++k)
+      phi(i, k) = modes[first + k].node_displacements(shape[i].node, shape[i].dof);
+  }
+  const double yy = y.squaredNorm();
+  if (!(yy > 0.0) || !(phi.norm() > 0.0)) return 0.0;
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(phi);
+  const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(shape.size(), qr.rank());
+  return (q.transpose() * y).squaredNorm() / yy;
+}
+
 }  // namespace
 
 const char* ToString(ModeFamily family) {
@@ -138,6 +157,7 @@ bool PredictObservations(const NetworkEstimationData& data, const Eigen::VectorX
     branches[i].observations.push_back(k);
   }
   out->hz.assign(data.frequencies.size(), 0.0);
+  out->mac.assign(data.frequencies.size(), std::numeric_limits<double>::quiet_NaN());
   out->d_hz = Eigen::MatrixXd::Zero(data.frequencies.size(), n);
   const Network<Dual> seeded = with_derivatives ? MapNetworkSeeded(data, c) : Network<Dual>();
   for (size_t bi = 0; bi < branches.size(); ++bi) {
@@ -181,7 +201,17 @@ bool PredictObservations(const NetworkEstimationData& data, const Eigen::VectorX
     std::vector<std::pair<size_t, int>> slots;  // observation -> (first matched mode, r)
     for (size_t k : b.observations) {
       const FrequencyObservation& f = data.frequencies[k];
-      const auto [first, r] = window.groups[f.family][position(f) - 1];
+      const std::vector<std::pair<size_t, int>>& groups = window.groups[f.family];
+      size_t chosen = position(f) - 1;
+      if (!f.shape.empty()) {
+        out->mac[k] = -1.0;
+        for (size_t g = 0; g < groups.size(); ++g) {
+          const double mac =
+              GroupMac(f.shape, window.modes.modes, groups[g].first, groups[g].second);
+          if (mac > out->mac[k]) out->mac[k] = mac, chosen = g;
+        }
+      }
+      const auto [first, r] = groups[chosen];
       out->hz[k] = window.modes.modes[first].omega / kTwoPi;
       slots.push_back({matched.modes.size(), r});
       for (int i = 0; i < r; ++i) matched.modes.push_back(window.modes.modes[first + i]);
@@ -250,6 +280,13 @@ NetworkEstimationProblem::NetworkEstimationProblem(NetworkEstimationData data)
     if (f.order < 1 || !(f.hz > 0.0) || !(f.sigma > 0.0))
       bad(std::string("a ") + ToString(f.family) +
           " frequency observation: expected order >= 1, hz > 0, sigma > 0");
+  for (const FrequencyObservation& f : data_.frequencies)
+    for (const ShapeComponent& c : f.shape)
+      if (c.node < 0 || c.node >= static_cast<int>(data_.base.nodes.size()) || c.dof < 0 ||
+          c.dof > 5 || !std::isfinite(c.value))
+        bad(std::string("a ") + ToString(f.family) +
+            " frequency observation's shape: expected components at nodes of the network, dof "
+            "0..5, finite values");
   for (const StaticObservation& s : data_.statics)
     if (s.node < 0 || s.node >= static_cast<int>(data_.base.nodes.size()) || s.dof < 0 ||
         s.dof > 5 || !(s.sigma > 0.0) || !std::isfinite(s.measured))

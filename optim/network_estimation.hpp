@@ -19,7 +19,8 @@
 // frequency (a measured mode below the lowest is the k-th of its family from 0, one above it
 // the k-th above it, and so on). Roots inside a band gap (omega_a .. omega_a / sqrt(1 - phi),
 // negative effective mass) are local modes of the bodies on the locked members and are not
-// matched: an interval's modes start at the gap top.
+// matched: an interval's modes start at the gap top. Where a shape is measured, the mode of the
+// family with the largest MAC is matched instead (FrequencyObservation).
 #pragma once
 
 #include <Eigen/Core>
@@ -59,11 +60,23 @@ const char* ToString(ModeFamily family);
 /// The order-th (1-based) mode of a family. Above an appendage frequency the lowest order
 /// observed in an interval between two of them is that interval's first mode of the family
 /// (orders above it follow); below the lowest, orders are absolute.
+/// One measured component of a mode shape: node_displacements(node, dof), any common scale.
+struct ShapeComponent {
+  int node = -1;
+  int dof = 0;  ///< 0..5: ux, uy, uz, rx, ry, rz
+  double value = 0.0;
+};
+
+/// With a measured shape, the model mode is chosen by MAC instead: among the family's root
+/// groups in the window (which reaches at least the order-th), the one whose shapes at the
+/// measured DOFs span the measured shape best, MAC = |P y|^2 / |y|^2 with P the projection onto
+/// the group's shapes there (for a simple root (y . phi)^2 / (|y|^2 |phi|^2)).
 struct FrequencyObservation {
   ModeFamily family = ModeFamily::kBending;
   int order = 1;
-  double hz = 0.0;     ///< measured frequency [Hz]
-  double sigma = 0.0;  ///< its standard deviation [Hz] (> 0)
+  double hz = 0.0;                    ///< measured frequency [Hz]
+  double sigma = 0.0;                 ///< its standard deviation [Hz] (> 0)
+  std::vector<ShapeComponent> shape;  ///< measured shape (empty: match by order)
 };
 
 /// A static displacement component under static loads: node_displacements(node, dof).
@@ -90,6 +103,7 @@ struct NetworkEstimationData {
 /// The model's predictions at c, with their derivatives when asked.
 struct NetworkPrediction {
   std::vector<double> hz;             ///< per frequency observation
+  std::vector<double> mac;            ///< per frequency observation with a shape (else NaN)
   std::vector<double> static_values;  ///< per static observation
   Eigen::MatrixXd d_hz;               ///< frequencies x parameters
   Eigen::MatrixXd d_static;           ///< statics x parameters

@@ -118,7 +118,8 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
                             {"order", f.order},
                             {"measured_hz", f.hz},
                             {"a_priori_model_hz", at_prior.hz[k]},
-                            {"model_hz", at_estimate.hz[k]}});
+                            {"model_hz", at_estimate.hz[k]},
+                            {"mac", f.shape.empty() ? Json(nullptr) : Json(at_estimate.mac[k])}});
     }
     j["statics"] = Json::array();
     for (size_t s = 0; s < data.statics.size(); ++s)
@@ -152,10 +153,11 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
                        "model", "error %");
     for (size_t k = 0; k < data.frequencies.size(); ++k) {
       const optim::FrequencyObservation& f = data.frequencies[k];
-      out << fmt::format("   {:<12} {:>10.4g} {:>10.4g} {:>10.4g} {:>8.2f}\n",
+      out << fmt::format("   {:<12} {:>10.4g} {:>10.4g} {:>10.4g} {:>8.2f}",
                          fmt::format("{} {}", optim::ToString(f.family), f.order), f.hz,
                          at_prior.hz[k], at_estimate.hz[k],
-                         100.0 * (at_estimate.hz[k] / f.hz - 1.0));
+                         100.0 * (at_estimate.hz[k] / f.hz - 1.0))
+          << (f.shape.empty() ? "" : fmt::format("   MAC {:.4f}", at_estimate.mac[k])) << "\n";
     }
     out << fmt::format("   RMS frequency error {:.2f} %\n", rms);
   }

@@ -148,7 +148,7 @@ NetworkEstimationData Data(bool improved, const double* measured_hz, bool with_s
   }
   for (int k = 0; k < kNumModes; ++k)
     d.frequencies.push_back(
-        {kModes[k].family, kModes[k].order, measured_hz[k], kFrequencySigma * measured_hz[k]});
+        {kModes[k].family, kModes[k].order, measured_hz[k], kFrequencySigma * measured_hz[k], {}});
   if (with_static) {
     // Seed 001 derived EI from static deflection tests and treated it as measured (2 %); the
     // paper prints no deflection, so the static datum here is that test's equivalent: the tip

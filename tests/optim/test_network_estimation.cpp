@@ -55,9 +55,10 @@ NetworkEstimationData MiniMastData(const Network<double>& net) {
   for (auto [f, c] : {std::pair{"Jxx", 1.0}, std::pair{"Jyy", 1.0}, std::pair{"Jzz", 2.0}})
     d.map.push_back({std::string("body3.") + f, c, {{6, 1.0}, {7, 2.0}}});
   // Both branches: bending 1, 2 and torsion 1 below 15 Hz; bending 1, torsion 1, 2 above.
-  d.frequencies = {{ModeFamily::kBending, 1, 0.8, 0.01},  {ModeFamily::kBending, 2, 6.2, 0.06},
-                   {ModeFamily::kTorsion, 1, 4.2, 0.04},  {ModeFamily::kBending, 1, 30.0, 0.3},
-                   {ModeFamily::kTorsion, 1, 23.0, 0.23}, {ModeFamily::kTorsion, 2, 38.0, 0.4}};
+  d.frequencies = {
+      {ModeFamily::kBending, 1, 0.8, 0.01, {}},  {ModeFamily::kBending, 2, 6.2, 0.06, {}},
+      {ModeFamily::kTorsion, 1, 4.2, 0.04, {}},  {ModeFamily::kBending, 1, 30.0, 0.3, {}},
+      {ModeFamily::kTorsion, 1, 23.0, 0.23, {}}, {ModeFamily::kTorsion, 2, 38.0, 0.4, {}}};
   StaticObservation s;
   s.label = "tip";
   NodeLoad load;
@@ -167,8 +168,8 @@ NetworkEstimationData Cantilever() {
            {"beam.EIy", 1.0, {{0, 1.0}}},
            {"beam.m", 1.0, {{1, 1.0}}},
            {"tip.m", 1.0, {{2, 1.0}}}};
-  for (int order : {1, 2, 3}) d.frequencies.push_back({ModeFamily::kBending, order, 1.0, 1.0});
-  for (int order : {1, 2}) d.frequencies.push_back({ModeFamily::kTorsion, order, 1.0, 1.0});
+  for (int order : {1, 2, 3}) d.frequencies.push_back({ModeFamily::kBending, order, 1.0, 1.0, {}});
+  for (int order : {1, 2}) d.frequencies.push_back({ModeFamily::kTorsion, order, 1.0, 1.0, {}});
   return d;
 }
 
@@ -208,6 +209,41 @@ TEST(optim_NetworkEstimation, SolversAgreeOnOneProblem) {
     EXPECT_NEAR(ip.standard_deviation(j) / lm.standard_deviation(j), 1.0, 1e-4) << j;
   }
   EXPECT_NEAR(ip.report.final_cost / lm.report.final_cost, 1.0, 1e-8);
+}
+
+TEST(optim_NetworkEstimation, MeasuredShapeChoosesTheModeByMac) {
+  // The measured shape is the model's second bending pair at the tip (ux, uy, rx, ry); the
+  // observation says order 1, but the shape wins: it matches the second bending root, MAC 1,
+  // with the derivatives of that root; without the shape, order 1 is the first root.
+  NetworkEstimationData d = Cantilever();
+  d.frequencies = {{ModeFamily::kBending, 1, 1.0, 1.0, {}},
+                   {ModeFamily::kBending, 2, 1.0, 1.0, {}}};
+  Eigen::VectorXd c(3);
+  for (int j = 0; j < 3; ++j) c(j) = d.parameters[j].prior;
+  NetworkPrediction by_order;
+  std::string error;
+  ASSERT_TRUE(PredictObservations(d, c, true, &by_order, &error)) << error;
+  EXPECT_TRUE(std::isnan(by_order.mac[0]));
+  FrequencyRequest request;
+  request.max_omega = 2.0 * M_PI * by_order.hz[1] * 1.01;
+  const NetworkModes modes = ComputeNetworkModes(MapNetwork(d, c), request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  const NetworkMode* second = nullptr;  // the first mode of the second bending pair
+  for (const NetworkMode& m : modes.modes)
+    if (std::abs(m.omega / (2.0 * M_PI) / by_order.hz[1] - 1.0) < 1e-9 && !second) second = &m;
+  ASSERT_NE(second, nullptr) << by_order.hz[1] << " " << modes.modes.size() << " "
+                             << modes.modes.back().omega / (2.0 * M_PI);
+  for (int dof : {0, 1, 3, 4})
+    d.frequencies[0].shape.push_back({1, dof, 3.0 * second->node_displacements(1, dof)});
+  NetworkPrediction by_shape;
+  ASSERT_TRUE(PredictObservations(d, c, true, &by_shape, &error)) << error;
+  EXPECT_NEAR(by_shape.hz[0] / by_order.hz[1], 1.0, 1e-14);
+  EXPECT_NEAR(by_shape.mac[0], 1.0, 1e-10);
+  EXPECT_LT((by_shape.d_hz.row(0) - by_order.d_hz.row(1)).norm(),
+            1e-10 * by_order.d_hz.row(1).norm());
+  // A shape component at a node the network does not have is refused.
+  d.frequencies[0].shape.push_back({7, 0, 1.0});
+  EXPECT_THROW(NetworkEstimationProblem{d}, std::invalid_argument);
 }
 
 TEST(optim_NetworkEstimation, MaximumLikelihoodWithoutPriorsRecoversNoiseFreeTruth) {

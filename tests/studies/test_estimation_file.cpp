@@ -128,6 +128,25 @@ TEST(EstimationFile, ValidFileParses) {
   EXPECT_EQ(d.statics[0].node, 2);
   EXPECT_DOUBLE_EQ(d.statics[0].loads[0].load(0), 100.0);
   EXPECT_TRUE(d.priors_in_cost);
+  EXPECT_TRUE(d.frequencies[0].shape.empty());
+  // A measured shape: components at nodes and DOFs.
+  const optim::NetworkEstimationData shaped = optim::ParseEstimation(
+      Replace(kValid, "rel_sigma: 0.01}",
+              "rel_sigma: 0.01, shape: [{at: bay18, dof: ux, value: 1}, {at: bay10, dof: ux, "
+              "value: 0.4}]}"),
+      "shaped.yaml", HOLZER_MODELS_DIR);
+  ASSERT_EQ(shaped.frequencies[0].shape.size(), 2u);
+  EXPECT_EQ(shaped.frequencies[0].shape[1].node, 1);
+  EXPECT_EQ(shaped.frequencies[0].shape[1].dof, 0);
+  EXPECT_DOUBLE_EQ(shaped.frequencies[0].shape[1].value, 0.4);
+  try {
+    optim::ParseEstimation(Replace(kValid, "rel_sigma: 0.01}",
+                                   "rel_sigma: 0.01, shape: [{at: bay18, dof: vz, value: 1}]}"),
+                           "bad.yaml", HOLZER_MODELS_DIR);
+    ADD_FAILURE() << "a shape with dof vz was accepted";
+  } catch (const ModelFileError& e) {
+    EXPECT_EQ(e.key(), "frequencies[0].shape[0].dof") << e.what();
+  }
 }
 
 TEST(EstimationFile, BadFilesNameFileLineAndKey) {
