@@ -176,7 +176,22 @@ class RootFinder {
         kept = +1;
       }
     }
-    return {best, Precision(best, counts, sign_lo)};
+    // The Illinois steps stop at the noise floor of |det K|, judged by |det K| not falling. A
+    // root just outside the bracket (a nearly repeated pair, split by 1e-8 say) makes |det K|
+    // small at that end and humped inside, so the steps may stop far from this root: then
+    // bisection on the count, which the hump cannot mislead, locates it.
+    double omega = best, precision = Precision(best, counts, sign_lo);
+    if (precision > kRootTolerance) {
+      const double w = Bisect(lo_trial, hi_trial, counts);
+      const double p = Precision(w, counts, lo_trial.inertia.det_sign);
+      if (p < precision) omega = w, precision = p;
+    }
+    // The counts put exactly one root in the bracket, so its width bounds the error too: two
+    // roots closer than the sign test's smallest step are still each located.
+    const double bracket = (hi_trial.omega - lo_trial.omega) / hi_trial.omega;
+    if (bracket < precision && omega >= lo_trial.omega && omega <= hi_trial.omega)
+      precision = std::max(bracket, op_.RootConditioning(omega));
+    return {omega, precision};
   }
 
   /// What is really known about the root's position: the larger of (i) the smallest tested
@@ -198,8 +213,11 @@ class RootFinder {
   /// Plain bisection on the count to full precision (the fallback).
   double Bisect(Trial lo, Trial hi, const std::vector<int>& counts) {
     const int jlo = lo.inertia.Count();
-    while (hi.omega - lo.omega > 4.0 * kRootFinderEps * hi.omega) {
+    for (int it = 0; it < 200 && hi.omega - lo.omega > 4.0 * kRootFinderEps * hi.omega; ++it) {
       const Trial t = Evaluate(0.5 * (lo.omega + hi.omega), &counts);
+      // Evaluate nudges a singular point up by ~1e-13: outside the bracket, nothing is left to
+      // halve (and taking it would stop the bracket from shrinking).
+      if (t.omega <= lo.omega || t.omega >= hi.omega) break;
       (t.inertia.Count() == jlo ? lo : hi) = t;
     }
     return 0.5 * (lo.omega + hi.omega);

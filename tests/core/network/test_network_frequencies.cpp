@@ -14,6 +14,7 @@
 
 #include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
+#include "core/network/reference_networks.hpp"
 
 namespace holzer {
 namespace {
@@ -104,6 +105,40 @@ TEST(NetworkFrequencies, EqualBendingStiffnessGivesDoubleRoots) {
   EXPECT_EQ(r.multiplicity[0], 2);
   EXPECT_NEAR(r.omega[2] / w2, 1.0, 1e-10);
   EXPECT_EQ(r.multiplicity[3], 2);
+}
+
+TEST(NetworkFrequencies, NearlyRepeatedRootsAreEachLocated) {
+  // EIy = EIx (1 + eps) splits each double root of the cantilever by eps / 2: the roots are
+  // w_n and w_n sqrt(1 + eps). Even when the split is 1e-8 or 5e-9 (far below the sign test's
+  // reach once both roots sit inside its step), both are found to 1e-10, simple.
+  for (double eps : {1e-4, 1e-6, 1e-8}) {
+    const Section<double> s{5.0e3, 80.0, 1.0, 1.0 + eps, 1.0, 0.05};
+    const Network<double> net = Cantilever({0, 0, 0}, {0, 0, 2.0}, {1, 0, 0}, s);
+    FrequencyRequest request;
+    request.count = 4;
+    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << "eps " << eps << ": " << r.message;
+    ASSERT_EQ(r.omega.size(), 4u);
+    for (int n = 1; n <= 2; ++n) {
+      const double w = std::pow(CantileverRoot(n), 2) * std::sqrt(1.0 / 16.0);
+      EXPECT_NEAR(r.omega[2 * n - 2] / w, 1.0, 1e-10) << "eps " << eps << " n " << n;
+      EXPECT_NEAR(r.omega[2 * n - 1] / (w * std::sqrt(1.0 + eps)), 1.0, 1e-10) << eps;
+      EXPECT_EQ(r.multiplicity[2 * n - 1], 1);
+    }
+  }
+  // Mini-MAST with the tip body's Jxx raised by 1e-4: the bending-y root falls by about 1e-8
+  // and the bending-x root stays the symmetric model's (a case that once came back flagged as
+  // located only to 1e-2: the regula falsi stopped beside the neighbouring root).
+  Network<double> mast = ClampedMiniMastNetwork();
+  FrequencyRequest request;
+  request.count = 2;
+  const FrequencyResult symmetric = NetworkNaturalFrequencies(mast, request);
+  ASSERT_EQ(symmetric.status, ComputationStatus::kSuccess) << symmetric.message;
+  mast.Parameter("body3.Jxx") *= 1.0 + 1e-4;
+  const FrequencyResult r = NetworkNaturalFrequencies(mast, request);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  EXPECT_LT(r.omega[0], symmetric.omega[0] * (1.0 - 1e-9));
+  EXPECT_NEAR(r.omega[1] / symmetric.omega[1], 1.0, 1e-10);
 }
 
 TEST(NetworkFrequencies, FreeFreeHasSixRigidModesAndSupportsRemoveThem) {
