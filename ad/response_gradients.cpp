@@ -8,10 +8,23 @@
 // and of the loads (a load's position x moves the cut: the pieces on either side have lengths
 // (x - x_left) / n and (x_right - x) / n). The state at the point is then evaluated once on
 // Duals with u + u' eps.
+//
+// Above a tail's cut-off K = K_r + i K_i (the tails' radiation, eq. (6) of
+// core/semi_infinite.hpp) and u = u_r + i u_i, f real. (1) holds in complex arithmetic:
+//   K u' = f' - (K_r' u_r - K_i' u_i) - i (K_r' u_i + K_i' u_r),                          (2)
+// K_r' and K_i' from one Dual assembly of both parts, solved with the complex LU of K. The
+// members are real at any omega, so the state is linear in u with the real distributed load
+// in the real part only:
+//   z = PieceState(u_r + u_r' eps; q) + i PieceState(u_i + u_i' eps; 0).                  (3)
+// Amplitude and phase follow by the chain rule: d|z| = (Re z d Re z + Im z d Im z) / |z|,
+// d arg z = (Re z d Im z - Im z d Re z) / |z|^2.                                           (4)
 #include "ad/response_gradients.hpp"
 
 #include <Eigen/LU>
 #include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
 #include <stdexcept>
 
 #include "core/tails.hpp"
@@ -87,13 +100,6 @@ StateGradient ExpandedStateGradient(const TailExpansion& expansion, double omega
     out.message = r.message;
     return out;
   }
-  if (r.IsComplex()) {
-    out.status = ComputationStatus::kNumericalIssue;
-    out.message =
-        "ResponseStateGradient: omega is above a tail's cut-off, the response is "
-        "complex (radiation): derivatives are implemented on the real branch only";
-    return out;
-  }
   auto seeded = [n](double v, int direction) {
     Dual d = MakeConstant(v, n);
     if (direction >= 0) d.derivatives()(direction) = 1.0;
@@ -155,26 +161,53 @@ StateGradient ExpandedStateGradient(const TailExpansion& expansion, double omega
     add(pd.members[p].node_a, feq(0), feq(1));
     add(pd.members[p].node_b, feq(2), feq(3));
   }
-  // (1): K u' = f' - K' u with K from the double values of the Dual assembly.
+  // (1), or (2) when a tail radiates: K u' = f' - K' u with K from the double values of the
+  // Dual assembly.
+  const bool complex = r.IsComplex();
+  Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Kid;
   const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Kd =
-      DenseDynamicStiffness(pd, r.dofs, w);
+      DenseDynamicStiffness(pd, r.dofs, w, complex ? &Kid : nullptr);
   const int m = r.dofs.n_dofs;
   // Entries K never touches keep empty derivative vectors: read derivatives only where
   // present (AutoDiff cannot mix lengths inside one expression).
-  Eigen::MatrixXd K(m, m), residual(m, n);
+  auto minus_dk_times = [n](const Dual& k, double u, Eigen::VectorXd* row) {
+    if (u != 0.0 && k.derivatives().size() == n) *row -= k.derivatives() * u;
+  };
+  const Eigen::VectorXd zero_u = Eigen::VectorXd::Zero(m);
+  const Eigen::VectorXd& ui = complex ? r.u_imag : zero_u;
+  Eigen::MatrixXd K(m, m), Ki = Eigen::MatrixXd::Zero(m, m), residual(m, n), residual_i(m, n);
   for (int i = 0; i < m; ++i) {
     Eigen::VectorXd ri = f(i).derivatives().size() == n ? Eigen::VectorXd(f(i).derivatives())
                                                         : Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd ii = Eigen::VectorXd::Zero(n);
     for (int j = 0; j < m; ++j) {
       K(i, j) = Kd(i, j).value();
-      if (r.u(j) != 0.0 && Kd(i, j).derivatives().size() == n)
-        ri -= Kd(i, j).derivatives() * r.u(j);
+      minus_dk_times(Kd(i, j), r.u(j), &ri);
+      if (!complex) continue;
+      Ki(i, j) = Kid(i, j).value();
+      minus_dk_times(Kid(i, j), -ui(j), &ri);
+      minus_dk_times(Kd(i, j), ui(j), &ii);
+      minus_dk_times(Kid(i, j), r.u(j), &ii);
     }
     residual.row(i) = ri.transpose();
+    residual_i.row(i) = ii.transpose();
   }
-  const Eigen::MatrixXd du = Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(residual);
-  Eigen::Matrix<Dual, Eigen::Dynamic, 1> ud(m);
-  for (int i = 0; i < m; ++i) ud(i) = Dual(r.u(i), DualVector(du.row(i).transpose()));
+  Eigen::MatrixXd du, du_i;
+  if (!complex) {
+    du = Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(residual);
+  } else {
+    const Eigen::MatrixXcd Kc = K.cast<std::complex<double>>() + std::complex<double>(0, 1) * Ki;
+    const Eigen::MatrixXcd rc =
+        residual.cast<std::complex<double>>() + std::complex<double>(0, 1) * residual_i;
+    const Eigen::MatrixXcd duc = Eigen::PartialPivLU<Eigen::MatrixXcd>(Kc).solve(rc);
+    du = duc.real();
+    du_i = duc.imag();
+  }
+  Eigen::Matrix<Dual, Eigen::Dynamic, 1> ud(m), ud_i(complex ? m : 0);
+  for (int i = 0; i < m; ++i) {
+    ud(i) = Dual(r.u(i), DualVector(du.row(i).transpose()));
+    if (complex) ud_i(i) = Dual(ui(i), DualVector(du_i.row(i).transpose()));
+  }
   // The state at the point on Duals.
   const int target_member = at_load >= 0 ? loads.points[at_load].member : member;
   const double xv = at_load >= 0 ? loads.points[at_load].x : x;
@@ -189,10 +222,58 @@ StateGradient ExpandedStateGradient(const TailExpansion& expansion, double omega
     out.state(i) = z(i).value();
     if (z(i).derivatives().size() == n) out.d_state.row(i) = z(i).derivatives().transpose();
   }
+  out.is_complex = complex;
+  out.d_state_imag = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, n);
+  if (complex) {  // (3)
+    const Vector4<Dual> zi = PieceState(pd, r.dofs, ud_i, w, MakeConstant(0.0, n), p, local);
+    for (int i = 0; i < 4; ++i) {
+      out.state_imag(i) = zi(i).value();
+      if (zi(i).derivatives().size() == n)
+        out.d_state_imag.row(i) = zi(i).derivatives().transpose();
+    }
+  }
   return out;
 }
 
 }  // namespace
+
+Vector4<double> StateGradient::Amplitude() const {
+  Vector4<double> a;
+  for (int i = 0; i < 4; ++i) a(i) = std::hypot(state(i), state_imag(i));
+  return a;
+}
+
+Eigen::Matrix<double, 4, Eigen::Dynamic> StateGradient::DAmplitude() const {  // (4)
+  const Vector4<double> a = Amplitude();
+  Eigen::Matrix<double, 4, Eigen::Dynamic> d(4, d_state.cols());
+  for (int i = 0; i < 4; ++i) {
+    if (a(i) == 0.0) {
+      d.row(i).setConstant(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    d.row(i) = (state(i) * d_state.row(i) + state_imag(i) * d_state_imag.row(i)) / a(i);
+  }
+  return d;
+}
+
+Vector4<double> StateGradient::Phase() const {
+  Vector4<double> phase;
+  for (int i = 0; i < 4; ++i) phase(i) = std::atan2(state_imag(i), state(i));
+  return phase;
+}
+
+Eigen::Matrix<double, 4, Eigen::Dynamic> StateGradient::DPhase() const {  // (4)
+  Eigen::Matrix<double, 4, Eigen::Dynamic> d(4, d_state.cols());
+  for (int i = 0; i < 4; ++i) {
+    const double a2 = state(i) * state(i) + state_imag(i) * state_imag(i);
+    if (a2 == 0.0) {
+      d.row(i).setConstant(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    d.row(i) = (state(i) * d_state_imag.row(i) - state_imag(i) * d_state.row(i)) / a2;
+  }
+  return d;
+}
 
 StateGradient ResponseStateGradient(const Model<double>& model, const LoadSet& loads, double omega,
                                     int member, double x, const std::vector<std::string>& names,

@@ -122,11 +122,13 @@ TailMatrix<T> TailBlock(const Model<T>& model, const DofMap& dofs, int t, const 
 
 /// Dense K(omega) of a model on scalar T (members with the body offsets of their ends, minus
 /// omega^2 times the bodies' masses, plus the tails' blocks). For small models, tests and
-/// derivative matrices.
+/// derivative matrices. With `imag` null the tails take the real branch (TailBlock, which
+/// throws above a cut-off); otherwise K is complex in any regime, Re K returned and Im K (the
+/// tails' radiation, TailStiffnessParts) in *imag.
 template <class T>
-Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(const Model<T>& model,
-                                                                       const DofMap& dofs,
-                                                                       const T& omega) {
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(
+    const Model<T>& model, const DofMap& dofs, const T& omega,
+    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>* imag = nullptr) {
   const int n = dofs.n_dofs;
   Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> K(n, n);
   for (int r = 0; r < n; ++r)
@@ -145,12 +147,30 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(const Mod
     if (iw >= 0) K(iw, iw) += b.body.kw - omega * omega * b.body.m;
     if (it >= 0) K(it, it) += b.body.kt - omega * omega * b.body.J;
   }
+  if (imag != nullptr) {
+    imag->resize(n, n);
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) (*imag)(r, c) = T(0.0);
+  }
   for (size_t t = 0; t < model.tails.size(); ++t) {
-    const TailMatrix<T> Kt = TailBlock(model, dofs, static_cast<int>(t), omega);
     const std::array<int, 2>& g = dofs.node_dof[model.tails[t].node];
+    TailMatrix<T> Kt, Ki;
+    if (imag == nullptr) {
+      Kt = TailBlock(model, dofs, static_cast<int>(t), omega);
+    } else {
+      // E^T (Re K + i Im K) E with the real E of TailBlock.
+      TailMatrix<T> E = TailMatrix<T>::Identity();
+      E(0, 1) = TailOffset(model, dofs, static_cast<int>(t));
+      const auto [re, im] = TailStiffnessParts(model.tails[t], omega);
+      Kt = E.transpose() * re * E;
+      Ki = E.transpose() * im * E;
+    }
     for (int r = 0; r < 2; ++r)
       for (int c = 0; c < 2; ++c)
-        if (g[r] >= 0 && g[c] >= 0) K(g[r], g[c]) += Kt(r, c);
+        if (g[r] >= 0 && g[c] >= 0) {
+          K(g[r], g[c]) += Kt(r, c);
+          if (imag != nullptr) (*imag)(g[r], g[c]) += Ki(r, c);
+        }
   }
   return K;
 }

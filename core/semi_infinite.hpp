@@ -25,7 +25,10 @@
 // The foundation's share on the tail, int_0^inf k W ds = -k (c1 / r1 + c2 / r2)
 //   = k (W0' - sigma W0) / p,  below the cut-off k (W0' + 2 beta W0) / (2 beta^2).       (5)
 // Every function is templated on T (double or Dual) on the real branch (1); the complex
-// branch (2) is double only (std::complex<double>).
+// branch (2) is double only (std::complex<double>), except TailStiffnessParts: the real and
+// imaginary parts of (4) on T, so that Duals differentiate the radiating stiffness too:
+//   Re K_d = EI [[-kappa^3, 0], [0, kappa]],  Im K_d = EI [[kappa^3, d kappa^2],
+//   [d kappa^2, kappa]],  kappa = b4^(1/4).                                             (6)
 #pragma once
 
 #include <Eigen/Core>
@@ -116,6 +119,31 @@ inline TailMatrixC TailStiffnessComplex(const Tail<double>& tail, double omega) 
   TailMatrixC K;
   K << -p * sigma, d * p, d * p, -sigma;
   return tail.EI * K;
+}
+
+/// Real and imaginary parts (re, im) of the end dynamic stiffness in any regime on the scalar
+/// T: below the cut-off (TailStiffness, 0), above it eq. (6). Throws std::invalid_argument at
+/// the cut-off itself (b4 = 0: no bounded response).
+template <class T>
+std::pair<TailMatrix<T>, TailMatrix<T>> TailStiffnessParts(const Tail<T>& tail, const T& omega) {
+  using std::sqrt;
+  const T b4 = TailB4(tail, omega);
+  if (Value(b4) == 0.0)
+    throw std::invalid_argument("tail " + tail.name +
+                                ": omega at the cut-off sqrt(k / m): no bounded response");
+  const T zero = 0.0 * b4;  // carries b4's derivative length
+  TailMatrix<T> re, im;
+  if (Value(b4) < 0.0) {
+    re = TailStiffness(tail, omega);
+    im << zero, zero, zero, zero;
+    return {re, im};
+  }
+  const T kappa = sqrt(sqrt(b4));
+  const T k2 = kappa * kappa;
+  const double d = tail.direction;
+  re << -tail.EI * k2 * kappa, zero, zero, tail.EI * kappa;
+  im << tail.EI * k2 * kappa, d * tail.EI * k2, d * tail.EI * k2, tail.EI * kappa;
+  return {re, im};
 }
 
 /// State (w, theta, M, V) at distance s >= 0 along the tail from its node (at x0 + d s), in

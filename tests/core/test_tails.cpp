@@ -8,6 +8,8 @@
 #include <cmath>
 #include <complex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ad/finite_difference.hpp"
 #include "ad/response_gradients.hpp"
@@ -413,10 +415,156 @@ TEST(Tails, ModelChecksAndFrequenciesAreRejected) {
   load.x = 0.0;
   load.tail = 5;
   EXPECT_THROW(SolveResponse(model, {load}, 0.0), std::invalid_argument);
-  // Derivatives of a radiating response are reported, not computed.
+  // Derivatives at the cut-off exactly are reported, not computed.
   load.tail = 0;
-  EXPECT_EQ(TailStateGradient(model, {{load}, {}}, 0.0 + 1500.0, 1, 0.5, {"left.EI"}).status,
+  load.x = 0.0;
+  EXPECT_EQ(TailStateGradient(unit, {{load}, {}}, 2.0, 1, 0.5, {"left.EI"}).status,
             ComputationStatus::kNumericalIssue);
+}
+
+/// d w / d p of the radiating infinite rail's closed form w = A g(kappa s), A = -P / (4 EI
+/// kappa^3) = -(P / 4) EI^(-1/4) b^(-3/4), g = e^(-kappa s) + i e^(-i kappa s), kappa^4 = b / EI,
+/// b = m omega^2 - k (own derivation from core/foundation/dynamic_closed_forms.hpp, eq. (1)):
+///   dw/dEI = -A (g + kappa g_kappa) / (4 EI),  dw/db = A (kappa g_kappa - 3 g) / (4 b),
+///   g_kappa = s (e^(-i kappa s) - e^(-kappa s)),  dw/dk = -dw/db,  dw/dm = omega^2 dw/db,
+///   dw/dP = w / P.
+struct RadiatingRailDerivatives {
+  std::complex<double> w, d_EI, d_k, d_m, d_P;
+};
+RadiatingRailDerivatives RadiatingRailClosedForm(double omega, double s) {
+  using C = std::complex<double>;
+  const double b = kM * omega * omega - kK, kappa = std::pow(b / kEI, 0.25);
+  const C A = -kP / (4 * kEI * kappa * kappa * kappa);
+  const C i(0.0, 1.0);
+  const C g = std::exp(-kappa * s) + i * std::exp(-i * kappa * s);
+  const C g_kappa = s * (std::exp(-i * kappa * s) - std::exp(-kappa * s));
+  RadiatingRailDerivatives d;
+  d.w = A * g;
+  d.d_EI = -A * (g + kappa * g_kappa) / (4 * kEI);
+  const C d_b = A * (kappa * g_kappa - 3.0 * g) / (4 * b);
+  d.d_k = -d_b;
+  d.d_m = omega * omega * d_b;
+  d.d_P = d.w / kP;
+  return d;
+}
+
+TEST(Tails, RadiatingInfiniteRailDerivativesAreTheClosedForms) {
+  // Two tails at one node above the cut-off, P at the node: the derivative with respect to
+  // the common EI (k, m) is the sum over the two tails' EI (k, m).
+  const Model<double> model = InfiniteRail();
+  const std::vector<std::string> names = {"left.EI", "right.EI", "left.k",     "right.k",
+                                          "left.m",  "right.m",  "load0.force"};
+  PointLoad load;
+  load.tail = 0;
+  load.force = kP;
+  for (double omega : {1000.0, 1500.0, 3000.0}) {
+    const double kappa = std::pow((kM * omega * omega - kK) / kEI, 0.25);
+    const double w_scale = kP / (4 * kEI * std::pow(kappa, 3));
+    for (double s : {0.0, 0.4, 1.5, 5.0}) {
+      const StateGradient g = TailStateGradient(model, {{load}, {}}, omega, 1, s / kappa, names);
+      ASSERT_EQ(g.status, ComputationStatus::kSuccess) << g.message;
+      ASSERT_TRUE(g.IsComplex());
+      const RadiatingRailDerivatives ref = RadiatingRailClosedForm(omega, s / kappa);
+      auto at = [&](int k) { return std::complex<double>(g.d_state(0, k), g.d_state_imag(0, k)); };
+      const std::string where = "omega " + std::to_string(omega) + " s " + std::to_string(s);
+      const std::complex<double> w(g.state(0), g.state_imag(0));
+      EXPECT_NEAR(std::abs(w - ref.w), 0.0, 1e-12 * w_scale) << where;
+      EXPECT_NEAR(std::abs(at(0) + at(1) - ref.d_EI), 0.0, 1e-11 * w_scale / kEI) << where;
+      EXPECT_NEAR(std::abs(at(2) + at(3) - ref.d_k), 0.0, 1e-11 * w_scale / kK) << where;
+      EXPECT_NEAR(std::abs(at(4) + at(5) - ref.d_m), 0.0, 1e-11 * w_scale / kM) << where;
+      EXPECT_NEAR(std::abs(at(6) - ref.d_P), 0.0, 1e-12 * w_scale / kP) << where;
+      // Symmetry: at the node both tails carry the same share.
+      if (s == 0.0) {
+        EXPECT_NEAR(std::abs(at(0) - at(1)), 0.0, 1e-11 * w_scale / kEI) << where;
+      }
+      // Amplitude: |w| = w_scale |g|; d|w|/dP = |w| / P.
+      EXPECT_NEAR(g.Amplitude()(0), std::abs(ref.w), 1e-12 * w_scale) << where;
+      EXPECT_NEAR(g.DAmplitude()(0, 6), std::abs(ref.w) / kP, 1e-12 * w_scale / kP) << where;
+      EXPECT_NEAR(g.DPhase()(0, 6), 0.0, 1e-12 / kP) << where;
+    }
+  }
+}
+
+TEST(Tails, RadiatingGradientsAreCentralDifferencesOfRealImaginaryAndAmplitude) {
+  // The segment between tails above their cut-offs (816 rad/s), with a point load on a member
+  // or on a tail and a uniform load on s2; states on a member, on the loaded stretch of a tail
+  // and beyond it.
+  const Model<double> model = SegmentBetweenTails();
+  const std::vector<std::string> names = {
+      "left.EI", "left.k", "left.m", "right.EI", "right.k",     "right.m", "s1.EI",
+      "s1.m",    "s2.k",   "s1.L",   "load0.x",  "load0.force", "dload0.q"};
+  const int n_model = 10;
+  constexpr double kRelative = 1e-6, kFloor = 1e-7, kAmplitudeStep = 1e-4;
+  PointLoad on_right;
+  on_right.tail = 1;
+  on_right.x = 0.6;
+  on_right.force = kP;
+  const std::vector<LoadSet> load_sets = {LoadSet{{{0, 0.4, kP, 0.0}}, {{1, 2e4}}},
+                                          LoadSet{{on_right}, {{1, 2e4}}}};
+  for (double omega : {1100.0, 2500.0})
+    for (size_t set = 0; set < load_sets.size(); ++set) {
+      const LoadSet& loads = load_sets[set];
+      for (int where = 0; where < 4; ++where) {
+        auto state = [&](const Model<double>& m, const LoadSet& l) -> StateGradient {
+          if (where == 0) return ResponseStateGradient(m, l, omega, 1, 0.3, names);
+          if (where == 1) return TailStateGradient(m, l, omega, 0, 0.7, names);
+          return TailStateGradient(m, l, omega, 1, where == 2 ? 0.5 : 3.0, names);
+        };
+        const StateGradient g = state(model, loads);
+        ASSERT_EQ(g.status, ComputationStatus::kSuccess) << g.message;
+        ASSERT_TRUE(g.IsComplex());
+        // The Dual value is the double response.
+        const Response r = SolveResponse(model, loads, omega);
+        const Vector4C z = where == 0   ? r.ComplexStateAt(1, 0.3)
+                           : where == 1 ? r.ComplexTailStateAt(0, 0.7)
+                                        : r.ComplexTailStateAt(1, where == 2 ? 0.5 : 3.0);
+        for (int i = 0; i < 4; ++i)
+          EXPECT_NEAR(std::abs(std::complex<double>(g.state(i), g.state_imag(i)) - z(i)), 0.0,
+                      1e-12 * std::abs(z(i)))
+              << where << " " << i;
+        Eigen::VectorXd x0(names.size());
+        for (int k = 0; k < n_model; ++k) x0(k) = model.Parameter(names[k]);
+        x0(n_model) = loads.points[0].x;
+        x0(n_model + 1) = loads.points[0].force;
+        x0(n_model + 2) = loads.distributed[0].q;
+        // Each perturbed solve serves every state and part (a cache over the perturbed x).
+        std::vector<std::pair<Eigen::VectorXd, StateGradient>> solved;
+        auto perturbed = [&](const Eigen::VectorXd& x) -> const StateGradient& {
+          for (const auto& [xs, gs] : solved)
+            if (xs == x) return gs;
+          Model<double> m = model;
+          for (int k = 0; k < n_model; ++k) m.Parameter(names[k]) = x(k);
+          LoadSet l = loads;
+          l.points[0].x = x(n_model);
+          l.points[0].force = x(n_model + 1);
+          l.distributed[0].q = x(n_model + 2);
+          solved.emplace_back(x, state(m, l));
+          return solved.back().second;
+        };
+        const Eigen::Matrix<double, 4, Eigen::Dynamic> d_amplitude = g.DAmplitude();
+        for (int i = 0; i < 4; ++i)
+          for (int part = 0; part < 3; ++part) {
+            auto f = [&](const Eigen::VectorXd& x) {
+              const StateGradient& p = perturbed(x);
+              return part == 0 ? p.state(i) : part == 1 ? p.state_imag(i) : p.Amplitude()(i);
+            };
+            const Eigen::VectorXd exact = part == 0   ? g.d_state.row(i).transpose()
+                                          : part == 1 ? g.d_state_imag.row(i).transpose()
+                                                      : d_amplitude.row(i).transpose();
+            // The amplitude's gradient (Re z d Re z + Im z d Im z) / |z| can cancel (here down
+            // to 1 % of its terms): its noise floor is the parts' floors propagated, and it is
+            // differenced with the larger relative step kAmplitudeStep (truncation ~1e-8).
+            const double floor = part < 2 ? kFloor * exact.cwiseAbs().maxCoeff()
+                                          : kFloor * (g.d_state.row(i).cwiseAbs().maxCoeff() +
+                                                      g.d_state_imag.row(i).cwiseAbs().maxCoeff());
+            const GradientCheck check = CheckGradient(
+                f, x0, exact, kRelative, floor, part < 2 ? kDefaultRelativeStep : kAmplitudeStep);
+            EXPECT_TRUE(check.ok) << "omega " << omega << " set " << set << " where " << where
+                                  << " state " << i << " part " << part << "\n"
+                                  << check.report;
+          }
+      }
+    }
 }
 
 TEST(Tails, YamlKeyTails) {
