@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ad/scalars.hpp"
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
 #include "studies/svg_plot.hpp"
@@ -47,6 +48,29 @@ Peak PeakAt(const WinklerBeam<double>& rail, double m, double P, double xi, doub
   if (xi == 0.0 && ratio >= 1.0) return {};
   const MovingLoadPeak p = MovingLoadDampedPeak(rail, m, xi, P, ratio * CriticalSpeed(rail, m));
   return {p.w / (P * WinklerBeta(rail) / (2.0 * rail.k)), p.zeta};
+}
+
+/// The exact gradient of the amplification at one speed ratio and damping ratio with respect
+/// to (v, k, EI, m, xi), per unit of each (core/foundation/dynamic_closed_forms.hpp, eqs. (4),
+/// (5), on Duals).
+struct Sensitivity {
+  double ratio = 0.0, xi = 0.0, amplification = 0.0;
+  Eigen::Matrix<double, 5, 1> d = Eigen::Matrix<double, 5, 1>::Zero();  ///< d/dv, k, EI, m, xi
+};
+
+Sensitivity SensitivityAt(double EI, double k, double m, double xi, double ratio) {
+  const int n = 5;
+  const WinklerBeam<Dual> rail{MakeVariable(EI, n, 2), MakeVariable(k, n, 1)};
+  const Dual md = MakeVariable(m, n, 3);
+  const double v = ratio * CriticalSpeed(WinklerBeam<double>{EI, k}, m);
+  const Dual a =
+      MovingLoadDampedAmplificationAtSpeed(rail, md, MakeVariable(xi, n, 4), MakeVariable(v, n, 0));
+  Sensitivity s;
+  s.ratio = ratio;
+  s.xi = xi;
+  s.amplification = a.value();
+  s.d = a.derivatives();
+  return s;
 }
 
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -93,6 +117,10 @@ int RunRailMovingLoad(int argc, const char* const* argv, std::ostream& out, std:
     table.push_back(row);
   }
   if (!ok) err << "rail_moving_load: a steady state that should exist came out non-finite\n";
+  // Exact sensitivities of the amplification at the shapes' damping ratio.
+  std::vector<Sensitivity> sensitivities;
+  for (double ratio : kShapeRatios)
+    sensitivities.push_back(SensitivityAt(EI, k, m, kShapeDamping, ratio));
   // 2. Curves and shapes: CSV and SVG.
   std::string files_note;
   try {
@@ -185,6 +213,17 @@ int RunRailMovingLoad(int argc, const char* const* argv, std::ostream& out, std:
            {"peak_zeta_m", lag}});
     }
     j["rows"] = rows;
+    nlohmann::json sj = nlohmann::json::array();
+    for (const Sensitivity& x : sensitivities)
+      sj.push_back({{"speed_ratio", x.ratio},
+                    {"xi", x.xi},
+                    {"amplification", x.amplification},
+                    {"d_v", x.d(0)},
+                    {"d_k", x.d(1)},
+                    {"d_EI", x.d(2)},
+                    {"d_m", x.d(3)},
+                    {"d_xi", x.d(4)}});
+    j["sensitivities"] = sj;
     j["note"] = note;
     j["files"] = files_note;
     out << j.dump(2) << '\n';
@@ -209,6 +248,19 @@ int RunRailMovingLoad(int argc, const char* const* argv, std::ostream& out, std:
                        Cell(r < 1.0 ? 1.0 / std::sqrt(1.0 - r * r) : kNaN));
     for (const Peak& p : table[i]) out << ' ' << Cell(p.amplification);
     out << fmt::format(" {:>12}\n", Cell(table[i][2].zeta, "{:12.4f}"));
+  }
+  out << fmt::format(
+      "\nexact sensitivities of the amplification A at xi = {:g}, as elasticities (p / A) dA/dp "
+      "(xi held fixed):\n",
+      kShapeDamping);
+  out << fmt::format("{:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "v/v_cr", "A", "v", "k",
+                     "EI", "m", "xi");
+  for (const Sensitivity& x : sensitivities) {
+    const double v = x.ratio * v_cr;
+    out << fmt::format("{:7.2f} {:10.4f} {:10.4f} {:10.4f} {:10.4f} {:10.4f} {:10.4f}\n", x.ratio,
+                       x.amplification, v * x.d(0) / x.amplification, k * x.d(1) / x.amplification,
+                       EI * x.d(2) / x.amplification, m * x.d(3) / x.amplification,
+                       x.xi * x.d(4) / x.amplification);
   }
   out << '\n' << note << ".\nfiles: " << files_note << '\n';
   return ok ? 0 : 1;

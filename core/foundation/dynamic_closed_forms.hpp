@@ -28,6 +28,18 @@
 // alpha >= 1 all four roots are imaginary (undamped waves, no decaying steady state: the
 // limit xi -> 0+ of (3) has waves ahead of and behind the load; at alpha = 1 exactly it
 // grows without bound), and the functions below reject it.
+//
+// Derivatives of the damped amplification (own derivation). Normalised, the amplification is
+// A(alpha, xi) = max_u W(u) = W(u*), W(u) = Re sum_side w_j e^(r_j u), w_j = +-8 / p'(r_j);
+// W is C^2 (only its third derivative jumps at the load), so W'(u*) = 0 and along
+// theta = alpha or xi
+//   dA/dtheta = Re sum_side (dw_j + w_j u* dr_j) e^(r_j u*),                              (4)
+// with the roots' and weights' derivatives from p(r_j) = 0:
+//   dr_j = -p_theta(r_j) / p'(r_j),  dw_j = -w_j (p''(r_j) dr_j + p'_theta(r_j)) / p'(r_j),
+//   p_alpha = 8 alpha r^2 - 8 xi r,  p_xi = -8 alpha r,  p'_alpha = 16 alpha r - 8 xi,
+//   p'_xi = -8 alpha,  p'' = 12 r^2 + 8 alpha^2.                                          (5)
+// Any parameter then follows by the chain rule through alpha = v / v_cr(k, EI, m) and xi (or
+// xi = c / (2 sqrt(k m)) for a given damping c), on the scalar T.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -216,6 +228,80 @@ inline double MovingLoadDampedAmplification(const WinklerBeam<double>& beam, dou
   const double v = alpha * CriticalSpeed(beam, m);
   const double beta = WinklerBeta(beam);
   return MovingLoadDampedPeak(beam, m, xi, 1.0, v).w / (beta / (2.0 * beam.k));
+}
+
+/// A(alpha, xi) of MovingLoadDampedAmplification with its partial derivatives, eqs. (4), (5),
+/// and the peak's place u* = beta zeta* (polished by Newton's method on W'(u) = 0 from the
+/// scan's peak). Same domain as MovingLoadDampedAmplification (std::invalid_argument outside).
+struct MovingLoadAmplificationPartials {
+  double amplification = 0.0;
+  double d_alpha = 0.0;  ///< dA / d(v / v_cr) at fixed xi
+  double d_xi = 0.0;     ///< dA / dxi at fixed v / v_cr
+  double u_peak = 0.0;
+};
+
+inline MovingLoadAmplificationPartials MovingLoadDampedAmplificationPartials(double alpha,
+                                                                             double xi) {
+  using C = std::complex<double>;
+  // A unit rail with beta = 1, v_cr = 1 and P beta / (2 k) = 1 / 2: W = 2 w, u = zeta.
+  const WinklerBeam<double> unit{0.25, 1.0};
+  const MovingLoadField field = MakeMovingLoadField(unit, 1.0, xi, 1.0, alpha);
+  double u = MovingLoadDampedPeak(unit, 1.0, xi, 1.0, alpha).zeta;
+  // The n-th derivative of W at u: Re sum_side w_j r_j^n e^(r_j u).
+  auto derivative = [&](double at, int order) {
+    C sum = 0.0;
+    for (int j = 0; j < 4; ++j) {
+      if ((field.roots[j].real() < 0.0) != (at >= 0.0)) continue;
+      C term = field.weights[j] * std::exp(field.roots[j] * at);
+      for (int n = 0; n < order; ++n) term *= field.roots[j];
+      sum += term;
+    }
+    return sum.real();
+  };
+  for (int it = 0; it < 4; ++it) {
+    const double w2 = derivative(u, 2);
+    if (!(w2 < 0.0)) break;
+    const double step = -derivative(u, 1) / w2;
+    if (!(std::abs(step) < 0.01)) break;  // stay within the scan's bracket
+    if ((u >= 0.0) != (u + step >= 0.0)) break;
+    u += step;
+  }
+  MovingLoadAmplificationPartials out;
+  out.u_peak = u;
+  out.amplification = derivative(u, 0);
+  C d_alpha = 0.0, d_xi = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    const C r = field.roots[j], w = field.weights[j];
+    if ((r.real() < 0.0) != (u >= 0.0)) continue;
+    const C dp = (4.0 * r * r + 8.0 * alpha * alpha) * r - 8.0 * xi * alpha;
+    const C ddp = 12.0 * r * r + 8.0 * alpha * alpha;
+    const C e = std::exp(r * u);
+    const C dr_alpha = -(8.0 * alpha * r * r - 8.0 * xi * r) / dp;  // (5)
+    const C dr_xi = 8.0 * alpha * r / dp;
+    const C dw_alpha = -w * (ddp * dr_alpha + 16.0 * alpha * r - 8.0 * xi) / dp;
+    const C dw_xi = -w * (ddp * dr_xi - 8.0 * alpha) / dp;
+    d_alpha += (dw_alpha + w * u * dr_alpha) * e;  // (4)
+    d_xi += (dw_xi + w * u * dr_xi) * e;
+  }
+  out.d_alpha = d_alpha.real();
+  out.d_xi = d_xi.real();
+  return out;
+}
+
+/// Dynamic amplification (peak steady-state deflection over the static peak) of a load moving
+/// at speed v along the rail (EI, k), mass m, foundation damping ratio xi, on the scalar T:
+/// with T = Dual seeded in v, k, EI, m, xi (or in a damping c through xi = c / (2 sqrt(k m)))
+/// the derivatives are exact, eqs. (4), (5) chained through alpha = v / v_cr. The value is
+/// MovingLoadDampedAmplification(beam, m, xi, v / v_cr).
+template <class T>
+T MovingLoadDampedAmplificationAtSpeed(const WinklerBeam<T>& beam, const T& m, const T& xi,
+                                       const T& v) {
+  const T alpha = v / CriticalSpeed(beam, m);
+  const MovingLoadAmplificationPartials a =
+      MovingLoadDampedAmplificationPartials(Value(alpha), Value(xi));
+  // First-order chain rule on any scalar: the value, plus the derivatives of alpha and xi
+  // weighted by the partials (for T = double both corrections are zero).
+  return a.amplification + a.d_alpha * (alpha - Value(alpha)) + a.d_xi * (xi - Value(xi));
 }
 
 }  // namespace holzer

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/foundation/dynamic_closed_forms.hpp"
 #include "studies/rail_moving_load.hpp"
 
 namespace holzer::studies {
@@ -74,6 +75,31 @@ TEST(RailMovingLoad, AmplificationIsOneAtRestAndTheUndampedClosedFormBelowVcr) {
         EXPECT_LT(amp[d].get<double>(), amp[d - 1].get<double>()) << r << " " << d;
       }
     }
+  }
+}
+
+TEST(RailMovingLoad, SensitivitiesAreExactAndObeyTheSpeedRatioScaling) {
+  // A depends on (alpha, xi) only, alpha = v k^(-1/4) EI^(-1/4) m^(1/2) / 4^(1/4): at fixed xi
+  // the elasticities satisfy e_k = e_EI = -e_v / 4 and e_m = e_v / 2; d_v is the central
+  // difference of the amplification in v.
+  const nlohmann::json j = RunJson({});
+  const double EI = 6.4e6, k = 4e7, m = 60.0, v_cr = j["critical_speed"]["m_s"].get<double>();
+  ASSERT_EQ(j["sensitivities"].size(), 3u);
+  for (const auto& s : j["sensitivities"]) {
+    const double ratio = s["speed_ratio"].get<double>(), v = ratio * v_cr;
+    const double A = s["amplification"].get<double>(), xi = s["xi"].get<double>();
+    const double e_v = v * s["d_v"].get<double>() / A;
+    EXPECT_GT(std::abs(e_v), 0.1) << ratio;
+    EXPECT_NEAR(k * s["d_k"].get<double>() / A, -e_v / 4, 1e-12 * std::abs(e_v)) << ratio;
+    EXPECT_NEAR(EI * s["d_EI"].get<double>() / A, -e_v / 4, 1e-12 * std::abs(e_v)) << ratio;
+    EXPECT_NEAR(m * s["d_m"].get<double>() / A, e_v / 2, 1e-12 * std::abs(e_v)) << ratio;
+    EXPECT_LT(s["d_xi"].get<double>(), 0.0) << ratio;  // damping lowers the peak
+    const WinklerBeam<double> rail{EI, k};
+    const double h = 1e-5 * v;
+    const double fd = (MovingLoadDampedAmplification(rail, m, xi, (v + h) / v_cr) -
+                       MovingLoadDampedAmplification(rail, m, xi, (v - h) / v_cr)) /
+                      (2 * h);
+    EXPECT_NEAR(s["d_v"].get<double>(), fd, 1e-7 * std::abs(fd)) << ratio;
   }
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <complex>
 
+#include "ad/finite_difference.hpp"
+#include "ad/scalars.hpp"
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
 
@@ -126,6 +128,74 @@ TEST(MovingLoad, AmplificationIsOneAtRestAndDampingBoundsItAtTheCriticalSpeed) {
   EXPECT_THROW(MovingLoadDampedSteadyState(kRail, kM, 0.0, kP, CriticalSpeed(kRail, kM), 0.0),
                std::invalid_argument);
   EXPECT_THROW(MovingLoadDampedSteadyState(kRail, kM, -0.1, kP, 1.0, 0.0), std::invalid_argument);
+}
+
+/// The amplification on Duals seeded in (v, k, EI, m, xi), as MovingLoadDampedAmplificationAtSpeed.
+Dual SeededAmplification(double v, double k, double EI, double m, double xi) {
+  const int n = 5;
+  const WinklerBeam<Dual> rail{MakeVariable(EI, n, 2), MakeVariable(k, n, 1)};
+  return MovingLoadDampedAmplificationAtSpeed(rail, MakeVariable(m, n, 3), MakeVariable(xi, n, 4),
+                                              MakeVariable(v, n, 0));
+}
+
+TEST(MovingLoad, AmplificationDerivativesAreTheUndampedClosedFormsBelowVcr) {
+  // Undamped, alpha < 1: A = 1 / sqrt(1 - alpha^2), alpha = v / v_cr, v_cr = (4 k EI / m^2)^(1/4),
+  // dA/dalpha = alpha A^3: dA/dv = alpha A^3 / v_cr, dA/dk = dA/dEI = -alpha^2 A^3 / 4 (per
+  // unit relative change), dA/dm = alpha^2 A^3 / (2 m); all four also against the templated
+  // closed form MovingLoadAmplification on the same Duals.
+  const double v_cr = CriticalSpeed(kRail, kM);
+  for (double alpha : {0.2, 0.5, 0.8, 0.95}) {
+    const Dual a = SeededAmplification(alpha * v_cr, kK, kEI, kM, 0.0);
+    const int n = 5;
+    const WinklerBeam<Dual> rail{MakeVariable(kEI, n, 2), MakeVariable(kK, n, 1)};
+    const Dual ref =
+        MovingLoadAmplification(rail, MakeVariable(kM, n, 3), MakeVariable(alpha * v_cr, n, 0));
+    const double A = 1.0 / std::sqrt(1.0 - alpha * alpha), A3 = A * A * A;
+    const Eigen::Vector4d closed(alpha * A3 / v_cr, -alpha * alpha * A3 / (4 * kK),
+                                 -alpha * alpha * A3 / (4 * kEI), alpha * alpha * A3 / (2 * kM));
+    EXPECT_NEAR(a.value(), A, 1e-13 * A) << alpha;
+    for (int d = 0; d < 4; ++d) {
+      EXPECT_NEAR(a.derivatives()(d), closed(d), 1e-13 * std::abs(closed(d))) << alpha << " " << d;
+      EXPECT_NEAR(ref.derivatives()(d), closed(d), 1e-13 * std::abs(closed(d)))
+          << alpha << " " << d;
+    }
+  }
+}
+
+TEST(MovingLoad, DampedAmplificationDerivativesAreCentralDifferences) {
+  // Below, at and above v_cr, light to heavy damping; parameters (v, k, EI, m, xi), and the
+  // damping given as c = 2 xi sqrt(k m) (xi then moves with k and m).
+  const double v_cr = CriticalSpeed(kRail, kM);
+  for (double xi : {0.05, 0.1, 0.3})
+    for (double alpha : {0.3, 0.8, 1.0, 1.3, 2.0}) {
+      const double v = alpha * v_cr;
+      const Dual a = SeededAmplification(v, kK, kEI, kM, xi);
+      auto amplification = [&](const Eigen::VectorXd& p) {
+        return MovingLoadDampedAmplification({p(2), p(1)}, p(3), p(4),
+                                             p(0) / CriticalSpeed<double>({p(2), p(1)}, p(3)));
+      };
+      Eigen::VectorXd p0(5);
+      p0 << v, kK, kEI, kM, xi;
+      EXPECT_NEAR(a.value(), amplification(p0), 1e-12 * a.value());
+      const Eigen::VectorXd exact = a.derivatives();
+      GradientCheck check = CheckGradient(amplification, p0, exact, 1e-7, 1e-9 * exact.norm());
+      EXPECT_TRUE(check.ok) << "alpha " << alpha << " xi " << xi << "\n" << check.report;
+      // Damping c at fixed value: xi = c / (2 sqrt(k m)) on Duals.
+      const double c = 2 * xi * std::sqrt(kK * kM);
+      const int n = 4;
+      const WinklerBeam<Dual> rail{MakeVariable(kEI, n, 2), MakeVariable(kK, n, 1)};
+      const Dual m = MakeVariable(kM, n, 3);
+      const Dual xi_c = MakeConstant(c, n) / (2.0 * sqrt(rail.k * m));
+      const Dual ac = MovingLoadDampedAmplificationAtSpeed(rail, m, xi_c, MakeVariable(v, n, 0));
+      auto with_c = [&](const Eigen::VectorXd& p) {
+        return amplification(
+            (Eigen::VectorXd(5) << p(0), p(1), p(2), p(3), c / (2 * std::sqrt(p(1) * p(3))))
+                .finished());
+      };
+      const Eigen::VectorXd exact_c = ac.derivatives();
+      check = CheckGradient(with_c, p0.head(4), exact_c, 1e-7, 1e-9 * exact_c.norm());
+      EXPECT_TRUE(check.ok) << "damping c, alpha " << alpha << " xi " << xi << "\n" << check.report;
+    }
 }
 
 }  // namespace
