@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <exception>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -180,19 +181,72 @@ std::pair<std::string, double> SplitValue(const std::string& text, const std::st
   }
 }
 
+/// A point of `holzer response`: on a member (x from its `from` end, 0 <= x <= L) or on a tail
+/// (s >= 0 from the tail's node); names are unique across members and tails.
+struct ResponsePoint {
+  int member = -1;
+  int tail = -1;
+  double x = 0.0;  ///< x along the member, or s along the tail
+};
+
+/// "NAME@X" on a member (as ParsePoint) or "TAIL@S" on a tail of the model.
+ResponsePoint ParseResponsePoint(const Model<double>& model, const std::string& text,
+                                 const std::string& option) {
+  const size_t at = text.find('@');
+  if (at == std::string::npos)
+    throw std::invalid_argument(option + ": expected MEMBER@X or TAIL@S, got '" + text + "'");
+  const std::string name = Trim(text.substr(0, at));
+  ResponsePoint p;
+  for (size_t t = 0; t < model.tails.size(); ++t)
+    if (model.tails[t].name == name) p.tail = static_cast<int>(t);
+  if (p.tail < 0) {
+    std::string known;
+    for (const Member<double>& m : model.members) known += " " + m.name;
+    for (const Tail<double>& t : model.tails) known += " " + t.name + " (tail)";
+    bool member = false;
+    for (const Member<double>& m : model.members) member = member || m.name == name;
+    if (!member)
+      throw std::invalid_argument(option + ": expected a member or tail name, one of" + known +
+                                  ", got '" + name + "'");
+    const MemberPoint mp = ParsePoint(model, text, option);
+    p.member = mp.member;
+    p.x = mp.x;
+    return p;
+  }
+  try {
+    p.x = EvaluateArithmetic(text.substr(at + 1));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(option + " " + text + ": " + e.what());
+  }
+  if (!(p.x >= 0.0) || !std::isfinite(p.x))
+    throw std::invalid_argument(option + " " + text +
+                                ": expected a distance S >= 0 from the tail's node, got " +
+                                fmt::format("{:g}", p.x));
+  return p;
+}
+
+/// The point load of --force / --moment at a member or tail point.
+PointLoad LoadAt(const ResponsePoint& p, double force, double moment) {
+  PointLoad load;
+  load.member = std::max(p.member, 0);
+  load.tail = p.tail;
+  load.x = p.x;
+  load.force = force;
+  load.moment = moment;
+  return load;
+}
+
 int RunResponse(const ModelOptions& options, const ResponseOptions& response, std::ostream& out,
                 std::ostream& err) {
   const Model<double> model = LoadModel(options);
   LoadSet loads;
   for (const std::string& f : response.forces) {
     const auto [where, value] = SplitValue(f, "--force");
-    const MemberPoint p = ParsePoint(model, where, "--force");
-    loads.points.push_back({p.member, p.x, value, 0.0});
+    loads.points.push_back(LoadAt(ParseResponsePoint(model, where, "--force"), value, 0.0));
   }
   for (const std::string& c : response.moments) {
     const auto [where, value] = SplitValue(c, "--moment");
-    const MemberPoint p = ParsePoint(model, where, "--moment");
-    loads.points.push_back({p.member, p.x, 0.0, value});
+    loads.points.push_back(LoadAt(ParseResponsePoint(model, where, "--moment"), 0.0, value));
   }
   for (const std::string& q : response.distributed) {
     const auto [name, value] = SplitValue(q, "--q");
@@ -200,64 +254,113 @@ int RunResponse(const ModelOptions& options, const ResponseOptions& response, st
   }
   if (loads.points.empty() && loads.distributed.empty())
     throw std::invalid_argument("expected at least one load (--force, --moment or --q)");
-  if (response.at.empty()) throw std::invalid_argument("expected at least one --at MEMBER@X");
-  std::vector<MemberPoint> points;
-  for (const std::string& a : response.at) points.push_back(ParsePoint(model, a, "--at"));
+  if (response.at.empty())
+    throw std::invalid_argument("expected at least one --at MEMBER@X or TAIL@S");
+  std::vector<ResponsePoint> points;
+  for (const std::string& a : response.at) points.push_back(ParseResponsePoint(model, a, "--at"));
   const Response r = SolveResponse(model, loads, response.omega);
   if (r.status != ComputationStatus::kSuccess) {
     err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
     return 1;
   }
-  if (r.IsComplex()) {  // tails radiate: amplitude and phase are not in this report yet
-    err << "holzer response: omega is above a tail's cut-off sqrt(k / m): the response is "
-           "complex (radiation); use Response::ComplexStateAt for amplitude and phase\n";
-    return 1;
-  }
+  // Above a tail's cut-off the response is complex (radiation): each quantity is reported as
+  // amplitude and phase, q(t) = amplitude cos(omega t + phase) for loads F cos(omega t).
+  const bool complex = r.IsComplex();
   struct Row {
-    std::string member;
+    std::string name;
+    bool on_tail;
     double x;
-    Vector4<double> z;
-    double pressure;
+    Vector4C z;
+    std::complex<double> pressure;
   };
   std::vector<Row> rows;
-  for (const MemberPoint& p : points)
-    rows.push_back({model.members[p.member].name, p.x, r.StateAt(p.member, p.x),
-                    r.FoundationPressure(p.member, p.x)});
+  for (const ResponsePoint& p : points) {
+    if (p.tail >= 0) {
+      const Vector4C z = r.ComplexTailStateAt(p.tail, p.x);
+      rows.push_back({model.tails[p.tail].name, true, p.x, z, model.tails[p.tail].k * z(0)});
+      continue;
+    }
+    const Vector4C z = r.ComplexStateAt(p.member, p.x);
+    const BeamProperties<double>& beam = model.members[p.member].beam;
+    // Winkler k w and the Pasternak layer's -G w'' = -G M / EI (Response::FoundationPressure).
+    rows.push_back(
+        {model.members[p.member].name, false, p.x, z, beam.k * z(0) - beam.G * z(2) / beam.EI});
+  }
+  const std::vector<std::string> quantities = {"w", "theta", "M", "V", "pressure"};
+  auto value = [](const Row& row, int i) { return i < 4 ? row.z(i) : row.pressure; };
   if (options.format == "json") {
     Json doc;
     doc["model"] = model.name;
     doc["units"] = UnitsJson(model);
     doc["omega_rad_s"] = response.omega;
+    if (complex) doc["complex"] = true;
     Json list = Json::array();
-    for (const Row& row : rows)
-      list.push_back({{"member", row.member},
-                      {"x", row.x},
-                      {"w", row.z(0)},
-                      {"theta", row.z(1)},
-                      {"M", row.z(2)},
-                      {"V", row.z(3)},
-                      {"pressure", row.pressure}});
+    for (const Row& row : rows) {
+      Json point;
+      point[row.on_tail ? "tail" : "member"] = row.name;
+      point[row.on_tail ? "s" : "x"] = row.x;
+      for (int i = 0; i < 5; ++i) {
+        if (!complex) {
+          point[quantities[i]] = value(row, i).real();
+          continue;
+        }
+        point[quantities[i] + "_amplitude"] = std::abs(value(row, i));
+        point[quantities[i] + "_phase_rad"] = std::arg(value(row, i));
+      }
+      list.push_back(point);
+    }
     doc["points"] = list;
     out << doc.dump(2) << "\n";
     return 0;
   }
   if (options.format == "csv") {
-    out << "member,x,w,theta,M,V,pressure\n";
-    for (const Row& row : rows)
-      out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", row.member, row.x,
-                         row.z(0), row.z(1), row.z(2), row.z(3), row.pressure);
+    out << "member,x";
+    for (const std::string& q : quantities)
+      out << (complex ? "," + q + "_amplitude," + q + "_phase_rad" : "," + q);
+    out << "\n";
+    for (const Row& row : rows) {
+      out << fmt::format("{},{:.17g}", row.name, row.x);
+      for (int i = 0; i < 5; ++i) {
+        if (complex)
+          out << fmt::format(",{:.17g},{:.17g}", std::abs(value(row, i)), std::arg(value(row, i)));
+        else
+          out << fmt::format(",{:.17g}", value(row, i).real());
+      }
+      out << "\n";
+    }
     return 0;
   }
-  out << fmt::format("model {} ({}), {} response at omega = {:g} rad/s\n", model.name,
+  out << fmt::format("model {} ({}), {} response at omega = {:g} rad/s{}\n", model.name,
                      UnitsText(model), response.omega == 0.0 ? "static" : "harmonic",
-                     response.omega);
-  out << fmt::format("{:>12} {:>12} {:>16} {:>16} {:>16} {:>16} {:>16}\n", "member", "x", "w",
-                     "theta", "M", "V", "pressure");
-  for (const Row& row : rows)
-    out << fmt::format("{:>12} {:>12.6g} {:>16.9g} {:>16.9g} {:>16.9g} {:>16.9g} {:>16.9g}\n",
-                       row.member, row.x, row.z(0), row.z(1), row.z(2), row.z(3), row.pressure);
+                     response.omega,
+                     complex ? " (above a tail's cut-off sqrt(k / m): complex, radiating)" : "");
+  out << fmt::format("{:>12} {:>12}", "member", "x");
+  for (const std::string& q : quantities) {
+    if (complex)
+      out << fmt::format(" {:>16} {:>10}", "|" + q + "|", "arg " + q);
+    else
+      out << fmt::format(" {:>16}", q);
+  }
+  out << "\n";
+  for (const Row& row : rows) {
+    out << fmt::format("{:>12} {:>12.6g}", row.name, row.x);
+    for (int i = 0; i < 5; ++i) {
+      if (complex)
+        out << fmt::format(" {:>16.9g} {:>10.6f}", std::abs(value(row, i)),
+                           std::arg(value(row, i)));
+      else
+        out << fmt::format(" {:>16.9g}", value(row, i).real());
+    }
+    out << "\n";
+  }
   out << "w and theta in the +w direction; M = EI d2w/dx2, V = EI d3w/dx3 (README, Notation);\n"
-         "pressure = k w.\n";
+         "pressure = k w.";
+  if (std::any_of(rows.begin(), rows.end(), [](const Row& row) { return row.on_tail; }))
+    out << " On a tail x is s, the distance from the tail's node.";
+  if (complex)
+    out << "\nComplex amplitudes: q(t) = |q| cos(omega t + arg q) for loads F cos(omega t);\n"
+           "arg in rad, in (-pi, pi].";
+  out << "\n";
   return 0;
 }
 
@@ -624,17 +727,23 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* response_command = app.add_subcommand(
       "response",
       "Static (default) or harmonic response to point forces, moments and uniform\n"
-      "distributed loads: w, theta, M, V and foundation pressure at chosen points.");
+      "distributed loads: w, theta, M, V and foundation pressure at chosen points (on members\n"
+      "or tails); above a tail's cut-off sqrt(k / m) as amplitude and phase.");
   AddModelOptions(*response_command, response_model);
   response_command
-      ->add_option("--force", response.forces, "force MEMBER@X=F in the +w direction; repeatable")
+      ->add_option("--force", response.forces,
+                   "force MEMBER@X=F (or TAIL@S=F) in the +w direction; repeatable")
       ->allow_extra_args(false);
-  response_command->add_option("--moment", response.moments, "moment MEMBER@X=C; repeatable")
+  response_command
+      ->add_option("--moment", response.moments, "moment MEMBER@X=C (or TAIL@S=C); repeatable")
       ->allow_extra_args(false);
   response_command
       ->add_option("--q", response.distributed, "uniform load MEMBER=Q per length; repeatable")
       ->allow_extra_args(false);
-  response_command->add_option("--at", response.at, "output point MEMBER@X; repeatable")
+  response_command
+      ->add_option("--at", response.at,
+                   "output point MEMBER@X, or TAIL@S at distance S >= 0 from a tail's node; "
+                   "repeatable")
       ->allow_extra_args(false);
   response_command->add_option("--omega", response.omega, "harmonic frequency in rad/s (0: static)")
       ->check(CLI::NonNegativeNumber);

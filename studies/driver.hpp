@@ -5,6 +5,12 @@
 //       natural frequencies in Hz with rad/s beside them (the first 10 without --count or
 //       --fmax), each repeated root listed once per multiplicity; with --wrt the exact
 //       derivatives d Hz / d p (per unit of p, in the file's units) of every simple root.
+//   holzer response MODEL [--force NAME@X=F]... [--moment NAME@X=C]... [--q MEMBER=Q]...
+//                --at NAME@X... [--omega RAD_S] [--format table|json|csv]
+//       static or harmonic w, theta, M, V and foundation pressure; NAME@X is a member and x
+//       from its `from` end, or a tail and s >= 0 from its node. Above a tail's cut-off
+//       sqrt(k / m) the response radiates and is complex: each quantity is printed as
+//       amplitude and phase (q(t) = |q| cos(omega t + arg q), keys q_amplitude, q_phase_rad).
 //   holzer influence MODEL --at MEMBER@X [--quantity w|theta|M|V] [--along MEMBER]...
 //                [--points N] [--omega RAD_S] [--format table|json|csv]
 //       influence line: the quantity at the point for a unit force (+w) at N + 1 equally spaced

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "core/foundation/dynamic_closed_forms.hpp"
+#include "core/foundation/winkler_closed_forms.hpp"
 #include "core/io/model_file.hpp"
 #include "studies/driver.hpp"
 
@@ -361,6 +364,96 @@ TEST(Driver, ResponseBadInputExitsTwo) {
           .code,
       1);
   EXPECT_EQ(RunDriver({"response", "--help"}).code, 0);
+}
+
+TEST(Driver, ResponseOnTailsIsTheInfiniteRailStaticAndRadiating) {
+  // rail_tails.yaml is an infinite rail (EI = 6.4e6, m = 60, k = 4e7): a force P at rail@1 or
+  // on a tail gives Hetenyi's beam statically and the radiating closed form above the cut-off
+  // 816.5 rad/s (core/foundation: w, slope as in core; M and V of opposite sign).
+  const std::string model = ModelPath("rail_tails.yaml");
+  const double EI = 6.4e6, m = 60.0, k = 4e7, P = 1e5;
+  const nlohmann::json statics = RunJson({"response", model, "--force", "rail@1=1e5", "--at",
+                                          "rail@1.5", "--at", "right@0.7", "--at", "left@2"});
+  ASSERT_EQ(statics["points"].size(), 3u);
+  EXPECT_FALSE(statics.contains("complex"));
+  const std::vector<double> offsets = {0.5, 1.0 + 0.7, -(1.0 + 2.0)};
+  const double beta = std::pow(k / (4 * EI), 0.25), w_scale = P * beta / (2 * k);
+  for (size_t i = 0; i < 3; ++i) {
+    const RailResponse<double> ref =
+        InfiniteBeamPointLoad(WinklerBeam<double>{EI, k}, P, offsets[i]);
+    const nlohmann::json& p = statics["points"][i];
+    EXPECT_NEAR(p["w"].get<double>(), ref.w, 1e-12 * w_scale) << i;
+    EXPECT_NEAR(p["theta"].get<double>(), ref.slope, 1e-12 * w_scale * beta) << i;
+    EXPECT_NEAR(p["M"].get<double>(), -ref.moment, 1e-12 * P / beta) << i;
+    EXPECT_NEAR(p["pressure"].get<double>(), k * ref.w, 1e-12 * k * w_scale) << i;
+  }
+  EXPECT_EQ(statics["points"][0]["member"], "rail");
+  EXPECT_EQ(statics["points"][1]["tail"], "right");
+  EXPECT_EQ(statics["points"][1]["s"].get<double>(), 0.7);
+  // Above the cut-off, the load on a tail: amplitude and phase of the complex amplitudes.
+  const double omega = 1500.0, kappa = std::pow((m * omega * omega - k) / EI, 0.25);
+  const double amplitude_scale = P / (4 * EI * kappa * kappa * kappa);
+  const nlohmann::json radiating =
+      RunJson({"response", model, "--force", "right@0.4=1e5", "--at", "rail@0.5", "--at",
+               "right@0.4", "--at", "right@3", "--omega", "1500"});
+  EXPECT_EQ(radiating["complex"], true);
+  const std::vector<double> from_load = {0.5 - 2.4, 0.0, 2.6};
+  for (size_t i = 0; i < 3; ++i) {
+    const RailResponse<std::complex<double>> ref =
+        InfiniteBeamHarmonicPointLoad(EI, m, k, omega, P, from_load[i]);
+    const nlohmann::json& p = radiating["points"][i];
+    const std::complex<double> w =
+        std::polar(p["w_amplitude"].get<double>(), p["w_phase_rad"].get<double>());
+    EXPECT_NEAR(std::abs(w - ref.w), 0.0, 1e-11 * amplitude_scale) << i;
+    const std::complex<double> M =
+        std::polar(p["M_amplitude"].get<double>(), p["M_phase_rad"].get<double>());
+    EXPECT_NEAR(std::abs(M + ref.moment), 0.0, 1e-11 * P / kappa) << i;
+    EXPECT_NEAR(p["pressure_amplitude"].get<double>(), k * std::abs(ref.w),
+                1e-11 * k * amplitude_scale)
+        << i;
+    EXPECT_FALSE(p.contains("w")) << i;
+  }
+  // Under the load: w0 = -P (1 + i) / (4 EI kappa^3), amplitude sqrt(2) P / (4 EI kappa^3),
+  // phase -3 pi / 4.
+  EXPECT_NEAR(radiating["points"][1]["w_amplitude"].get<double>(), std::sqrt(2.0) * amplitude_scale,
+              1e-11 * amplitude_scale);
+  EXPECT_NEAR(radiating["points"][1]["w_phase_rad"].get<double>(), -0.75 * M_PI, 1e-11);
+  // CSV and table carry the same columns.
+  const RunResult csv = RunDriver({"response", model, "--force", "rail@1=1e5", "--at", "left@0.5",
+                                   "--omega", "1500", "--format", "csv"});
+  EXPECT_EQ(csv.code, 0) << csv.err;
+  EXPECT_EQ(csv.out.rfind("member,x,w_amplitude,w_phase_rad,theta_amplitude,theta_phase_rad,"
+                          "M_amplitude,M_phase_rad,V_amplitude,V_phase_rad,pressure_amplitude,"
+                          "pressure_phase_rad\nleft,0.5,",
+                          0),
+            0u)
+      << csv.out;
+  const RunResult table = RunDriver(
+      {"response", model, "--force", "rail@1=1e5", "--at", "left@0.5", "--omega", "1500"});
+  EXPECT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("|w|"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("radiating"), std::string::npos) << table.out;
+  const RunResult real_csv =
+      RunDriver({"response", model, "--force", "rail@1=1e5", "--at", "right@1", "--format", "csv"});
+  EXPECT_EQ(real_csv.out.rfind("member,x,w,theta,M,V,pressure\nright,1,", 0), 0u) << real_csv.out;
+}
+
+TEST(Driver, ResponseOnTailsBadInputExitsTwo) {
+  const std::string model = ModelPath("rail_tails.yaml");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--force", "rail@1=1", "--at", "right@-1"},
+        {"--force", "rail@1=1", "--at", "nowhere@1"},
+        {"--force", "left@-0.5=1", "--at", "rail@1"},
+        {"--force", "rail@1=1", "--at", "right"},
+        {"--force", "rail@1=1", "--at", "right@x"}}) {
+    std::vector<std::string> full = {"response", model};
+    full.insert(full.end(), args.begin(), args.end());
+    const RunResult r = RunDriver(full);
+    EXPECT_EQ(r.code, 2) << args[3];
+    EXPECT_FALSE(r.err.empty());
+  }
+  const RunResult unknown = RunDriver({"response", model, "--force", "rail@1=1", "--at", "rial@1"});
+  EXPECT_NE(unknown.err.find("right (tail)"), std::string::npos) << unknown.err;
 }
 
 TEST(Driver, InfluenceLineIsTheDeflectionLineOfAUnitLoadAtThePoint) {
