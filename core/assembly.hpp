@@ -120,19 +120,16 @@ TailMatrix<T> TailBlock(const Model<T>& model, const DofMap& dofs, int t, const 
   return E.transpose() * TailStiffness(model.tails[t], omega) * E;
 }
 
-/// Dense K(omega) of a model on scalar T (members with the body offsets of their ends, minus
-/// omega^2 times the bodies' masses, plus the tails' blocks). For small models, tests and
-/// derivative matrices. With `imag` null the tails take the real branch (TailBlock, which
-/// throws above a cut-off); otherwise K is complex in any regime, Re K returned and Im K (the
-/// tails' radiation, TailStiffnessParts) in *imag.
-template <class T>
-Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(
-    const Model<T>& model, const DofMap& dofs, const T& omega,
-    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>* imag = nullptr) {
-  const int n = dofs.n_dofs;
-  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> K(n, n);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) K(r, c) = T(0.0);
+/// Visits every entry of K(omega) of a model on scalar T as add(row, col, re, im): the members'
+/// blocks (with the body offsets of their ends), omega^2 times the bodies' masses subtracted
+/// from their springs, then the tails' blocks, each entry once per block it comes from (sum
+/// them for K). With `complex` false the tails take the real branch (TailBlock, which throws
+/// above a cut-off) and im is null throughout; with `complex` true the tails' entries carry
+/// their imaginary parts (TailStiffnessParts: the radiation) in *im, and members and bodies a
+/// null im (they are real at any omega).
+template <class T, class Add>
+void ForEachDynamicStiffnessEntry(const Model<T>& model, const DofMap& dofs, const T& omega,
+                                  bool complex, Add&& add) {
   for (size_t i = 0; i < model.members.size(); ++i) {
     const Member<T>& m = model.members[i];
     const Matrix4<T> Kn = MemberBlock(model, dofs, static_cast<int>(i), omega);
@@ -140,22 +137,19 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(
                       dofs.node_dof[m.node_b][0], dofs.node_dof[m.node_b][1]};
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c)
-        if (g[r] >= 0 && g[c] >= 0) K(g[r], g[c]) += Kn(r, c);
+        if (g[r] >= 0 && g[c] >= 0) add(g[r], g[c], Kn(r, c), static_cast<const T*>(nullptr));
   }
   for (const Body<T>& b : model.bodies) {
     const int iw = dofs.node_dof[b.node][0], it = dofs.node_dof[b.node][1];
-    if (iw >= 0) K(iw, iw) += b.body.kw - omega * omega * b.body.m;
-    if (it >= 0) K(it, it) += b.body.kt - omega * omega * b.body.J;
-  }
-  if (imag != nullptr) {
-    imag->resize(n, n);
-    for (int r = 0; r < n; ++r)
-      for (int c = 0; c < n; ++c) (*imag)(r, c) = T(0.0);
+    if (iw >= 0)
+      add(iw, iw, T(b.body.kw - omega * omega * b.body.m), static_cast<const T*>(nullptr));
+    if (it >= 0)
+      add(it, it, T(b.body.kt - omega * omega * b.body.J), static_cast<const T*>(nullptr));
   }
   for (size_t t = 0; t < model.tails.size(); ++t) {
     const std::array<int, 2>& g = dofs.node_dof[model.tails[t].node];
     TailMatrix<T> Kt, Ki;
-    if (imag == nullptr) {
+    if (!complex) {
       Kt = TailBlock(model, dofs, static_cast<int>(t), omega);
     } else {
       // E^T (Re K + i Im K) E with the real E of TailBlock.
@@ -167,11 +161,31 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(
     }
     for (int r = 0; r < 2; ++r)
       for (int c = 0; c < 2; ++c)
-        if (g[r] >= 0 && g[c] >= 0) {
-          K(g[r], g[c]) += Kt(r, c);
-          if (imag != nullptr) (*imag)(g[r], g[c]) += Ki(r, c);
-        }
+        if (g[r] >= 0 && g[c] >= 0) add(g[r], g[c], Kt(r, c), complex ? &Ki(r, c) : nullptr);
   }
+}
+
+/// Dense K(omega) of a model on scalar T (ForEachDynamicStiffnessEntry summed). For small
+/// models and tests. With `imag` null the tails take the real branch (throws above a
+/// cut-off); otherwise K is complex in any regime, Re K returned and Im K in *imag.
+template <class T>
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> DenseDynamicStiffness(
+    const Model<T>& model, const DofMap& dofs, const T& omega,
+    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>* imag = nullptr) {
+  const int n = dofs.n_dofs;
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> K(n, n);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) K(r, c) = T(0.0);
+  if (imag != nullptr) {
+    imag->resize(n, n);
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) (*imag)(r, c) = T(0.0);
+  }
+  ForEachDynamicStiffnessEntry(model, dofs, omega, imag != nullptr,
+                               [&](int r, int c, const T& re, const T* im) {
+                                 K(r, c) += re;
+                                 if (im != nullptr) (*imag)(r, c) += *im;
+                               });
   return K;
 }
 

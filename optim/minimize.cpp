@@ -216,9 +216,10 @@ struct Session {
 /// minimise phi(z) = f(S z) / c, lz <= z <= uz, no constraints, L-BFGS Hessian.
 class ObjectiveNlp final : public Ipopt::TNLP {
  public:
-  ObjectiveNlp(const Layout& layout, Evaluator& evaluator)
+  ObjectiveNlp(const Layout& layout, Evaluator& evaluator, double stop_at_projected_gradient)
       : layout_(layout),
         evaluator_(evaluator),
+        stop_at_(stop_at_projected_gradient),
         lz_(layout.lower.cwiseQuotient(layout.scale)),
         uz_(layout.upper.cwiseQuotient(layout.scale)) {}
 
@@ -253,9 +254,24 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   bool eval_grad_f(Index n, const Number* z, bool, Number* grad_f) override {
     double f = 0.0;
     Eigen::VectorXd g;
-    if (!evaluator_.Gradient(X(n, z), &f, &g)) return false;
+    const Eigen::VectorXd x = X(n, z);
+    if (!evaluator_.Gradient(x, &f, &g)) return false;
     for (Index j = 0; j < n; ++j) grad_f[j] = layout_.scale(j) * g(j) / layout_.objective_scale;
+    if (stop_at_ > 0.0 && !stationary_) {
+      const Eigen::VectorXd zx = x.cwiseQuotient(layout_.scale);
+      const Eigen::VectorXd gz = layout_.scale.cwiseProduct(g) / layout_.objective_scale;
+      if (detail::ProjectedGradientNorm(zx, gz, lz_, uz_) <= stop_at_) {
+        stationary_ = true;
+        stationary_x_ = x;
+      }
+    }
     return true;
+  }
+  // Returning false ends the solve (User_Requested_Stop) once an iterate is stationary.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !stationary_;
   }
   bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
   bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
@@ -273,6 +289,8 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   }
 
   bool finalized() const { return finalized_; }
+  bool stationary() const { return stationary_; }
+  const Eigen::VectorXd& stationary_x() const { return stationary_x_; }
   const Eigen::VectorXd& final_x() const { return final_x_; }
 
  private:
@@ -283,9 +301,12 @@ class ObjectiveNlp final : public Ipopt::TNLP {
 
   const Layout& layout_;
   Evaluator& evaluator_;
+  double stop_at_ = 0.0;
   Eigen::VectorXd lz_, uz_;
   bool finalized_ = false;
   Eigen::VectorXd final_x_;
+  bool stationary_ = false;
+  Eigen::VectorXd stationary_x_;
 };
 
 }  // namespace
@@ -341,7 +362,9 @@ Minimum MinimizeIpopt(const ObjectiveProblem& problem, const MinimizeOptions& op
   // The objective is scaled by the problem; Ipopt's own gradient-based scaling would undo it.
   set(list.SetStringValue("nlp_scaling_method", "none"), "nlp_scaling_method");
 
-  auto* nlp = new ObjectiveNlp(layout, evaluator);
+  auto* nlp = new ObjectiveNlp(
+      layout, evaluator,
+      options.ipopt_stop_when_stationary ? options.projected_gradient_tolerance : 0.0);
   const Ipopt::SmartPtr<Ipopt::TNLP> nlp_holder = nlp;
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   std::string message;
@@ -369,10 +392,14 @@ Minimum MinimizeIpopt(const ObjectiveProblem& problem, const MinimizeOptions& op
   int iterations = 0;
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
   if (Ipopt::IsValid(statistics)) iterations = statistics->IterationCount();
-  const Eigen::VectorXd x = nlp->finalized()       ? nlp->final_x()
+  // Stopped at a stationary iterate (ipopt_stop_when_stationary): that iterate, verified.
+  const bool stopped = status == Ipopt::User_Requested_Stop && nlp->stationary();
+  const Eigen::VectorXd x = stopped                ? nlp->stationary_x()
+                            : nlp->finalized()     ? nlp->final_x()
                             : evaluator.has_best() ? evaluator.best_x()
                                                    : layout.initial;
-  const bool verify = claimed || failed == SolveStatus::kNumericalFailure;
+  if (stopped) detail::AppendMessage(&message, "stopped at the first stationary iterate");
+  const bool verify = claimed || stopped || failed == SolveStatus::kNumericalFailure;
   Finish(layout, evaluator, x, claimed, verify, failed, message, iterations, options, session.clock,
          &session.out);
   return session.out;

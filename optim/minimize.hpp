@@ -63,6 +63,10 @@ struct MinimizeOptions {
   /// A solve counts as converged when the projected gradient of f / ObjectiveScale() on z,
   /// |z - P(z - grad_z)|_inf, is at most this at the final point (both solvers).
   double projected_gradient_tolerance = 1e-6;
+  /// Ipopt: end the solve at the first iterate whose gradient passes the projected-gradient
+  /// test above (for objectives whose rounding defeats Ipopt's line search near the optimum,
+  /// where it would otherwise spend its iterations backtracking). NLopt: unused.
+  bool ipopt_stop_when_stationary = false;
   int print_level = 0;  ///< Ipopt print_level 0 (silent) .. 12.
 };
 

@@ -221,7 +221,7 @@ TransitionEvaluation EvaluateTransition(const TransitionTrack& track,
 }
 
 TransitionZoneProblem::TransitionZoneProblem(TransitionTrack track, TransitionDesign start,
-                                             TransitionVariables variables)
+                                             TransitionVariables variables, double objective_scale)
     : track_(std::move(track)), start_(std::move(start)), variables_(variables) {
   ValidateInput(track_, start_);
   Require(variables_.k || variables_.EI || variables_.length, "at least one design variable");
@@ -244,10 +244,19 @@ TransitionZoneProblem::TransitionZoneProblem(TransitionTrack track, TransitionDe
                            variables_.length_upper});
   positions_per_segment_ =
       PositionsPerSegment(track_, n, variables_.length ? variables_.length_upper : start_.length);
+  if (objective_scale > 0.0 && std::isfinite(objective_scale)) {
+    objective_scale_ = objective_scale;
+    return;
+  }
   const TransitionEvaluation e0 =
       EvaluateTransition(track_, start_, variables_, positions_per_segment_, false);
   objective_scale_ =
       e0.status == ComputationStatus::kSuccess && e0.objective > 0 ? e0.objective : 1.0;
+  if (e0.status == ComputationStatus::kSuccess) {  // the minimisers start here
+    value_x_.resize(static_cast<Eigen::Index>(parameters_.size()));
+    for (std::size_t j = 0; j < parameters_.size(); ++j) value_x_(j) = parameters_[j].initial;
+    value_f_ = e0.objective;
+  }
 }
 
 TransitionDesign TransitionZoneProblem::Design(const Eigen::VectorXd& x) const {
@@ -268,17 +277,32 @@ TransitionEvaluation TransitionZoneProblem::Evaluate(const Eigen::VectorXd& x,
 }
 
 bool TransitionZoneProblem::Value(const Eigen::VectorXd& x, double* f, std::string* error) const {
+  if (gradient_x_.size() == x.size() && gradient_x_ == x) {
+    *f = gradient_f_;
+    return true;
+  }
+  if (value_x_.size() == x.size() && value_x_ == x) {
+    *f = value_f_;
+    return true;
+  }
   const TransitionEvaluation e = Evaluate(x, false);
   if (e.status != ComputationStatus::kSuccess) {
     if (error != nullptr) *error = e.message;
     return false;
   }
   *f = e.objective;
+  value_x_ = x;
+  value_f_ = e.objective;
   return true;
 }
 
 bool TransitionZoneProblem::Gradient(const Eigen::VectorXd& x, double* f, Eigen::VectorXd* g,
                                      std::string* error) const {
+  if (gradient_x_.size() == x.size() && gradient_x_ == x) {
+    *f = gradient_f_;
+    *g = gradient_g_;
+    return true;
+  }
   const TransitionEvaluation e = Evaluate(x, true);
   if (e.status != ComputationStatus::kSuccess) {
     if (error != nullptr) *error = e.message;
@@ -286,6 +310,9 @@ bool TransitionZoneProblem::Gradient(const Eigen::VectorXd& x, double* f, Eigen:
   }
   *f = e.objective;
   *g = e.gradient;
+  gradient_x_ = x;
+  gradient_f_ = e.objective;
+  gradient_g_ = e.gradient;
   return true;
 }
 

@@ -98,11 +98,15 @@ TransitionEvaluation EvaluateTransition(const TransitionTrack& track,
                                         int positions_per_segment, bool gradient);
 
 /// The design problem for optim's minimisers: x = the variables of `variables` (scales k_stiff,
-/// EI, Lt upper bound), the rest of the design as in `start`, objective scale = f at the start.
+/// EI, Lt upper bound), the rest of the design as in `start`, objective scale = f at the start
+/// (or `objective_scale` when > 0, e.g. f of a reference design when starting elsewhere, so
+/// that the solvers' tolerances mean the same from any start). Value and Gradient remember
+/// their last point: a repeated x (Ipopt's f after the gradient at the same point, the start
+/// evaluated by the constructor, the minimisers' final check) costs nothing.
 class TransitionZoneProblem : public optim::ObjectiveProblem {
  public:
   TransitionZoneProblem(TransitionTrack track, TransitionDesign start,
-                        TransitionVariables variables);
+                        TransitionVariables variables, double objective_scale = 0.0);
   const std::vector<optim::Parameter>& parameters() const override { return parameters_; }
   double ObjectiveScale() const override { return objective_scale_; }
   bool Value(const Eigen::VectorXd& x, double* f, std::string* error) const override;
@@ -122,6 +126,9 @@ class TransitionZoneProblem : public optim::ObjectiveProblem {
   std::vector<optim::Parameter> parameters_;
   int positions_per_segment_ = 1;
   double objective_scale_ = 1.0;
+  // The last evaluations (x, f) and (x, f, g); not thread-safe, like the minimisers' calls.
+  mutable Eigen::VectorXd value_x_, gradient_x_, gradient_g_;
+  mutable double value_f_ = 0.0, gradient_f_ = 0.0;
 };
 
 /// Runs the study; argv as for main. Returns the exit code (0 ok, 1 a computation failed,

@@ -58,15 +58,21 @@ TransitionEvaluation Refined(const TransitionTrack& track, const TransitionDesig
                             false);
 }
 
+/// Ipopt and NLopt from `start`; objective_scale > 0 fixes the scale of f (f of the linear
+/// grading, so that a warm start keeps the tolerances' meaning), else f(start).
 std::vector<SolverRun> Solve(const TransitionTrack& track, const TransitionDesign& start,
-                             const TransitionVariables& variables) {
-  const TransitionZoneProblem problem(track, start, variables);
+                             const TransitionVariables& variables, double objective_scale = 0.0) {
+  const TransitionZoneProblem problem(track, start, variables, objective_scale);
   optim::MinimizeOptions options;
   // The gradient is accurate to ~1e-6 of f (rounding of the responses, see the test): tighter
   // Ipopt tolerances cannot be met. f is scaled to 1 at the start.
   options.tolerance = 1e-6;
   options.max_iterations = 200;
   options.projected_gradient_tolerance = kProjectedGradient;
+  // Near the optimum the rounding of f defeats Ipopt's line search (at Lt = 30 m it spent 200
+  // iterations and 4954 evaluations there, 205 s): stop at the first iterate that passes the
+  // study's own convergence test instead.
+  options.ipopt_stop_when_stationary = true;
   std::vector<SolverRun> runs;
   runs.push_back({"ipopt", optim::MinimizeIpopt(problem, options), {}});
   runs.push_back({"nlopt LD_SLSQP", optim::MinimizeNlopt(problem, options), {}});
@@ -163,6 +169,9 @@ int RunTransitionZone(int argc, const char* const* argv, std::ostream& out, std:
     const double f0 = EvaluateTransition(track, probe, k_only, per, false).objective;
     const double f1 = EvaluateTransition(longer, probe, k_only, per, false).objective;
     end_effect = std::abs(f1 - f0) / f0;
+    // Each length starts from the optimum of the previous one (a warm start: the optimal
+    // moduli change little with Lt), the first from the linear grading.
+    std::vector<double> warm;
     for (double length : lengths) {
       SweepRow row;
       row.length = length;
@@ -174,19 +183,36 @@ int RunTransitionZone(int argc, const char* const* argv, std::ostream& out, std:
           track, start, k_only, PositionsPerSegment(track, segments, length), false);
       row.linear_f = linear.objective;
       row.linear_max = Refined(track, start).max_slope;
-      row.runs = Solve(track, start, k_only);
+      TransitionDesign warm_start = start;
+      if (!warm.empty()) warm_start.k = warm;
+      row.runs = Solve(track, warm_start, k_only, linear.objective);
       const optim::Minimum& a = row.runs[0].minimum;
       const optim::Minimum& b = row.runs[1].minimum;
       row.agreement = std::abs(a.f - b.f) / a.f;
       for (int i = 0; i < segments && a.x.size() == segments && b.x.size() == segments; ++i)
         row.k_difference = std::max(row.k_difference, std::abs(a.x(i) - b.x(i)) / track.k_stiff);
       ok = ok && a.report.Converged() && b.report.Converged() && row.agreement <= kAgreementFailure;
+      if (a.report.Converged() && a.x.size() == segments)
+        warm.assign(a.x.data(), a.x.data() + segments);
       rows.push_back(row);
     }
     if (free_length) {
-      TransitionDesign start =
-          LinearGrading(track, segments, 0.5 * (free_vars.length_lower + free_vars.length_upper));
-      free_runs = Solve(track, start, free_vars);
+      // From the middle length with the moduli of the sweep's optimum nearest to it (a warm
+      // start), f scaled by the linear grading there as before.
+      const double middle = 0.5 * (free_vars.length_lower + free_vars.length_upper);
+      const TransitionDesign linear = LinearGrading(track, segments, middle);
+      TransitionDesign start = linear;
+      double nearest = INFINITY;
+      for (const SweepRow& r : rows) {
+        const optim::Minimum& a = r.runs[0].minimum;
+        if (a.report.Converged() && a.x.size() == segments &&
+            std::abs(r.length - middle) < nearest) {
+          nearest = std::abs(r.length - middle);
+          start.k.assign(a.x.data(), a.x.data() + segments);
+        }
+      }
+      free_runs = Solve(track, start, free_vars,
+                        TransitionZoneProblem(track, linear, free_vars).ObjectiveScale());
       for (const SolverRun& r : free_runs) ok = ok && r.minimum.report.Converged();
     }
   } catch (const std::invalid_argument& e) {

@@ -143,5 +143,26 @@ TEST(OptimMinimize, InvalidProblemsAndOptionsAreReported) {
   EXPECT_THROW(MinimizeIpopt(BoundQuadratic(), negative), std::invalid_argument);
 }
 
+TEST(OptimMinimize, IpoptStoppedWhenStationaryIsConvergedAtTheMinimum) {
+  // With tol out of reach, Ipopt stopped at the first iterate that passes the projected-gradient
+  // test ends converged there: the bound-constrained quadratic's minimum, and Rosenbrock's.
+  MinimizeOptions o;
+  o.tolerance = 1e-14;
+  o.projected_gradient_tolerance = 1e-7;
+  o.ipopt_stop_when_stationary = true;
+  const Minimum m = MinimizeIpopt(BoundQuadratic(), o);
+  EXPECT_TRUE(m.report.Converged()) << m.report.message;
+  EXPECT_NEAR(m.x(0), 1.0, kBoundTolerance);
+  EXPECT_NEAR(m.x(1), -2.5, kFreeTolerance);
+  EXPECT_LE(m.projected_gradient, o.projected_gradient_tolerance);
+  o.max_iterations = 2000;
+  const Rosenbrock problem({{"x0", -1.2, -5, 5, 1}, {"x1", 1.0, -5, 5, 1}});
+  const Minimum r = MinimizeIpopt(problem, o);
+  EXPECT_TRUE(r.report.Converged()) << r.report.message;
+  EXPECT_NE(r.report.message.find("stationary"), std::string::npos) << r.report.message;
+  EXPECT_NEAR(r.x(0), 1.0, kRosenbrockTolerance);
+  EXPECT_NEAR(r.x(1), 1.0, kRosenbrockTolerance);
+}
+
 }  // namespace
 }  // namespace holzer::optim

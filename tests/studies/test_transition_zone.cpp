@@ -158,6 +158,34 @@ TEST(TransitionZone, SectionsAreLongEnoughThatTheEndsDoNotMatter) {
   EXPECT_LT(std::abs(f - g) / f, kEndEffect);
 }
 
+TEST(TransitionZone, ProblemRemembersItsLastPointsAndTakesAGivenScale) {
+  // Value at the start is the constructor's evaluation, Value after Gradient at the same x is
+  // the gradient's f, and both equal a fresh evaluation; a given objective scale is used as is.
+  const TransitionTrack track = SmallTrack();
+  TransitionDesign start;
+  start.length = 4.0;
+  start.k = {6e7, 1.4e8};
+  const TransitionZoneProblem problem(track, start, TransitionVariables{});
+  const Eigen::Vector2d x0(6e7, 1.4e8), x1(7e7, 1.3e8);
+  const int per = problem.positions_per_segment();
+  double f = 0.0;
+  ASSERT_TRUE(problem.Value(x0, &f, nullptr));
+  EXPECT_EQ(f, EvaluateTransition(track, start, {}, per, false).objective);
+  EXPECT_EQ(problem.ObjectiveScale(), f);
+  Eigen::VectorXd g;
+  double fg = 0.0;
+  ASSERT_TRUE(problem.Gradient(x1, &fg, &g, nullptr));
+  const TransitionEvaluation fresh = EvaluateTransition(track, problem.Design(x1), {}, per, true);
+  EXPECT_EQ(fg, fresh.objective);
+  EXPECT_EQ((g - fresh.gradient).norm(), 0.0);
+  ASSERT_TRUE(problem.Value(x1, &f, nullptr));
+  EXPECT_EQ(f, fg);
+  EXPECT_NEAR(f, EvaluateTransition(track, problem.Design(x1), {}, per, false).objective,
+              1e-14 * f);
+  const TransitionZoneProblem scaled(track, start, TransitionVariables{}, 2.5e-4);
+  EXPECT_EQ(scaled.ObjectiveScale(), 2.5e-4);
+}
+
 TEST(TransitionZone, BadInputIsRejected) {
   TransitionDesign d;
   d.length = 3.0;
