@@ -66,7 +66,8 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
   try {
     data = optim::LoadEstimationFile(options.path);
     problem = std::make_unique<optim::NetworkEstimationProblem>(data);
-    if (options.starts > 0) optim::LatinHypercubeStarts(*problem, 1, 1);  // bounds finite?
+    // --starts spreads points over the bounds: refuse infinite ones here, as bad input.
+    if (options.starts > 0) optim::LatinHypercubeStarts(*problem, 1, 1);
   } catch (const std::invalid_argument& e) {
     err << "holzer estimate: " << e.what() << "\n";
     return 2;

@@ -41,6 +41,15 @@ double CantileverRoot(int n) {
   return x;
 }
 
+/// The skew axis of these tests (neither the member nor its reference along a global axis): a
+/// member of length L from (0.3, -0.2, 0.1) along (1, 2, -0.5), section x axis from (0.2, 1, 3).
+struct SkewAxis {
+  Eigen::Vector3d from{0.3, -0.2, 0.1};
+  Eigen::Vector3d dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  Eigen::Vector3d ref{0.2, 1.0, 3.0};
+  Eigen::Vector3d To(double L) const { return from + L * dir; }
+};
+
 Network<double> Cantilever(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                            const Eigen::Vector3d& ref, const Section<double>& s) {
   Network<double> net;
@@ -75,9 +84,9 @@ std::vector<double> CantileverSpectrum(const Section<double>& s, double L, doubl
 TEST(NetworkFrequencies, SkewCantileverHasTheFourClosedFormSpectra) {
   // Torsion and axial waves as fast as the bending ones over the range (about 180 roots).
   const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
-  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const SkewAxis skew;
   const double L = 1.7;
-  const Network<double> net = Cantilever(from, from + L * dir, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  const Network<double> net = Cantilever(skew.from, skew.To(L), skew.ref, s);
   const double max_omega = 3000.0;
   const std::vector<double> expected = CantileverSpectrum(s, L, max_omega);
   FrequencyRequest request;
@@ -251,14 +260,13 @@ double Clearance(const std::vector<double>& list, double omega) {
 TEST(NetworkFrequencies, PreloadedSkewPinnedLineHasTheSimplySupportedClosedForms) {
   // Two members of unequal length on a skew axis (the transformation, the interior joint and
   // the principal axes all enter); bending planes EIx != EIy.
-  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const SkewAxis skew;
   const double L = 1.7, EIx = 1.0, EIy = 2.3, m = 1.0;
   const double euler_x = M_PI * M_PI * EIx / (L * L);  // the weaker plane's Euler load
   for (double F0 : {3.0, -0.5 * euler_x}) {
     Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
     s.F0 = F0;
-    const Network<double> net =
-        PinnedLine(from, from + L * dir, {0.37}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+    const Network<double> net = PinnedLine(skew.from, skew.To(L), {0.37}, skew.ref, s);
     EXPECT_EQ(NetworkRigidBodyModeCount(net), 1);
     // Ten modes or more of the stiffer plane: max_omega half-way to its eleventh.
     const double k10 = 10.5 * M_PI / L;
@@ -282,7 +290,7 @@ TEST(NetworkFrequencies, PreloadedSkewPinnedLineHasTheSimplySupportedClosedForms
 
 TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero) {
   // omega_1^2 = (EI k^4 - P k^2) / m = (1 - P / P_E) EI k^4 / m with k = pi / L, P_E = EI k^2.
-  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const SkewAxis skew;
   const double L = 1.7, EIx = 1.0, EIy = 2.3, m = 1.0;
   const double k = M_PI / L, euler_x = EIx * k * k;
   const double omega_free = std::sqrt(EIx * std::pow(k, 4) / m);
@@ -290,8 +298,7 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
   for (double f : {0.9, 0.99, 0.999, 0.9999}) {
     Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
     s.F0 = -f * euler_x;
-    const Network<double> net =
-        PinnedLine(from, from + L * dir, {0.37}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+    const Network<double> net = PinnedLine(skew.from, skew.To(L), {0.37}, skew.ref, s);
     FrequencyRequest request;
     request.count = 3;  // the rigid rotation, the first x and the first y mode
     const FrequencyResult r = NetworkNaturalFrequencies(net, request);
@@ -368,10 +375,10 @@ TEST(NetworkFrequencies, TimoshenkoPinnedLineHasBothSpectraAboveTheCutoff) {
   EXPECT_GE(second_spectrum, 8);
   ASSERT_GT(Clearance(expected, max_omega), 1e-3);
   // The beam along x as one member, then on a skew axis as three unequal members.
-  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const SkewAxis skew;
   const Network<double> nets[] = {
       PinnedLine(Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0, 0), {}, {0, 1, 0}, s),
-      PinnedLine(from, from + L * dir, {0.29, 0.71}, Eigen::Vector3d(0.2, 1.0, 3.0), s)};
+      PinnedLine(skew.from, skew.To(L), {0.29, 0.71}, skew.ref, s)};
   for (const Network<double>& net : nets) {
     FrequencyRequest request;
     request.max_omega = max_omega;
@@ -388,9 +395,9 @@ TEST(NetworkFrequencies, HundredsOfTorsionRootsOfASkewCantilever) {
   // Slow torsion waves: about 580 torsion roots below 4000 rad/s, with the bending and axial
   // roots among them; the member is k L ~ 1800 long in torsion there.
   const Section<double> s{2.0e3, 0.7, 1.0, 2.3, 1.0, 0.05};
-  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const SkewAxis skew;
   const double L = 1.7;
-  const Network<double> net = Cantilever(from, from + L * dir, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  const Network<double> net = Cantilever(skew.from, skew.To(L), skew.ref, s);
   const double max_omega = 4000.0;
   const std::vector<double> expected = CantileverSpectrum(s, L, max_omega);
   ASSERT_GT(Clearance(expected, max_omega), 1e-6);
@@ -412,9 +419,9 @@ TEST(NetworkFrequencies, RodRootsAtTheMembersOwnPolesOfAFixedFixedRod) {
   // clamped-clamped pole of both halves (the halves are whole rods now, not split). About 290
   // of the 580 torsion roots below 4000 rad/s are of that kind.
   const Section<double> s{2.0e3, 0.7, 1.0, 2.3, 1.0, 0.05};
-  const Eigen::Vector3d from(0.3, -0.2, 0.1), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const SkewAxis skew;
   const double L = 1.7, max_omega = 4000.0;
-  Network<double> net = PinnedLine(from, from + L * dir, {0.5}, Eigen::Vector3d(0.2, 1.0, 3.0), s);
+  Network<double> net = PinnedLine(skew.from, skew.To(L), {0.5}, skew.ref, s);
   for (NetworkSupport& support : net.supports) support.fixed.fill(true);
   std::vector<double> expected;
   for (double EI : {s.EIx, s.EIy})
