@@ -61,7 +61,14 @@ inline Dual ScalarCast<Dual>(const Dual& x) {
 
 }  // namespace holzer
 
-/// Expands MACRO(T) once for every scalar in the list (explicit instantiation).
-#define HOLZER_FOR_EACH_SCALAR(MACRO) \
-  MACRO(double)                       \
-  MACRO(::holzer::Dual)
+/// Explicit instantiation of a header's heavy templates, once for the whole library. A header
+/// writes its list as a macro LIST(EXTERN, T) of explicit instantiations, each beginning with
+/// EXTERN, and ends with HOLZER_EXTERN_INSTANCES(LIST): every other translation unit then links
+/// to the one copy instead of instantiating the template again (on Dual that is seconds of
+/// compile time per function and unit). The header's .cpp defines them with
+/// HOLZER_INSTANTIATE(LIST, T) for each scalar T. The templates stay in the header, so scalars
+/// outside the list (a test's own dual type) still instantiate there.
+#define HOLZER_EXTERN_INSTANCES(LIST) \
+  LIST(extern, double)                \
+  LIST(extern, ::holzer::Dual)
+#define HOLZER_INSTANTIATE(LIST, T) LIST(, T)

@@ -491,4 +491,10 @@ bool HasAxialForce(const BeamProperties<T>& p) {
   return axial_detail::IsNonZero(T(p.F0 + p.G));
 }
 
+/// The entry point above instantiated once (as core/euler_beam.hpp's).
+#define HOLZER_AXIAL_BEAM_INSTANCES(EXTERN, T)                                                  \
+  EXTERN template Vector4<T> AxialParticularState(const BeamProperties<T>&, const T&, const T&, \
+                                                  const T&);
+HOLZER_EXTERN_INSTANCES(HOLZER_AXIAL_BEAM_INSTANCES)
+
 }  // namespace holzer

@@ -143,14 +143,8 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
 /// Dual version: the coefficients depend on q alone, so they are differentiated once in q with
 /// a one-direction fixed-size dual and chained, f(q) + f'(q) dq, instead of carrying the whole
 /// derivative vector through the series or the scaled closed forms.
-inline StiffnessCoefficients<Dual> DynamicStiffnessCoefficients(const Dual& q) {
-  const StiffnessCoefficients<Dual1> f =
-      DynamicStiffnessCoefficients<Dual1>(Dual1(q.value(), 1, 0));
-  auto chain = [&q](const Dual1& v) {
-    return Dual(v.value(), DualVector(q.derivatives() * v.derivatives()(0)));
-  };
-  return {chain(f.f1), chain(f.f2), chain(f.f3), chain(f.f4), chain(f.f5), chain(f.f6)};
-}
+/// (core/euler_beam.cpp)
+StiffnessCoefficients<Dual> DynamicStiffnessCoefficients(const Dual& q);
 
 template <class T>
 Matrix4<T> StiffnessFromCoefficients(const StiffnessCoefficients<T>& f, const T& EI, const T& L);
@@ -244,6 +238,17 @@ Vector4<T> BeamStateAt(const BeamProperties<T>& p, const T& omega, const Vector4
   z(3) = p.EI * b2 * b * (a(0) * sx - a(1) * cx - a(2) * e1 + a(3) * e2);
   return z;
 }
+
+/// The entry points above instantiated once, in core/euler_beam.cpp and core/euler_beam_dual.cpp
+/// (ad/scalars.hpp). Only entry points: a helper instantiated explicitly as well would be kept
+/// out of line in those units, and GCC then inlines less there (the Dual stiffness was 40 %
+/// slower, bench_frequencies BM_StiffnessDual).
+#define HOLZER_EULER_BEAM_INSTANCES(EXTERN, T)                                                  \
+  EXTERN template Matrix4<T> FieldMatrix(const BeamProperties<T>&, const T&, const T&);         \
+  EXTERN template Matrix4<T> DynamicStiffness(const BeamProperties<T>&, const T&);              \
+  EXTERN template Vector4<T> BeamStateAt(const BeamProperties<T>&, const T&, const Vector4<T>&, \
+                                         const T&);
+HOLZER_EXTERN_INSTANCES(HOLZER_EULER_BEAM_INSTANCES)
 
 }  // namespace holzer
 

@@ -343,53 +343,22 @@ Matrix4<S> ReducedStateMatrix(const S& q, const S& rho, const S& sigma, const S&
   return DbT.partialPivLu().solve(ZbT).transpose();
 }
 
-inline Eigen::VectorXd DerivativesOf(const Dual& x, Eigen::Index n) {
-  if (x.derivatives().size() == 0) return Eigen::VectorXd::Zero(n);
-  return x.derivatives();
-}
-
-/// Kh for any scalar; Duals through Dual3 in (q, rho, sigma) and the chain rule.
+/// Kh for any scalar; Duals through Dual3 in (q, rho, sigma) and the chain rule
+/// (core/timoshenko_beam.cpp).
 template <class T>
 Matrix4<T> ReducedStiffnessChained(const T& q, const T& rho, const T& sigma) {
   return ReducedStiffness(q, rho, sigma);
 }
-inline Matrix4<Dual> ReducedStiffnessChained(const Dual& q, const Dual& rho, const Dual& sigma) {
-  const Matrix4<Dual3> K = ReducedStiffness(Dual3(q.value(), 3, 0), Dual3(rho.value(), 3, 1),
-                                            Dual3(sigma.value(), 3, 2));
-  const Eigen::Index n =
-      std::max({q.derivatives().size(), rho.derivatives().size(), sigma.derivatives().size()});
-  const Eigen::VectorXd dq = DerivativesOf(q, n), dr = DerivativesOf(rho, n),
-                        ds = DerivativesOf(sigma, n);
-  Matrix4<Dual> R;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      const Eigen::Vector3d& g = K(i, j).derivatives();
-      R(i, j) = Dual(K(i, j).value(), DualVector(dq * g(0) + dr * g(1) + ds * g(2)));
-    }
-  return R;
-}
+Matrix4<Dual> ReducedStiffnessChained(const Dual& q, const Dual& rho, const Dual& sigma);
 
-/// The reduced state matrix for any scalar; Duals through Dual4 in (q, rho, sigma, xi).
+/// The reduced state matrix for any scalar; Duals through Dual4 in (q, rho, sigma, xi)
+/// (core/timoshenko_beam.cpp).
 template <class T>
 Matrix4<T> ReducedStateMatrixChained(const T& q, const T& rho, const T& sigma, const T& xi) {
   return ReducedStateMatrix(q, rho, sigma, xi);
 }
-inline Matrix4<Dual> ReducedStateMatrixChained(const Dual& q, const Dual& rho, const Dual& sigma,
-                                               const Dual& xi) {
-  const Matrix4<Dual4> Z = ReducedStateMatrix(Dual4(q.value(), 4, 0), Dual4(rho.value(), 4, 1),
-                                              Dual4(sigma.value(), 4, 2), Dual4(xi.value(), 4, 3));
-  const Eigen::Index n = std::max({q.derivatives().size(), rho.derivatives().size(),
-                                   sigma.derivatives().size(), xi.derivatives().size()});
-  const Eigen::VectorXd dq = DerivativesOf(q, n), dr = DerivativesOf(rho, n),
-                        ds = DerivativesOf(sigma, n), dx = DerivativesOf(xi, n);
-  Matrix4<Dual> R;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      const Eigen::Vector4d& g = Z(i, j).derivatives();
-      R(i, j) = Dual(Z(i, j).value(), DualVector(dq * g(0) + dr * g(1) + ds * g(2) + dx * g(3)));
-    }
-  return R;
-}
+Matrix4<Dual> ReducedStateMatrixChained(const Dual& q, const Dual& rho, const Dual& sigma,
+                                        const Dual& xi);
 
 /// Number of n in {first, first + 2, first + 4, ...} with n pi < x.
 inline int CountMultiplesOfPiBelow(double x, int first) {
@@ -528,5 +497,12 @@ Vector4<T> TimoshenkoStateAt(const TimoshenkoProperties<T>& p, const T& omega, c
   r << z(0) * p.L, z(1), z(2) * p.EI / p.L, -z(3) * p.EI / L2;
   return r;
 }
+
+/// The templates above instantiated once, in core/timoshenko_beam.cpp (ad/scalars.hpp).
+#define HOLZER_TIMOSHENKO_BEAM_INSTANCES(EXTERN, T)                                                \
+  EXTERN template Matrix4<T> TimoshenkoDynamicStiffness(const TimoshenkoProperties<T>&, const T&); \
+  EXTERN template Vector4<T> TimoshenkoStateAt(const TimoshenkoProperties<T>&, const T&,           \
+                                               const Vector4<T>&, const T&);
+HOLZER_EXTERN_INSTANCES(HOLZER_TIMOSHENKO_BEAM_INSTANCES)
 
 }  // namespace holzer

@@ -270,4 +270,14 @@ inline int LocalClampedEndCount(const Section<double>& section, double L, double
          RodClampedEndCount(s.EA, s.m, L, omega) + RodClampedEndCount(s.GJ, s.Ip, L, omega);
 }
 
+/// The templates above instantiated once, in core/network/member3d.cpp (ad/scalars.hpp).
+#define HOLZER_MEMBER3D_INSTANCES(EXTERN, T)                                                 \
+  EXTERN template Matrix2<T> RodDynamicStiffness(const T&, const T&, const T&, const T&);    \
+  EXTERN template Matrix4<T> BendingDynamicStiffness(const T&, const T&, const T&, const T&, \
+                                                     const T&, const T&, const T&);          \
+  EXTERN template Matrix4<T> MotionDynamicStiffness(const Section<T>&, const T&, const T&,   \
+                                                    MemberMotion);                           \
+  EXTERN template Matrix12<T> LocalDynamicStiffness(const Section<T>&, const T&, const T&);
+HOLZER_EXTERN_INSTANCES(HOLZER_MEMBER3D_INSTANCES)
+
 }  // namespace holzer

@@ -217,5 +217,7 @@ Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::
 
 template struct Network<double>;
 template struct Network<Dual>;
+HOLZER_INSTANTIATE(HOLZER_NETWORK_INSTANCES, double)
+HOLZER_INSTANTIATE(HOLZER_NETWORK_INSTANCES, Dual)
 
 }  // namespace holzer

@@ -192,6 +192,15 @@ Matrix6<T> BodyMassMatrix(const NetworkBody<T>& b) {
   return E.transpose() * D * E;
 }
 
+/// The templates above instantiated once, in core/network/network.cpp (ad/scalars.hpp).
+#define HOLZER_NETWORK_INSTANCES(EXTERN, T)                                            \
+  EXTERN template MemberGeometry<T> Geometry(const Network<T>&, int);                  \
+  EXTERN template Matrix12<T> MemberTransformation(const Network<T>&, int,             \
+                                                   const MemberGeometry<T>&);          \
+  EXTERN template Matrix12<T> MemberGlobalStiffness(const Network<T>&, int, const T&); \
+  EXTERN template Matrix6<T> BodyMassMatrix(const NetworkBody<T>&);
+HOLZER_EXTERN_INSTANCES(HOLZER_NETWORK_INSTANCES)
+
 /// A copy of the network on Dual with the named parameters seeded as directions
 /// first .. first + names.size() - 1 of n_directions.
 Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::string>& names,

@@ -230,4 +230,7 @@ double NetworkCharacteristicFrequency(const Network<double>& net) {
   return w;
 }
 
+HOLZER_INSTANTIATE(HOLZER_NETWORK_ASSEMBLY_INSTANCES, double)
+HOLZER_INSTANTIATE(HOLZER_NETWORK_ASSEMBLY_INSTANCES, Dual)
+
 }  // namespace holzer

@@ -226,6 +226,17 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearForms(const Netw
   return Q;
 }
 
+/// The templates above instantiated once, in core/network/network_assembly.cpp
+/// (ad/scalars.hpp).
+#define HOLZER_NETWORK_ASSEMBLY_INSTANCES(EXTERN, T)                                              \
+  EXTERN template Network<T> SubdivideNetwork(const Network<T>&, const std::vector<int>&);        \
+  EXTERN template std::vector<Matrix6<T>> NodeGroundMatrices(const Network<T>&, const T&);        \
+  EXTERN template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearFormsOfColumns( \
+      const Network<T>&, const NetworkDofMap&, const T&, const Eigen::MatrixXd&);                 \
+  EXTERN template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearForms(          \
+      const Network<T>&, const NetworkDofMap&, const T&, const Eigen::MatrixXd&);
+HOLZER_EXTERN_INSTANCES(HOLZER_NETWORK_ASSEMBLY_INSTANCES)
+
 /// A connected part of a network: nodes joined by members (supports and springs hold a part to
 /// the ground; they join no parts).
 struct NetworkPart {

@@ -9,5 +9,5 @@ holzer_add_test(test_network
   SOURCES network/test_network_frequencies.cpp network/test_network_modes.cpp
   LIBS holzer::ad holzer_test_fe)
 holzer_add_test(test_network_appendage SOURCES network/test_network_appendage.cpp LIBS holzer::ad)
-holzer_add_test(test_timoshenko_beam SOURCES test_timoshenko_beam.cpp LIBS Eigen3::Eigen)
+holzer_add_test(test_timoshenko_beam SOURCES test_timoshenko_beam.cpp LIBS holzer::core)
 holzer_add_test(test_tails SOURCES test_tails.cpp LIBS holzer::ad holzer::io)
