@@ -1,11 +1,16 @@
 # holzer_add_test(NAME SOURCES a.cpp ... LIBS lib ...): a GoogleTest executable built with
 # warnings as errors and registered with ctest through gtest_discover_tests.
+#
+# Test units are compiled with -O1 in optimised builds: they compile 10-20 % faster than at -O3
+# and the library they test keeps its own flags. Their own arithmetic gives the same numbers
+# (x86-64 SSE2 is IEEE at every -O level; GCC neither contracts to FMA without -mfma nor
+# reorders floating-point sums without -ffast-math); only the test-local code runs slower.
 function(holzer_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main holzer_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_options(${name} PRIVATE -Werror)
+  target_compile_options(${name} PRIVATE -Werror $<$<NOT:$<CONFIG:Debug>>:-O1>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
