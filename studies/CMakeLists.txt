@@ -14,12 +14,17 @@ install(TARGETS holzer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/holzer/models
         FILES_MATCHING PATTERN "*.yaml")
 
+# The studies' command lines (CLI11 compiled once, studies/command_line.hpp).
+add_library(holzer_command_line STATIC command_line.cpp)
+target_include_directories(holzer_command_line PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holzer_command_line PRIVATE CLI11::CLI11 holzer_warnings)
+
 # Seed studies: one add_executable per study, each runnable with no arguments.
 add_library(holzer_studies STATIC minimast_tmm.cpp svg_plot.cpp)
 target_include_directories(holzer_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_studies
-  PUBLIC holzer::io holzer::ad holzer::optim
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+  PUBLIC holzer::io holzer::ad holzer::optim holzer_command_line
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 
 # minimast_tmm: seed 000's planar Mini-MAST study (Table 5.1, time-domain MLE).
 add_executable(minimast_tmm minimast_tmm_main.cpp)
@@ -31,7 +36,7 @@ add_library(holzer_rail_joint STATIC rail_joint.cpp)
 target_include_directories(holzer_rail_joint PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_rail_joint
   PUBLIC holzer_studies
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 add_executable(rail_joint rail_joint_main.cpp)
 target_link_libraries(rail_joint PRIVATE holzer_rail_joint holzer_warnings)
 install(TARGETS rail_joint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -41,7 +46,7 @@ add_library(holzer_transition_zone STATIC transition_zone.cpp transition_zone_st
 target_include_directories(holzer_transition_zone PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_transition_zone
   PUBLIC holzer_studies
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 add_executable(transition_zone transition_zone_main.cpp)
 target_link_libraries(transition_zone PRIVATE holzer_transition_zone holzer_warnings)
 install(TARGETS transition_zone RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -50,8 +55,8 @@ install(TARGETS transition_zone RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_library(holzer_minimast_pdemod STATIC minimast_pdemod.cpp)
 target_include_directories(holzer_minimast_pdemod PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_minimast_pdemod
-  PUBLIC holzer::io holzer::core
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+  PUBLIC holzer::io holzer::core holzer_command_line
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 add_executable(minimast_pdemod minimast_pdemod_main.cpp)
 target_link_libraries(minimast_pdemod PRIVATE holzer_minimast_pdemod holzer_warnings)
 install(TARGETS minimast_pdemod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -61,7 +66,7 @@ add_library(holzer_rail_moving_load STATIC rail_moving_load.cpp)
 target_include_directories(holzer_rail_moving_load PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_rail_moving_load
   PUBLIC holzer_studies
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 add_executable(rail_moving_load rail_moving_load_main.cpp)
 target_link_libraries(rail_moving_load PRIVATE holzer_rail_moving_load holzer_warnings)
 install(TARGETS rail_moving_load RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -71,7 +76,7 @@ add_library(holzer_minimast_estimation STATIC minimast_estimation.cpp)
 target_include_directories(holzer_minimast_estimation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_minimast_estimation
   PUBLIC holzer::optim holzer::core holzer_studies
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 add_executable(minimast_estimation minimast_estimation_main.cpp)
 target_link_libraries(minimast_estimation PRIVATE holzer_minimast_estimation holzer_warnings)
 install(TARGETS minimast_estimation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -17,6 +16,7 @@
 #include "optim/multistart.hpp"
 #include "optim/network_estimation.hpp"
 #include "optim/nlopt_solver.hpp"
+#include "studies/command_line.hpp"
 #include "studies/svg_plot.hpp"
 
 namespace holzer::studies {
@@ -305,15 +305,11 @@ std::vector<EstimationStage> RunMinimastEstimationStages() {
 }
 
 int RunMinimastEstimation(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{"minimast_estimation: seed 001's Bayesian updating of the 3-D Mini-MAST"};
+  CommandLine app{"minimast_estimation: seed 001's Bayesian updating of the 3-D Mini-MAST"};
   std::string format = "table", svg = "minimast_estimation.svg";
-  app.add_option("--format", format, "table or json")->check(CLI::IsMember({"table", "json"}));
-  app.add_option("--svg", svg, "picture of measured vs model frequencies ('' for none)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e, out, err) == 0 ? 0 : 2;
-  }
+  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.Add("--svg", svg, "picture of measured vs model frequencies ('' for none)");
+  if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   std::vector<EstimationStage> stages;
   try {
     stages = RunMinimastEstimationStages();

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,6 +11,7 @@
 #include "core/io/network_file.hpp"
 #include "core/network/network_modes.hpp"
 #include "core/network/reference_networks.hpp"
+#include "studies/command_line.hpp"
 
 namespace holzer::studies {
 
@@ -39,21 +39,17 @@ std::string Family(ModeKind kind) {
 }  // namespace
 
 int RunMinimastPdemod(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{
+  CommandLine app{
       "minimast_pdemod: seed 001's a-priori Mini-MAST (3-D PDEMOD model) beside its "
       "Table 1"};
   std::string model_path, format = "table";
   double fmax = 100.0;
-  app.add_option("--model", model_path,
-                 "network model file (default: the built-in model, "
-                 "= studies/models/minimast.yaml)");
-  app.add_option("--fmax", fmax, "highest frequency (Hz)")->check(CLI::PositiveNumber);
-  app.add_option("--format", format, "table or json")->check(CLI::IsMember({"table", "json"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e, out, err) == 0 ? 0 : 2;
-  }
+  app.Add("--model", model_path,
+          "network model file (default: the built-in model, "
+          "= studies/models/minimast.yaml)");
+  app.Add("--fmax", fmax, "highest frequency (Hz)").Positive();
+  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   Network<double> net;
   try {
     net = model_path.empty() ? MiniMastNetwork() : LoadNetworkFile(model_path);

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +18,7 @@
 #include "optim/levenberg_marquardt.hpp"
 #include "optim/nlopt_solver.hpp"
 #include "optim/problem.hpp"
+#include "studies/command_line.hpp"
 #include "studies/svg_plot.hpp"
 
 namespace holzer::studies {
@@ -55,30 +55,23 @@ struct SolverRun {
 }  // namespace
 
 int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{
+  CommandLine app{
       "minimast_tmm: seed 000's planar Mini-MAST study (frequencies beside Table 5.1, "
       "time-domain maximum-likelihood estimation of a, b, A_i, B_i)"};
   std::string model_file, format = "table", output_dir = "minimast_tmm_out";
   int n_modes = 4;
   double noise = 0.002, duration = 4.0, rate = 200.0, start_error = 0.002;
   unsigned seed = 20260;
-  app.add_option("--model", model_file, "model file (default: the built-in planar Mini-MAST)");
-  app.add_option("--format", format, "table or json")->check(CLI::IsMember({"table", "json"}));
-  app.add_option("--output-dir", output_dir, "folder for record.csv and record.svg");
-  app.add_option("--modes", n_modes, "bending modes in the response")->check(CLI::Range(1, 8));
-  app.add_option("--noise", noise, "measurement noise standard deviation (ft)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--duration", duration, "record length (s)")->check(CLI::PositiveNumber);
-  app.add_option("--rate", rate, "sampling rate (Hz)")->check(CLI::PositiveNumber);
-  app.add_option("--start-error", start_error, "relative error of the starting a")
-      ->check(CLI::Range(0.0, 0.05));
-  app.add_option("--seed", seed, "noise generator seed");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e, out, err);
-    return code == 0 ? 0 : 2;
-  }
+  app.Add("--model", model_file, "model file (default: the built-in planar Mini-MAST)");
+  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.Add("--output-dir", output_dir, "folder for record.csv and record.svg");
+  app.Add("--modes", n_modes, "bending modes in the response").InRange(1, 8);
+  app.Add("--noise", noise, "measurement noise standard deviation (ft)").Positive();
+  app.Add("--duration", duration, "record length (s)").Positive();
+  app.Add("--rate", rate, "sampling rate (Hz)").Positive();
+  app.Add("--start-error", start_error, "relative error of the starting a").InRange(0.0, 0.05);
+  app.Add("--seed", seed, "noise generator seed");
+  if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   Model<double> model;
   try {
     model = model_file.empty() ? MiniMastPlanar() : LoadModelFile(model_file);

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include "core/foundation/winkler_closed_forms.hpp"
 #include "core/model.hpp"
 #include "core/response.hpp"
+#include "studies/command_line.hpp"
 #include "studies/svg_plot.hpp"
 
 namespace holzer::studies {
@@ -198,27 +198,19 @@ std::string Order(double v) { return std::isfinite(v) ? fmt::format("{:6.2f}", v
 }  // namespace
 
 int RunRailJoint(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{
+  CommandLine app{
       "rail_joint: seed 002's rail joint, a heavy rail (x < 0) joined at x = 0 to a lighter one "
       "(x > 0) on a Winkler foundation, wheel load at x = 0, +1 m, -1 m: exact joined solution "
       "beside a network model, the exact vs small-parameter table, plots along the rail"};
   std::string format = "table", output_dir = "rail_joint_out";
   double ei1 = 6.4e6, ei2 = 4.5e6, k = 4e7, P = 1e5;
-  app.add_option("--ei1", ei1, "bending stiffness of rail 1 on x < 0 (N m^2)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--ei2", ei2, "bending stiffness of rail 2 on x > 0 (N m^2)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--k", k, "Winkler foundation modulus of both rails (N/m^2)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--load", P, "wheel load (N), positive downwards")->check(CLI::PositiveNumber);
-  app.add_option("--format", format, "table or json")->check(CLI::IsMember({"table", "json"}));
-  app.add_option("--output-dir", output_dir, "folder for rail_joint.csv and rail_joint.svg");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e, out, err);
-    return code == 0 ? 0 : 2;
-  }
+  app.Add("--ei1", ei1, "bending stiffness of rail 1 on x < 0 (N m^2)").Positive();
+  app.Add("--ei2", ei2, "bending stiffness of rail 2 on x > 0 (N m^2)").Positive();
+  app.Add("--k", k, "Winkler foundation modulus of both rails (N/m^2)").Positive();
+  app.Add("--load", P, "wheel load (N), positive downwards").Positive();
+  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.Add("--output-dir", output_dir, "folder for rail_joint.csv and rail_joint.svg");
+  if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   const JoinedRails<double> rails{{ei1, k}, {ei2, k}};
   const double b1 = WinklerBeta(rails.rail1), b2 = WinklerBeta(rails.rail2);
   // 1. The three load cases: exact and network.

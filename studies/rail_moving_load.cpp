@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include "ad/scalars.hpp"
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
+#include "studies/command_line.hpp"
 #include "studies/svg_plot.hpp"
 
 namespace holzer::studies {
@@ -82,25 +82,19 @@ std::string Cell(double v, const char* spec = "{:10.4f}") {
 }  // namespace
 
 int RunRailMovingLoad(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{
+  CommandLine app{
       "rail_moving_load: a constant load moving steadily along an infinite rail on a Winkler "
       "foundation: critical speed, dynamic amplification against speed for foundation damping "
       "ratios, deflection shapes in the moving frame"};
   std::string format = "table", output_dir = "rail_moving_load_out";
   double EI = 6.4e6, k = 4e7, m = 60.0, P = 1e5;
-  app.add_option("--ei", EI, "rail bending stiffness (N m^2)")->check(CLI::PositiveNumber);
-  app.add_option("--k", k, "Winkler foundation modulus (N/m^2)")->check(CLI::PositiveNumber);
-  app.add_option("--m", m, "rail mass per length (kg/m)")->check(CLI::PositiveNumber);
-  app.add_option("--load", P, "wheel load (N), positive downwards")->check(CLI::PositiveNumber);
-  app.add_option("--format", format, "table or json")->check(CLI::IsMember({"table", "json"}));
-  app.add_option("--output-dir", output_dir,
-                 "folder for rail_moving_load.csv and rail_moving_load.svg");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e, out, err);
-    return code == 0 ? 0 : 2;
-  }
+  app.Add("--ei", EI, "rail bending stiffness (N m^2)").Positive();
+  app.Add("--k", k, "Winkler foundation modulus (N/m^2)").Positive();
+  app.Add("--m", m, "rail mass per length (kg/m)").Positive();
+  app.Add("--load", P, "wheel load (N), positive downwards").Positive();
+  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.Add("--output-dir", output_dir, "folder for rail_moving_load.csv and rail_moving_load.svg");
+  if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   const WinklerBeam<double> rail{EI, k};
   const double v_cr = CriticalSpeed(rail, m), beta = WinklerBeta(rail);
   const double static_w = P * beta / (2.0 * k);

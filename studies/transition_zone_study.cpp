@@ -2,7 +2,6 @@
 // Ipopt and NLopt from the same start, the design with a free length, CSV and SVG.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "studies/command_line.hpp"
 #include "studies/svg_plot.hpp"
 #include "studies/transition_zone.hpp"
 
@@ -112,7 +112,7 @@ std::string KList(const Eigen::VectorXd& x, int n) {
 }  // namespace
 
 int RunTransitionZone(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{
+  CommandLine app{
       "transition_zone: a rail on a soft foundation meets a stiff one through a transition of n "
       "segments; the segments' moduli minimising the largest rail slope under the passing wheel "
       "(a smooth p-mean over load positions, exact gradients), by Ipopt and NLopt, swept over "
@@ -122,30 +122,18 @@ int RunTransitionZone(int argc, const char* const* argv, std::ostream& out, std:
   std::vector<double> lengths = {2, 5, 10, 20, 30};
   std::string format = "table", output_dir = "transition_zone_out";
   bool free_length = true;
-  app.add_option("--k-soft", track.k_soft, "foundation modulus before the transition (N/m^2)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--k-stiff", track.k_stiff, "foundation modulus after the transition (N/m^2)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--ei", track.EI, "rail bending stiffness (N m^2)")->check(CLI::PositiveNumber);
-  app.add_option("--load", track.load, "wheel load (N), downwards")->check(CLI::PositiveNumber);
-  app.add_option("--segments", segments, "number of transition segments n")
-      ->check(CLI::Range(1, 15));
-  app.add_option("--lengths", lengths, "transition lengths of the sweep (m)")
-      ->delimiter(',')
-      ->check(CLI::PositiveNumber);
-  app.add_option("--spacing", track.spacing, "largest spacing of the load positions (m)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--exponent", track.exponent, "p of the p-mean of theta^(2p)")
-      ->check(CLI::Range(1, 64));
-  app.add_flag("!--no-free-length", free_length, "skip the design with the length free");
-  app.add_option("--format", format, "table or json")->check(CLI::IsMember({"table", "json"}));
-  app.add_option("--output-dir", output_dir, "folder for transition_zone.csv and .svg");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e, out, err);
-    return code == 0 ? 0 : 2;
-  }
+  app.Add("--k-soft", track.k_soft, "foundation modulus before the transition (N/m^2)").Positive();
+  app.Add("--k-stiff", track.k_stiff, "foundation modulus after the transition (N/m^2)").Positive();
+  app.Add("--ei", track.EI, "rail bending stiffness (N m^2)").Positive();
+  app.Add("--load", track.load, "wheel load (N), downwards").Positive();
+  app.Add("--segments", segments, "number of transition segments n").InRange(1, 15);
+  app.Add("--lengths", lengths, "transition lengths of the sweep (m)").Delimiter(',').Positive();
+  app.Add("--spacing", track.spacing, "largest spacing of the load positions (m)").Positive();
+  app.Add("--exponent", track.exponent, "p of the p-mean of theta^(2p)").InRange(1, 64);
+  app.AddFlag("!--no-free-length", free_length, "skip the design with the length free");
+  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.Add("--output-dir", output_dir, "folder for transition_zone.csv and .svg");
+  if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   const double b1 = TrackBeta(track.k_soft, track.EI), b2 = TrackBeta(track.k_stiff, track.EI);
   const double w1 = track.load * b1 / (2 * track.k_soft),
                w2 = track.load * b2 / (2 * track.k_stiff);
