@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages holzer builds with (run as root). Safe to re-run.
 set -euo pipefail
-packages=(cmake g++ make pkg-config libeigen3-dev libnlopt-cxx-dev coinor-libipopt-dev
+packages=(cmake ninja-build g++ make pkg-config libeigen3-dev libnlopt-cxx-dev coinor-libipopt-dev
           libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           libyaml-cpp-dev libfmt-dev)
 missing=()

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Clean-builds holzer in a fresh tree and prints, per translation unit and per link, the wall
-# time and peak memory (max RSS of the compiler), sorted by time, then the build's wall time,
-# the summed CPU time and the peak memory of all jobs running at once.
+# Clean-builds holzer in a fresh tree (as scripts/build.sh does: Release, Ninja) and prints, per
+# translation unit and per link, the wall time and peak memory (max RSS of the compiler), sorted
+# by time, then the build's wall time, the summed CPU time and the peak memory of all jobs
+# running at once.
 #
-# Usage: scripts/unit-times.sh [-j N] [-t TARGET] [-B DIR] [extra cmake args]
+# Usage: scripts/unit-times.sh [-j N] [-t TARGET] [-B DIR] [-- extra cmake args]
 #   -j N       parallel jobs (default: nproc)
 #   -t TARGET  build only TARGET (default: all)
 #   -B DIR     build tree (default: build-times; wiped first)
@@ -40,12 +41,13 @@ for a in "\$@"; do
   prev=\$a
 done
 [[ \$out == *.o ]] || kind=link
-where=\${PWD#$dir}
-exec /usr/bin/time -a -o "$log" -f "%e %M \$kind \${where#/}/\${out/CMakeFiles\/}" "\$@"
+where=\${PWD#$dir}   # make runs in each target's folder, ninja in the tree's root
+where=\${where#/}
+exec /usr/bin/time -a -o "$log" -f "%e %M \$kind \${where:+\$where/}\${out/CMakeFiles\/}" "\$@"
 LAUNCH
 chmod +x "$launcher"
 
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DHOLZER_WERROR=ON \
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHOLZER_WERROR=ON \
   -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" -DCMAKE_CXX_LINKER_LAUNCHER="$launcher" "$@" >/dev/null
 
 # Sample the memory in use while the build runs: the peak of all concurrent jobs together.
