@@ -143,7 +143,7 @@ StiffnessCoefficients<T> DynamicStiffnessCoefficients(const T& q) {
 /// Dual version: the coefficients depend on q alone, so they are differentiated once in q with
 /// a one-direction fixed-size dual and chained, f(q) + f'(q) dq, instead of carrying the whole
 /// derivative vector through the series or the scaled closed forms.
-/// (core/euler_beam.cpp)
+/// (core/euler_beam_dual.cpp)
 StiffnessCoefficients<Dual> DynamicStiffnessCoefficients(const Dual& q);
 
 template <class T>

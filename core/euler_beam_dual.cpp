@@ -1,5 +1,5 @@
-// The Euler-Bernoulli member and the member with an axial force on Dual (core/euler_beam.cpp
-// says why this is a unit of its own).
+// The Euler-Bernoulli member and the member with an axial force on Dual, instantiated once (a
+// unit per scalar: the two halves, about 30 s and 9 s, compile side by side).
 #include "core/euler_beam.hpp"
 
 namespace holzer {

@@ -344,7 +344,7 @@ Matrix4<S> ReducedStateMatrix(const S& q, const S& rho, const S& sigma, const S&
 }
 
 /// Kh for any scalar; Duals through Dual3 in (q, rho, sigma) and the chain rule
-/// (core/timoshenko_beam.cpp).
+/// (core/timoshenko_beam_dual.cpp).
 template <class T>
 Matrix4<T> ReducedStiffnessChained(const T& q, const T& rho, const T& sigma) {
   return ReducedStiffness(q, rho, sigma);
@@ -352,7 +352,7 @@ Matrix4<T> ReducedStiffnessChained(const T& q, const T& rho, const T& sigma) {
 Matrix4<Dual> ReducedStiffnessChained(const Dual& q, const Dual& rho, const Dual& sigma);
 
 /// The reduced state matrix for any scalar; Duals through Dual4 in (q, rho, sigma, xi)
-/// (core/timoshenko_beam.cpp).
+/// (core/timoshenko_beam_dual.cpp).
 template <class T>
 Matrix4<T> ReducedStateMatrixChained(const T& q, const T& rho, const T& sigma, const T& xi) {
   return ReducedStateMatrix(q, rho, sigma, xi);
@@ -498,7 +498,7 @@ Vector4<T> TimoshenkoStateAt(const TimoshenkoProperties<T>& p, const T& omega, c
   return r;
 }
 
-/// The templates above instantiated once, in core/timoshenko_beam.cpp (ad/scalars.hpp).
+/// The templates above instantiated once, in core/timoshenko_beam{,_dual}.cpp (ad/scalars.hpp).
 #define HOLZER_TIMOSHENKO_BEAM_INSTANCES(EXTERN, T)                                                \
   EXTERN template Matrix4<T> TimoshenkoDynamicStiffness(const TimoshenkoProperties<T>&, const T&); \
   EXTERN template Vector4<T> TimoshenkoStateAt(const TimoshenkoProperties<T>&, const T&,           \

@@ -1,6 +1,6 @@
 // The Timoshenko member (core/timoshenko_beam.hpp) on Dual: its evaluations through fixed-size
-// duals in the reduced parameters, and its templates instantiated once (one unit per scalar, as
-// core/euler_beam.cpp says; double's in core/timoshenko_beam.cpp).
+// duals in the reduced parameters, and its templates instantiated once (double's are in
+// core/timoshenko_beam.cpp, a unit per scalar as for the Euler member).
 #include <algorithm>
 
 #include "core/timoshenko_beam.hpp"
