@@ -63,6 +63,10 @@ void CommandLine::AddFlag(const std::string& name, bool& value, const std::strin
   app_->add_flag(name, value, help);
 }
 
+void CommandLine::AddFormat(std::string& format) {
+  Add("--format", format, "table or json").OneOf({"table", "json"});
+}
+
 int CommandLine::Parse(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   try {
     app_->parse(argc, argv);

@@ -45,6 +45,8 @@ class CommandLine {
   Option Add(const std::string& name, std::vector<double>& value, const std::string& help);
   /// A flag in CLI11's syntax ("--x" sets true, "!--no-x" sets false).
   void AddFlag(const std::string& name, bool& value, const std::string& help);
+  /// The studies' --format option: "table" or "json" (format's initial value is the default).
+  void AddFormat(std::string& format);
 
   /// Parses the arguments: -1 when the study goes on, otherwise the exit code to return after
   /// the help (0, on out) or the error (2, on err) has been printed.

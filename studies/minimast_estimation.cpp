@@ -307,7 +307,7 @@ std::vector<EstimationStage> RunMinimastEstimationStages() {
 int RunMinimastEstimation(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CommandLine app{"minimast_estimation: seed 001's Bayesian updating of the 3-D Mini-MAST"};
   std::string format = "table", svg = "minimast_estimation.svg";
-  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.AddFormat(format);
   app.Add("--svg", svg, "picture of measured vs model frequencies ('' for none)");
   if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   std::vector<EstimationStage> stages;

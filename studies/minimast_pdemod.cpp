@@ -48,7 +48,7 @@ int RunMinimastPdemod(int argc, const char* const* argv, std::ostream& out, std:
           "network model file (default: the built-in model, "
           "= studies/models/minimast.yaml)");
   app.Add("--fmax", fmax, "highest frequency (Hz)").Positive();
-  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.AddFormat(format);
   if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   Network<double> net;
   try {

@@ -63,7 +63,7 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
   double noise = 0.002, duration = 4.0, rate = 200.0, start_error = 0.002;
   unsigned seed = 20260;
   app.Add("--model", model_file, "model file (default: the built-in planar Mini-MAST)");
-  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.AddFormat(format);
   app.Add("--output-dir", output_dir, "folder for record.csv and record.svg");
   app.Add("--modes", n_modes, "bending modes in the response").InRange(1, 8);
   app.Add("--noise", noise, "measurement noise standard deviation (ft)").Positive();

@@ -208,7 +208,7 @@ int RunRailJoint(int argc, const char* const* argv, std::ostream& out, std::ostr
   app.Add("--ei2", ei2, "bending stiffness of rail 2 on x > 0 (N m^2)").Positive();
   app.Add("--k", k, "Winkler foundation modulus of both rails (N/m^2)").Positive();
   app.Add("--load", P, "wheel load (N), positive downwards").Positive();
-  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.AddFormat(format);
   app.Add("--output-dir", output_dir, "folder for rail_joint.csv and rail_joint.svg");
   if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   const JoinedRails<double> rails{{ei1, k}, {ei2, k}};

@@ -92,7 +92,7 @@ int RunRailMovingLoad(int argc, const char* const* argv, std::ostream& out, std:
   app.Add("--k", k, "Winkler foundation modulus (N/m^2)").Positive();
   app.Add("--m", m, "rail mass per length (kg/m)").Positive();
   app.Add("--load", P, "wheel load (N), positive downwards").Positive();
-  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.AddFormat(format);
   app.Add("--output-dir", output_dir, "folder for rail_moving_load.csv and rail_moving_load.svg");
   if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   const WinklerBeam<double> rail{EI, k};

@@ -131,7 +131,7 @@ int RunTransitionZone(int argc, const char* const* argv, std::ostream& out, std:
   app.Add("--spacing", track.spacing, "largest spacing of the load positions (m)").Positive();
   app.Add("--exponent", track.exponent, "p of the p-mean of theta^(2p)").InRange(1, 64);
   app.AddFlag("!--no-free-length", free_length, "skip the design with the length free");
-  app.Add("--format", format, "table or json").OneOf({"table", "json"});
+  app.AddFormat(format);
   app.Add("--output-dir", output_dir, "folder for transition_zone.csv and .svg");
   if (const int code = app.Parse(argc, argv, out, err); code >= 0) return code;
   const double b1 = TrackBeta(track.k_soft, track.EI), b2 = TrackBeta(track.k_stiff, track.EI);
