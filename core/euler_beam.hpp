@@ -240,9 +240,10 @@ Vector4<T> BeamStateAt(const BeamProperties<T>& p, const T& omega, const Vector4
 }
 
 /// The entry points above instantiated once, in core/euler_beam.cpp and core/euler_beam_dual.cpp
-/// (ad/scalars.hpp). Only entry points: a helper instantiated explicitly as well would be kept
-/// out of line in those units, and GCC then inlines less there (the Dual stiffness was 40 %
-/// slower, bench_frequencies BM_StiffnessDual).
+/// (ad/scalars.hpp); their helpers are instantiated there as they are used. Out of line, one
+/// Dual member stiffness (bench_frequencies BM_StiffnessDual) costs 200 ns instead of 135 ns
+/// inlined into its caller (n = 1; 310 instead of 230 ns at n = 16); the engine's gradients did
+/// not change measurably.
 #define HOLZER_EULER_BEAM_INSTANCES(EXTERN, T)                                                  \
   EXTERN template Matrix4<T> FieldMatrix(const BeamProperties<T>&, const T&, const T&);         \
   EXTERN template Matrix4<T> DynamicStiffness(const BeamProperties<T>&, const T&);              \

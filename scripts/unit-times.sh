@@ -20,7 +20,7 @@ while getopts "j:t:B:" opt; do
     j) jobs=$OPTARG ;;
     t) target=$OPTARG ;;
     B) dir=$OPTARG ;;
-    *) echo "usage: $0 [-j N] [-t TARGET] [-B DIR] [cmake args]" >&2; exit 2 ;;
+    *) echo "usage: $0 [-j N] [-t TARGET] [-B DIR] [-- cmake args]" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -64,7 +64,7 @@ end=$(date +%s.%N)
 kill $sampler 2>/dev/null || true
 
 printf '%8s %9s  %-7s %s\n' seconds 'peak MiB' kind output
-sed "s|$dir/||" "$log" | sort -k1,1 -g -r |
+sort -k1,1 -g -r "$log" |
   awk '{printf "%8.1f %9.0f  %-7s %s\n", $1, $2 / 1024, $3, $4}'
 awk -v wall="$(awk -v a="$start" -v b="$end" 'BEGIN {print b - a}')" -v jobs="$jobs" -v peak="$(cat "$peak_file" 2>/dev/null || echo 0)" '
   { cpu += $1; n++; if ($2 > m) m = $2 }
