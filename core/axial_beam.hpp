@@ -462,27 +462,11 @@ inline double ClampedEigenvalueLowerBound(double n) {
 ///   J0(q, n) = 2 J0(q/16, n/4) + [f1 < 0] + [f3 < 0]  (coefficients of the half),
 /// recursed until q lies below ClampedEigenvalueLowerBound (J0 = 0 there). Exact for every
 /// sign of N and k (tension, compression beyond buckling, below the cut-off).
-inline int AxialClampedEndCount(const BeamProperties<double>& p, double omega) {
-  double q = BeamFrequencyParameter(p, omega), n = AxialParameter(p);
-  long long count = 0, weight = 1;
-  for (int level = 0; level < 40; ++level) {  // 16^40: |s| L up to 1e12
-    const double bound = ClampedEigenvalueLowerBound(n);
-    if (q < bound - 1e-9 * std::abs(bound)) break;
-    q /= 16.0;
-    n /= 4.0;
-    const StiffnessCoefficients<double> f = AxialStiffnessCoefficients(q, n);
-    count += weight * ((f.f1 < 0.0 ? 1 : 0) + (f.f3 < 0.0 ? 1 : 0));
-    weight *= 2;
-  }
-  return static_cast<int>(count);
-}
+int AxialClampedEndCount(const BeamProperties<double>& p, double omega);
 
 /// Largest |s| L over the member's characteristic roots at omega (beta L for N = 0): the
 /// wavenumber that decides subdivision and series ranges.
-inline double AxialWavenumberLength(const BeamProperties<double>& p, double omega) {
-  return std::sqrt(
-      axial_detail::MaxRootSquared(BeamFrequencyParameter(p, omega), AxialParameter(p)));
-}
+double AxialWavenumberLength(const BeamProperties<double>& p, double omega);
 
 /// True when the member carries an axial force (N = F0 + G nonzero, or with a nonzero
 /// derivative): the members of this header replace the Euler ones.
@@ -491,8 +475,14 @@ bool HasAxialForce(const BeamProperties<T>& p) {
   return axial_detail::IsNonZero(T(p.F0 + p.G));
 }
 
-/// The entry point above instantiated once (as core/euler_beam.hpp's).
+/// The entry points above instantiated once (core/axial_beam.cpp, on Dual
+/// core/euler_beam_dual.cpp). The coefficients on double are called by every member count.
 #define HOLZER_AXIAL_BEAM_INSTANCES(EXTERN, T)                                                  \
+  EXTERN template StiffnessCoefficients<T> AxialStiffnessCoefficients(const T&, const T&);      \
+  EXTERN template Matrix4<T> AxialDynamicStiffness(const BeamProperties<T>&, const T&);         \
+  EXTERN template Matrix4<T> AxialFieldMatrix(const BeamProperties<T>&, const T&, const T&);    \
+  EXTERN template Vector4<T> AxialBeamStateAt(const BeamProperties<T>&, const T&,               \
+                                              const Vector4<T>&, const T&);                     \
   EXTERN template Vector4<T> AxialParticularState(const BeamProperties<T>&, const T&, const T&, \
                                                   const T&);
 HOLZER_EXTERN_INSTANCES(HOLZER_AXIAL_BEAM_INSTANCES)

@@ -48,7 +48,7 @@ Matrix4<T> AxialFieldMatrix(const BeamProperties<T>& p, const T& omega, const T&
 template <class T>
 Vector4<T> AxialBeamStateAt(const BeamProperties<T>& p, const T& omega, const Vector4<T>& d,
                             const T& x);
-inline int AxialClampedEndCount(const BeamProperties<double>& p, double omega);
+int AxialClampedEndCount(const BeamProperties<double>& p, double omega);
 
 /// q = (m omega^2 - k) L^4 / EI, the member's one frequency variable (lambda^4 for k = 0).
 template <class T>

@@ -367,38 +367,6 @@ inline int CountMultiplesOfPiBelow(double x, int first) {
   return static_cast<int>(std::ceil((t - first) / 2.0));
 }
 
-/// Sign (+1 / -1) of the clamped-end determinants of the half member [0, L/2] clamped at 0
-/// (own derivation): den_anti = det [F_wM F_wV; F_MM F_MV], its zeros the antisymmetric
-/// clamped-clamped frequencies (pinned at L/2), and den_sym = det [F_psiM F_psiV; F_VM F_VV],
-/// the symmetric ones (sliding at L/2), F the field matrix over L/2. Both are entire in
-/// omega^2 and equal xi^3/3 + sigma xi, xi > 0 at omega = 0 (positive). In the scaled regime
-/// the 4x4 boundary matrix C of the scaled basis gives den = det C / (det Ph det W(0)), with
-/// det Ph = -q (the potential map) and the Wronskian det W(0) = e^-gamma 2 alpha gamma
-/// (alpha^2 + gamma^2)^2 > 0, so sgn den = -sgn det C.
-inline void HalfMemberSigns(double q, double rho, double sigma, int* sign_anti, int* sign_sym) {
-  const SpectrumValues v = Spectrum(rho, q * sigma, q);
-  auto sgn = [](double d) { return d >= 0.0 ? 1 : -1; };
-  if (v.alpha2 <= kSeriesAlpha2 || v.eps <= kScaledEps) {
-    const Matrix4<double> F = ReducedFieldMatrix(q, rho, sigma, 1.0);
-    *sign_anti = sgn(F(0, 2) * F(2, 3) - F(0, 3) * F(2, 2));
-    *sign_sym = sgn(F(1, 2) * F(3, 3) - F(1, 3) * F(3, 2));
-    return;
-  }
-  double alpha, gamma;
-  ScaledWavenumbers(q, rho, sigma, &alpha, &gamma);
-  const Matrix4<double> Z0 = ScaledBasisState(q, sigma, alpha, gamma, 0.0);
-  const Matrix4<double> Z1 = ScaledBasisState(q, sigma, alpha, gamma, 1.0);
-  auto det = [](Matrix4<double> C) {
-    for (int i = 0; i < 4; ++i) C.row(i) /= C.row(i).cwiseAbs().maxCoeff();
-    return C.partialPivLu().determinant();
-  };
-  Matrix4<double> C;
-  C << Z0.row(0), Z0.row(1), Z1.row(0), Z1.row(2);
-  *sign_anti = -sgn(det(C));
-  C << Z0.row(0), Z0.row(1), Z1.row(1), Z1.row(3);
-  *sign_sym = -sgn(det(C));
-}
-
 }  // namespace timoshenko_detail
 
 /// Dynamic stiffness of the Timoshenko member, end forces = K (w_a, psi_a, w_b, psi_b), where
@@ -441,38 +409,13 @@ Matrix4<T> TimoshenkoDynamicStiffness(const TimoshenkoProperties<T>& p, const T&
 /// the class below omega,
 ///   J0_c = N_c - (1 - (-1)^N_c sgn den_c) / 2,
 /// den_c the class's clamped-end determinant (sign alternates at each clamped-clamped frequency,
-/// + at omega = 0; HalfMemberSigns). The simply supported frequencies are w = sin(n pi x / L),
-/// psi = cos(n pi x / L) on the branch of alpha (n pi < alpha L) and, above omega_c, on the
-/// branch of gamma = sqrt(-eps) (n pi < gamma L), symmetric for odd n, antisymmetric for even n,
-/// plus the antisymmetric mode w = 0, psi = const exactly at omega_c. Rounding of N_c at a
-/// simply supported frequency does not change J0_c (the formula is continuous there).
-inline int TimoshenkoClampedEndCount(const TimoshenkoProperties<double>& p, double omega) {
-  using namespace timoshenko_detail;
-  CheckProperties(p, omega, "TimoshenkoClampedEndCount");
-  if (omega == 0.0) return 0;
-  const double w2 = omega * omega, L2 = p.L * p.L;
-  const double q = p.m * w2 * L2 * L2 / p.EI, rho = p.rI * w2 * L2 / p.EI;
-  const double sigma = p.EI / (p.kGA * L2);
-  const SpectrumValues v = Spectrum(rho, q * sigma, q);
-  const double alpha = std::sqrt(v.alpha2);
-  int n_sym = CountMultiplesOfPiBelow(alpha, 1);
-  int n_anti = CountMultiplesOfPiBelow(alpha, 2);
-  const bool above_cutoff = rho * sigma > 1.0;  // b < 0
-  if (above_cutoff) {
-    // sqrt(-eps), -eps = a - alpha^2
-    const double gamma = std::sqrt(std::max(0.0, rho + q * sigma - v.alpha2));
-    n_sym += CountMultiplesOfPiBelow(gamma, 1);
-    n_anti += CountMultiplesOfPiBelow(gamma, 2) + 1;
-  }
-  // Half member: L/2 scales q by 1/16, rho by 1/4, sigma by 4.
-  int s_anti, s_sym;
-  HalfMemberSigns(q / 16.0, rho / 4.0, 4.0 * sigma, &s_anti, &s_sym);
-  auto class_count = [](int n, int sign) {
-    const int parity = n % 2 == 0 ? 1 : -1;
-    return n - (1 - parity * sign) / 2;
-  };
-  return class_count(n_sym, s_sym) + class_count(n_anti, s_anti);
-}
+/// + at omega = 0; HalfMemberSigns in core/timoshenko_beam.cpp). The simply supported frequencies
+/// are w = sin(n pi x / L), psi = cos(n pi x / L) on the branch of alpha (n pi < alpha L) and,
+/// above omega_c, on the branch of gamma = sqrt(-eps) (n pi < gamma L), symmetric for odd n,
+/// antisymmetric for even n, plus the antisymmetric mode w = 0, psi = const exactly at omega_c.
+/// Rounding of N_c at a simply supported frequency does not change J0_c (the formula is continuous
+/// there).
+int TimoshenkoClampedEndCount(const TimoshenkoProperties<double>& p, double omega);
 
 /// State (w, psi, M, Q) at x in [0, L] of the member vibrating at omega with end displacements
 /// d = (w_a, psi_a, w_b, psi_b); Q = kGA (w' - psi) (= -V of the file comment). Series and
