@@ -32,9 +32,9 @@ Model<double> TwoBeamsWithBodies(double scale) {
   return model;
 }
 
-const std::vector<std::string> kNames = {"beam1.L", "beam1.EI", "beam1.m", "beam2.L", "beam2.EI",
-                                         "beam2.m", "mid.m",    "mid.J",   "mid.rL",  "mid.rR",
-                                         "tip.m",   "tip.J",    "tip.rL"};
+const std::vector<std::string> kTwoSpanParameters = {
+    "beam1.L", "beam1.EI", "beam1.m", "beam2.L", "beam2.EI", "beam2.m", "mid.m",
+    "mid.J",   "mid.rL",   "mid.rR",  "tip.m",   "tip.J",    "tip.rL"};
 
 TEST(FrequencyGradients, MatchCentralDifferencesOfResolvedRoots) {
   // Tiny, ordinary and large lengths run the series, the closed-form and the subdivided
@@ -44,16 +44,19 @@ TEST(FrequencyGradients, MatchCentralDifferencesOfResolvedRoots) {
     DynamicStiffnessOperator op(model);
     const FrequencyResult r = NaturalFrequencies(op, {8});
     ASSERT_EQ(r.status, ComputationStatus::kSuccess);
-    Eigen::VectorXd p0(kNames.size());
-    for (size_t k = 0; k < kNames.size(); ++k) p0(k) = model.Parameter(kNames[k]);
+    Eigen::VectorXd p0(kTwoSpanParameters.size());
+    for (size_t k = 0; k < kTwoSpanParameters.size(); ++k)
+      p0(k) = model.Parameter(kTwoSpanParameters[k]);
     for (int mode : {0, 3, 7}) {
       // Dimensionless sensitivities s_k = (p_k / omega) domega/dp_k, differenced in y with
       // p = p0 (1 + y): the root noise (~1e-16 omega) then enters as 1e-16 / 6e-6 ~ 2e-11.
       const double w0 = r.omega[mode];
-      const Eigen::VectorXd exact = p0.cwiseProduct(FrequencyGradient(op, w0, kNames)) / w0;
+      const Eigen::VectorXd exact =
+          p0.cwiseProduct(FrequencyGradient(op, w0, kTwoSpanParameters)) / w0;
       auto relative_omega = [&](const Eigen::VectorXd& y) {
         Model<double> m = model;
-        for (size_t k = 0; k < kNames.size(); ++k) m.Parameter(kNames[k]) = p0(k) * (1.0 + y(k));
+        for (size_t k = 0; k < kTwoSpanParameters.size(); ++k)
+          m.Parameter(kTwoSpanParameters[k]) = p0(k) * (1.0 + y(k));
         return NaturalFrequencies(m, {mode + 1}).omega[mode] / w0;
       };
       const GradientCheck check = CheckGradient(relative_omega, Eigen::VectorXd::Zero(p0.size()),

@@ -16,19 +16,21 @@ namespace {
 constexpr double kRelative = 1e-5;
 constexpr double kNoise = 1e-6;
 
-const std::vector<std::string> kNames = {"beam1.EI", "beam1.m",  "beam1.L", "beam2.EI", "beam2.L",
-                                         "bay10.m",  "bay10.rR", "tip.m",   "tip.J"};
+const std::vector<std::string> kMiniMastParameters = {"beam1.EI", "beam1.m", "beam1.L",
+                                                      "beam2.EI", "beam2.L", "bay10.m",
+                                                      "bay10.rR", "tip.m",   "tip.J"};
 
 TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
   const Model<double> model = MiniMastPlanarWithOffsets();
   DynamicStiffnessOperator op(model);
   const FrequencyResult r = NaturalFrequencies(op, {5});
-  const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, {1, 20.0}, kNames);
+  const SensorModes<Dual> modes =
+      SensorModesWithDerivatives(op, r.omega, {1, 20.0}, kMiniMastParameters);
   for (size_t i = 0; i < r.omega.size(); ++i) {
-    const Eigen::VectorXd g = FrequencyGradient(op, r.omega[i], kNames);
-    for (size_t k = 0; k < kNames.size(); ++k)
+    const Eigen::VectorXd g = FrequencyGradient(op, r.omega[i], kMiniMastParameters);
+    for (size_t k = 0; k < kMiniMastParameters.size(); ++k)
       EXPECT_NEAR(modes.omega[i].derivatives()(k), g(k), 1e-9 * g.cwiseAbs().maxCoeff())
-          << i << " " << kNames[k];
+          << i << " " << kMiniMastParameters[k];
   }
 }
 
@@ -37,20 +39,23 @@ TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
   DynamicStiffnessOperator op(model);
   const FrequencyResult r = NaturalFrequencies(op, {4});
   const SensorLocation sensor{1, 29.0};  // near the tip on beam2
-  const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, sensor, kNames);
-  Eigen::VectorXd p0(kNames.size());
-  for (size_t k = 0; k < kNames.size(); ++k) p0(k) = model.Parameter(kNames[k]);
+  const SensorModes<Dual> modes =
+      SensorModesWithDerivatives(op, r.omega, sensor, kMiniMastParameters);
+  Eigen::VectorXd p0(kMiniMastParameters.size());
+  for (size_t k = 0; k < kMiniMastParameters.size(); ++k)
+    p0(k) = model.Parameter(kMiniMastParameters[k]);
   for (int i = 0; i < 4; ++i) {
     const double y0 = modes.shape[i].value();
     auto shape_of = [&](const Eigen::VectorXd& y) {
       Model<double> m = model;
-      for (size_t k = 0; k < kNames.size(); ++k) m.Parameter(kNames[k]) = p0(k) * (1.0 + y(k));
+      for (size_t k = 0; k < kMiniMastParameters.size(); ++k)
+        m.Parameter(kMiniMastParameters[k]) = p0(k) * (1.0 + y(k));
       DynamicStiffnessOperator o(m);
       const double w = NaturalFrequencies(o, {i + 1}).omega[i];
       return SensorModeValues(o, {w}, sensor).shape[0] / y0;
     };
     const Eigen::VectorXd exact =
-        p0.cwiseProduct(modes.shape[i].derivatives().head(kNames.size())) / y0;
+        p0.cwiseProduct(modes.shape[i].derivatives().head(kMiniMastParameters.size())) / y0;
     const GradientCheck check =
         CheckGradient(shape_of, Eigen::VectorXd::Zero(p0.size()), exact, kRelative, kNoise);
     EXPECT_TRUE(check.ok) << "mode " << i + 1 << "\n" << check.report;

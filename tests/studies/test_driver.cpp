@@ -18,9 +18,15 @@
 #include "core/foundation/winkler_closed_forms.hpp"
 #include "core/io/model_file.hpp"
 #include "studies/driver.hpp"
+#include "tests/studies/run_driver.hpp"
 
 namespace holzer {
 namespace {
+
+using test::ModelPath;
+using test::RunDriver;
+using test::RunJson;
+using test::RunResult;
 
 constexpr double kSetScaling = 1e-12;           // --set EI = 4 doubles every frequency
 constexpr double kScalingLaw = 1e-9;            // d hz / d EI = hz / (2 EI)
@@ -30,38 +36,6 @@ constexpr double kGradientVsDifference = 1e-6;  // relative; O(h^2) ~ 1e-10, noi
 // ~1e-10 of noise in a dimensionless sensitivity: the absolute floor of the comparison.
 constexpr double kSensitivityNoise = 1e-8;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-
-std::string ModelPath(const std::string& file) {
-  return std::string(HOLZER_MODELS_DIR) + "/" + file;
-}
-
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
-
-/// RunHolzer on the arguments after the program name.
-RunResult RunDriver(std::vector<std::string> args) {
-  args.insert(args.begin(), "holzer");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  RunResult r;
-  r.code = RunHolzer(static_cast<int>(argv.size()), argv.data(), out, err);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
-
-nlohmann::json RunJson(std::vector<std::string> args) {
-  args.push_back("--format");
-  args.push_back("json");
-  const RunResult r = RunDriver(args);
-  EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(r.err.empty()) << r.err;
-  if (r.code != 0) return nlohmann::json::object();
-  return nlohmann::json::parse(r.out);
-}
 
 std::vector<double> Hz(const nlohmann::json& doc) {
   std::vector<double> hz;

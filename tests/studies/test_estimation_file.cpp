@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,23 +14,14 @@
 #include "optim/levenberg_marquardt.hpp"
 #include "studies/driver.hpp"
 #include "studies/minimast_estimation.hpp"
+#include "tests/studies/run_driver.hpp"
 
 namespace holzer {
 namespace {
 
-std::string ModelPath(const std::string& file) {
-  return std::string(HOLZER_MODELS_DIR) + "/" + file;
-}
-
-int Holzer(const std::vector<std::string>& args, std::string* out, std::string* err) {
-  std::vector<const char*> argv = {"holzer"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream o, e;
-  const int code = RunHolzer(static_cast<int>(argv.size()), argv.data(), o, e);
-  *out = o.str();
-  *err = e.str();
-  return code;
-}
+using test::ModelPath;
+using test::RunDriver;
+using test::RunResult;
 
 TEST(EstimationFile, MiniMastFileIsTheStudysImprovedProblem) {
   const optim::NetworkEstimationData file =
@@ -64,12 +54,10 @@ TEST(EstimationFile, MiniMastFileIsTheStudysImprovedProblem) {
 }
 
 TEST(EstimationFile, DriverEstimateIsTheStudysEstimate) {
-  std::string out, err;
-  ASSERT_EQ(
-      Holzer({"estimate", ModelPath("minimast_estimation.yaml"), "--format", "json"}, &out, &err),
-      0)
-      << err;
-  const nlohmann::json j = nlohmann::json::parse(out);
+  const RunResult r =
+      RunDriver({"estimate", ModelPath("minimast_estimation.yaml"), "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
   const optim::Estimate e = optim::SolveLevenbergMarquardt(
       optim::NetworkEstimationProblem(studies::MinimastEstimationData(true)));
   ASSERT_TRUE(e.report.Converged());
@@ -204,22 +192,25 @@ TEST(EstimationFile, DriverRefusesBadInputWithExitTwo) {
   const std::string unbounded = (dir / "unbounded.yaml").string();
   std::ofstream(good) << kValid;
   std::ofstream(unbounded) << Replace(kValid, ", lower: 2e7, upper: 4e7", "");
-  std::string out, err;
-  EXPECT_EQ(Holzer({"estimate", bad}, &out, &err), 2);
-  EXPECT_NE(err.find(bad + ":12:"), std::string::npos) << err;
+  RunResult r = RunDriver({"estimate", bad});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(bad + ":12:"), std::string::npos) << r.err;
   // --starts needs finite bounds (EI has none here) and Levenberg-Marquardt.
-  EXPECT_EQ(Holzer({"estimate", unbounded, "--starts", "3"}, &out, &err), 2);
-  EXPECT_NE(err.find("finite bounds"), std::string::npos) << err;
-  EXPECT_EQ(Holzer({"estimate", good, "--starts", "3", "--solver", "ipopt"}, &out, &err), 2);
-  EXPECT_EQ(Holzer({"estimate", good, "--solver", "simplex"}, &out, &err), 2);
+  r = RunDriver({"estimate", unbounded, "--starts", "3"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("finite bounds"), std::string::npos) << r.err;
+  EXPECT_EQ(RunDriver({"estimate", good, "--starts", "3", "--solver", "ipopt"}).code, 2);
+  EXPECT_EQ(RunDriver({"estimate", good, "--solver", "simplex"}).code, 2);
   // The small problem itself solves with each solver and with multistart, to one estimate.
-  ASSERT_EQ(Holzer({"estimate", good, "--starts", "3"}, &out, &err), 0) << err;
-  EXPECT_NE(out.find("multistart: 4 of 4 local solves reached the best"), std::string::npos) << out;
+  r = RunDriver({"estimate", good, "--starts", "3"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("multistart: 4 of 4 local solves reached the best"), std::string::npos)
+      << r.out;
   std::vector<double> ei;
   for (const char* solver : {"lm", "ipopt", "nlopt"}) {
-    ASSERT_EQ(Holzer({"estimate", good, "--solver", solver, "--format", "json"}, &out, &err), 0)
-        << solver << ": " << err;
-    ei.push_back(nlohmann::json::parse(out).at("parameters")[0].at("estimate").get<double>());
+    r = RunDriver({"estimate", good, "--solver", solver, "--format", "json"});
+    ASSERT_EQ(r.code, 0) << solver << ": " << r.err;
+    ei.push_back(nlohmann::json::parse(r.out).at("parameters")[0].at("estimate").get<double>());
   }
   EXPECT_NEAR(ei[1] / ei[0], 1.0, 1e-6);
   EXPECT_NEAR(ei[2] / ei[0], 1.0, 1e-5);

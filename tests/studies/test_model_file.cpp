@@ -5,38 +5,23 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/io/model_file.hpp"
 #include "studies/driver.hpp"
+#include "tests/studies/run_driver.hpp"
 
 namespace holzer {
 namespace {
+
+using test::ModelPath;
+using test::RunJson;
 
 constexpr double kClosedForm = 1e-10;  // relative, issue requirement
 constexpr double kArithmetic = 1e-15;  // relative: one or two roundings
 constexpr double kSeedTable = 5e-4;    // relative: seed 001 prints 4 significant digits
 constexpr long double kPi = 3.141592653589793238462643383279502884L;
-
-std::string ModelPath(const std::string& file) {
-  return std::string(HOLZER_MODELS_DIR) + "/" + file;
-}
-
-/// RunHolzer on the arguments after the program name; the JSON it prints (exit 0 expected).
-nlohmann::json RunJson(std::vector<std::string> args) {
-  args.insert(args.begin(), "holzer");
-  args.push_back("--format");
-  args.push_back("json");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = RunHolzer(static_cast<int>(argv.size()), argv.data(), out, err);
-  EXPECT_EQ(code, 0) << err.str();
-  if (code != 0) return nlohmann::json::object();
-  return nlohmann::json::parse(out.str());
-}
 
 /// n-th root of cos x cosh x = -1 by Newton on cos x + sech x in long double.
 long double CantileverRoot(int n) {

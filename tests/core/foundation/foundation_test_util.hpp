@@ -14,6 +14,16 @@
 namespace holzer {
 namespace test {
 
+/// The rail and ballast of the foundation tests (seed 002): EI of a UIC60 rail [N m^2], the
+/// foundation modulus k [N/m^2] and a wheel load P [N].
+inline constexpr double kEI = 6.4e6, kK = 4e7, kP = 1e5;
+
+/// Tolerances shared by the foundation tests.
+inline constexpr double kDualVsDouble = 1e-14;  // value of a Dual against the double evaluation
+inline constexpr double kGradient = 1e-7;       // AD against central differences, relative
+inline constexpr double kFiniteDifferenceOde = 1e-7;  // slope, M, V, ODE by central FD
+inline constexpr double kEquilibrium = 1e-10;  // quadrature of the foundation reaction, relative
+
 /// Number of derivative directions every Dual of a typed test carries.
 inline constexpr int kDirections = 5;
 

@@ -13,10 +13,11 @@
 namespace holzer {
 namespace {
 
-constexpr double kClosedForm = 1e-13;  // relative
+using test::kDualVsDouble;
+
+constexpr double kBoussinesq = 1e-13;  // relative, against the closed forms
 constexpr double kFarField = 1e-3;     // rectangle vs point load at r = 20 a (error ~ (a/r)^2)
 constexpr double kQuadrature = 1e-9;   // rectangle formula vs Gauss quadrature, relative
-constexpr double kDualVsDouble = 1e-14;
 
 constexpr double kE = 1.2e8, kNu = 0.3, kF = 5e4;  // ballast / subgrade [Pa], [-], [N]
 
@@ -31,14 +32,14 @@ TYPED_TEST(HalfSpaceTyped, BoussinesqPointLoad) {
   const double r = 1.7;
   const double w = (1 - kNu * kNu) * kF / (M_PI * kE * r);
   const T wt = BoussinesqSettlement(hs, P, test::Constant<T>(r));
-  EXPECT_NEAR(Value(wt), w, kClosedForm * w);
+  EXPECT_NEAR(Value(wt), w, kBoussinesq * w);
   // The seed's form (1 - nu) P / (2 pi G r) with G = E / 2(1 + nu).
   const double G = kE / (2 * (1 + kNu));
-  EXPECT_NEAR(Value(wt), (1 - kNu) * kF / (2 * M_PI * G * r), kClosedForm * w);
+  EXPECT_NEAR(Value(wt), (1 - kNu) * kF / (2 * M_PI * G * r), kBoussinesq * w);
   if constexpr (std::is_same_v<T, Dual>) {
-    EXPECT_NEAR(wt.derivatives()(0), -w / kE, kClosedForm * w / kE);
-    EXPECT_NEAR(wt.derivatives()(1), -2 * kNu / (1 - kNu * kNu) * w, kClosedForm * w);
-    EXPECT_NEAR(wt.derivatives()(2), w / kF, kClosedForm * w / kF);
+    EXPECT_NEAR(wt.derivatives()(0), -w / kE, kBoussinesq * w / kE);
+    EXPECT_NEAR(wt.derivatives()(1), -2 * kNu / (1 - kNu * kNu) * w, kBoussinesq * w);
+    EXPECT_NEAR(wt.derivatives()(2), w / kF, kBoussinesq * w / kF);
   }
   // A rectangle through the same scalar path.
   const SurfaceLoad<T> sq{test::Constant<T>(0.0), test::Constant<T>(0.0), P, test::Constant<T>(0.3),
@@ -55,15 +56,15 @@ TEST(HalfSpace, DecayAndSuperposition) {
   const SurfaceLoad<double> p{0.0, 0.0, kF, 0.0, 0.0};
   for (double r : {0.3, 1.0, 4.0}) {
     const double w1 = SurfaceLoadSettlement(hs, p, r, 0.0);
-    EXPECT_NEAR(SurfaceLoadSettlement(hs, p, 2 * r, 0.0), w1 / 2, kClosedForm * w1);
-    EXPECT_NEAR(SurfaceLoadSettlement(hs, p, 0.6 * r, 0.8 * r), w1, kClosedForm * w1);  // |r|
+    EXPECT_NEAR(SurfaceLoadSettlement(hs, p, 2 * r, 0.0), w1 / 2, kBoussinesq * w1);
+    EXPECT_NEAR(SurfaceLoadSettlement(hs, p, 0.6 * r, 0.8 * r), w1, kBoussinesq * w1);  // |r|
   }
   const std::vector<SurfaceLoad<double>> two{{-0.6, 0.0, kF, 0.0, 0.0},
                                              {0.6, 0.0, 2 * kF, 0.0, 0.0}};
   const double w = HalfSpaceSettlement(hs, two, 0.1, 0.2);
   const double expected = BoussinesqSettlement(hs, kF, std::hypot(0.7, 0.2)) +
                           BoussinesqSettlement(hs, 2 * kF, std::hypot(0.5, 0.2));
-  EXPECT_NEAR(w, expected, kClosedForm * expected);
+  EXPECT_NEAR(w, expected, kBoussinesq * expected);
 }
 
 TEST(HalfSpace, UniformlyLoadedRectangle) {
@@ -72,7 +73,7 @@ TEST(HalfSpace, UniformlyLoadedRectangle) {
   const double a = 0.5, q = kF / (a * a);
   const double centre = SurfaceLoadSettlement(hs, {0.0, 0.0, kF, a, a}, 0.0, 0.0);
   EXPECT_NEAR(centre, 4 * std::asinh(1.0) / M_PI * (1 - kNu * kNu) * q * a / kE,
-              kClosedForm * centre);
+              kBoussinesq * centre);
   // Far field: the point load.
   const SurfaceLoad<double> rect{0.2, -0.1, kF, 0.25, 0.6};
   const double r = 20 * 0.6;
@@ -129,12 +130,12 @@ TEST(HalfSpace, SleeperReactionsOfTheWinklerRail) {
   // The sleeper sum is a midpoint rule of int k w = P (spacing 0.6 m ~ 0.67 / beta).
   EXPECT_NEAR(sum, P, 1e-2 * P);
   const SleeperSettlement<double>& mid = s[15];
-  EXPECT_NEAR(mid.winkler_w, P * WinklerBeta(beam) / (2 * beam.k), kClosedForm * mid.winkler_w);
-  EXPECT_NEAR(mid.reaction, beam.k * mid.winkler_w * spacing, kClosedForm * mid.reaction);
+  EXPECT_NEAR(mid.winkler_w, P * WinklerBeta(beam) / (2 * beam.k), kBoussinesq * mid.winkler_w);
+  EXPECT_NEAR(mid.reaction, beam.k * mid.winkler_w * spacing, kBoussinesq * mid.reaction);
   std::vector<SurfaceLoad<double>> loads;
   for (const SleeperSettlement<double>& e : s) loads.push_back({e.x, 0.0, e.reaction, 0.3, 0.9});
   EXPECT_NEAR(mid.half_space, HalfSpaceSettlement(hs, loads, 0.0, 0.0),
-              kClosedForm * mid.half_space);
+              kBoussinesq * mid.half_space);
   // The half-space settlement decays like 1/r far away, the Winkler deflection exponentially.
   EXPECT_GT(s.back().half_space / mid.half_space, 0.02);
   EXPECT_LT(std::abs(s.back().winkler_w / mid.winkler_w), 1e-3);
@@ -146,7 +147,7 @@ TEST(HalfSpace, SleeperReactionsOfTheWinklerRail) {
   auto joined = [&](double x) { return JoinedRailsResponse(j, x); };
   const std::vector<SleeperSettlement<double>> sj =
       CompareWithHalfSpace(joined, xs, spacing, hs, 0.3, 0.9);
-  EXPECT_NEAR(sj[15].winkler_w, JoinedRailsResponse(j, 0.0).w, kClosedForm * sj[15].winkler_w);
+  EXPECT_NEAR(sj[15].winkler_w, JoinedRailsResponse(j, 0.0).w, kBoussinesq * sj[15].winkler_w);
 }
 
 }  // namespace

@@ -14,17 +14,20 @@
 namespace holzer {
 namespace {
 
+using test::kDualVsDouble;
+using test::kEquilibrium;
+using test::kFiniteDifferenceOde;
+using test::kGradient;
+using test::kK;
+using test::kP;
+
 constexpr double kUniformLimit = 1e-12;  // EI1 = EI2 against Hetenyi, relative to the peak
 constexpr double kContinuity = 1e-12;    // w, w', M, V from both sides at the joint, relative
-constexpr double kEquilibrium = 1e-10;   // quadrature of the foundation reaction, relative
 constexpr double kReciprocity = 1e-12;   // Maxwell-Betti, relative
-constexpr double kFiniteDifferenceOde = 1e-7;
-constexpr double kDualVsDouble = 1e-14;
-constexpr double kGradient = 1e-7;
-constexpr double kReach = 30;  // beta |x| covered by quadratures (tails < 1e-12)
+constexpr double kReach = 30;            // beta |x| covered by quadratures (tails < 1e-12)
 
 // The rail_joint case: heavy rail on x < 0, lighter rail on x > 0.
-constexpr double kEI1 = 6.4e6, kEI2 = 4.5e6, kK = 4e7, kP = 1e5;
+constexpr double kEI1 = test::kEI, kEI2 = 4.5e6;
 
 JoinedRails<double> Rails(double EI1, double EI2, double k1 = kK, double k2 = kK) {
   return JoinedRails<double>{{EI1, k1}, {EI2, k2}};

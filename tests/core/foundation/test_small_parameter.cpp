@@ -14,10 +14,13 @@
 namespace holzer {
 namespace {
 
+using test::kEI;
+using test::kK;
+using test::kP;
+
 constexpr double kFirstOrderVsAd = 1e-10;  // w1, M1 against d/d eps of the exact solution
 constexpr double kSecondOrderVsFd = 1e-6;  // w2 against a central difference of d/d eps
 constexpr double kOrderTolerance = 0.2;    // observed orders 2 and 3 within this
-constexpr double kEI = 6.4e6, kK = 4e7, kP = 1e5;
 
 const std::vector<double> kPoints{-2.0, -1.0, -0.3, 0.0, 0.3, 0.8, 2.0};
 

@@ -12,18 +12,20 @@
 namespace holzer {
 namespace {
 
+using test::kDualVsDouble;
+using test::kEI;
+using test::kEquilibrium;
+using test::kFiniteDifferenceOde;
+using test::kGradient;
+using test::kK;
+using test::kP;
+
 constexpr double kClosedForm = 1e-12;    // relative, against Hetenyi's printed-free closed forms
-constexpr double kEquilibrium = 1e-10;   // relative, quadrature of k w against the load
 constexpr double kQuadratureReach = 30;  // beta |x| covered by the quadrature: the tails of
                                          // k w and x k w beyond 30 are < 1e-12 (beyond 20 the
                                          // tail of k w alone is 8e-10 P)
-constexpr double kFiniteDifferenceOde = 1e-7;  // consistency of slope, M, V, ODE by central FD
-constexpr double kDualVsDouble = 1e-14;        // value of a Dual against the double evaluation
-constexpr double kGradient = 1e-7;             // AD against central differences, relative
 
 constexpr double kPi = 3.14159265358979323846;
-// A UIC60-like rail on a ballast bed: EI [N m^2], k [N/m^2], P [N].
-constexpr double kEI = 6.4e6, kK = 4e7, kP = 1e5;
 
 template <class T>
 class WinklerTyped : public ::testing::Test {};
