@@ -17,7 +17,7 @@
 #include <cmath>
 #include <limits>
 
-#include "ad/scalars.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 

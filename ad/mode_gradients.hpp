@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "ad/scalars.hpp"
 #include "core/modes.hpp"
+#include "core/scalars.hpp"
 #include "core/transient.hpp"
 
 namespace holzer {

@@ -39,8 +39,8 @@
 #include <cmath>
 #include <limits>
 
-#include "ad/scalars.hpp"
 #include "core/euler_beam.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 

@@ -15,8 +15,8 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "ad/scalars.hpp"
 #include "core/krylov.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 
@@ -240,7 +240,7 @@ Vector4<T> BeamStateAt(const BeamProperties<T>& p, const T& omega, const Vector4
 }
 
 /// The entry points above instantiated once, in core/euler_beam.cpp and core/euler_beam_dual.cpp
-/// (ad/scalars.hpp); their helpers are instantiated there as they are used. Out of line, one
+/// (core/scalars.hpp); their helpers are instantiated there as they are used. Out of line, one
 /// Dual member stiffness (bench_frequencies BM_StiffnessDual) costs 200 ns instead of 135 ns
 /// inlined into its caller (n = 1; 310 instead of 230 ns at n = 16); the engine's gradients did
 /// not change measurably.

@@ -17,7 +17,7 @@
 #include <cmath>
 #include <complex>
 
-#include "ad/scalars.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "ad/scalars.hpp"
 #include "core/euler_beam.hpp"
 #include "core/rigid_body.hpp"
+#include "core/scalars.hpp"
 #include "core/semi_infinite.hpp"
 
 namespace holzer {

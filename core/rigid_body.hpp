@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "ad/scalars.hpp"
 #include "core/euler_beam.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 

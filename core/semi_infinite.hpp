@@ -38,8 +38,8 @@
 #include <string>
 #include <utility>
 
-#include "ad/scalars.hpp"
 #include "core/euler_beam.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 

@@ -40,8 +40,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "ad/scalars.hpp"
 #include "core/euler_beam.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 
@@ -441,7 +441,7 @@ Vector4<T> TimoshenkoStateAt(const TimoshenkoProperties<T>& p, const T& omega, c
   return r;
 }
 
-/// The templates above instantiated once, in core/timoshenko_beam{,_dual}.cpp (ad/scalars.hpp).
+/// The templates above instantiated once, in core/timoshenko_beam{,_dual}.cpp (core/scalars.hpp).
 #define HOLZER_TIMOSHENKO_BEAM_INSTANCES(EXTERN, T)                                                \
   EXTERN template Matrix4<T> TimoshenkoDynamicStiffness(const TimoshenkoProperties<T>&, const T&); \
   EXTERN template Vector4<T> TimoshenkoStateAt(const TimoshenkoProperties<T>&, const T&,           \

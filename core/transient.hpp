@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "ad/scalars.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 

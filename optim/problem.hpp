@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "ad/scalars.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer::optim {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "ad/scalars.hpp"
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
+#include "core/scalars.hpp"
 #include "studies/command_line.hpp"
 #include "studies/svg_plot.hpp"
 

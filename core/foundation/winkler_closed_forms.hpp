@@ -32,7 +32,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ad/scalars.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 

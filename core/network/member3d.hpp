@@ -21,8 +21,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "ad/scalars.hpp"
 #include "core/euler_beam.hpp"
+#include "core/scalars.hpp"
 #include "core/timoshenko_beam.hpp"
 
 namespace holzer {
@@ -270,7 +270,7 @@ inline int LocalClampedEndCount(const Section<double>& section, double L, double
          RodClampedEndCount(s.EA, s.m, L, omega) + RodClampedEndCount(s.GJ, s.Ip, L, omega);
 }
 
-/// The templates above instantiated once, in core/network/member3d.cpp (ad/scalars.hpp).
+/// The templates above instantiated once, in core/network/member3d.cpp (core/scalars.hpp).
 #define HOLZER_MEMBER3D_INSTANCES(EXTERN, T)                                                 \
   EXTERN template Matrix2<T> RodDynamicStiffness(const T&, const T&, const T&, const T&);    \
   EXTERN template Matrix4<T> BendingDynamicStiffness(const T&, const T&, const T&, const T&, \

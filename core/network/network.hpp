@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "ad/scalars.hpp"
 #include "core/network/member3d.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 
@@ -192,7 +192,7 @@ Matrix6<T> BodyMassMatrix(const NetworkBody<T>& b) {
   return E.transpose() * D * E;
 }
 
-/// The templates above instantiated once, in core/network/network.cpp (ad/scalars.hpp).
+/// The templates above instantiated once, in core/network/network.cpp (core/scalars.hpp).
 #define HOLZER_NETWORK_INSTANCES(EXTERN, T)                                            \
   EXTERN template MemberGeometry<T> Geometry(const Network<T>&, int);                  \
   EXTERN template Matrix12<T> MemberTransformation(const Network<T>&, int,             \

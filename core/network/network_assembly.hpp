@@ -227,7 +227,7 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearForms(const Netw
 }
 
 /// The templates above instantiated once, in core/network/network_assembly.cpp
-/// (ad/scalars.hpp).
+/// (core/scalars.hpp).
 #define HOLZER_NETWORK_ASSEMBLY_INSTANCES(EXTERN, T)                                              \
   EXTERN template Network<T> SubdivideNetwork(const Network<T>&, const std::vector<int>&);        \
   EXTERN template std::vector<Matrix6<T>> NodeGroundMatrices(const Network<T>&, const T&);        \

@@ -34,11 +34,11 @@
 #include <vector>
 
 #include "ad/frequency_gradients.hpp"
-#include "ad/scalars.hpp"
 #include "core/euler_beam.hpp"
 #include "core/frequencies.hpp"
 #include "core/model.hpp"
 #include "core/reference_models.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 namespace {

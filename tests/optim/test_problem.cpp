@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "ad/scalars.hpp"
+#include "core/scalars.hpp"
 #include "optim/problem.hpp"
 #include "tests/optim/test_problems.hpp"
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <functional>
 
-#include "ad/scalars.hpp"
 #include "core/quadrature.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 namespace test {

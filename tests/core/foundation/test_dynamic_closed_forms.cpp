@@ -6,9 +6,9 @@
 #include <complex>
 
 #include "ad/finite_difference.hpp"
-#include "ad/scalars.hpp"
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
+#include "core/scalars.hpp"
 
 namespace holzer {
 namespace {
