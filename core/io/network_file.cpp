@@ -109,8 +109,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     const MapView item(source, members[i], ItemWhere(member_list, members[i], i, "members"),
                        "a member (a mapping)");
     std::vector<std::string> allowed = required;
-    for (const char* k : {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy",
-                          "phi_a", "omega_a", "phi_t", "omega_t"})
+    for (const char* k :
+         {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy", "phi_a", "omega_a",
+          "phi_t", "omega_t", "kx", "ky", "kz", "krz", "Gx", "Gy"})
       allowed.push_back(k);
     item.CheckKeys(allowed, "for a network member");
     for (const std::string& k : required)
@@ -127,6 +128,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     s.rIy = Optional(item, "rIy", 0.0);
     s.phi_a = Optional(item, "phi_a", 0.0), s.omega_a = Optional(item, "omega_a", 0.0);
     s.phi_t = Optional(item, "phi_t", 0.0), s.omega_t = Optional(item, "omega_t", 0.0);
+    s.kx = Optional(item, "kx", 0.0), s.ky = Optional(item, "ky", 0.0);
+    s.kz = Optional(item, "kz", 0.0), s.krz = Optional(item, "krz", 0.0);
+    s.Gx = Optional(item, "Gx", 0.0), s.Gy = Optional(item, "Gy", 0.0);
     m.offset_a =
         item.Has("offset_from") ? Vector(source, item, "offset_from") : Eigen::Vector3d::Zero();
     m.offset_b =

@@ -55,6 +55,18 @@ struct Section {
   T omega_a = T(0.0);
   T phi_t = T(0.0);
   T omega_t = T(0.0);
+  /// Elastic foundation along the member (seed 002's Winkler and Pasternak foundations, per
+  /// motion, local axes), each per unit length: kx, ky resist the deflections along e_x, e_y
+  /// (force per length per displacement), kz the axial displacement, krz the torsional rotation
+  /// (moment per length per radian); Gx, Gy are the Pasternak shear layer's moduli (force) in
+  /// the two bending planes, acting as a tension G w'' (N = F0 + G in core/axial_beam.hpp).
+  /// All >= 0; 0: none. Not with Timoshenko shear in the same plane.
+  T kx = T(0.0);
+  T ky = T(0.0);
+  T kz = T(0.0);
+  T krz = T(0.0);
+  T Gx = T(0.0);
+  T Gy = T(0.0);
 };
 
 /// The factor 1 - phi + phi / (1 - omega^2 / omega_0^2) of EffectiveSection (1 without absorbers).
@@ -125,27 +137,36 @@ void RodCoefficients(const T& s, T* x_cot, T* x_csc) {
   *x_csc = x / sx;
 }
 
-/// Dynamic stiffness of a rod in axial or torsional motion: S u'' + mu omega^2 u = 0 with
-/// S = EA (or GJ) and mu = m (or Ip); end forces (-S u'(0), S u'(L)) = K (u_a, u_b),
-///   K = (S / L) [x cot x, -x csc x; -x csc x, x cot x],  x = omega L sqrt(mu / S)
-/// (u = A cos(kz) + B sin(kz)); K(0) = (S / L) [1 -1; -1 1]. mu < 0 (an appendage's band gap)
-/// gives the hyperbolic rod (u = A cosh(kz) + B sinh(kz)).
+/// x^2 = (mu omega^2 - k) L^2 / S of a rod: its one frequency variable.
 template <class T>
-Matrix2<T> RodDynamicStiffness(const T& S, const T& mu, const T& L, const T& omega) {
-  const T s = mu * omega * omega * L * L / S;
+T RodFrequencyParameter(const T& S, const T& mu, const T& k, const T& L, const T& omega) {
+  return (mu * omega * omega - k) * L * L / S;
+}
+
+/// Dynamic stiffness of a rod in axial or torsional motion on a foundation k (seed 001 eqs.
+/// 2-3 with seed 002's Winkler term): S u'' + (mu omega^2 - k) u = 0 with S = EA (or GJ),
+/// mu = m (or Ip) and k = kz (or krz); end forces (-S u'(0), S u'(L)) = K (u_a, u_b),
+///   K = (S / L) [x cot x, -x csc x; -x csc x, x cot x],  x^2 = RodFrequencyParameter
+/// (u = A cos(x z / L) + B sin(x z / L)); K(0) = (S / L) [1 -1; -1 1] without a foundation.
+/// x^2 < 0 (below the foundation's cut-off omega^2 = k / mu, or an appendage's band gap
+/// mu < 0) gives the hyperbolic rod (u = A cosh(|x| z / L) + B sinh(|x| z / L)).
+template <class T>
+Matrix2<T> RodDynamicStiffness(const T& S, const T& mu, const T& k, const T& L, const T& omega) {
+  const T s = RodFrequencyParameter(S, mu, k, L, omega);
   T c, d;
   RodCoefficients(s, &c, &d);
-  const T k = S / L;
+  const T e = S / L;
   Matrix2<T> K;
-  K << k * c, -k * d, -k * d, k * c;
+  K << e * c, -e * d, -e * d, e * c;
   return K;
 }
 
 /// Clamped-clamped count of a rod: its fixed-fixed frequencies are x = n pi (n >= 1), so
-/// J0 = number of n >= 1 with n pi < x (none for mu <= 0: the hyperbolic rod is positive).
-inline int RodClampedEndCount(double S, double mu, double L, double omega) {
-  if (!(mu > 0.0)) return 0;
-  const double x = std::abs(omega) * L * std::sqrt(mu / S);
+/// J0 = number of n >= 1 with n pi < x (none for x^2 <= 0: the hyperbolic rod is positive).
+inline int RodClampedEndCount(double S, double mu, double k, double L, double omega) {
+  const double s = RodFrequencyParameter(S, mu, k, L, omega);
+  if (!(s > 0.0)) return 0;
+  const double x = std::sqrt(s);
   if (x <= M_PI) return 0;
   return static_cast<int>(std::ceil(x / M_PI)) - 1;
 }
@@ -177,32 +198,45 @@ bool IsTimoshenko(const T& kGA) {
   return Value(kGA) > 0.0;
 }
 
-/// One bending plane at omega: Euler-Bernoulli with the axial preload F0 (seed 001 eq. 1 with
-/// GA rigid; core/axial_beam.hpp), or Timoshenko (core/timoshenko_beam.hpp) when kGA > 0
-/// (the section rotation psi is then the node rotation; no preload in this member).
+/// One bending plane of a member: its stiffnesses, inertias and foundation.
 template <class T>
-Matrix4<T> BendingDynamicStiffness(const T& L, const T& EI, const T& kGA, const T& m, const T& rI,
-                                   const T& F0, const T& omega) {
-  if (IsTimoshenko(kGA))
-    return TimoshenkoDynamicStiffness(TimoshenkoProperties<T>{L, EI, kGA, m, rI}, omega);
-  return DynamicStiffness(BeamProperties<T>{L, EI, m, T(0.0) * m, F0, T(0.0) * m}, omega);
+struct BendingPlane {
+  T EI, kGA, m, rI, F0, k, G;
+};
+
+/// The plane of EIx (deflection along e_x) or of EIy (along e_y).
+template <class T>
+BendingPlane<T> PlaneOf(const Section<T>& s, MemberMotion motion) {
+  if (motion == MemberMotion::kBendingX) return {s.EIx, s.kGAx, s.m, s.rIx, s.F0, s.kx, s.Gx};
+  return {s.EIy, s.kGAy, s.m, s.rIy, s.F0, s.ky, s.Gy};
+}
+
+/// One bending plane at omega: Euler-Bernoulli with the axial preload F0 and the foundation
+/// (k, G) (seed 001 eq. 1 with GA rigid, seed 002's Winkler and Pasternak terms;
+/// core/axial_beam.hpp), or Timoshenko (core/timoshenko_beam.hpp) when kGA > 0 (the section
+/// rotation psi is then the node rotation; no preload or foundation in this member).
+template <class T>
+Matrix4<T> BendingDynamicStiffness(const T& L, const BendingPlane<T>& p, const T& omega) {
+  if (IsTimoshenko(p.kGA))
+    return TimoshenkoDynamicStiffness(TimoshenkoProperties<T>{L, p.EI, p.kGA, p.m, p.rI}, omega);
+  return DynamicStiffness(BeamProperties<T>{L, p.EI, p.m, p.k, p.F0, p.G}, omega);
 }
 
 /// For m <= 0 (an appendage's band gap) a Timoshenko plane has no clamped-clamped frequency
 /// while rI omega^2 L^2 / EI < pi^2: its energy EI psi'^2 + kGA (w' - psi)^2 + |m| omega^2 w^2
 /// - rI omega^2 psi^2 is then positive (psi clamped: int psi'^2 >= (pi / L)^2 int psi^2);
 /// pieces are always that short (NetworkBendingWaveLength <= 2.5), longer ones are rejected.
-inline int BendingClampedEndCount(double L, double EI, double kGA, double m, double rI, double F0,
-                                  double omega) {
-  if (IsTimoshenko(kGA) && !(m > 0.0)) {
-    if (rI * omega * omega * L * L / EI < M_PI * M_PI) return 0;
+inline int BendingClampedEndCount(double L, const BendingPlane<double>& p, double omega) {
+  if (IsTimoshenko(p.kGA) && !(p.m > 0.0)) {
+    if (p.rI * omega * omega * L * L / p.EI < M_PI * M_PI) return 0;
     throw std::domain_error(
         "Timoshenko member with an appendage in its band gap: rI omega^2 L^2 / EI >= pi^2 "
         "(subdivide the member)");
   }
-  if (IsTimoshenko(kGA))
-    return TimoshenkoClampedEndCount(TimoshenkoProperties<double>{L, EI, kGA, m, rI}, omega);
-  return ClampedEndCount(BeamProperties<double>{L, EI, m, 0.0, F0, 0.0}, omega);
+  if (IsTimoshenko(p.kGA))
+    return TimoshenkoClampedEndCount(TimoshenkoProperties<double>{L, p.EI, p.kGA, p.m, p.rI},
+                                     omega);
+  return ClampedEndCount(BeamProperties<double>{L, p.EI, p.m, p.k, p.F0, p.G}, omega);
 }
 
 /// The block of one motion at omega (4x4 for bending, 2x2 in its top-left for rods).
@@ -215,14 +249,13 @@ Matrix4<T> MotionDynamicStiffness(const Section<T>& section, const T& L, const T
     for (int c = 0; c < 4; ++c) K(r, c) = T(0.0);
   switch (motion) {
     case MemberMotion::kBendingX:
-      return BendingDynamicStiffness(L, s.EIx, s.kGAx, s.m, s.rIx, s.F0, omega);
     case MemberMotion::kBendingY:
-      return BendingDynamicStiffness(L, s.EIy, s.kGAy, s.m, s.rIy, s.F0, omega);
+      return BendingDynamicStiffness(L, PlaneOf(s, motion), omega);
     case MemberMotion::kAxial:
-      K.template topLeftCorner<2, 2>() = RodDynamicStiffness(s.EA, s.m, L, omega);
+      K.template topLeftCorner<2, 2>() = RodDynamicStiffness(s.EA, s.m, s.kz, L, omega);
       return K;
     case MemberMotion::kTorsion:
-      K.template topLeftCorner<2, 2>() = RodDynamicStiffness(s.GJ, s.Ip, L, omega);
+      K.template topLeftCorner<2, 2>() = RodDynamicStiffness(s.GJ, s.Ip, s.krz, L, omega);
       return K;
   }
   return K;
@@ -265,18 +298,19 @@ Vector4<T> MotionDisplacements(MemberMotion motion, const Vector12<T>& d_local) 
 /// appendage; the roots accumulated at omega_a are not included: NetworkOperator adds them).
 inline int LocalClampedEndCount(const Section<double>& section, double L, double omega) {
   const Section<double> s = EffectiveSection(section, omega);
-  return BendingClampedEndCount(L, s.EIx, s.kGAx, s.m, s.rIx, s.F0, omega) +
-         BendingClampedEndCount(L, s.EIy, s.kGAy, s.m, s.rIy, s.F0, omega) +
-         RodClampedEndCount(s.EA, s.m, L, omega) + RodClampedEndCount(s.GJ, s.Ip, L, omega);
+  return BendingClampedEndCount(L, PlaneOf(s, MemberMotion::kBendingX), omega) +
+         BendingClampedEndCount(L, PlaneOf(s, MemberMotion::kBendingY), omega) +
+         RodClampedEndCount(s.EA, s.m, s.kz, L, omega) +
+         RodClampedEndCount(s.GJ, s.Ip, s.krz, L, omega);
 }
 
 /// The templates above instantiated once, in core/network/member3d.cpp (core/scalars.hpp).
-#define HOLZER_MEMBER3D_INSTANCES(EXTERN, T)                                                 \
-  EXTERN template Matrix2<T> RodDynamicStiffness(const T&, const T&, const T&, const T&);    \
-  EXTERN template Matrix4<T> BendingDynamicStiffness(const T&, const T&, const T&, const T&, \
-                                                     const T&, const T&, const T&);          \
-  EXTERN template Matrix4<T> MotionDynamicStiffness(const Section<T>&, const T&, const T&,   \
-                                                    MemberMotion);                           \
+#define HOLZER_MEMBER3D_INSTANCES(EXTERN, T)                                                      \
+  EXTERN template Matrix2<T> RodDynamicStiffness(const T&, const T&, const T&, const T&,          \
+                                                 const T&);                                       \
+  EXTERN template Matrix4<T> BendingDynamicStiffness(const T&, const BendingPlane<T>&, const T&); \
+  EXTERN template Matrix4<T> MotionDynamicStiffness(const Section<T>&, const T&, const T&,        \
+                                                    MemberMotion);                                \
   EXTERN template Matrix12<T> LocalDynamicStiffness(const Section<T>&, const T&, const T&);
 HOLZER_EXTERN_INSTANCES(HOLZER_MEMBER3D_INSTANCES)
 

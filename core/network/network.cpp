@@ -18,9 +18,9 @@ struct NamedScalar {
 };
 
 const char* const kNodeFields[] = {"x", "y", "z"};
-const char* const kMemberFields[] = {"EA",  "GJ",    "EIx",     "EIy",   "m",
-                                     "Ip",  "F0",    "kGAx",    "kGAy",  "rIx",
-                                     "rIy", "phi_a", "omega_a", "phi_t", "omega_t"};
+const char* const kMemberFields[] = {"EA",      "GJ",   "EIx", "EIy", "m",     "Ip",      "F0",
+                                     "kGAx",    "kGAy", "rIx", "rIy", "phi_a", "omega_a", "phi_t",
+                                     "omega_t", "kx",   "ky",  "kz",  "krz",   "Gx",      "Gy"};
 constexpr int kMemberFieldCount = sizeof(kMemberFields) / sizeof(kMemberFields[0]);
 const char* const kBodyFields[] = {"m", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz", "cx", "cy", "cz"};
 const char* const kSpringFields[] = {"kx", "ky", "kz", "krx", "kry", "krz"};
@@ -32,8 +32,10 @@ T* Field(Network<T>& net, int kind, int index, int field) {
       return &net.nodes[index].x(field);
     case 1: {
       Section<T>& s = net.members[index].section;
-      T* f[] = {&s.EA,   &s.GJ,  &s.EIx, &s.EIy,   &s.m,       &s.Ip,    &s.F0,     &s.kGAx,
-                &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t, &s.omega_t};
+      T* f[] = {&s.EA,      &s.GJ,   &s.EIx, &s.EIy, &s.m,     &s.Ip,      &s.F0,
+                &s.kGAx,    &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t,
+                &s.omega_t, &s.kx,   &s.ky,  &s.kz,  &s.krz,   &s.Gx,      &s.Gy};
+      static_assert(sizeof(f) / sizeof(f[0]) == kMemberFieldCount);
       return f[field];
     }
     case 2: {
@@ -130,7 +132,8 @@ void Network<T>::Validate() const {
       if (!(Value(v) > 0.0) || !finite(v))
         fail(where + ": expected " + key + " > 0 (finite), got " + std::to_string(Value(v)));
     const std::pair<const char*, T> non_negative[] = {
-        {"kGAx", s.kGAx}, {"kGAy", s.kGAy}, {"rIx", s.rIx}, {"rIy", s.rIy}};
+        {"kGAx", s.kGAx}, {"kGAy", s.kGAy}, {"rIx", s.rIx}, {"rIy", s.rIy}, {"kx", s.kx},
+        {"ky", s.ky},     {"kz", s.kz},     {"krz", s.krz}, {"Gx", s.Gx},   {"Gy", s.Gy}};
     for (const auto& [key, v] : non_negative)
       if (!(Value(v) >= 0.0) || !finite(v))
         fail(where + ": expected " + key + " >= 0 (finite), got " + std::to_string(Value(v)));
@@ -155,6 +158,12 @@ void Network<T>::Validate() const {
       fail(where +
            ": an axial preload F0 with Timoshenko shear (kGAx, kGAy > 0) is not "
            "provided: the preloaded member is Euler-Bernoulli");
+    for (auto [kGA, k, G, plane] :
+         {std::tuple{s.kGAx, s.kx, s.Gx, "x"}, std::tuple{s.kGAy, s.ky, s.Gy, "y"}})
+      if (Value(kGA) > 0.0 && (Value(k) > 0.0 || Value(G) > 0.0))
+        fail(where + ": a foundation k" + plane + " / G" + plane + " with Timoshenko shear kGA" +
+             plane +
+             " > 0 is not provided: the member on a foundation is Euler-Bernoulli in that plane");
     const Vector3<T> axis = nodes[m.node_b].x + m.offset_b - nodes[m.node_a].x - m.offset_a;
     const double L = std::sqrt(Value(axis.dot(axis)));
     if (!(L > 0.0) || !std::isfinite(L)) fail(where + ": expected end points apart (length > 0)");

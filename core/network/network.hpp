@@ -79,8 +79,8 @@ struct Network {
 
   int FindNode(const std::string& node_name) const;
   /// All parameter names in model order: node x, y, z; member EA, GJ, EIx, EIy, m, Ip, F0,
-  /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t; body m, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz,
-  /// cx, cy, cz; spring kx, ky, kz, krx, kry, krz.
+  /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t, kx, ky, kz, krz, Gx, Gy; body m, Jxx,
+  /// Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry, krz.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
   T& Parameter(const std::string& parameter_name);
@@ -223,7 +223,9 @@ Network<U> Network<T>::Cast() const {
                  ScalarCast<U>(s.EIy),     ScalarCast<U>(s.m),     ScalarCast<U>(s.Ip),
                  ScalarCast<U>(s.F0),      ScalarCast<U>(s.kGAx),  ScalarCast<U>(s.kGAy),
                  ScalarCast<U>(s.rIx),     ScalarCast<U>(s.rIy),   ScalarCast<U>(s.phi_a),
-                 ScalarCast<U>(s.omega_a), ScalarCast<U>(s.phi_t), ScalarCast<U>(s.omega_t)};
+                 ScalarCast<U>(s.omega_a), ScalarCast<U>(s.phi_t), ScalarCast<U>(s.omega_t),
+                 ScalarCast<U>(s.kx),      ScalarCast<U>(s.ky),    ScalarCast<U>(s.kz),
+                 ScalarCast<U>(s.krz),     ScalarCast<U>(s.Gx),    ScalarCast<U>(s.Gy)};
     out.members.push_back(
         {m.name, m.node_a, m.node_b, t, v3(m.ref), v3(m.offset_a), v3(m.offset_b)});
   }

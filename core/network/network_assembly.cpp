@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 namespace holzer {
 
@@ -28,18 +29,21 @@ double NetworkBendingWaveLength(const Section<double>& section, double L, double
   Section<double> s = EffectiveSection(section, omega);
   s.m = std::abs(s.m);
   const double w2 = omega * omega;
-  // The larger root k^2 of
-  // EI k^4 - F0 k^2 - m w^2 = 0 (Euler with preload), and for Timoshenko planes the largest of
-  // the Euler, shear and rotary wavenumbers (m w^2 / EI)^(1/4), w sqrt(m / kGA),
-  // w sqrt(rI / EI), which bound both of its spectra's.
-  auto bending = [&](double EI, double kGA, double rI) {
-    if (IsTimoshenko(kGA))
-      return std::max(
-          {std::pow(s.m * w2 / EI, 0.25), std::sqrt(s.m * w2 / kGA), std::sqrt(rI * w2 / EI)});
-    const double k2 = (s.F0 + std::sqrt(s.F0 * s.F0 + 4.0 * EI * s.m * w2)) / (2.0 * EI);
+  // The largest |k^2| of EI k^4 - N k^2 - (m w^2 - k_f) = 0 (Euler with preload and
+  // foundation, N = F0 + G; |k^2| = sqrt((k_f - m w^2) / EI) for a complex pair), and for
+  // Timoshenko planes the largest of the Euler, shear and rotary wavenumbers
+  // (m w^2 / EI)^(1/4), w sqrt(m / kGA), w sqrt(rI / EI), which bound both of its spectra's.
+  auto bending = [&](MemberMotion motion) {
+    const BendingPlane<double> p = PlaneOf(s, motion);
+    if (IsTimoshenko(p.kGA))
+      return std::max({std::pow(p.m * w2 / p.EI, 0.25), std::sqrt(p.m * w2 / p.kGA),
+                       std::sqrt(p.rI * w2 / p.EI)});
+    const double N = p.F0 + p.G, a = p.m * w2 - p.k;
+    const double disc = N * N + 4.0 * p.EI * a;
+    const double k2 = disc >= 0.0 ? (N + std::sqrt(disc)) / (2.0 * p.EI) : std::sqrt(-a / p.EI);
     return std::sqrt(std::abs(k2));
   };
-  return L * std::max(bending(s.EIx, s.kGAx, s.rIx), bending(s.EIy, s.kGAy, s.rIy));
+  return L * std::max(bending(MemberMotion::kBendingX), bending(MemberMotion::kBendingY));
 }
 
 std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega) {
@@ -60,11 +64,13 @@ std::pair<int, double> NetworkRodDeterminant(const Network<double>& net, double 
   for (size_t i = 0; i < net.members.size(); ++i) {
     const Section<double> s = EffectiveSection(net.members[i].section, omega);
     const double L = Geometry(net, static_cast<int>(i)).L;
-    for (const auto& [S, mu] : {std::pair{s.EA, s.m}, std::pair{s.GJ, s.Ip}}) {
-      const double x = std::abs(omega) * L * std::sqrt(std::abs(mu) / S);
+    for (const auto& [S, mu, k] : {std::tuple{s.EA, s.m, s.kz}, std::tuple{s.GJ, s.Ip, s.krz}}) {
+      const double x2 = RodFrequencyParameter(S, mu, k, L, omega);
+      const double x = std::sqrt(std::abs(x2));
       if (x < 1e-4) continue;  // sin x / x = 1 - x^2 / 6 + ...: log below 2e-9, positive
-      if (mu < 0.0) {
-        // An appendage's band gap: the hyperbolic rod, sinh x / x > 0 (log without overflow).
+      if (x2 < 0.0) {
+        // Below the foundation's cut-off or in an appendage's band gap: the hyperbolic rod,
+        // sinh x / x > 0 (log without overflow).
         log_abs += x - std::log(2.0 * x) + std::log1p(-std::exp(-2.0 * x));
         continue;
       }
@@ -123,10 +129,42 @@ Topology FindTopology(const Network<double>& net) {
   return t;
 }
 
-/// The rigid motions of one part that its held DOFs leave free, as columns (a, theta) of a
-/// 6 x r matrix: node i moves by u = a + theta x x_i, r = theta. The held DOFs give the rows
-/// of C (a, theta') = 0 with theta' = s theta, s the part's size (rows of one scale); r = 6 -
-/// rank C, the kernel by full-pivoting LU with threshold 1e-12.
+/// The rows (a, theta') that a member's foundation adds to FreeRigidMotions' constraints: the
+/// rigid motion must not strain it. A Winkler foundation along e (kx, ky, kz) holds the
+/// displacement e . (a + theta x p) at both end points p (it is linear along the member), a
+/// torsional one (krz) the rotation theta . e_z, and a Pasternak layer the slope of its plane's
+/// deflection, (theta x e_z) . e_x = theta . e_y for Gx and -theta . e_x for Gy.
+void AddFoundationRows(const Network<double>& net, int member, double scale,
+                       std::vector<Eigen::Matrix<double, 1, 6>>* rows) {
+  const Section<double>& s = net.members[member].section;
+  const MemberGeometry<double> g = Geometry(net, member);
+  auto translation = [&](const Eigen::Vector3d& e) {
+    for (const Eigen::Vector3d& p : {g.end_a, g.end_b}) {
+      Eigen::Matrix<double, 1, 6> row;
+      row << e.transpose(), (p / scale).cross(e).transpose();
+      rows->push_back(row);
+    }
+  };
+  auto rotation = [&](const Eigen::Vector3d& e) {
+    Eigen::Matrix<double, 1, 6> row;
+    row << Eigen::RowVector3d::Zero(), e.transpose();
+    rows->push_back(row);
+  };
+  const Eigen::Vector3d ex = g.R.row(0).transpose(), ey = g.R.row(1).transpose();
+  const Eigen::Vector3d ez = g.R.row(2).transpose();
+  if (s.kx > 0.0) translation(ex);
+  if (s.ky > 0.0) translation(ey);
+  if (s.kz > 0.0) translation(ez);
+  if (s.krz > 0.0) rotation(ez);
+  if (s.Gx > 0.0) rotation(ey);
+  if (s.Gy > 0.0) rotation(ex);
+}
+
+/// The rigid motions of one part that its held DOFs and its members' foundations leave free,
+/// as columns (a, theta) of a 6 x r matrix: node i moves by u = a + theta x x_i, r = theta.
+/// The held DOFs and the foundations (AddFoundationRows) give the rows of C (a, theta') = 0
+/// with theta' = s theta, s the part's size (rows of one scale); r = 6 - rank C, the kernel by
+/// full-pivoting LU with threshold 1e-12.
 Eigen::MatrixXd FreeRigidMotions(const Network<double>& net, const std::vector<int>& nodes,
                                  const std::vector<std::array<bool, 6>>& held) {
   double scale = 1.0;
@@ -138,6 +176,9 @@ Eigen::MatrixXd FreeRigidMotions(const Network<double>& net, const std::vector<i
     for (int k = 0; k < 6; ++k)
       if (held[i][k]) rows.push_back(map.row(k));
   }
+  for (size_t m = 0; m < net.members.size(); ++m)
+    if (std::binary_search(nodes.begin(), nodes.end(), net.members[m].node_a))
+      AddFoundationRows(net, static_cast<int>(m), scale, &rows);
   Eigen::MatrixXd kernel = Eigen::MatrixXd::Identity(6, 6);
   if (!rows.empty()) {
     Eigen::MatrixXd C(rows.size(), 6);

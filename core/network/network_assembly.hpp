@@ -47,9 +47,9 @@ double NetworkBendingWaveLength(const Section<double>& s, double L, double omega
 /// kNetworkSubdivisionLambda (at most kNetworkMaxSubdivisions pieces).
 std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega);
 
-/// The product over the members' rods (axial x = omega L sqrt(m / EA), torsion
-/// x = omega L sqrt(Ip / GJ), effective m and Ip with an appendage; sinh x / x where they are
-/// negative) of their clamped-clamped determinants sin x / x, as (sign,
+/// The product over the members' rods (axial and torsion, x^2 = RodFrequencyParameter with the
+/// effective m and Ip of an appendage and the foundation kz, krz; sinh x / x where x^2 < 0) of
+/// their clamped-clamped determinants sin x / x, as (sign,
 /// log|.|); sign 0 at a zero. Each rod's K = (S / L) / sin x [x cos x, -x; -x, x cos x] has a
 /// simple pole there whose residue has rank 1 (det of the bracket = -x^2 sin^2 x), so it raises
 /// the order of det K's pole by one at most: det K times this product has no rod poles (the
@@ -246,7 +246,8 @@ struct NetworkPart {
 
 /// The connected parts of the network (union-find over the members), ordered by their first
 /// node, each with the dimension of the rigid motions u = a + theta x x, r = theta that its
-/// supports and springs (stiffness > 0) leave free: 6 for a free part, 0 for a held one.
+/// supports, springs (stiffness > 0) and member foundations leave free: 6 for a free part, 0
+/// for a held one.
 std::vector<NetworkPart> NetworkParts(const Network<double>& net);
 
 /// An orthonormal basis (columns, on the DOFs of dofs) of the network's free rigid motions:

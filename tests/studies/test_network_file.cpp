@@ -52,6 +52,14 @@ TEST(NetworkFile, GoodFileParsesWithDefaults) {
   EXPECT_EQ(net.members[0].ref, Eigen::Vector3d::UnitY());
   ASSERT_EQ(net.supports.size(), 1u);
   for (bool f : net.supports[0].fixed) EXPECT_TRUE(f);
+  EXPECT_EQ(net.Parameter("beam.kx"), 0.0);
+  // The foundation keys, each its own parameter.
+  const std::string on_foundation = std::string(kGood).replace(
+      std::string(kGood).find("Ip: 1}"), 6, "Ip: 1, kx: 2, ky: 3, kz: 4, krz: 5, Gx: 6, Gy: 7}");
+  const Network<double> bed = ParseNetwork(on_foundation, "model.yaml");
+  const char* const keys[] = {"kx", "ky", "kz", "krz", "Gx", "Gy"};
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(bed.Parameter(std::string("beam.") + keys[i]), 2.0 + i) << keys[i];
 }
 
 TEST(NetworkFile, BadInputNamesLineKeyAndExpectation) {
@@ -69,6 +77,8 @@ TEST(NetworkFile, BadInputNamesLineKeyAndExpectation) {
       {replace(kGood, "to: b", "to: c"), "expected one of the nodes a, b, got 'c'"},
       {replace(kGood, "EIx: 1", "EIx: -1"), "model.yaml:6:"},
       {replace(kGood, "EIx: 1", "EIx: -1"), "expected EIx > 0"},
+      {replace(kGood, "Ip: 1}", "Ip: 1, kz: -3}"), "expected kz >= 0"},
+      {replace(kGood, "Ip: 1}", "Ip: 1, kGAy: 5, Gy: 1}"), "foundation ky / Gy with Timoshenko"},
       {replace(kGood, "type: clamped", "type: welded"), "expected clamped, pinned or free"},
       {replace(kGood, "type: clamped", "fix: [ux, uq]"), "expected DOF names among ux"},
       {replace(kGood, "Ip: 1}", "Ip: 1, ref: [1, 0, 0]}"), "reference vector not along"},
