@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages holzer builds with (run as root). Safe to re-run.
 set -euo pipefail
+# liblapack-dev and libblas-dev: Ipopt's pkg-config file links -llapack -lblas, whose
+# unversioned libraries coinor-libipopt-dev does not pull in without recommends.
 packages=(cmake ninja-build g++ make pkg-config libeigen3-dev libnlopt-cxx-dev coinor-libipopt-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-          libyaml-cpp-dev libfmt-dev)
+          liblapack-dev libblas-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
+          nlohmann-json3-dev libyaml-cpp-dev libfmt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
