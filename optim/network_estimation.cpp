@@ -228,7 +228,7 @@ bool PredictObservations(const NetworkEstimationData& data, const Eigen::VectorX
   out->static_values.assign(data.statics.size(), 0.0);
   out->d_static = Eigen::MatrixXd::Zero(data.statics.size(), n);
   if (data.statics.empty()) return true;
-  const NetworkStaticSolver solver(net);  // K(0) factorised once for every case and adjoint
+  const NetworkResponseSolver solver(net);  // K(0) factorised once for every case and adjoint
   const NetworkOperator::Structure& structure = solver.structure();
   for (size_t s = 0; s < data.statics.size(); ++s) {
     const StaticObservation& obs = data.statics[s];

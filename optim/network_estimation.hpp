@@ -31,7 +31,7 @@
 
 #include "core/network/network.hpp"
 #include "core/network/network_modes.hpp"
-#include "core/network/network_static.hpp"
+#include "core/network/network_response.hpp"
 #include "optim/problem.hpp"
 
 namespace holzer::optim {

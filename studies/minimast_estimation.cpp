@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/network/network_static.hpp"
+#include "core/network/network_response.hpp"
 #include "core/network/reference_networks.hpp"
 #include "optim/ipopt_solver.hpp"
 #include "optim/levenberg_marquardt.hpp"

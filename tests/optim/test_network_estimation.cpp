@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/network/network_static.hpp"
+#include "core/network/network_response.hpp"
 #include "core/network/reference_networks.hpp"
 #include "optim/ipopt_solver.hpp"
 #include "optim/levenberg_marquardt.hpp"
@@ -109,7 +109,7 @@ TEST(optim_NetworkEstimation, StaticTipDeflectionIsTheTimoshenkoCantilever) {
   load.node = 2;
   load.load(0) = P;
   load.load(4) = M;
-  const NetworkStatics st = NetworkStaticDeflection(net, {load});
+  const NetworkResponse st = NetworkStaticDeflection(net, {load});
   ASSERT_EQ(st.status, ComputationStatus::kSuccess) << st.message;
   const double expected =
       P * L * L * L / (3.0 * s.EIx) + P * L / s.kGAx + M * L * L / (2.0 * s.EIx);

@@ -14,7 +14,7 @@
 
 #include "ad/network_gradients.hpp"
 #include "core/network/network_modes.hpp"
-#include "core/network/network_static.hpp"
+#include "core/network/network_response.hpp"
 #include "tests/core/network/line_networks.hpp"
 
 namespace holzer {
@@ -153,7 +153,7 @@ TEST(NetworkFoundation, HetenyiInfiniteBeamRodAndShaftUnderAPointLoadInEitherPla
   load.node = 1;
   load.load.head<3>() = R.transpose() * force_local;
   load.load.tail<3>() = R.transpose() * Eigen::Vector3d(0.0, 0.0, torque);
-  const NetworkStatics st = NetworkStaticDeflection(net, {load});
+  const NetworkResponse st = NetworkStaticDeflection(net, {load});
   ASSERT_EQ(st.status, ComputationStatus::kSuccess) << st.message;
   const Eigen::Vector3d u = R * st.node_displacements.row(1).head<3>().transpose();
   const Eigen::Vector3d rot = R * st.node_displacements.row(1).tail<3>().transpose();

@@ -1,5 +1,6 @@
-#include "core/network/network_static.hpp"
+#include "core/network/network_response.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace holzer {
@@ -23,43 +24,51 @@ Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const Networ
   return f;
 }
 
-NetworkStaticSolver::NetworkStaticSolver(const Network<double>& net) : name_(net.name), op_(net) {
-  const int rigid = NetworkRigidBodyModeCount(net);
-  if (rigid > 0)
-    throw std::invalid_argument("network '" + net.name + "' has " + std::to_string(rigid) +
-                                " rigid-body modes: a static deflection needs supports that "
-                                "hold every rigid motion");
-  structure_ = op_.StructureAt(0.0);
+NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double omega)
+    : name_(net.name), omega_(omega), op_(net) {
+  if (!(omega >= 0.0) || !std::isfinite(omega))
+    throw std::invalid_argument("network '" + net.name + "': response at omega = " +
+                                std::to_string(omega) + ", expected a finite omega >= 0 (rad/s)");
+  if (omega == 0.0) {
+    const int rigid = NetworkRigidBodyModeCount(net);
+    if (rigid > 0)
+      throw std::invalid_argument("network '" + net.name + "' has " + std::to_string(rigid) +
+                                  " rigid-body modes: a static deflection needs supports (or "
+                                  "foundations) that hold every rigid motion");
+  }
+  structure_ = op_.StructureAt(omega);
   if (structure_.dofs.n_dofs > 0) {
-    op_.Factor(0.0, structure_.counts);  // assembles K(0)
+    op_.Factor(omega, structure_.counts);  // assembles K(omega)
     lu_.compute(op_.Matrix());
   }
 }
 
-ComputationStatus NetworkStaticSolver::Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x,
-                                             std::string* message) const {
+ComputationStatus NetworkResponseSolver::Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x,
+                                               std::string* message) const {
   *x = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
   if (structure_.dofs.n_dofs == 0) return ComputationStatus::kSuccess;
+  const std::string at = "K(" + std::to_string(omega_) + " rad/s)";
   if (lu_.info() != Eigen::Success) {
-    *message = "network '" + name_ + "': K(0) is singular";
+    *message = "network '" + name_ + "': " + at +
+               " is singular (at omega > 0: a natural frequency of the network)";
     return ComputationStatus::kNumericalIssue;
   }
   *x = lu_.solve(f);
   const double scale = f.norm() + 1e-300;
   const double residual = (op_.Matrix() * *x - f).norm() / scale;
   if (!x->allFinite() || residual > 1e-8) {
-    *message = "network '" + name_ + "': K(0) u = f solved only to a relative residual " +
-               std::to_string(residual);
+    *message = "network '" + name_ + "': " + at + " u = f solved only to a relative residual " +
+               std::to_string(residual) + " (omega at or near a natural frequency?)";
     return ComputationStatus::kNumericalIssue;
   }
   return ComputationStatus::kSuccess;
 }
 
-NetworkStatics NetworkStaticDeflection(const Network<double>& net,
-                                       const std::vector<NodeLoad>& loads) {
-  const NetworkStaticSolver solver(net);
+NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega,
+                                        const std::vector<NodeLoad>& loads) {
+  const NetworkResponseSolver solver(net, omega);
   const NetworkOperator::Structure& s = solver.structure();
-  NetworkStatics out;
+  NetworkResponse out;
   Eigen::VectorXd u;
   out.status = solver.Solve(NetworkLoadVector(s.net, s.dofs, loads), &u, &out.message);
   out.node_displacements = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
@@ -67,6 +76,11 @@ NetworkStatics NetworkStaticDeflection(const Network<double>& net,
   for (size_t n = 0; n < net.nodes.size(); ++n)
     out.node_displacements.row(n) = NodeDisplacements(s.dofs, static_cast<int>(n), u).transpose();
   return out;
+}
+
+NetworkResponse NetworkStaticDeflection(const Network<double>& net,
+                                        const std::vector<NodeLoad>& loads) {
+  return NetworkHarmonicResponse(net, 0.0, loads);
 }
 
 }  // namespace holzer

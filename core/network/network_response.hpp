@@ -1,0 +1,75 @@
+// Static and harmonic response of a 3-D network to forces and moments at nodes:
+// K(omega) u = f, each member exact at omega (its dynamic stiffness; at omega = 0 the static
+// limits EA / L, GJ / L, the Euler-Bernoulli or Timoshenko bending stiffness with its preload
+// and foundation). Undamped: u is real, in phase with f below the first root and with the sign
+// of each modal term above. Seed 001 uses static deflection tests of Mini-MAST beside its modal
+// frequencies; seed 000 (eq. 4.8) the harmonic response as the superposition that the exact
+// K(omega)^-1 sums to all modes.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseLU>
+#include <string>
+#include <vector>
+
+#include "core/network/network_operator.hpp"
+
+namespace holzer {
+
+/// Force (Fx, Fy, Fz) and moment (Mx, My, Mz) applied at a node, global axes (at omega: the
+/// amplitude of f cos(omega t)).
+struct NodeLoad {
+  int node = -1;
+  Eigen::Matrix<double, 6, 1> load = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+/// K(omega) of a network, factorised once (sparse LU) for any number of right-hand sides
+/// (loads, and the adjoint unit vectors of derivatives).
+class NetworkResponseSolver {
+ public:
+  /// Throws std::invalid_argument on a bad network, on omega negative or not finite, and at
+  /// omega = 0 on a network with rigid-body modes (not enough supports or foundations: no
+  /// static solution for general loads).
+  explicit NetworkResponseSolver(const Network<double>& net, double omega = 0.0);
+  NetworkResponseSolver(const NetworkResponseSolver&) = delete;
+  NetworkResponseSolver& operator=(const NetworkResponseSolver&) = delete;
+
+  double omega() const { return omega_; }
+  /// The structure at omega the vectors live on (its first nodes are the network's).
+  const NetworkOperator::Structure& structure() const { return structure_; }
+
+  /// x with K(omega) x = f (f on structure()'s DOFs); kNumericalIssue and a message when
+  /// K(omega) is singular (omega a natural frequency) or the solve leaves a relative residual
+  /// above 1e-8.
+  ComputationStatus Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x, std::string* message) const;
+
+ private:
+  std::string name_;
+  double omega_;
+  NetworkOperator op_;
+  NetworkOperator::Structure structure_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+};
+
+struct NetworkResponse {
+  ComputationStatus status = ComputationStatus::kSuccess;
+  std::string message;
+  /// (ux, uy, uz, rx, ry, rz) of every node (rows), global axes; supported DOFs are 0.
+  Eigen::MatrixXd node_displacements;
+};
+
+/// The response at omega (rad/s) to `loads` (NetworkResponseSolver). Throws
+/// std::invalid_argument on a load at a node that does not exist and as NetworkResponseSolver
+/// does; a singular factorisation comes back as kNumericalIssue.
+NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega,
+                                        const std::vector<NodeLoad>& loads);
+
+/// The static deflection under `loads`: NetworkHarmonicResponse at omega = 0.
+NetworkResponse NetworkStaticDeflection(const Network<double>& net,
+                                        const std::vector<NodeLoad>& loads);
+
+/// The load vector of `loads` on a structure's DOFs (supported DOFs dropped).
+Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const NetworkDofMap& dofs,
+                                  const std::vector<NodeLoad>& loads);
+
+}  // namespace holzer

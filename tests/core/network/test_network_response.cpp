@@ -1,0 +1,153 @@
+// Harmonic response of 3-D networks, K(omega) u = f with every member exact: the Mini-MAST
+// driving-point receptance against its modal expansion (the mode-acceleration sum, with a
+// rigorous bound on the truncated modes), Maxwell-Betti reciprocity between points of different
+// oblique members of a space truss (static and harmonic, forces and moments), a free-free rod's
+// closed form, and what the solver refuses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "core/network/network_modes.hpp"
+#include "core/network/network_response.hpp"
+#include "core/network/reference_networks.hpp"
+#include "tests/core/network/line_networks.hpp"
+
+namespace holzer {
+namespace {
+
+constexpr double kRounding = 1e-10;     // relative slack of the modal bound's two sides
+constexpr double kReciprocity = 1e-12;  // relative to the larger response
+constexpr double kRodClosedForm = 1e-12;
+
+/// f^T phi_i of each mode (unit generalised mass) for the loads.
+std::vector<double> ModalLoads(const NetworkModes& modes, const std::vector<NodeLoad>& loads) {
+  std::vector<double> p;
+  for (const NetworkMode& mode : modes.modes) {
+    double s = 0.0;
+    for (const NodeLoad& l : loads) s += mode.node_displacements.row(l.node).dot(l.load);
+    p.push_back(s);
+  }
+  return p;
+}
+
+/// f^T u for the response u (node rows) to the same loads.
+double Work(const Eigen::MatrixXd& u, const std::vector<NodeLoad>& loads) {
+  double s = 0.0;
+  for (const NodeLoad& l : loads) s += u.row(l.node).dot(l.load);
+  return s;
+}
+
+TEST(NetworkResponse, MiniMastDrivingPointIsItsModalExpansion) {
+  // The exact K(omega)^-1 is the sum over all modes of phi phi^T / (w_i^2 - w^2) (unit
+  // generalised mass), so the driving-point receptance h(w) = f^T u(w) of a load f is
+  //   h(w) = h(0) + sum_i r_i w^2 / (w_i^2 (w_i^2 - w^2)),  r_i = (f^T phi_i)^2 >= 0
+  // (the mode-acceleration form), and the modes above N leave a remainder R_N with
+  //   0 <= R_N <= w^2 / (w_{N+1}^2 - w^2) (h(0) - sum_{i <= N} r_i / w_i^2)   for w < w_{N+1}.
+  const Network<double> net = ClampedMiniMastNetwork();
+  FrequencyRequest request;
+  request.count = 41;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  ASSERT_EQ(modes.modes.size(), 41u);
+  // A lateral force, a vertical force and a torque at the tip, and a lateral force at bay 10.
+  NodeLoad tip, bay;
+  tip.node = 2;
+  tip.load << 3.0, -1.0, 0.5, 0.0, 0.0, 40.0;
+  bay.node = 1;
+  bay.load << 0.0, 2.0, 0.0, 0.0, 0.0, 0.0;
+  const std::vector<NodeLoad> loads = {tip, bay};
+  const std::vector<double> p = ModalLoads(modes, loads);
+  const NetworkResponse stat = NetworkStaticDeflection(net, loads);
+  ASSERT_EQ(stat.status, ComputationStatus::kSuccess) << stat.message;
+  const double h0 = Work(stat.node_displacements, loads);
+  const std::vector<double>& w = modes.frequencies.omega;
+  // Below the first root, between roots 2 and 3, and between roots 6 and 7.
+  for (double omega : {0.5 * w[0], 0.5 * (w[2] + w[3]), 0.5 * (w[6] + w[7])}) {
+    const NetworkResponse r = NetworkHarmonicResponse(net, omega, loads);
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    const double h = Work(r.node_displacements, loads);
+    double previous_bound = INFINITY;
+    for (int n : {10, 20, 40}) {
+      double sum = h0, static_part = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double ri = p[i] * p[i], wi2 = w[i] * w[i];
+        sum += ri * omega * omega / (wi2 * (wi2 - omega * omega));
+        static_part += ri / wi2;
+      }
+      const double bound =
+          omega * omega / (w[n] * w[n] - omega * omega) * std::max(h0 - static_part, 0.0);
+      const double remainder = h - sum;
+      const double slack = kRounding * (std::abs(h) + std::abs(h0));
+      EXPECT_GE(remainder, -slack) << "omega " << omega << ", " << n << " modes";
+      EXPECT_LE(remainder, bound + slack) << "omega " << omega << ", " << n << " modes";
+      EXPECT_LE(bound, previous_bound);
+      previous_bound = bound;
+      std::printf("omega %8.3f rad/s, %2d modes: h %.10e, remainder %.2e, bound %.2e\n", omega, n,
+                  h, remainder, bound);
+    }
+  }
+}
+
+TEST(NetworkResponse, ReciprocityBetweenObliqueMembersOfASpaceTruss) {
+  // Maxwell-Betti: K(w) symmetric, so the response at B along b to a unit load at A along a
+  // equals the response at A along a to a unit load at B along b, for forces and moments alike,
+  // statically and at any w that is not a root.
+  const Network<double> tower = SpaceTrussTower(3, 1.0);
+  const int a = 5, b = static_cast<int>(tower.nodes.size()) - 2;
+  FrequencyRequest request;
+  request.count = 3;
+  const FrequencyResult roots = NetworkNaturalFrequencies(tower, request);
+  ASSERT_EQ(roots.status, ComputationStatus::kSuccess) << roots.message;
+  Eigen::Matrix<double, 6, 1> da, db;
+  da << 0.3, -1.0, 0.7, 0.2, 0.0, -0.4;  // a force and a moment at A
+  db << -0.5, 0.4, 1.0, 0.0, 0.6, 0.1;
+  for (double omega : {0.0, 0.6 * roots.omega[0], 0.5 * (roots.omega[1] + roots.omega[2])}) {
+    NodeLoad la, lb;
+    la.node = a, la.load = da;
+    lb.node = b, lb.load = db;
+    const NetworkResponse ra = NetworkHarmonicResponse(tower, omega, {la});
+    const NetworkResponse rb = NetworkHarmonicResponse(tower, omega, {lb});
+    ASSERT_EQ(ra.status, ComputationStatus::kSuccess) << ra.message;
+    ASSERT_EQ(rb.status, ComputationStatus::kSuccess) << rb.message;
+    const double ab = ra.node_displacements.row(b).dot(db);
+    const double ba = rb.node_displacements.row(a).dot(da);
+    EXPECT_NEAR(ab, ba, kReciprocity * std::max(std::abs(ab), std::abs(ba))) << omega;
+    EXPECT_GT(std::abs(ab), 0.0);
+  }
+}
+
+TEST(NetworkResponse, FreeFreeRodUnderAnAxialEndForce) {
+  // A free skew member (six rigid modes: no static solution, but a harmonic one) pushed along
+  // its axis at end a: the rod's condensed stiffness is -(EA / L) x tan x, x = w L sqrt(m / EA),
+  // so u_a = -F L / (EA x tan x); bending and torsion stay at rest.
+  const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
+  const test::SkewAxis skew;
+  const double L = 1.3;
+  Network<double> net;
+  net.nodes = {{"a", skew.from}, {"b", skew.To(L)}};
+  net.members.push_back(
+      {"rod", 0, 1, s, skew.ref, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  NodeLoad push;
+  push.node = 0;
+  const double F = 2.5;
+  push.load.head<3>() = F * skew.dir;
+  EXPECT_THROW(NetworkStaticDeflection(net, {push}), std::invalid_argument);
+  for (double x : {0.3, 1.2, 2.0}) {
+    const double omega = x / (L * std::sqrt(s.m / s.EA));
+    const NetworkResponse r = NetworkHarmonicResponse(net, omega, {push});
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    const Eigen::Vector3d ua = r.node_displacements.row(0).head<3>().transpose();
+    const double expected = -F * L / (s.EA * x * std::tan(x));
+    EXPECT_NEAR(ua.dot(skew.dir) / expected, 1.0, kRodClosedForm) << x;
+    EXPECT_LT((ua - ua.dot(skew.dir) * skew.dir).norm(), kRodClosedForm * std::abs(expected));
+    EXPECT_LT(r.node_displacements.row(0).tail<3>().norm(), kRodClosedForm * std::abs(expected));
+  }
+  EXPECT_THROW(NetworkHarmonicResponse(net, -1.0, {push}), std::invalid_argument);
+  EXPECT_THROW(NetworkHarmonicResponse(net, NAN, {push}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace holzer
