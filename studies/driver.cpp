@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "ad/frequency_gradients.hpp"
@@ -18,6 +19,7 @@
 #include "core/frequencies.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/network_file.hpp"
+#include "core/network/network_response.hpp"
 #include "core/response.hpp"
 #include "studies/estimate_command.hpp"
 
@@ -237,8 +239,121 @@ PointLoad LoadAt(const ResponsePoint& p, double force, double moment) {
   return load;
 }
 
+/// "NODE=A,B,C" of a network's --force / --moment -> (node, (A, B, C)), global axes.
+std::pair<int, Eigen::Vector3d> ParseNodeVector(const Network<double>& net, const std::string& text,
+                                                const std::string& option) {
+  const size_t eq = text.find('=');
+  const std::string expected = option + ": a network takes " + option + " NODE=X,Y,Z";
+  if (eq == std::string::npos || text.find('@') != std::string::npos)
+    throw std::invalid_argument(expected + " (global axes), got '" + text + "'");
+  const std::string name = Trim(text.substr(0, eq));
+  const int node = net.FindNode(name);
+  if (node < 0) {
+    std::string known;
+    for (const NetworkNode<double>& n : net.nodes) known += " " + n.name;
+    throw std::invalid_argument(option + ": expected a node name, one of" + known + ", got '" +
+                                name + "'");
+  }
+  std::vector<std::string> parts;
+  std::string rest = text.substr(eq + 1);
+  for (size_t comma; (comma = rest.find(',')) != std::string::npos; rest = rest.substr(comma + 1))
+    parts.push_back(rest.substr(0, comma));
+  parts.push_back(rest);
+  if (parts.size() != 3)
+    throw std::invalid_argument(expected + ", three components, got '" + text + "'");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    try {
+      v(i) = EvaluateArithmetic(parts[i]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(option + " " + text + ": " + e.what());
+    }
+  }
+  return {node, v};
+}
+
+/// `holzer response` on a network file: forces and moments at nodes, the six displacements
+/// (global axes) of the --at nodes, static or harmonic (NetworkHarmonicResponse).
+int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& response,
+                       std::ostream& out, std::ostream& err) {
+  const Network<double> net = ApplySets(LoadNetworkFile(options.model_path), options);
+  if (!response.distributed.empty())
+    throw std::invalid_argument(
+        "--q: distributed loads on network members are not provided yet; a network takes "
+        "--force NODE=FX,FY,FZ and --moment NODE=MX,MY,MZ");
+  std::vector<NodeLoad> loads;
+  for (const auto& [list, option, first] :
+       {std::tuple{&response.forces, "--force", 0}, std::tuple{&response.moments, "--moment", 3}})
+    for (const std::string& text : *list) {
+      const auto [node, v] = ParseNodeVector(net, text, option);
+      NodeLoad load;
+      load.node = node;
+      load.load.segment<3>(first) = v;
+      loads.push_back(load);
+    }
+  if (loads.empty())
+    throw std::invalid_argument("expected at least one load (--force NODE=FX,FY,FZ or --moment)");
+  if (response.at.empty()) throw std::invalid_argument("expected at least one --at NODE");
+  std::vector<int> at;
+  for (const std::string& a : response.at) {
+    const int node = net.FindNode(Trim(a));
+    if (node < 0) {
+      std::string known;
+      for (const NetworkNode<double>& n : net.nodes) known += " " + n.name;
+      throw std::invalid_argument("--at: a network takes --at NODE, one of" + known + ", got '" +
+                                  a + "'");
+    }
+    at.push_back(node);
+  }
+  const NetworkResponse r = NetworkHarmonicResponse(net, response.omega, loads);
+  if (r.status != ComputationStatus::kSuccess) {
+    err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
+    return 1;
+  }
+  const char* const dofs[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  if (options.format == "json") {
+    Json doc;
+    doc["model"] = net.name;
+    doc["units"] = UnitsJson(net);
+    doc["omega_rad_s"] = response.omega;
+    Json list = Json::array();
+    for (int node : at) {
+      Json point;
+      point["node"] = net.nodes[node].name;
+      for (int k = 0; k < 6; ++k) point[dofs[k]] = r.node_displacements(node, k);
+      list.push_back(point);
+    }
+    doc["points"] = list;
+    out << doc.dump(2) << "\n";
+    return 0;
+  }
+  if (options.format == "csv") {
+    out << "node,ux,uy,uz,rx,ry,rz\n";
+    for (int node : at) {
+      out << net.nodes[node].name;
+      for (int k = 0; k < 6; ++k) out << fmt::format(",{:.17g}", r.node_displacements(node, k));
+      out << "\n";
+    }
+    return 0;
+  }
+  out << fmt::format("network {} ({}), {} response at omega = {:g} rad/s\n", net.name,
+                     UnitsText(net), response.omega == 0.0 ? "static" : "harmonic", response.omega);
+  out << fmt::format("{:>12}", "node");
+  for (const char* d : dofs) out << fmt::format(" {:>16}", d);
+  out << "\n";
+  for (int node : at) {
+    out << fmt::format("{:>12}", net.nodes[node].name);
+    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", r.node_displacements(node, k));
+    out << "\n";
+  }
+  out << "Displacements and rotations (radians) in global axes; undamped: in phase with the\n"
+         "loads where positive, in antiphase where negative.\n";
+  return 0;
+}
+
 int RunResponse(const ModelOptions& options, const ResponseOptions& response, std::ostream& out,
                 std::ostream& err) {
+  if (IsNetworkFile(options.model_path)) return RunNetworkResponse(options, response, out, err);
   const Model<double> model = LoadModel(options);
   LoadSet loads;
   for (const std::string& f : response.forces) {
@@ -729,7 +844,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "response",
       "Static (default) or harmonic response to point forces, moments and uniform\n"
       "distributed loads: w, theta, M, V and foundation pressure at chosen points (on members\n"
-      "or tails); above a tail's cut-off sqrt(k / m) as amplitude and phase.");
+      "or tails); above a tail's cut-off sqrt(k / m) as amplitude and phase. A network file\n"
+      "takes forces and moments at nodes (--force NODE=FX,FY,FZ, --moment NODE=MX,MY,MZ,\n"
+      "global axes) and reports the six displacements of the --at NODEs.");
   AddModelOptions(*response_command, response_model);
   response_command
       ->add_option("--force", response.forces,
@@ -749,7 +866,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   response_command->add_option("--omega", response.omega, "harmonic frequency in rad/s (0: static)")
       ->check(CLI::NonNegativeNumber);
   response_command->footer(
-      "Example: holzer response studies/models/cantilever.yaml --force beam@1=-1 --at beam@1\n" +
+      "Example: holzer response studies/models/cantilever.yaml --force beam@1=-1 --at beam@1\n"
+      "         holzer response studies/models/minimast.yaml --force bay18=1,0,0 --at bay18 \\\n"
+      "           --omega 3\n" +
       std::string(kExitStatus));
 
   ModelOptions influence_model;

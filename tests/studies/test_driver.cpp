@@ -17,6 +17,8 @@
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
 #include "core/io/model_file.hpp"
+#include "core/io/network_file.hpp"
+#include "core/network/network_response.hpp"
 #include "studies/driver.hpp"
 #include "tests/studies/run_driver.hpp"
 
@@ -338,6 +340,69 @@ TEST(Driver, ResponseBadInputExitsTwo) {
           .code,
       1);
   EXPECT_EQ(RunDriver({"response", "--help"}).code, 0);
+}
+
+TEST(Driver, ResponseOfANetworkIsTheLibrarysAtNodes) {
+  // holzer response on the 3-D Mini-MAST: forces and moments at nodes in global axes, the six
+  // displacements of the --at nodes, static (the free model with its 1e9 slug base is refused:
+  // rigid-body modes) and harmonic; the numbers are NetworkHarmonicResponse's.
+  const std::string path = ModelPath("minimast_clamped.yaml");
+  const Network<double> net = LoadNetworkFile(path);
+  NodeLoad tip;
+  tip.node = net.FindNode("bay18");
+  tip.load << 1.0, 0.0, -2.0, 0.0, 0.0, 5.0;
+  for (double omega : {0.0, 3.0}) {
+    const nlohmann::json doc =
+        RunJson({"response", path, "--force", "bay18=1,0,-2", "--moment", "bay18=0,0,5", "--at",
+                 "bay18", "--at", "bay10", "--omega", std::to_string(omega)});
+    const NetworkResponse r = NetworkHarmonicResponse(net, omega, {tip});
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    ASSERT_EQ(doc["points"].size(), 2u);
+    const char* const dofs[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+    for (int p = 0; p < 2; ++p) {
+      const int node = net.FindNode(doc["points"][p]["node"].get<std::string>());
+      for (int k = 0; k < 6; ++k)
+        EXPECT_EQ(doc["points"][p][dofs[k]].get<double>(), r.node_displacements(node, k))
+            << omega << " " << dofs[k];
+    }
+    EXPECT_NE(doc["points"][0]["ux"].get<double>(), 0.0);
+  }
+  const RunResult table = RunDriver({"response", path, "--force", "bay18=1,0,0", "--at", "bay18"});
+  EXPECT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("static response"), std::string::npos) << table.out;
+  const RunResult csv =
+      RunDriver({"response", path, "--force", "bay18=1,0,0", "--at", "bay18", "--format", "csv"});
+  EXPECT_EQ(csv.out.rfind("node,ux,uy,uz,rx,ry,rz\nbay18,", 0), 0u) << csv.out;
+}
+
+TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {
+  const std::string path = ModelPath("minimast_clamped.yaml");
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const Case cases[] = {
+      {{"--force", "beam1@3=1", "--at", "bay18"}, "a network takes --force NODE=X,Y,Z"},
+      {{"--force", "bay18=1,2", "--at", "bay18"}, "three components"},
+      {{"--force", "top=1,0,0", "--at", "bay18"}, "expected a node name, one of base bay10 bay18"},
+      {{"--force", "bay18=1,x,0", "--at", "bay18"}, "--force bay18=1,x,0"},
+      {{"--force", "bay18=1,0,0", "--at", "beam1@2"}, "a network takes --at NODE"},
+      {{"--q", "beam1=1", "--at", "bay18"}, "distributed loads on network members"},
+      {{"--at", "bay18"}, "expected at least one load"},
+      {{"--force", "bay18=1,0,0"}, "expected at least one --at NODE"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"response", path};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const RunResult r = RunDriver(args);
+    EXPECT_EQ(r.code, 2) << c.expected;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+  }
+  // The free model (its base a 1e9 slug body) has rigid-body modes: no static deflection.
+  const RunResult free = RunDriver(
+      {"response", ModelPath("minimast.yaml"), "--force", "bay18=1,0,0", "--at", "bay18"});
+  EXPECT_EQ(free.code, 2);
+  EXPECT_NE(free.err.find("rigid-body modes"), std::string::npos) << free.err;
 }
 
 TEST(Driver, ResponseOnTailsIsTheInfiniteRailStaticAndRadiating) {
