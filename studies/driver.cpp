@@ -239,21 +239,56 @@ PointLoad LoadAt(const ResponsePoint& p, double force, double moment) {
   return load;
 }
 
-/// "NODE=A,B,C" of a network's --force / --moment -> (node, (A, B, C)), global axes.
-std::pair<int, Eigen::Vector3d> ParseNodeVector(const Network<double>& net, const std::string& text,
-                                                const std::string& option) {
+/// A point of `holzer response` on a network: a node, or MEMBER@S on a member (s from its end
+/// a along its axis, 0 <= s <= L).
+struct NetworkPlace {
+  int node = -1;
+  NetworkMemberPoint point;
+};
+
+NetworkPlace ParseNetworkPlace(const Network<double>& net, const std::string& text,
+                               const std::string& option) {
+  const size_t at = text.find('@');
+  const std::string name = Trim(text.substr(0, at));
+  std::string known;
+  for (const NetworkNode<double>& n : net.nodes) known += " " + n.name;
+  known += " (nodes),";
+  for (const NetworkMember<double>& m : net.members) known += " " + m.name;
+  NetworkPlace place;
+  if (at == std::string::npos) {
+    place.node = net.FindNode(name);
+    if (place.node < 0)
+      throw std::invalid_argument(option + ": expected a node NAME or MEMBER@S, one of" + known +
+                                  " (members), got '" + text + "'");
+    return place;
+  }
+  for (size_t i = 0; i < net.members.size(); ++i)
+    if (net.members[i].name == name) place.point.member = static_cast<int>(i);
+  if (place.point.member < 0)
+    throw std::invalid_argument(option + ": expected a node NAME or MEMBER@S, one of" + known +
+                                " (members), got '" + text + "'");
+  try {
+    place.point.s = EvaluateArithmetic(text.substr(at + 1));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(option + " " + text + ": " + e.what());
+  }
+  const double L = Geometry(net, place.point.member).L;
+  if (!(place.point.s >= 0.0 && place.point.s <= L))
+    throw std::invalid_argument(option + " " + text +
+                                ": expected 0 <= S <= L = " + fmt::format("{:g}", L) + ", got " +
+                                fmt::format("{:g}", place.point.s));
+  return place;
+}
+
+/// "PLACE=A,B,C" of a network's --force / --moment -> (place, (A, B, C)), global axes.
+std::pair<NetworkPlace, Eigen::Vector3d> ParsePlaceVector(const Network<double>& net,
+                                                          const std::string& text,
+                                                          const std::string& option) {
   const size_t eq = text.find('=');
   const std::string expected = option + ": a network takes " + option + " NODE=X,Y,Z";
-  if (eq == std::string::npos || text.find('@') != std::string::npos)
-    throw std::invalid_argument(expected + " (global axes), got '" + text + "'");
-  const std::string name = Trim(text.substr(0, eq));
-  const int node = net.FindNode(name);
-  if (node < 0) {
-    std::string known;
-    for (const NetworkNode<double>& n : net.nodes) known += " " + n.name;
-    throw std::invalid_argument(option + ": expected a node name, one of" + known + ", got '" +
-                                name + "'");
-  }
+  if (eq == std::string::npos)
+    throw std::invalid_argument(expected + " or MEMBER@S=X,Y,Z (global axes), got '" + text + "'");
+  const NetworkPlace place = ParseNetworkPlace(net, text.substr(0, eq), option);
   std::vector<std::string> parts;
   std::string rest = text.substr(eq + 1);
   for (size_t comma; (comma = rest.find(',')) != std::string::npos; rest = rest.substr(comma + 1))
@@ -269,7 +304,7 @@ std::pair<int, Eigen::Vector3d> ParseNodeVector(const Network<double>& net, cons
       throw std::invalid_argument(option + " " + text + ": " + e.what());
     }
   }
-  return {node, v};
+  return {place, v};
 }
 
 /// `holzer response` on a network file: forces and moments at nodes, the six displacements
@@ -280,35 +315,43 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
   if (!response.distributed.empty())
     throw std::invalid_argument(
         "--q: distributed loads on network members are not provided yet; a network takes "
-        "--force NODE=FX,FY,FZ and --moment NODE=MX,MY,MZ");
-  std::vector<NodeLoad> loads;
+        "--force and --moment at NODE or MEMBER@S");
+  std::vector<NodeLoad> node_loads;
+  std::vector<MemberPointLoad> member_loads;
   for (const auto& [list, option, first] :
        {std::tuple{&response.forces, "--force", 0}, std::tuple{&response.moments, "--moment", 3}})
     for (const std::string& text : *list) {
-      const auto [node, v] = ParseNodeVector(net, text, option);
-      NodeLoad load;
-      load.node = node;
-      load.load.segment<3>(first) = v;
-      loads.push_back(load);
+      const auto [place, v] = ParsePlaceVector(net, text, option);
+      Eigen::Matrix<double, 6, 1> load = Eigen::Matrix<double, 6, 1>::Zero();
+      load.segment<3>(first) = v;
+      if (place.node >= 0)
+        node_loads.push_back({place.node, load});
+      else
+        member_loads.push_back({place.point, load});
     }
-  if (loads.empty())
+  if (node_loads.empty() && member_loads.empty())
     throw std::invalid_argument("expected at least one load (--force NODE=FX,FY,FZ or --moment)");
   if (response.at.empty()) throw std::invalid_argument("expected at least one --at NODE");
-  std::vector<int> at;
+  std::vector<NetworkPlace> at;
+  std::vector<NetworkMemberPoint> points;
   for (const std::string& a : response.at) {
-    const int node = net.FindNode(Trim(a));
-    if (node < 0) {
-      std::string known;
-      for (const NetworkNode<double>& n : net.nodes) known += " " + n.name;
-      throw std::invalid_argument("--at: a network takes --at NODE, one of" + known + ", got '" +
-                                  a + "'");
-    }
-    at.push_back(node);
+    at.push_back(ParseNetworkPlace(net, a, "--at"));
+    if (at.back().node < 0) points.push_back(at.back().point);
   }
-  const NetworkResponse r = NetworkHarmonicResponse(net, response.omega, loads);
+  const NetworkPointResponse r =
+      NetworkResponseAtPoints(net, response.omega, node_loads, member_loads, points);
   if (r.status != ComputationStatus::kSuccess) {
     err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
     return 1;
+  }
+  // One row per --at: its name and its six displacements.
+  std::vector<std::pair<std::string, Eigen::Matrix<double, 1, 6>>> rows;
+  for (size_t i = 0, p = 0; i < at.size(); ++i) {
+    if (at[i].node >= 0) {
+      rows.push_back({net.nodes[at[i].node].name, r.node_displacements.row(at[i].node)});
+      continue;
+    }
+    rows.push_back({Trim(response.at[i]), r.point_displacements.row(p++)});
   }
   const char* const dofs[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
   if (options.format == "json") {
@@ -317,10 +360,15 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     doc["units"] = UnitsJson(net);
     doc["omega_rad_s"] = response.omega;
     Json list = Json::array();
-    for (int node : at) {
+    for (size_t i = 0; i < rows.size(); ++i) {
       Json point;
-      point["node"] = net.nodes[node].name;
-      for (int k = 0; k < 6; ++k) point[dofs[k]] = r.node_displacements(node, k);
+      if (at[i].node >= 0) {
+        point["node"] = rows[i].first;
+      } else {
+        point["member"] = net.members[at[i].point.member].name;
+        point["s"] = at[i].point.s;
+      }
+      for (int k = 0; k < 6; ++k) point[dofs[k]] = rows[i].second(k);
       list.push_back(point);
     }
     doc["points"] = list;
@@ -328,22 +376,22 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     return 0;
   }
   if (options.format == "csv") {
-    out << "node,ux,uy,uz,rx,ry,rz\n";
-    for (int node : at) {
-      out << net.nodes[node].name;
-      for (int k = 0; k < 6; ++k) out << fmt::format(",{:.17g}", r.node_displacements(node, k));
+    out << "point,ux,uy,uz,rx,ry,rz\n";
+    for (const auto& [name, u] : rows) {
+      out << name;
+      for (int k = 0; k < 6; ++k) out << fmt::format(",{:.17g}", u(k));
       out << "\n";
     }
     return 0;
   }
   out << fmt::format("network {} ({}), {} response at omega = {:g} rad/s\n", net.name,
                      UnitsText(net), response.omega == 0.0 ? "static" : "harmonic", response.omega);
-  out << fmt::format("{:>12}", "node");
+  out << fmt::format("{:>16}", "point");
   for (const char* d : dofs) out << fmt::format(" {:>16}", d);
   out << "\n";
-  for (int node : at) {
-    out << fmt::format("{:>12}", net.nodes[node].name);
-    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", r.node_displacements(node, k));
+  for (const auto& [name, u] : rows) {
+    out << fmt::format("{:>16}", name);
+    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", u(k));
     out << "\n";
   }
   out << "Displacements and rotations (radians) in global axes; undamped: in phase with the\n"
@@ -845,8 +893,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "Static (default) or harmonic response to point forces, moments and uniform\n"
       "distributed loads: w, theta, M, V and foundation pressure at chosen points (on members\n"
       "or tails); above a tail's cut-off sqrt(k / m) as amplitude and phase. A network file\n"
-      "takes forces and moments at nodes (--force NODE=FX,FY,FZ, --moment NODE=MX,MY,MZ,\n"
-      "global axes) and reports the six displacements of the --at NODEs.");
+      "takes forces and moments at nodes or members' points (--force NODE=FX,FY,FZ or\n"
+      "MEMBER@S=FX,FY,FZ, --moment likewise; global axes, S from the member's end a) and\n"
+      "reports the six displacements at each --at NODE or MEMBER@S.");
   AddModelOptions(*response_command, response_model);
   response_command
       ->add_option("--force", response.forces,

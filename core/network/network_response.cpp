@@ -1,5 +1,6 @@
 #include "core/network/network_response.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -81,6 +82,105 @@ NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega
 NetworkResponse NetworkStaticDeflection(const Network<double>& net,
                                         const std::vector<NodeLoad>& loads) {
   return NetworkHarmonicResponse(net, 0.0, loads);
+}
+
+NetworkWithPoints InsertMemberPoints(const Network<double>& net,
+                                     const std::vector<NetworkMemberPoint>& points) {
+  NetworkWithPoints out;
+  out.net = net;
+  out.net.members.clear();
+  out.node.assign(points.size(), -1);
+  out.offset.assign(points.size(), Eigen::Vector3d::Zero());
+  std::vector<std::vector<size_t>> on_member(net.members.size());
+  for (size_t p = 0; p < points.size(); ++p) {
+    const NetworkMemberPoint& q = points[p];
+    if (q.member < 0 || q.member >= static_cast<int>(net.members.size()))
+      throw std::invalid_argument("network '" + net.name + "': point on member index " +
+                                  std::to_string(q.member) + ", expected 0.." +
+                                  std::to_string(net.members.size() - 1));
+    const NetworkMember<double>& m = net.members[q.member];
+    const double L = Geometry(net, q.member).L;
+    if (!(q.s >= 0.0 && q.s <= L))
+      throw std::invalid_argument("network '" + net.name + "': point " + m.name + "@" +
+                                  std::to_string(q.s) +
+                                  ", expected 0 <= s <= L = " + std::to_string(L));
+    if (q.s == 0.0) {
+      out.node[p] = m.node_a, out.offset[p] = m.offset_a;
+    } else if (q.s == L) {
+      out.node[p] = m.node_b, out.offset[p] = m.offset_b;
+    } else {
+      on_member[q.member].push_back(p);
+    }
+  }
+  for (size_t i = 0; i < net.members.size(); ++i) {
+    const NetworkMember<double>& m = net.members[i];
+    std::vector<size_t>& here = on_member[i];
+    if (here.empty()) {
+      out.net.members.push_back(m);
+      continue;
+    }
+    std::sort(here.begin(), here.end(),
+              [&](size_t a, size_t b) { return points[a].s < points[b].s; });
+    const MemberGeometry<double> g = Geometry(net, static_cast<int>(i));
+    const Eigen::Vector3d ez = g.R.row(2).transpose();
+    int previous = m.node_a, piece = 0;
+    double previous_s = -1.0;
+    for (size_t p : here) {
+      if (points[p].s == previous_s) {  // the same point twice: the same node
+        out.node[p] = previous;
+        continue;
+      }
+      out.net.nodes.push_back({m.name + "@" + std::to_string(points[p].s),
+                               Eigen::Vector3d(g.end_a + points[p].s * ez)});
+      const int node = static_cast<int>(out.net.nodes.size()) - 1;
+      NetworkMember<double> part = m;
+      part.name = m.name + "@" + std::to_string(piece++);
+      part.node_a = previous;
+      part.node_b = node;
+      if (previous != m.node_a) part.offset_a.setZero();
+      part.offset_b.setZero();
+      out.net.members.push_back(part);
+      out.node[p] = previous = node;
+      previous_s = points[p].s;
+    }
+    NetworkMember<double> last = m;
+    last.name = m.name + "@" + std::to_string(piece);
+    last.node_a = previous;
+    last.offset_a.setZero();
+    out.net.members.push_back(last);
+  }
+  return out;
+}
+
+NetworkPointResponse NetworkResponseAtPoints(const Network<double>& net, double omega,
+                                             const std::vector<NodeLoad>& node_loads,
+                                             const std::vector<MemberPointLoad>& member_loads,
+                                             const std::vector<NetworkMemberPoint>& at) {
+  std::vector<NetworkMemberPoint> points = at;
+  for (const MemberPointLoad& l : member_loads) points.push_back(l.at);
+  const NetworkWithPoints split = InsertMemberPoints(net, points);
+  // A load (F, M) at a point o from its node is (F, M + o x F) at the node.
+  std::vector<NodeLoad> loads = node_loads;
+  for (size_t k = 0; k < member_loads.size(); ++k) {
+    const size_t p = at.size() + k;
+    NodeLoad l;
+    l.node = split.node[p];
+    l.load = member_loads[k].load;
+    l.load.tail<3>() += split.offset[p].cross(Eigen::Vector3d(member_loads[k].load.head<3>()));
+    loads.push_back(l);
+  }
+  const NetworkResponse r = NetworkHarmonicResponse(split.net, omega, loads);
+  NetworkPointResponse out;
+  out.status = r.status;
+  out.message = r.message;
+  out.point_displacements = Eigen::MatrixXd::Zero(at.size(), 6);
+  out.node_displacements = r.node_displacements.topRows(net.nodes.size());
+  if (r.status != ComputationStatus::kSuccess) return out;
+  for (size_t p = 0; p < at.size(); ++p) {
+    const Eigen::Matrix<double, 6, 1> u = r.node_displacements.row(split.node[p]).transpose();
+    out.point_displacements.row(p) = (RigidLink(split.offset[p]) * u).transpose();
+  }
+  return out;
 }
 
 }  // namespace holzer

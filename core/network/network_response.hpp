@@ -68,6 +68,52 @@ NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega
 NetworkResponse NetworkStaticDeflection(const Network<double>& net,
                                         const std::vector<NodeLoad>& loads);
 
+/// A point on a member: s from its end a along its axis, 0 <= s <= L (the ends are the member's
+/// end points, at the end offsets from its nodes).
+struct NetworkMemberPoint {
+  int member = -1;
+  double s = 0.0;
+};
+
+/// Force (Fx, Fy, Fz) and moment (Mx, My, Mz) applied at a point on a member, global axes.
+struct MemberPointLoad {
+  NetworkMemberPoint at;
+  Eigen::Matrix<double, 6, 1> load = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+/// The network with a node at each interior point (0 < s < L; its member split there into
+/// exact pieces "NAME@k", k = 0, 1, ...), and for every point the node it moves with and its
+/// offset o from that node: an interior point is its new node (o = 0), an end point is the
+/// end node and the member's end offset (u_point = u + r x o, rigid link).
+struct NetworkWithPoints {
+  Network<double> net;
+  std::vector<int> node;
+  std::vector<Eigen::Vector3d> offset;
+};
+
+/// Throws std::invalid_argument naming the point for a member index out of range or s outside
+/// [0, L] (or not finite).
+NetworkWithPoints InsertMemberPoints(const Network<double>& net,
+                                     const std::vector<NetworkMemberPoint>& points);
+
+struct NetworkPointResponse {
+  ComputationStatus status = ComputationStatus::kSuccess;
+  std::string message;
+  /// (ux, uy, uz, rx, ry, rz) of each requested point (rows, in the order given), global axes.
+  Eigen::MatrixXd point_displacements;
+  /// The same of every node of the network (rows).
+  Eigen::MatrixXd node_displacements;
+};
+
+/// The response at omega to forces and moments at nodes and at points on members, at points on
+/// members: the members are split exactly at every loaded and requested point
+/// (InsertMemberPoints) and NetworkHarmonicResponse answers on the split network. Throws as
+/// InsertMemberPoints and NetworkHarmonicResponse do.
+NetworkPointResponse NetworkResponseAtPoints(const Network<double>& net, double omega,
+                                             const std::vector<NodeLoad>& node_loads,
+                                             const std::vector<MemberPointLoad>& member_loads,
+                                             const std::vector<NetworkMemberPoint>& at);
+
 /// The load vector of `loads` on a structure's DOFs (supported DOFs dropped).
 Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const NetworkDofMap& dofs,
                                   const std::vector<NodeLoad>& loads);

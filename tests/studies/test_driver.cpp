@@ -372,7 +372,22 @@ TEST(Driver, ResponseOfANetworkIsTheLibrarysAtNodes) {
   EXPECT_NE(table.out.find("static response"), std::string::npos) << table.out;
   const RunResult csv =
       RunDriver({"response", path, "--force", "bay18=1,0,0", "--at", "bay18", "--format", "csv"});
-  EXPECT_EQ(csv.out.rfind("node,ux,uy,uz,rx,ry,rz\nbay18,", 0), 0u) << csv.out;
+  EXPECT_EQ(csv.out.rfind("point,ux,uy,uz,rx,ry,rz\nbay18,", 0), 0u) << csv.out;
+  // A force at a point along a member and outputs there: NetworkResponseAtPoints.
+  const nlohmann::json doc = RunJson({"response", path, "--force", "beam2@10=0,2,0", "--at",
+                                      "beam2@10", "--at", "bay18", "--omega", "2"});
+  ASSERT_EQ(net.members[1].name, "beam2");
+  MemberPointLoad load;
+  load.at = {1, 10.0};
+  load.load << 0.0, 2.0, 0.0, 0.0, 0.0, 0.0;
+  const NetworkPointResponse r = NetworkResponseAtPoints(net, 2.0, {}, {load}, {load.at});
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  ASSERT_EQ(doc["points"].size(), 2u);
+  EXPECT_EQ(doc["points"][0]["member"], "beam2");
+  EXPECT_EQ(doc["points"][0]["s"].get<double>(), 10.0);
+  EXPECT_EQ(doc["points"][0]["uy"].get<double>(), r.point_displacements(0, 1));
+  EXPECT_EQ(doc["points"][1]["uy"].get<double>(), r.node_displacements(tip.node, 1));
+  EXPECT_NE(r.point_displacements(0, 1), 0.0);
 }
 
 TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {
@@ -382,11 +397,13 @@ TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {
     std::string expected;
   };
   const Case cases[] = {
-      {{"--force", "beam1@3=1", "--at", "bay18"}, "a network takes --force NODE=X,Y,Z"},
+      {{"--force", "bay18", "--at", "bay18"}, "a network takes --force NODE=X,Y,Z"},
       {{"--force", "bay18=1,2", "--at", "bay18"}, "three components"},
-      {{"--force", "top=1,0,0", "--at", "bay18"}, "expected a node name, one of base bay10 bay18"},
+      {{"--force", "beam1@3=1", "--at", "bay18"}, "three components"},
+      {{"--force", "beam1@99=1,0,0", "--at", "bay18"}, "expected 0 <= S <= L"},
+      {{"--force", "top=1,0,0", "--at", "bay18"}, "one of base bay10 bay18 (nodes), beam1"},
       {{"--force", "bay18=1,x,0", "--at", "bay18"}, "--force bay18=1,x,0"},
-      {{"--force", "bay18=1,0,0", "--at", "beam1@2"}, "a network takes --at NODE"},
+      {{"--force", "bay18=1,0,0", "--at", "nowhere@2"}, "expected a node NAME or MEMBER@S"},
       {{"--q", "beam1=1", "--at", "bay18"}, "distributed loads on network members"},
       {{"--at", "bay18"}, "expected at least one load"},
       {{"--force", "bay18=1,0,0"}, "expected at least one --at NODE"},

@@ -1,8 +1,9 @@
 // Harmonic response of 3-D networks, K(omega) u = f with every member exact: the Mini-MAST
 // driving-point receptance against its modal expansion (the mode-acceleration sum, with a
-// rigorous bound on the truncated modes), Maxwell-Betti reciprocity between points of different
-// oblique members of a space truss (static and harmonic, forces and moments), a free-free rod's
-// closed form, and what the solver refuses.
+// rigorous bound on the truncated modes), Maxwell-Betti reciprocity between nodes and between
+// points along different oblique members of a space truss (static and harmonic, forces and
+// moments), a free-free rod's and a point-loaded cantilever's closed forms, and what the
+// solver refuses.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -147,6 +148,94 @@ TEST(NetworkResponse, FreeFreeRodUnderAnAxialEndForce) {
   }
   EXPECT_THROW(NetworkHarmonicResponse(net, -1.0, {push}), std::invalid_argument);
   EXPECT_THROW(NetworkHarmonicResponse(net, NAN, {push}), std::invalid_argument);
+}
+
+TEST(NetworkResponse, LoadsAndOutputsAtPointsAlongASkewCantilever) {
+  // A skew cantilever loaded at s = a in local axes (forces along e_x, e_y, e_z and a torque
+  // about e_z): Euler-Bernoulli statics give, at the load and at the tip,
+  //   w(a) = P a^3 / (3 EI),  w(L) = P a^2 (3 L - a) / (6 EI),  u_z = P a / EA,  phi = T a / GJ
+  // in each bending plane with its own EI; at s = L the point is the tip node.
+  const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
+  const test::SkewAxis skew;
+  const double L = 1.7, a = 0.65;
+  Network<double> net;
+  net.nodes = {{"root", skew.from}, {"tip", skew.To(L)}};
+  net.members.push_back(
+      {"beam", 0, 1, s, skew.ref, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
+  const Eigen::Matrix3d R = Geometry(net, 0).R;
+  const Eigen::Vector3d P(0.8, -1.1, 3.0);
+  const double T = 0.4;
+  MemberPointLoad load;
+  load.at = {0, a};
+  load.load.head<3>() = R.transpose() * P;
+  load.load.tail<3>() = R.transpose() * Eigen::Vector3d(0.0, 0.0, T);
+  const NetworkPointResponse r = NetworkResponseAtPoints(net, 0.0, {}, {load}, {{0, a}, {0, L}});
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  const Eigen::Vector3d ua = R * r.point_displacements.row(0).head<3>().transpose();
+  const Eigen::Vector3d uL = R * r.point_displacements.row(1).head<3>().transpose();
+  const Eigen::Vector3d rL = R * r.point_displacements.row(1).tail<3>().transpose();
+  const double EI[2] = {s.EIx, s.EIy};
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(ua(k) / (P(k) * std::pow(a, 3) / (3 * EI[k])), 1.0, kRodClosedForm) << k;
+    EXPECT_NEAR(uL(k) / (P(k) * a * a * (3 * L - a) / (6 * EI[k])), 1.0, kRodClosedForm) << k;
+  }
+  EXPECT_NEAR(uL(2) / (P(2) * a / s.EA), 1.0, kRodClosedForm);
+  EXPECT_NEAR(rL(2) / (T * a / s.GJ), 1.0, kRodClosedForm);
+  // The tip point is the tip node of the network's own response.
+  NodeLoad same;
+  same.node = 1;
+  same.load = load.load;
+  const NetworkPointResponse at_tip = NetworkResponseAtPoints(net, 0.0, {same}, {}, {{0, L}});
+  const NetworkResponse node = NetworkStaticDeflection(net, {same});
+  EXPECT_LT((at_tip.point_displacements.row(0) - node.node_displacements.row(1)).norm(),
+            kReciprocity * node.node_displacements.row(1).norm());
+  // Points off the member are refused.
+  EXPECT_THROW(NetworkResponseAtPoints(net, 0.0, {}, {load}, {{0, L * 1.01}}),
+               std::invalid_argument);
+  EXPECT_THROW(NetworkResponseAtPoints(net, 0.0, {}, {load}, {{3, 0.1}}), std::invalid_argument);
+}
+
+TEST(NetworkResponse, ReciprocityBetweenPointsOnDifferentObliqueMembers) {
+  // Maxwell-Betti between interior points of two oblique members of a space truss (and a point
+  // at an end offset), forces and moments, statically and at two frequencies.
+  Network<double> tower = SpaceTrussTower(2, 1.0);
+  // Diagonals above the clamped base (not along a global axis, neither end held).
+  std::vector<int> diagonals;
+  for (size_t i = 0; i < tower.members.size(); ++i) {
+    const MemberGeometry<double> g = Geometry(tower, static_cast<int>(i));
+    const Eigen::Vector3d axis = (g.end_b - g.end_a) / g.L;
+    if (g.end_a.z() > 0.5 && g.end_b.z() > 0.5 && axis.cwiseAbs().maxCoeff() < 0.99)
+      diagonals.push_back(static_cast<int>(i));
+  }
+  ASSERT_GE(diagonals.size(), 3u);
+  const int ma = diagonals.front(), mb = diagonals.back(), mc = diagonals[1];
+  tower.members[mc].offset_b = Eigen::Vector3d(0.02, -0.01, 0.03);
+  const NetworkMemberPoint pa{ma, 0.37}, pb{mb, 0.81};
+  ASSERT_GT(Geometry(tower, mb).L, 0.81);
+  const NetworkMemberPoint pc{mc, Geometry(tower, mc).L};  // the end point at the offset
+  FrequencyRequest request;
+  request.count = 3;
+  const FrequencyResult roots = NetworkNaturalFrequencies(tower, request);
+  ASSERT_EQ(roots.status, ComputationStatus::kSuccess) << roots.message;
+  Eigen::Matrix<double, 6, 1> da, db;
+  da << 0.3, -1.0, 0.7, 0.2, 0.0, -0.4;
+  db << -0.5, 0.4, 1.0, 0.0, 0.6, 0.1;
+  for (const NetworkMemberPoint& q : {pb, pc})
+    for (double omega : {0.0, 0.6 * roots.omega[0], 0.5 * (roots.omega[1] + roots.omega[2])}) {
+      const MemberPointLoad la{pa, da}, lb{q, db};
+      const NetworkPointResponse ra = NetworkResponseAtPoints(tower, omega, {}, {la}, {q});
+      const NetworkPointResponse rb = NetworkResponseAtPoints(tower, omega, {}, {lb}, {pa});
+      ASSERT_EQ(ra.status, ComputationStatus::kSuccess) << ra.message;
+      ASSERT_EQ(rb.status, ComputationStatus::kSuccess) << rb.message;
+      const double ab = ra.point_displacements.row(0).dot(db);
+      const double ba = rb.point_displacements.row(0).dot(da);
+      EXPECT_NEAR(ab, ba, kReciprocity * std::max(std::abs(ab), std::abs(ba))) << omega;
+      EXPECT_GT(std::abs(ab), 0.0);
+    }
 }
 
 }  // namespace
