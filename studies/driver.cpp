@@ -344,16 +344,29 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
     return 1;
   }
-  // One row per --at: its name and its six displacements.
-  std::vector<std::pair<std::string, Eigen::Matrix<double, 1, 6>>> rows;
-  for (size_t i = 0, p = 0; i < at.size(); ++i) {
+  // One row per --at: its name, its six displacements and, at a member point, the stress
+  // resultants in the member's axes.
+  struct Row {
+    std::string name;
+    Eigen::Matrix<double, 1, 6> u;
+    bool on_member;
+    Eigen::Matrix<double, 1, 6> resultants;
+  };
+  std::vector<Row> rows;
+  size_t p = 0;  // the next of r's member points
+  for (size_t i = 0; i < at.size(); ++i) {
     if (at[i].node >= 0) {
-      rows.push_back({net.nodes[at[i].node].name, r.node_displacements.row(at[i].node)});
+      rows.push_back({net.nodes[at[i].node].name, r.node_displacements.row(at[i].node), false,
+                      Eigen::Matrix<double, 1, 6>::Zero()});
       continue;
     }
-    rows.push_back({Trim(response.at[i]), r.point_displacements.row(p++)});
+    // + 0.0: a resultant that is -0 (a zero of a negated sum) prints as 0.
+    rows.push_back({Trim(response.at[i]), r.point_displacements.row(p), true,
+                    r.point_resultants.row(p).array() + 0.0});
+    ++p;
   }
   const char* const dofs[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  const char* const resultants[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   if (options.format == "json") {
     Json doc;
     doc["model"] = net.name;
@@ -363,12 +376,17 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     for (size_t i = 0; i < rows.size(); ++i) {
       Json point;
       if (at[i].node >= 0) {
-        point["node"] = rows[i].first;
+        point["node"] = rows[i].name;
       } else {
         point["member"] = net.members[at[i].point.member].name;
         point["s"] = at[i].point.s;
       }
-      for (int k = 0; k < 6; ++k) point[dofs[k]] = rows[i].second(k);
+      for (int k = 0; k < 6; ++k) point[dofs[k]] = rows[i].u(k);
+      if (rows[i].on_member) {
+        Json f;
+        for (int k = 0; k < 6; ++k) f[resultants[k]] = rows[i].resultants(k);
+        point["resultants_local"] = f;
+      }
       list.push_back(point);
     }
     doc["points"] = list;
@@ -376,10 +394,12 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     return 0;
   }
   if (options.format == "csv") {
-    out << "point,ux,uy,uz,rx,ry,rz\n";
-    for (const auto& [name, u] : rows) {
-      out << name;
-      for (int k = 0; k < 6; ++k) out << fmt::format(",{:.17g}", u(k));
+    out << "point,ux,uy,uz,rx,ry,rz,Fx,Fy,Fz,Mx,My,Mz\n";
+    for (const Row& row : rows) {
+      out << row.name;
+      for (int k = 0; k < 6; ++k) out << fmt::format(",{:.17g}", row.u(k));
+      for (int k = 0; k < 6; ++k)
+        out << (row.on_member ? fmt::format(",{:.17g}", row.resultants(k)) : std::string(","));
       out << "\n";
     }
     return 0;
@@ -389,13 +409,27 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
   out << fmt::format("{:>16}", "point");
   for (const char* d : dofs) out << fmt::format(" {:>16}", d);
   out << "\n";
-  for (const auto& [name, u] : rows) {
-    out << fmt::format("{:>16}", name);
-    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", u(k));
+  for (const Row& row : rows) {
+    out << fmt::format("{:>16}", row.name);
+    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", row.u(k));
     out << "\n";
   }
   out << "Displacements and rotations (radians) in global axes; undamped: in phase with the\n"
          "loads where positive, in antiphase where negative.\n";
+  if (std::none_of(rows.begin(), rows.end(), [](const Row& row) { return row.on_member; }))
+    return 0;
+  out << fmt::format("\n{:>16}", "point");
+  for (const char* f : resultants) out << fmt::format(" {:>16}", f);
+  out << "\n";
+  for (const Row& row : rows) {
+    if (!row.on_member) continue;
+    out << fmt::format("{:>16}", row.name);
+    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", row.resultants(k));
+    out << "\n";
+  }
+  out << "Stress resultants in the member's axes (e_x, e_y, e_z from end a): the force and\n"
+         "moment of the part beyond the point on the part before it (Fz: axial force, tension\n"
+         "> 0; Mz: torque).\n";
   return 0;
 }
 

@@ -91,6 +91,9 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   out.net.members.clear();
   out.node.assign(points.size(), -1);
   out.offset.assign(points.size(), Eigen::Vector3d::Zero());
+  out.piece.assign(points.size(), -1);
+  out.end.assign(points.size(), 0);
+  std::vector<int> first_piece(net.members.size()), last_piece(net.members.size());
   std::vector<std::vector<size_t>> on_member(net.members.size());
   for (size_t p = 0; p < points.size(); ++p) {
     const NetworkMemberPoint& q = points[p];
@@ -115,8 +118,10 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   for (size_t i = 0; i < net.members.size(); ++i) {
     const NetworkMember<double>& m = net.members[i];
     std::vector<size_t>& here = on_member[i];
+    first_piece[i] = static_cast<int>(out.net.members.size());
     if (here.empty()) {
       out.net.members.push_back(m);
+      last_piece[i] = first_piece[i];
       continue;
     }
     std::sort(here.begin(), here.end(),
@@ -126,8 +131,9 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
     int previous = m.node_a, piece = 0;
     double previous_s = -1.0;
     for (size_t p : here) {
-      if (points[p].s == previous_s) {  // the same point twice: the same node
+      if (points[p].s == previous_s) {  // the same point twice: the same node and piece
         out.node[p] = previous;
+        out.piece[p] = static_cast<int>(out.net.members.size());
         continue;
       }
       out.net.nodes.push_back({m.name + "@" + std::to_string(points[p].s),
@@ -141,13 +147,21 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
       part.offset_b.setZero();
       out.net.members.push_back(part);
       out.node[p] = previous = node;
+      out.piece[p] = static_cast<int>(out.net.members.size());  // the next piece starts here
       previous_s = points[p].s;
     }
     NetworkMember<double> last = m;
     last.name = m.name + "@" + std::to_string(piece);
     last.node_a = previous;
     last.offset_a.setZero();
+    last_piece[i] = static_cast<int>(out.net.members.size());
     out.net.members.push_back(last);
+  }
+  for (size_t p = 0; p < points.size(); ++p) {
+    if (out.piece[p] >= 0) continue;
+    const bool at_b = points[p].s > 0.0;  // end points: s = 0 or s = L
+    out.piece[p] = at_b ? last_piece[points[p].member] : first_piece[points[p].member];
+    out.end[p] = at_b ? 1 : 0;
   }
   return out;
 }
@@ -176,9 +190,25 @@ NetworkPointResponse NetworkResponseAtPoints(const Network<double>& net, double 
   out.point_displacements = Eigen::MatrixXd::Zero(at.size(), 6);
   out.node_displacements = r.node_displacements.topRows(net.nodes.size());
   if (r.status != ComputationStatus::kSuccess) return out;
+  out.point_resultants = Eigen::MatrixXd::Zero(at.size(), 6);
   for (size_t p = 0; p < at.size(); ++p) {
     const Eigen::Matrix<double, 6, 1> u = r.node_displacements.row(split.node[p]).transpose();
     out.point_displacements.row(p) = (RigidLink(split.offset[p]) * u).transpose();
+    // The end forces the nodes apply to the piece, K_local T u (local axes): at its end a they
+    // are the part before the point acting on the part beyond, so the resultant is minus
+    // them; at end b they are the resultant itself.
+    const int m = split.piece[p];
+    const MemberGeometry<double> g = Geometry(split.net, m);
+    Eigen::Matrix<double, 12, 1> nodes;
+    nodes << r.node_displacements.row(split.net.members[m].node_a).transpose(),
+        r.node_displacements.row(split.net.members[m].node_b).transpose();
+    const Eigen::Matrix<double, 12, 1> f =
+        LocalDynamicStiffness(split.net.members[m].section, g.L, omega) *
+        (MemberTransformation(split.net, m, g) * nodes);
+    const Eigen::Matrix<double, 6, 1> resultant = split.end[p] == 0
+                                                      ? Eigen::Matrix<double, 6, 1>(-f.head<6>())
+                                                      : Eigen::Matrix<double, 6, 1>(f.tail<6>());
+    out.point_resultants.row(p) = resultant.transpose();
   }
   return out;
 }

@@ -84,11 +84,14 @@ struct MemberPointLoad {
 /// The network with a node at each interior point (0 < s < L; its member split there into
 /// exact pieces "NAME@k", k = 0, 1, ...), and for every point the node it moves with and its
 /// offset o from that node: an interior point is its new node (o = 0), an end point is the
-/// end node and the member's end offset (u_point = u + r x o, rigid link).
+/// end node and the member's end offset (u_point = u + r x o, rigid link). Each point is also
+/// an end of one piece: the piece that starts there (end 0), or at s = L the last (end 1).
 struct NetworkWithPoints {
   Network<double> net;
   std::vector<int> node;
   std::vector<Eigen::Vector3d> offset;
+  std::vector<int> piece;
+  std::vector<int> end;
 };
 
 /// Throws std::invalid_argument naming the point for a member index out of range or s outside
@@ -101,6 +104,11 @@ struct NetworkPointResponse {
   std::string message;
   /// (ux, uy, uz, rx, ry, rz) of each requested point (rows, in the order given), global axes.
   Eigen::MatrixXd point_displacements;
+  /// The stress resultants at each requested point (rows), in its member's local axes (e_x,
+  /// e_y, e_z = the axis from end a): (Fx, Fy, Fz, Mx, My, Mz), the force and moment that the
+  /// member's part beyond the point (towards end b) exerts on the part before it. Fz is the
+  /// axial force N (tension > 0), Mz the torque; at s = L they are what the end node applies.
+  Eigen::MatrixXd point_resultants;
   /// The same of every node of the network (rows).
   Eigen::MatrixXd node_displacements;
 };

@@ -372,7 +372,7 @@ TEST(Driver, ResponseOfANetworkIsTheLibrarysAtNodes) {
   EXPECT_NE(table.out.find("static response"), std::string::npos) << table.out;
   const RunResult csv =
       RunDriver({"response", path, "--force", "bay18=1,0,0", "--at", "bay18", "--format", "csv"});
-  EXPECT_EQ(csv.out.rfind("point,ux,uy,uz,rx,ry,rz\nbay18,", 0), 0u) << csv.out;
+  EXPECT_EQ(csv.out.rfind("point,ux,uy,uz,rx,ry,rz,Fx,Fy,Fz,Mx,My,Mz\nbay18,", 0), 0u) << csv.out;
   // A force at a point along a member and outputs there: NetworkResponseAtPoints.
   const nlohmann::json doc = RunJson({"response", path, "--force", "beam2@10=0,2,0", "--at",
                                       "beam2@10", "--at", "bay18", "--omega", "2"});
@@ -388,6 +388,11 @@ TEST(Driver, ResponseOfANetworkIsTheLibrarysAtNodes) {
   EXPECT_EQ(doc["points"][0]["uy"].get<double>(), r.point_displacements(0, 1));
   EXPECT_EQ(doc["points"][1]["uy"].get<double>(), r.node_displacements(tip.node, 1));
   EXPECT_NE(r.point_displacements(0, 1), 0.0);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_EQ(doc["points"][0]["resultants_local"][std::string("FxFyFzMxMyMz").substr(2 * k, 2)]
+                  .get<double>(),
+              r.point_resultants(0, k));
+  EXPECT_FALSE(doc["points"][1].contains("resultants_local"));
 }
 
 TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {

@@ -152,7 +152,8 @@ TEST(NetworkResponse, FreeFreeRodUnderAnAxialEndForce) {
 
 TEST(NetworkResponse, LoadsAndOutputsAtPointsAlongASkewCantilever) {
   // A skew cantilever loaded at s = a in local axes (forces along e_x, e_y, e_z and a torque
-  // about e_z): Euler-Bernoulli statics give, at the load and at the tip,
+  // about e_z): Euler-Bernoulli statics give displacements and stress resultants; at the load
+  // and at the tip,
   //   w(a) = P a^3 / (3 EI),  w(L) = P a^2 (3 L - a) / (6 EI),  u_z = P a / EA,  phi = T a / GJ
   // in each bending plane with its own EI; at s = L the point is the tip node.
   const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
@@ -185,6 +186,21 @@ TEST(NetworkResponse, LoadsAndOutputsAtPointsAlongASkewCantilever) {
   }
   EXPECT_NEAR(uL(2) / (P(2) * a / s.EA), 1.0, kRodClosedForm);
   EXPECT_NEAR(rL(2) / (T * a / s.GJ), 1.0, kRodClosedForm);
+  // Stress resultants in local axes: between the root and the load the part beyond carries P
+  // and T, so (F, M) = (P, (a - s) e_z x P + T e_z); beyond the load and at the free tip, 0.
+  const NetworkPointResponse f =
+      NetworkResponseAtPoints(net, 0.0, {}, {load}, {{0, 0.0}, {0, 0.3}, {0, 1.2}, {0, L}});
+  ASSERT_EQ(f.status, ComputationStatus::kSuccess) << f.message;
+  const double scale = P.norm() * L;
+  for (int row = 0; row < 2; ++row) {
+    const double arm = a - (row == 0 ? 0.0 : 0.3);
+    Eigen::Matrix<double, 6, 1> expected;
+    expected << P, arm * Eigen::Vector3d::UnitZ().cross(P) + T * Eigen::Vector3d::UnitZ();
+    EXPECT_LT((f.point_resultants.row(row).transpose() - expected).norm(), kRodClosedForm * scale)
+        << "row " << row << ": " << f.point_resultants.row(row);
+  }
+  for (int row = 2; row < 4; ++row)
+    EXPECT_LT(f.point_resultants.row(row).norm(), kRodClosedForm * scale) << "row " << row;
   // The tip point is the tip node of the network's own response.
   NodeLoad same;
   same.node = 1;
