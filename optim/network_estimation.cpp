@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "ad/network_gradients.hpp"
+#include "ad/network_response_gradients.hpp"
 #include "core/network/network_assembly.hpp"
 
 namespace holzer::optim {
@@ -224,7 +225,8 @@ bool PredictObservations(const NetworkEstimationData& data, const Eigen::VectorX
       out->d_hz.row(b.observations[s]) = d.middleRows(first, r).colwise().mean() / kTwoPi;
     }
   }
-  // Statics: K(0) u = f, d = e^T u, d d / d c = -v^T K_c u with K v = e.
+  // Statics: K(0) u = f, d = e^T u, d d / d c = -v^T K_c u with K v = e
+  // (NetworkResponseDerivativesSeeded).
   out->static_values.assign(data.statics.size(), 0.0);
   out->d_static = Eigen::MatrixXd::Zero(data.statics.size(), n);
   if (data.statics.empty()) return true;
@@ -232,26 +234,25 @@ bool PredictObservations(const NetworkEstimationData& data, const Eigen::VectorX
   const NetworkOperator::Structure& structure = solver.structure();
   for (size_t s = 0; s < data.statics.size(); ++s) {
     const StaticObservation& obs = data.statics[s];
-    const int g = structure.dofs.node_dof[obs.node][obs.dof];
-    if (g < 0) continue;  // a supported DOF does not move
-    Eigen::MatrixXd UV = Eigen::MatrixXd::Zero(structure.dofs.n_dofs, 2);
+    if (with_derivatives) {
+      const NetworkResponseGradients g =
+          NetworkResponseDerivativesSeeded(solver, seeded, n, obs.loads, {{obs.node, obs.dof}});
+      if (g.status != ComputationStatus::kSuccess) {
+        *error = "static case '" + obs.label + "': " + g.message;
+        return false;
+      }
+      out->static_values[s] = g.values(0);
+      out->d_static.row(s) = g.d_values.row(0);
+      continue;
+    }
     Eigen::VectorXd x;
     if (solver.Solve(NetworkLoadVector(structure.net, structure.dofs, obs.loads), &x, error) !=
         ComputationStatus::kSuccess) {
       *error = "static case '" + obs.label + "': " + *error;
       return false;
     }
-    UV.col(0) = x;
-    out->static_values[s] = x(g);
-    if (!with_derivatives) continue;
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(structure.dofs.n_dofs);
-    e(g) = 1.0;
-    if (solver.Solve(e, &x, error) != ComputationStatus::kSuccess) return false;
-    UV.col(1) = x;
-    const auto Q = NetworkBilinearForms(SubdivideNetwork(seeded, structure.counts), structure.dofs,
-                                        MakeConstant(0.0, n + 1), UV);
-    const DualVector& dq = Q(0, 1).derivatives();
-    if (dq.size() > 0) out->d_static.row(s) = -dq.head(n).transpose();
+    const int g = structure.dofs.node_dof[obs.node][obs.dof];
+    out->static_values[s] = g >= 0 ? x(g) : 0.0;
   }
   return true;
 }
