@@ -33,6 +33,8 @@ std::array<Eigen::MatrixXd, 4> MotionStrainEnergies(const Network<double>& struc
   for (auto& s : S) s = Eigen::MatrixXd::Zero(r, r);
   const Dual w = MakeVariable(omega, 1, 0);
   auto c = [](double v) { return MakeConstant(v, 1); };
+  // Every property (foundations and appendages included) as a constant of one direction.
+  const Network<Dual> constants = SeedParameters(structure, {}, 1);
   for (size_t m = 0; m < structure.members.size(); ++m) {
     const MemberGeometry<double> g = Geometry(structure, static_cast<int>(m));
     const Matrix12<double> Tm = MemberTransformation(structure, static_cast<int>(m), g);
@@ -40,10 +42,7 @@ std::array<Eigen::MatrixXd, 4> MotionStrainEnergies(const Network<double>& struc
     for (int i = 0; i < r; ++i)
       d[i] = Tm * MemberNodeDisplacements(structure, dofs, static_cast<int>(m),
                                           Eigen::VectorXd(U.col(i)));
-    const Section<double>& s = structure.members[m].section;
-    const Section<Dual> s1{c(s.EA),  c(s.GJ),    c(s.EIx),     c(s.EIy),   c(s.m),
-                           c(s.Ip),  c(s.F0),    c(s.kGAx),    c(s.kGAy),  c(s.rIx),
-                           c(s.rIy), c(s.phi_a), c(s.omega_a), c(s.phi_t), c(s.omega_t)};
+    const Section<Dual>& s1 = constants.members[m].section;
     for (int p = 0; p < kMemberMotions; ++p) {
       const auto motion = static_cast<MemberMotion>(p);
       const Matrix4<Dual> K = MotionDynamicStiffness(s1, c(g.L), w, motion);

@@ -53,7 +53,8 @@ NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequ
 
 /// Strain energy of each motion for the vectors U (columns) on a structure at omega, as r x r
 /// bilinear matrices: U_i^T S_p U_j with, member by member, S_p = K_p / 2 - omega K_p' / 4
-/// (strain energy = (d^T K d) / 2 + kinetic, and d^T K' d = -2 omega int m w^2).
+/// (strain energy = (d^T K d) / 2 + kinetic, and d^T K' d = -2 omega int m w^2). A foundation's
+/// energy (k w^2 / 2, G w'^2 / 2) counts in the motion it resists.
 std::array<Eigen::MatrixXd, 4> MotionStrainEnergies(const Network<double>& structure,
                                                     const NetworkDofMap& dofs, double omega,
                                                     const Eigen::MatrixXd& U);

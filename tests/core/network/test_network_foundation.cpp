@@ -7,12 +7,14 @@
 // respect to the foundation moduli are the closed forms' and the central differences'.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "ad/network_gradients.hpp"
+#include "core/network/network_assembly.hpp"
 #include "core/network/network_modes.hpp"
 #include "core/network/network_response.hpp"
 #include "tests/core/network/line_networks.hpp"
@@ -82,6 +84,43 @@ TEST(NetworkFoundation, SkewPinnedLineHasTheSimplySupportedClosedForms) {
     const double worst = WorstRelativeError(r, expected, kClosedForm);
     std::printf("%zu members, %zu roots: worst relative error %.2e\n", cuts.size() + 1,
                 expected.size(), worst);
+  }
+}
+
+TEST(NetworkFoundation, ModesAreNamedByTheMotionWhoseFoundationAndStrainHoldTheirEnergy) {
+  // The pinned line's roots each belong to one motion's closed form; the torsion root held by
+  // krz alone (uniform twist, no GJ strain) is torsion by its foundation's energy.
+  const Section<double> s = FoundationSection();
+  const SkewAxis skew;
+  const double L = 1.7;
+  const Network<double> net = PinnedLine(skew.from, skew.To(L), {0.45}, skew.ref, s);
+  FrequencyRequest request;
+  request.max_omega = 100.0;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  auto kind_of = [&](double w) {
+    for (int n = 0; n < 30; ++n) {
+      const double k = n * M_PI / L;
+      auto near = [&](double w2) { return std::abs(w / std::sqrt(w2) - 1.0) < 1e-9; };
+      if (n > 0 && near((s.EIx * std::pow(k, 4) + s.Gx * k * k + s.kx) / s.m))
+        return ModeKind::kBendingX;
+      if (n > 0 && near((s.EIy * std::pow(k, 4) + s.Gy * k * k + s.ky) / s.m))
+        return ModeKind::kBendingY;
+      if (n > 0 && near((s.EA * k * k + s.kz) / s.m)) return ModeKind::kAxial;
+      if (near((s.GJ * k * k + s.krz) / s.Ip)) return ModeKind::kTorsion;
+    }
+    return ModeKind::kCoupled;
+  };
+  ASSERT_GT(modes.modes.size(), 8u);
+  for (const NetworkMode& mode : modes.modes) {
+    EXPECT_EQ(ToString(mode.kind), std::string(ToString(kind_of(mode.omega)))) << mode.omega;
+    // Rayleigh: a mode of unit generalised mass stores w^2 / 2 of potential energy, strain and
+    // foundation together, summed over the motions.
+    const Network<double> structure = SubdivideNetwork(net, mode.counts);
+    const std::array<Eigen::MatrixXd, 4> S = MotionStrainEnergies(
+        structure, NumberNetworkDofs(structure), mode.omega, Eigen::MatrixXd(mode.u));
+    const double potential = S[0](0, 0) + S[1](0, 0) + S[2](0, 0) + S[3](0, 0);
+    EXPECT_NEAR(potential / (0.5 * mode.omega * mode.omega), 1.0, 1e-9) << mode.omega;
   }
 }
 
