@@ -27,8 +27,12 @@ NetworkResponseGradients NetworkResponseDerivativesSeeded(const NetworkResponseS
   out.status =
       solver.Solve(NetworkLoadVector(structure.net, structure.dofs, loads), &u, &out.message);
   if (out.status != ComputationStatus::kSuccess) return out;
-  const Network<Dual> pieces = SubdivideNetwork(seeded, structure.counts);
-  const Dual omega = MakeVariable(solver.omega(), np + 1, np);
+  // Every output's adjoint v_k (K v_k = e_k), then one pass over the members on duals for all
+  // the bilinear forms u^T K v_k (columns [u, v_1, ..., v_n] of NetworkBilinearFormsOfColumns).
+  std::vector<int> column(n_out, -1);
+  Eigen::MatrixXd UV(structure.dofs.n_dofs, 1 + n_out);
+  UV.col(0) = u;
+  int n_cols = 1;
   for (int k = 0; k < n_out; ++k) {
     const int g = structure.dofs.node_dof[outputs[k].node][outputs[k].dof];
     if (g < 0) continue;  // a supported DOF does not move
@@ -37,11 +41,16 @@ NetworkResponseGradients NetworkResponseDerivativesSeeded(const NetworkResponseS
     e(g) = 1.0;
     out.status = solver.Solve(e, &v, &out.message);
     if (out.status != ComputationStatus::kSuccess) return out;
-    Eigen::MatrixXd UV(structure.dofs.n_dofs, 2);
-    UV << u, v;
-    const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Q =
-        NetworkBilinearForms(pieces, structure.dofs, omega, UV);
-    const DualVector& d = Q(0, 1).derivatives();
+    UV.col(n_cols) = v;
+    column[k] = n_cols++;
+  }
+  if (n_cols == 1) return out;
+  const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Q =
+      NetworkBilinearFormsOfColumns(SubdivideNetwork(seeded, structure.counts), structure.dofs,
+                                    MakeVariable(solver.omega(), np + 1, np), UV.leftCols(n_cols));
+  for (int k = 0; k < n_out; ++k) {
+    if (column[k] < 0) continue;
+    const DualVector& d = Q(0, column[k]).derivatives();
     if (d.size() == 0) continue;
     out.d_values.row(k) = -d.head(np).transpose();
     out.d_omega(k) = -d(np);

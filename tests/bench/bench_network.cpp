@@ -11,6 +11,10 @@
 //                               (I = 0: Euler, 9 unknowns; 1: Timoshenko + appendage, 12
 //                               unknowns, two windows around the absorber frequency)
 //   BM_EstimationJacobian/I     the same with the exact Jacobian
+//   BM_TrussResponse/BAYS       harmonic response of SpaceTrussTower(BAYS) at half its first
+//                               root to a force and moment at the top (every node's six DOFs)
+//   BM_TrussResponseGradients/BAYS  three of those displacements with their derivatives in 10
+//                               parameters and omega (one adjoint solve each)
 // main prints the gradient-to-value ratios after the runs.
 #include <benchmark/benchmark.h>
 
@@ -20,6 +24,7 @@
 #include <vector>
 
 #include "ad/network_gradients.hpp"
+#include "ad/network_response_gradients.hpp"
 #include "core/network/reference_networks.hpp"
 #include "optim/network_estimation.hpp"
 #include "studies/minimast_estimation.hpp"
@@ -113,6 +118,41 @@ void BM_EstimationJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_EstimationJacobian)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+/// The tower's top load and the first root's half, for the response benchmarks.
+struct TrussHarmonicCase {
+  Network<double> net;
+  double omega;
+  NodeLoad load;
+  std::vector<NodeDof> outputs;
+};
+
+TrussHarmonicCase TrussHarmonic(int bays) {
+  TrussHarmonicCase c{SpaceTrussTower(bays), 0.0, {}, {}};
+  FrequencyRequest r;
+  r.count = 1;
+  c.omega = 0.5 * NetworkNaturalFrequencies(c.net, r).omega[0];
+  c.load.node = static_cast<int>(c.net.nodes.size()) - 1;
+  c.load.load << 1.0, 0.5, -0.3, 0.0, 0.2, 0.1;
+  c.outputs = {{c.load.node, 0}, {c.load.node, 5}, {c.load.node - 2, 2}};
+  return c;
+}
+
+void BM_TrussResponse(benchmark::State& state) {
+  const TrussHarmonicCase c = TrussHarmonic(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(NetworkHarmonicResponse(c.net, c.omega, {c.load}));
+  state.counters["members"] = static_cast<double>(c.net.members.size());
+}
+BENCHMARK(BM_TrussResponse)->Arg(5)->Arg(25)->Unit(benchmark::kMillisecond);
+
+void BM_TrussResponseGradients(benchmark::State& state) {
+  const TrussHarmonicCase c = TrussHarmonic(static_cast<int>(state.range(0)));
+  const std::vector<std::string> names = TrussParameters(c.net);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        NetworkResponseDerivatives(c.net, c.omega, {c.load}, c.outputs, names));
+}
+BENCHMARK(BM_TrussResponseGradients)->Arg(5)->Arg(25)->Unit(benchmark::kMillisecond);
+
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
@@ -144,6 +184,8 @@ int main(int argc, char** argv) {
   ratio("BM_TrussGradients/25", "BM_TrussFrequencies/25");
   ratio("BM_EstimationJacobian/0", "BM_EstimationResiduals/0");
   ratio("BM_EstimationJacobian/1", "BM_EstimationResiduals/1");
+  ratio("BM_TrussResponseGradients/5", "BM_TrussResponse/5");
+  ratio("BM_TrussResponseGradients/25", "BM_TrussResponse/25");
   benchmark::Shutdown();
   return 0;
 }
