@@ -280,17 +280,11 @@ NetworkPlace ParseNetworkPlace(const Network<double>& net, const std::string& te
   return place;
 }
 
-/// "PLACE=A,B,C" of a network's --force / --moment -> (place, (A, B, C)), global axes.
-std::pair<NetworkPlace, Eigen::Vector3d> ParsePlaceVector(const Network<double>& net,
-                                                          const std::string& text,
-                                                          const std::string& option) {
-  const size_t eq = text.find('=');
-  const std::string expected = option + ": a network takes " + option + " NODE=X,Y,Z";
-  if (eq == std::string::npos)
-    throw std::invalid_argument(expected + " or MEMBER@S=X,Y,Z (global axes), got '" + text + "'");
-  const NetworkPlace place = ParseNetworkPlace(net, text.substr(0, eq), option);
+/// "A,B,C" -> (A, B, C), each arithmetic; `text` is the whole option value, for messages.
+Eigen::Vector3d ParseComponents(const std::string& components, const std::string& text,
+                                const std::string& option, const std::string& expected) {
   std::vector<std::string> parts;
-  std::string rest = text.substr(eq + 1);
+  std::string rest = components;
   for (size_t comma; (comma = rest.find(',')) != std::string::npos; rest = rest.substr(comma + 1))
     parts.push_back(rest.substr(0, comma));
   parts.push_back(rest);
@@ -304,7 +298,37 @@ std::pair<NetworkPlace, Eigen::Vector3d> ParsePlaceVector(const Network<double>&
       throw std::invalid_argument(option + " " + text + ": " + e.what());
     }
   }
-  return {place, v};
+  return v;
+}
+
+/// "PLACE=A,B,C" of a network's --force / --moment -> (place, (A, B, C)), global axes.
+std::pair<NetworkPlace, Eigen::Vector3d> ParsePlaceVector(const Network<double>& net,
+                                                          const std::string& text,
+                                                          const std::string& option) {
+  const size_t eq = text.find('=');
+  const std::string expected = option + ": a network takes " + option + " NODE=X,Y,Z";
+  if (eq == std::string::npos)
+    throw std::invalid_argument(expected + " or MEMBER@S=X,Y,Z (global axes), got '" + text + "'");
+  const NetworkPlace place = ParseNetworkPlace(net, text.substr(0, eq), option);
+  return {place, ParseComponents(text.substr(eq + 1), text, option, expected)};
+}
+
+/// "MEMBER=QX,QY,QZ" of a network's --q: a uniform load per length, global axes.
+MemberDistributedLoad ParseDistributedLoad(const Network<double>& net, const std::string& text) {
+  const size_t eq = text.find('=');
+  const std::string name = Trim(text.substr(0, eq));
+  const std::string expected = "--q: a network takes --q MEMBER=QX,QY,QZ (per length, global axes)";
+  MemberDistributedLoad load;
+  for (size_t i = 0; i < net.members.size(); ++i)
+    if (net.members[i].name == name) load.member = static_cast<int>(i);
+  if (eq == std::string::npos || load.member < 0) {
+    std::string known;
+    for (const NetworkMember<double>& m : net.members) known += " " + m.name;
+    throw std::invalid_argument(expected + " with a member, one of" + known + ", got '" + text +
+                                "'");
+  }
+  load.q = ParseComponents(text.substr(eq + 1), text, "--q", expected);
+  return load;
 }
 
 /// `holzer response` on a network file: forces and moments at nodes, the six displacements
@@ -312,10 +336,9 @@ std::pair<NetworkPlace, Eigen::Vector3d> ParsePlaceVector(const Network<double>&
 int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& response,
                        std::ostream& out, std::ostream& err) {
   const Network<double> net = ApplySets(LoadNetworkFile(options.model_path), options);
-  if (!response.distributed.empty())
-    throw std::invalid_argument(
-        "--q: distributed loads on network members are not provided yet; a network takes "
-        "--force and --moment at NODE or MEMBER@S");
+  std::vector<MemberDistributedLoad> distributed;
+  for (const std::string& text : response.distributed)
+    distributed.push_back(ParseDistributedLoad(net, text));
   std::vector<NodeLoad> node_loads;
   std::vector<MemberPointLoad> member_loads;
   for (const auto& [list, option, first] :
@@ -329,8 +352,9 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
       else
         member_loads.push_back({place.point, load});
     }
-  if (node_loads.empty() && member_loads.empty())
-    throw std::invalid_argument("expected at least one load (--force NODE=FX,FY,FZ or --moment)");
+  if (node_loads.empty() && member_loads.empty() && distributed.empty())
+    throw std::invalid_argument(
+        "expected at least one load (--force NODE=FX,FY,FZ, --moment or --q MEMBER=QX,QY,QZ)");
   if (response.at.empty()) throw std::invalid_argument("expected at least one --at NODE");
   std::vector<NetworkPlace> at;
   std::vector<NetworkMemberPoint> points;
@@ -339,7 +363,7 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     if (at.back().node < 0) points.push_back(at.back().point);
   }
   const NetworkPointResponse r =
-      NetworkResponseAtPoints(net, response.omega, node_loads, member_loads, points);
+      NetworkResponseAtPoints(net, response.omega, node_loads, member_loads, points, distributed);
   if (r.status != ComputationStatus::kSuccess) {
     err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
     return 1;
@@ -928,8 +952,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "distributed loads: w, theta, M, V and foundation pressure at chosen points (on members\n"
       "or tails); above a tail's cut-off sqrt(k / m) as amplitude and phase. A network file\n"
       "takes forces and moments at nodes or members' points (--force NODE=FX,FY,FZ or\n"
-      "MEMBER@S=FX,FY,FZ, --moment likewise; global axes, S from the member's end a) and\n"
-      "reports the six displacements at each --at NODE or MEMBER@S.");
+      "MEMBER@S=FX,FY,FZ, --moment likewise, --q MEMBER=QX,QY,QZ per length; global axes, S\n"
+      "from the member's end a) and reports the six displacements at each --at NODE or\n"
+      "MEMBER@S, with the stress resultants at member points.");
   AddModelOptions(*response_command, response_model);
   response_command
       ->add_option("--force", response.forces,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/network/network_assembly.hpp"
+
 namespace holzer {
 
 Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const NetworkDofMap& dofs,
@@ -25,6 +27,71 @@ Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const Networ
   return f;
 }
 
+namespace {
+
+/// (1 - cos x) / x^2 and sin x / x as functions of s = x^2 (s < 0: cosh and sinh of
+/// sqrt(-s)), by their series near 0.
+void RodParticularFactors(double s, double* c, double* sn) {
+  if (std::abs(s) < 1e-3) {
+    *c = 0.5 - s * (1.0 / 24.0 - s * (1.0 / 720.0 - s / 40320.0));
+    *sn = 1.0 - s * (1.0 / 6.0 - s * (1.0 / 120.0 - s / 5040.0));
+    return;
+  }
+  if (s > 0.0) {
+    const double x = std::sqrt(s);
+    *c = (1.0 - std::cos(x)) / s;
+    *sn = std::sin(x) / x;
+    return;
+  }
+  const double y = std::sqrt(-s);
+  *c = (std::cosh(y) - 1.0) / -s;
+  *sn = std::sinh(y) / y;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& section, double L,
+                                                      double omega,
+                                                      const Eigen::Vector3d& q_local) {
+  const Section<double> s = EffectiveSection(section, omega);
+  Eigen::Matrix<double, 12, 1> f = Eigen::Matrix<double, 12, 1>::Zero();
+  auto scatter = [&f](MemberMotion motion, const Vector4<double>& fp) {
+    const MotionDofs sel = MotionSelection(motion);
+    for (int r = 0; r < sel.size; ++r) f(sel.index[r]) += sel.sign[r] * fp(r);
+  };
+  for (const MemberMotion motion : {MemberMotion::kBendingX, MemberMotion::kBendingY}) {
+    const double q = q_local(motion == MemberMotion::kBendingX ? 0 : 1);
+    if (q == 0.0) continue;
+    const BendingPlane<double> p = PlaneOf(s, motion);
+    if (IsTimoshenko(p.kGA))
+      throw std::invalid_argument(
+          "a distributed load across a Timoshenko bending plane (kGAx, kGAy > 0) is not "
+          "provided");
+    const BeamProperties<double> beam{L, p.EI, p.m, p.k, p.F0, p.G};
+    // Zero state at x = 0: d_p = (0, 0, w(L), theta(L)); its end forces (V(0), -M(0), -V(L),
+    // M(L)) = (0, 0, -V(L), M(L)).
+    const Vector4<double> z = AxialParticularState(beam, omega, q, L);
+    Vector4<double> dp, Fp;
+    dp << 0.0, 0.0, z(0), z(1);
+    Fp << 0.0, 0.0, -z(3), z(2);
+    scatter(motion, BendingDynamicStiffness(L, p, omega) * dp - Fp);
+  }
+  if (q_local(2) != 0.0) {
+    // S u'' + (m w^2 - k) u = -q: u_p(L) = -(q L^2 / S) C, S u_p'(L) = -q L Sn, end forces
+    // (-S u'(0), S u'(L)) = (0, -q L Sn).
+    const double q = q_local(2), x2 = RodFrequencyParameter(s.EA, s.m, s.kz, L, omega);
+    double c, sn;
+    RodParticularFactors(x2, &c, &sn);
+    Vector4<double> dp = Vector4<double>::Zero(), Fp = Vector4<double>::Zero();
+    dp(1) = -q * L * L / s.EA * c;
+    Fp(1) = -q * L * sn;
+    Vector4<double> fp = Vector4<double>::Zero();
+    fp.head<2>() = RodDynamicStiffness(s.EA, s.m, s.kz, L, omega) * dp.head<2>() - Fp.head<2>();
+    scatter(MemberMotion::kAxial, fp);
+  }
+  return f;
+}
+
 NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double omega)
     : name_(net.name), omega_(omega), op_(net) {
   if (!(omega >= 0.0) || !std::isfinite(omega))
@@ -38,6 +105,11 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
                                   "foundations) that hold every rigid motion");
   }
   structure_ = op_.StructureAt(omega);
+  first_piece_.assign(1, 0);
+  for (size_t i = 0; i < net.members.size(); ++i) {
+    first_piece_.push_back(first_piece_.back() + std::max(1, structure_.counts[i]));
+    member_axes_.push_back(Geometry(net, static_cast<int>(i)).R);
+  }
   if (structure_.dofs.n_dofs > 0) {
     op_.Factor(omega, structure_.counts);  // assembles K(omega)
     lu_.compute(op_.Matrix());
@@ -65,13 +137,59 @@ ComputationStatus NetworkResponseSolver::Solve(const Eigen::VectorXd& f, Eigen::
   return ComputationStatus::kSuccess;
 }
 
+Eigen::VectorXd NetworkResponseSolver::LoadVector(
+    const std::vector<NodeLoad>& node_loads,
+    const std::vector<MemberDistributedLoad>& distributed) const {
+  Eigen::VectorXd f = NetworkLoadVector(structure_.net, structure_.dofs, node_loads);
+  for (const MemberDistributedLoad& load : distributed) {
+    if (load.member < 0 || load.member >= static_cast<int>(member_axes_.size()))
+      throw std::invalid_argument("network '" + name_ + "': distributed load on member index " +
+                                  std::to_string(load.member) + ", expected 0.." +
+                                  std::to_string(member_axes_.size() - 1));
+    if (!load.q.allFinite())
+      throw std::invalid_argument("network '" + name_ + "': distributed load on member '" +
+                                  structure_.net.members[FirstPiece(load.member)].name +
+                                  "' is not finite");
+    const Eigen::Vector3d q_local = member_axes_[load.member] * load.q;
+    for (int j = FirstPiece(load.member); j < first_piece_[load.member + 1]; ++j) {
+      const MemberGeometry<double> g = Geometry(structure_.net, j);
+      const Eigen::Matrix<double, 12, 1> fe =
+          MemberTransformation(structure_.net, j, g).transpose() *
+          DistributedLoadEndForces(structure_.net.members[j].section, g.L, omega_, q_local);
+      const std::array<int, 12> index = MemberDofIndices(structure_.net, structure_.dofs, j);
+      for (int k = 0; k < 12; ++k)
+        if (index[k] >= 0) f(index[k]) += fe(k);
+    }
+  }
+  return f;
+}
+
+Eigen::Matrix<double, 12, 1> NetworkResponseSolver::PieceEndForces(
+    int piece, const Eigen::VectorXd& u,
+    const std::vector<MemberDistributedLoad>& distributed) const {
+  const Network<double>& net = structure_.net;
+  const MemberGeometry<double> g = Geometry(net, piece);
+  const Eigen::Matrix<double, 12, 1> f =
+      LocalDynamicStiffness(net.members[piece].section, g.L, omega_) *
+      (MemberTransformation(net, piece, g) *
+       MemberNodeDisplacements(net, structure_.dofs, piece, u));
+  Eigen::Matrix<double, 12, 1> fe = Eigen::Matrix<double, 12, 1>::Zero();
+  for (const MemberDistributedLoad& load : distributed)
+    if (load.member >= 0 && load.member + 1 < static_cast<int>(first_piece_.size()) &&
+        piece >= first_piece_[load.member] && piece < first_piece_[load.member + 1])
+      fe += DistributedLoadEndForces(net.members[piece].section, g.L, omega_,
+                                     member_axes_[load.member] * load.q);
+  return f - fe;
+}
+
 NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega,
-                                        const std::vector<NodeLoad>& loads) {
+                                        const std::vector<NodeLoad>& loads,
+                                        const std::vector<MemberDistributedLoad>& distributed) {
   const NetworkResponseSolver solver(net, omega);
   const NetworkOperator::Structure& s = solver.structure();
   NetworkResponse out;
   Eigen::VectorXd u;
-  out.status = solver.Solve(NetworkLoadVector(s.net, s.dofs, loads), &u, &out.message);
+  out.status = solver.Solve(solver.LoadVector(loads, distributed), &u, &out.message);
   out.node_displacements = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
   if (out.status != ComputationStatus::kSuccess) return out;
   for (size_t n = 0; n < net.nodes.size(); ++n)
@@ -89,6 +207,10 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   NetworkWithPoints out;
   out.net = net;
   out.net.members.clear();
+  auto add_member = [&out](const NetworkMember<double>& m, int origin) {
+    out.net.members.push_back(m);
+    out.origin.push_back(origin);
+  };
   out.node.assign(points.size(), -1);
   out.offset.assign(points.size(), Eigen::Vector3d::Zero());
   out.piece.assign(points.size(), -1);
@@ -120,7 +242,7 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
     std::vector<size_t>& here = on_member[i];
     first_piece[i] = static_cast<int>(out.net.members.size());
     if (here.empty()) {
-      out.net.members.push_back(m);
+      add_member(m, static_cast<int>(i));
       last_piece[i] = first_piece[i];
       continue;
     }
@@ -145,7 +267,7 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
       part.node_b = node;
       if (previous != m.node_a) part.offset_a.setZero();
       part.offset_b.setZero();
-      out.net.members.push_back(part);
+      add_member(part, static_cast<int>(i));
       out.node[p] = previous = node;
       out.piece[p] = static_cast<int>(out.net.members.size());  // the next piece starts here
       previous_s = points[p].s;
@@ -155,7 +277,7 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
     last.node_a = previous;
     last.offset_a.setZero();
     last_piece[i] = static_cast<int>(out.net.members.size());
-    out.net.members.push_back(last);
+    add_member(last, static_cast<int>(i));
   }
   for (size_t p = 0; p < points.size(); ++p) {
     if (out.piece[p] >= 0) continue;
@@ -166,12 +288,17 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   return out;
 }
 
-NetworkPointResponse NetworkResponseAtPoints(const Network<double>& net, double omega,
-                                             const std::vector<NodeLoad>& node_loads,
-                                             const std::vector<MemberPointLoad>& member_loads,
-                                             const std::vector<NetworkMemberPoint>& at) {
+NetworkPointResponse NetworkResponseAtPoints(
+    const Network<double>& net, double omega, const std::vector<NodeLoad>& node_loads,
+    const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,
+    const std::vector<MemberDistributedLoad>& distributed) {
   std::vector<NetworkMemberPoint> points = at;
   for (const MemberPointLoad& l : member_loads) points.push_back(l.at);
+  for (const MemberDistributedLoad& l : distributed)
+    if (l.member < 0 || l.member >= static_cast<int>(net.members.size()))
+      throw std::invalid_argument("network '" + net.name + "': distributed load on member index " +
+                                  std::to_string(l.member) + ", expected 0.." +
+                                  std::to_string(net.members.size() - 1));
   const NetworkWithPoints split = InsertMemberPoints(net, points);
   // A load (F, M) at a point o from its node is (F, M + o x F) at the node.
   std::vector<NodeLoad> loads = node_loads;
@@ -183,28 +310,33 @@ NetworkPointResponse NetworkResponseAtPoints(const Network<double>& net, double 
     l.load.tail<3>() += split.offset[p].cross(Eigen::Vector3d(member_loads[k].load.head<3>()));
     loads.push_back(l);
   }
-  const NetworkResponse r = NetworkHarmonicResponse(split.net, omega, loads);
+  // A uniform load on a member loads every piece it was split into.
+  std::vector<MemberDistributedLoad> pieces;
+  for (size_t m = 0; m < split.net.members.size(); ++m)
+    for (const MemberDistributedLoad& l : distributed)
+      if (l.member == split.origin[m]) pieces.push_back({static_cast<int>(m), l.q});
+  const NetworkResponseSolver solver(split.net, omega);
+  const NetworkOperator::Structure& structure = solver.structure();
   NetworkPointResponse out;
-  out.status = r.status;
-  out.message = r.message;
   out.point_displacements = Eigen::MatrixXd::Zero(at.size(), 6);
-  out.node_displacements = r.node_displacements.topRows(net.nodes.size());
-  if (r.status != ComputationStatus::kSuccess) return out;
   out.point_resultants = Eigen::MatrixXd::Zero(at.size(), 6);
+  out.node_displacements = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
+  Eigen::VectorXd u;
+  out.status = solver.Solve(solver.LoadVector(loads, pieces), &u, &out.message);
+  if (out.status != ComputationStatus::kSuccess) return out;
+  for (size_t n = 0; n < net.nodes.size(); ++n)
+    out.node_displacements.row(n) =
+        NodeDisplacements(structure.dofs, static_cast<int>(n), u).transpose();
   for (size_t p = 0; p < at.size(); ++p) {
-    const Eigen::Matrix<double, 6, 1> u = r.node_displacements.row(split.node[p]).transpose();
-    out.point_displacements.row(p) = (RigidLink(split.offset[p]) * u).transpose();
-    // The end forces the nodes apply to the piece, K_local T u (local axes): at its end a they
-    // are the part before the point acting on the part beyond, so the resultant is minus
-    // them; at end b they are the resultant itself.
+    const Eigen::Matrix<double, 6, 1> d = NodeDisplacements(structure.dofs, split.node[p], u);
+    out.point_displacements.row(p) = (RigidLink(split.offset[p]) * d).transpose();
+    // The end forces the nodes apply to the piece of the structure that starts (end 0) or ends
+    // (end 1) at the point: at its end a they are the part before the point acting on the part
+    // beyond, so the resultant is minus them; at end b they are the resultant itself.
     const int m = split.piece[p];
-    const MemberGeometry<double> g = Geometry(split.net, m);
-    Eigen::Matrix<double, 12, 1> nodes;
-    nodes << r.node_displacements.row(split.net.members[m].node_a).transpose(),
-        r.node_displacements.row(split.net.members[m].node_b).transpose();
-    const Eigen::Matrix<double, 12, 1> f =
-        LocalDynamicStiffness(split.net.members[m].section, g.L, omega) *
-        (MemberTransformation(split.net, m, g) * nodes);
+    const int piece =
+        split.end[p] == 0 ? solver.FirstPiece(m) : solver.FirstPiece(m) + solver.PieceCount(m) - 1;
+    const Eigen::Matrix<double, 12, 1> f = solver.PieceEndForces(piece, u, pieces);
     const Eigen::Matrix<double, 6, 1> resultant = split.end[p] == 0
                                                       ? Eigen::Matrix<double, 6, 1>(-f.head<6>())
                                                       : Eigen::Matrix<double, 6, 1>(f.tail<6>());

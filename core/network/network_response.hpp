@@ -23,6 +23,22 @@ struct NodeLoad {
   Eigen::Matrix<double, 6, 1> load = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
+/// A uniform load per length (qx, qy, qz, global axes: force per length) over a whole member.
+struct MemberDistributedLoad {
+  int member = -1;
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();
+};
+
+/// Equivalent end forces (local 12 layout of LocalDynamicStiffness) of a uniform load q_local
+/// per length (local axes) on a member of section s and length L at omega: f = K d_p - F_p with
+/// the particular solution of zero state at end a (seed 000's particular response; bending:
+/// AxialParticularState, for pieces with bending wavenumber x length <= 2.5 as the network's
+/// subdivision makes them; the rod in closed form, u_p = -(q / S) (1 - cos kz) / k^2). The
+/// member's end forces under the load are K d - f. Throws std::invalid_argument for a bending
+/// load on a Timoshenko plane (not provided).
+Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& s, double L,
+                                                      double omega, const Eigen::Vector3d& q_local);
+
 /// K(omega) of a network, factorised once (sparse LU) for any number of right-hand sides
 /// (loads, and the adjoint unit vectors of derivatives).
 class NetworkResponseSolver {
@@ -38,6 +54,19 @@ class NetworkResponseSolver {
   /// The structure at omega the vectors live on (its first nodes are the network's).
   const NetworkOperator::Structure& structure() const { return structure_; }
 
+  /// The load vector on structure()'s DOFs of node loads and of uniform loads on the network's
+  /// members (each piece of a subdivided member carries its share exactly).
+  Eigen::VectorXd LoadVector(const std::vector<NodeLoad>& node_loads,
+                             const std::vector<MemberDistributedLoad>& distributed) const;
+  /// The end forces (local axes) that the nodes apply to piece `piece` of structure() under
+  /// the solution u and the distributed loads: K d - f (DistributedLoadEndForces).
+  Eigen::Matrix<double, 12, 1> PieceEndForces(
+      int piece, const Eigen::VectorXd& u,
+      const std::vector<MemberDistributedLoad>& distributed) const;
+  /// The first piece of the network's member i in structure() (its pieces are consecutive).
+  int FirstPiece(int member) const { return first_piece_[member]; }
+  int PieceCount(int member) const { return first_piece_[member + 1] - first_piece_[member]; }
+
   /// x with K(omega) x = f (f on structure()'s DOFs); kNumericalIssue and a message when
   /// K(omega) is singular (omega a natural frequency) or the solve leaves a relative residual
   /// above 1e-8.
@@ -48,6 +77,8 @@ class NetworkResponseSolver {
   double omega_;
   NetworkOperator op_;
   NetworkOperator::Structure structure_;
+  std::vector<int> first_piece_;  ///< per member of the network, and the total at the end
+  std::vector<Eigen::Matrix3d> member_axes_;  ///< R (rows e_x, e_y, e_z) of each member
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
 };
 
@@ -62,7 +93,8 @@ struct NetworkResponse {
 /// std::invalid_argument on a load at a node that does not exist and as NetworkResponseSolver
 /// does; a singular factorisation comes back as kNumericalIssue.
 NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega,
-                                        const std::vector<NodeLoad>& loads);
+                                        const std::vector<NodeLoad>& loads,
+                                        const std::vector<MemberDistributedLoad>& distributed = {});
 
 /// The static deflection under `loads`: NetworkHarmonicResponse at omega = 0.
 NetworkResponse NetworkStaticDeflection(const Network<double>& net,
@@ -92,6 +124,7 @@ struct NetworkWithPoints {
   std::vector<Eigen::Vector3d> offset;
   std::vector<int> piece;
   std::vector<int> end;
+  std::vector<int> origin;  ///< per member of net: the member of the given network it is part of
 };
 
 /// Throws std::invalid_argument naming the point for a member index out of range or s outside
@@ -113,14 +146,15 @@ struct NetworkPointResponse {
   Eigen::MatrixXd node_displacements;
 };
 
-/// The response at omega to forces and moments at nodes and at points on members, at points on
-/// members: the members are split exactly at every loaded and requested point
+/// The response at omega to forces and moments at nodes and at points on members and to uniform
+/// loads on members, at points on members: the members are split exactly at every loaded and
+/// requested point
 /// (InsertMemberPoints) and NetworkHarmonicResponse answers on the split network. Throws as
 /// InsertMemberPoints and NetworkHarmonicResponse do.
-NetworkPointResponse NetworkResponseAtPoints(const Network<double>& net, double omega,
-                                             const std::vector<NodeLoad>& node_loads,
-                                             const std::vector<MemberPointLoad>& member_loads,
-                                             const std::vector<NetworkMemberPoint>& at);
+NetworkPointResponse NetworkResponseAtPoints(
+    const Network<double>& net, double omega, const std::vector<NodeLoad>& node_loads,
+    const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,
+    const std::vector<MemberDistributedLoad>& distributed = {});
 
 /// The load vector of `loads` on a structure's DOFs (supported DOFs dropped).
 Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const NetworkDofMap& dofs,

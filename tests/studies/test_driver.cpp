@@ -393,6 +393,17 @@ TEST(Driver, ResponseOfANetworkIsTheLibrarysAtNodes) {
                   .get<double>(),
               r.point_resultants(0, k));
   EXPECT_FALSE(doc["points"][1].contains("resultants_local"));
+  // A uniform load on a member (--q), with a point load: NetworkResponseAtPoints.
+  const nlohmann::json dq = RunJson(
+      {"response", path, "--q", "beam1=0.1,0,0", "--force", "bay18=1,0,0", "--at", "beam1@20"});
+  NodeLoad top;
+  top.node = tip.node;
+  top.load << 1.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  const NetworkPointResponse rq = NetworkResponseAtPoints(net, 0.0, {top}, {}, {{0, 20.0}},
+                                                          {{0, Eigen::Vector3d(0.1, 0.0, 0.0)}});
+  ASSERT_EQ(rq.status, ComputationStatus::kSuccess) << rq.message;
+  EXPECT_EQ(dq["points"][0]["ux"].get<double>(), rq.point_displacements(0, 0));
+  EXPECT_EQ(dq["points"][0]["resultants_local"]["My"].get<double>(), rq.point_resultants(0, 4));
 }
 
 TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {
@@ -409,7 +420,8 @@ TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {
       {{"--force", "top=1,0,0", "--at", "bay18"}, "one of base bay10 bay18 (nodes), beam1"},
       {{"--force", "bay18=1,x,0", "--at", "bay18"}, "--force bay18=1,x,0"},
       {{"--force", "bay18=1,0,0", "--at", "nowhere@2"}, "expected a node NAME or MEMBER@S"},
-      {{"--q", "beam1=1", "--at", "bay18"}, "distributed loads on network members"},
+      {{"--q", "beam1=1", "--at", "bay18"}, "--q MEMBER=QX,QY,QZ (per length, global axes), three"},
+      {{"--q", "beam7=1,0,0", "--at", "bay18"}, "with a member, one of beam1 beam2"},
       {{"--at", "bay18"}, "expected at least one load"},
       {{"--force", "bay18=1,0,0"}, "expected at least one --at NODE"},
   };
