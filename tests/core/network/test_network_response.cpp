@@ -256,49 +256,53 @@ TEST(NetworkResponse, ReciprocityBetweenPointsOnDifferentObliqueMembers) {
 
 TEST(NetworkResponse, UniformLoadsOnASkewPinnedLineAreTheClosedForms) {
   // A skew pinned line (simply supported in both planes, axial fixed-fixed) under a uniform
-  // load q_x e_x + q_z e_z per length (local axes), on a Winkler foundation kx, kz, split at
-  // two unequal cuts. With b^4 = (m w^2 - kx) / EIx and k^2 = (m w^2 - kz) / EA:
+  // load q_x e_x + q_y e_y + q_z e_z per length (local axes), on Winkler foundations kx, ky,
+  // kz, split at two unequal cuts. With b^4 = (m w^2 - kx) / EIx (ky, EIy in the other plane)
+  // and k^2 = (m w^2 - kz) / EA:
   //   w(L/2) = q_x / (EIx b^4) ((1 / cos(bL/2) + 1 / cosh(bL/2)) / 2 - 1)  (5 q L^4 / 384 EI
   //   statically without a foundation), u(L/2) = -q_z / (EA k^2) (1 - 1 / cos(kL/2)).
   // Statically without foundations the resultants are the textbook ones: at the support
   // shear q_x L / 2 and axial force N = q_z L / 2 (u = q_z z (L - z) / 2 EA: tension at end a
   // for q_z > 0), at mid-span moment q_x L^2 / 8 and neither shear nor axial force.
   const test::SkewAxis skew;
-  const double L = 1.7, qx = 2.0, qz = -3.0;
+  const double L = 1.7, qx = 2.0, qy = 1.5, qz = -3.0;
   for (const double omega : {0.0, 9.0, 41.0}) {  // 41: b L = 10.8, between roots 3 and 4
     Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
     s.krz = 5.0;  // holds the rotation about the axis, which the pins leave free
-    if (omega > 0.0) s.kx = 30.0, s.kz = 40.0;
+    if (omega > 0.0) s.kx = 30.0, s.ky = 12.0, s.kz = 40.0;
     const Network<double> net = test::PinnedLine(skew.from, skew.To(L), {0.3, 0.65}, skew.ref, s);
     const Eigen::Matrix3d R = Geometry(net, 0).R;
     std::vector<MemberDistributedLoad> q;
-    for (int m = 0; m < 3; ++m) q.push_back({m, R.transpose() * Eigen::Vector3d(qx, 0.0, qz)});
+    for (int m = 0; m < 3; ++m) q.push_back({m, R.transpose() * Eigen::Vector3d(qx, qy, qz)});
     const NetworkPointResponse r =
         NetworkResponseAtPoints(net, omega, {}, {}, {{1, 0.5 * L - 0.3 * L}, {0, 0.0}}, q);
     ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
     const Eigen::Vector3d u = R * r.point_displacements.row(0).head<3>().transpose();
-    double w, uz;
-    if (omega == 0.0) {
-      w = 5.0 * qx * std::pow(L, 4) / (384.0 * s.EIx);
-      uz = qz * L * L / (8.0 * s.EA);
-    } else {
-      const double b4 = (s.m * omega * omega - s.kx) / s.EIx, b = std::pow(b4, 0.25);
-      w = qx / (s.EIx * b4) *
-          (0.5 * (1.0 / std::cos(0.5 * b * L) + 1.0 / std::cosh(0.5 * b * L)) - 1.0);
+    auto bending = [&](double q, double EI, double kf) {
+      if (omega == 0.0) return 5.0 * q * std::pow(L, 4) / (384.0 * EI);
+      const double b4 = (s.m * omega * omega - kf) / EI, b = std::pow(b4, 0.25);
+      return q / (EI * b4) *
+             (0.5 * (1.0 / std::cos(0.5 * b * L) + 1.0 / std::cosh(0.5 * b * L)) - 1.0);
+    };
+    double uz = qz * L * L / (8.0 * s.EA);
+    if (omega > 0.0) {
       const double k2 = (s.m * omega * omega - s.kz) / s.EA, k = std::sqrt(k2);
       uz = -qz / (s.EA * k2) * (1.0 - 1.0 / std::cos(0.5 * k * L));
     }
-    EXPECT_NEAR(u(0) / w, 1.0, kRodClosedForm) << omega;
+    EXPECT_NEAR(u(0) / bending(qx, s.EIx, s.kx), 1.0, kRodClosedForm) << omega;
+    EXPECT_NEAR(u(1) / bending(qy, s.EIy, s.ky), 1.0, kRodClosedForm) << omega;
     EXPECT_NEAR(u(2) / uz, 1.0, kRodClosedForm) << omega;
-    EXPECT_LT(std::abs(u(1)), kRodClosedForm * std::abs(w)) << omega;
     if (omega != 0.0) continue;
     const Eigen::Matrix<double, 1, 6> mid = r.point_resultants.row(0),
                                       support = r.point_resultants.row(1);
     const double F = std::abs(qx) * L, M = std::abs(qx) * L * L;
     EXPECT_NEAR(std::abs(mid(4)), M / 8.0, kRodClosedForm * M) << mid;
+    EXPECT_NEAR(std::abs(mid(3)), qy * L * L / 8.0, kRodClosedForm * M) << mid;
     EXPECT_NEAR(mid(0), 0.0, kRodClosedForm * F) << mid;
+    EXPECT_NEAR(mid(1), 0.0, kRodClosedForm * F) << mid;
     EXPECT_NEAR(mid(2), 0.0, kRodClosedForm * std::abs(qz) * L) << mid;
     EXPECT_NEAR(std::abs(support(0)), F / 2.0, kRodClosedForm * F) << support;
+    EXPECT_NEAR(std::abs(support(1)), qy * L / 2.0, kRodClosedForm * F) << support;
     EXPECT_NEAR(support(2), qz * L / 2.0, kRodClosedForm * std::abs(qz) * L) << support;
     EXPECT_NEAR(support(4), 0.0, kRodClosedForm * M) << support;
   }
