@@ -355,7 +355,8 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
   if (node_loads.empty() && member_loads.empty() && distributed.empty())
     throw std::invalid_argument(
         "expected at least one load (--force NODE=FX,FY,FZ, --moment or --q MEMBER=QX,QY,QZ)");
-  if (response.at.empty()) throw std::invalid_argument("expected at least one --at NODE");
+  if (response.at.empty())
+    throw std::invalid_argument("expected at least one --at NODE or MEMBER@S");
   std::vector<NetworkPlace> at;
   std::vector<NetworkMemberPoint> points;
   for (const std::string& a : response.at) {
