@@ -29,6 +29,23 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr int kDefaultCount = 10;
 constexpr int kMaxCount = 100000;
+
+/// --omega: a finite frequency >= 0 in rad/s (CLI::NonNegativeNumber would name DBL_MAX, in all
+/// its digits, as the bound).
+std::string CheckFrequency(std::string& text) {
+  double v = 0.0;
+  try {
+    size_t used = 0;
+    v = std::stod(text, &used);
+    if (used != text.size()) return "expected a number (rad/s), got '" + text + "'";
+  } catch (const std::out_of_range&) {
+    return "expected a finite omega >= 0 (rad/s), got " + text;
+  } catch (const std::invalid_argument&) {
+    return "expected a number (rad/s), got '" + text + "'";
+  }
+  if (!(v >= 0.0) || !std::isfinite(v)) return "expected a finite omega >= 0 (rad/s), got " + text;
+  return std::string();
+}
 constexpr const char* kNotAvailable = "n/a";
 
 using Json = nlohmann::ordered_json;  // keys in the order written
@@ -973,7 +990,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                    "repeatable")
       ->allow_extra_args(false);
   response_command->add_option("--omega", response.omega, "harmonic frequency in rad/s (0: static)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(CheckFrequency, "RAD_S >= 0"));
   response_command->footer(
       "Example: holzer response studies/models/cantilever.yaml --force beam@1=-1 --at beam@1\n"
       "         holzer response studies/models/minimast.yaml --force bay18=1,0,0 --at bay18 \\\n"
@@ -1000,7 +1017,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->capture_default_str();
   influence_command
       ->add_option("--omega", influence.omega, "harmonic frequency in rad/s (0: static)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(CheckFrequency, "RAD_S >= 0"));
   influence_command->footer(
       "Example: holzer influence studies/models/cantilever.yaml --at beam@0.5 --quantity M\n" +
       std::string(kExitStatus));

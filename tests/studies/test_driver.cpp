@@ -432,6 +432,16 @@ TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {
     EXPECT_EQ(r.code, 2) << c.expected;
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
   }
+  // --omega is a finite frequency >= 0, said so.
+  for (const char* omega : {"-1", "nan", "inf", "1e400", "3x"}) {
+    const RunResult r =
+        RunDriver({"response", path, "--force", "bay18=1,0,0", "--at", "bay18", "--omega", omega});
+    EXPECT_EQ(r.code, 2) << omega;
+    EXPECT_NE(r.err.find(std::string(omega) == "3x" ? "expected a number (rad/s), got '3x'"
+                                                    : "expected a finite omega >= 0 (rad/s)"),
+              std::string::npos)
+        << r.err;
+  }
   // The free model (its base a 1e9 slug body) has rigid-body modes: no static deflection.
   const RunResult free = RunDriver(
       {"response", ModelPath("minimast.yaml"), "--force", "bay18=1,0,0", "--at", "bay18"});
