@@ -32,8 +32,7 @@ double Sigma(const Source& source, const MapView& item, double reference) {
 int NodeIndex(const Source& source, const MapView& item, const std::string& key,
               const Network<double>& net) {
   const std::string name = item.String(key, "a node name");
-  for (size_t i = 0; i < net.nodes.size(); ++i)
-    if (net.nodes[i].name == name) return static_cast<int>(i);
+  if (const int i = net.FindNode(name); i >= 0) return i;
   std::vector<std::string> names;
   for (const auto& n : net.nodes) names.push_back(n.name);
   source.Fail(item.ValueWhere(key),

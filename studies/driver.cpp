@@ -263,27 +263,29 @@ struct NetworkPlace {
   NetworkMemberPoint point;
 };
 
+/// " NAME NAME ..." of the network's members, for messages.
+std::string MemberNames(const Network<double>& net) {
+  std::string names;
+  for (const NetworkMember<double>& m : net.members) names += " " + m.name;
+  return names;
+}
+
 NetworkPlace ParseNetworkPlace(const Network<double>& net, const std::string& text,
                                const std::string& option) {
   const size_t at = text.find('@');
   const std::string name = Trim(text.substr(0, at));
-  std::string known;
-  for (const NetworkNode<double>& n : net.nodes) known += " " + n.name;
-  known += " (nodes),";
-  for (const NetworkMember<double>& m : net.members) known += " " + m.name;
   NetworkPlace place;
-  if (at == std::string::npos) {
+  if (at == std::string::npos)
     place.node = net.FindNode(name);
-    if (place.node < 0)
-      throw std::invalid_argument(option + ": expected a node NAME or MEMBER@S, one of" + known +
-                                  " (members), got '" + text + "'");
-    return place;
+  else
+    place.point.member = net.FindMember(name);
+  if (place.node < 0 && place.point.member < 0) {
+    std::string nodes;
+    for (const NetworkNode<double>& n : net.nodes) nodes += " " + n.name;
+    throw std::invalid_argument(option + ": expected a node NAME or MEMBER@S, one of" + nodes +
+                                " (nodes)," + MemberNames(net) + " (members), got '" + text + "'");
   }
-  for (size_t i = 0; i < net.members.size(); ++i)
-    if (net.members[i].name == name) place.point.member = static_cast<int>(i);
-  if (place.point.member < 0)
-    throw std::invalid_argument(option + ": expected a node NAME or MEMBER@S, one of" + known +
-                                " (members), got '" + text + "'");
+  if (at == std::string::npos) return place;
   try {
     place.point.s = EvaluateArithmetic(text.substr(at + 1));
   } catch (const std::invalid_argument& e) {
@@ -336,14 +338,10 @@ MemberDistributedLoad ParseDistributedLoad(const Network<double>& net, const std
   const std::string name = Trim(text.substr(0, eq));
   const std::string expected = "--q: a network takes --q MEMBER=QX,QY,QZ (per length, global axes)";
   MemberDistributedLoad load;
-  for (size_t i = 0; i < net.members.size(); ++i)
-    if (net.members[i].name == name) load.member = static_cast<int>(i);
-  if (eq == std::string::npos || load.member < 0) {
-    std::string known;
-    for (const NetworkMember<double>& m : net.members) known += " " + m.name;
-    throw std::invalid_argument(expected + " with a member, one of" + known + ", got '" + text +
-                                "'");
-  }
+  load.member = net.FindMember(name);
+  if (eq == std::string::npos || load.member < 0)
+    throw std::invalid_argument(expected + " with a member, one of" + MemberNames(net) + ", got '" +
+                                text + "'");
   load.q = ParseComponents(text.substr(eq + 1), text, "--q", expected);
   return load;
 }

@@ -82,6 +82,13 @@ int Network<T>::FindNode(const std::string& node_name) const {
 }
 
 template <class T>
+int Network<T>::FindMember(const std::string& member_name) const {
+  for (size_t i = 0; i < members.size(); ++i)
+    if (members[i].name == member_name) return static_cast<int>(i);
+  return -1;
+}
+
+template <class T>
 std::vector<std::string> Network<T>::ParameterNames() const {
   std::vector<std::string> names;
   for (const NamedScalar& p : AllParameters(*this)) names.push_back(p.name);

@@ -78,6 +78,8 @@ struct Network {
   std::vector<NetworkSupport> supports;
 
   int FindNode(const std::string& node_name) const;
+  /// Index of the member called member_name, or -1.
+  int FindMember(const std::string& member_name) const;
   /// All parameter names in model order: node x, y, z; member EA, GJ, EIx, EIy, m, Ip, F0,
   /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t, kx, ky, kz, krz, Gx, Gy; body m, Jxx,
   /// Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry, krz.
