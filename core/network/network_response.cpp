@@ -185,16 +185,8 @@ Eigen::Matrix<double, 12, 1> NetworkResponseSolver::PieceEndForces(
 NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega,
                                         const std::vector<NodeLoad>& loads,
                                         const std::vector<MemberDistributedLoad>& distributed) {
-  const NetworkResponseSolver solver(net, omega);
-  const NetworkOperator::Structure& s = solver.structure();
-  NetworkResponse out;
-  Eigen::VectorXd u;
-  out.status = solver.Solve(solver.LoadVector(loads, distributed), &u, &out.message);
-  out.node_displacements = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
-  if (out.status != ComputationStatus::kSuccess) return out;
-  for (size_t n = 0; n < net.nodes.size(); ++n)
-    out.node_displacements.row(n) = NodeDisplacements(s.dofs, static_cast<int>(n), u).transpose();
-  return out;
+  const NetworkPointResponse r = NetworkResponseAtPoints(net, omega, loads, {}, {}, distributed);
+  return {r.status, r.message, r.node_displacements};
 }
 
 NetworkResponse NetworkStaticDeflection(const Network<double>& net,

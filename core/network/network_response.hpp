@@ -89,7 +89,7 @@ struct NetworkResponse {
   Eigen::MatrixXd node_displacements;
 };
 
-/// The response at omega (rad/s) to `loads` (NetworkResponseSolver). Throws
+/// The response at omega (rad/s) to `loads` (NetworkResponseAtPoints without points). Throws
 /// std::invalid_argument on a load at a node that does not exist and as NetworkResponseSolver
 /// does; a singular factorisation comes back as kNumericalIssue.
 NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega,
@@ -148,9 +148,9 @@ struct NetworkPointResponse {
 
 /// The response at omega to forces and moments at nodes and at points on members and to uniform
 /// loads on members, at points on members: the members are split exactly at every loaded and
-/// requested point
-/// (InsertMemberPoints) and NetworkHarmonicResponse answers on the split network. Throws as
-/// InsertMemberPoints and NetworkHarmonicResponse do.
+/// requested point (InsertMemberPoints) and NetworkResponseSolver answers on the split
+/// network. Throws as InsertMemberPoints and NetworkResponseSolver do, and on a distributed
+/// load on a member that does not exist.
 NetworkPointResponse NetworkResponseAtPoints(
     const Network<double>& net, double omega, const std::vector<NodeLoad>& node_loads,
     const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,
