@@ -45,24 +45,38 @@ Section<double> FoundationSection() {
   return s;
 }
 
-/// The pinned line's spectrum below max_omega (PinnedLine: simply supported in both bending
-/// planes, axial fixed-fixed, torsion free-free), k_n = n pi / L:
+/// The pinned line's root of one motion at wavenumber k = n pi / L (PinnedLine: simply
+/// supported in both bending planes, axial fixed-fixed, torsion free-free):
 ///   m w^2 = EI k^4 + G k^2 + k_f (bending, n >= 1), m w^2 = EA k^2 + kz (n >= 1),
 ///   Ip w^2 = GJ k^2 + krz (n >= 0: the rigid rotation about the axis is held by krz).
+double PinnedLineRoot(const Section<double>& s, MemberMotion motion, double k) {
+  switch (motion) {
+    case MemberMotion::kBendingX:
+      return std::sqrt((s.EIx * std::pow(k, 4) + s.Gx * k * k + s.kx) / s.m);
+    case MemberMotion::kBendingY:
+      return std::sqrt((s.EIy * std::pow(k, 4) + s.Gy * k * k + s.ky) / s.m);
+    case MemberMotion::kAxial:
+      return std::sqrt((s.EA * k * k + s.kz) / s.m);
+    case MemberMotion::kTorsion:
+      return std::sqrt((s.GJ * k * k + s.krz) / s.Ip);
+  }
+  return 0.0;
+}
+
+/// The lowest n of each motion's pinned-line roots: torsion from 0, the others from 1.
+int FirstRootIndex(MemberMotion motion) { return motion == MemberMotion::kTorsion ? 0 : 1; }
+
+/// The pinned line's spectrum below max_omega (PinnedLineRoot, every motion).
 std::vector<double> PinnedLineOnFoundation(const Section<double>& s, double L, double max_omega) {
   std::vector<double> w;
-  auto add = [&](auto omega2, int first) {
-    for (int n = first;; ++n) {
-      const double k = n * M_PI / L;
-      const double omega = std::sqrt(omega2(k));
+  for (int p = 0; p < kMemberMotions; ++p) {
+    const auto motion = static_cast<MemberMotion>(p);
+    for (int n = FirstRootIndex(motion);; ++n) {
+      const double omega = PinnedLineRoot(s, motion, n * M_PI / L);
       if (omega >= max_omega) break;
       w.push_back(omega);
     }
-  };
-  add([&](double k) { return (s.EIx * std::pow(k, 4) + s.Gx * k * k + s.kx) / s.m; }, 1);
-  add([&](double k) { return (s.EIy * std::pow(k, 4) + s.Gy * k * k + s.ky) / s.m; }, 1);
-  add([&](double k) { return (s.EA * k * k + s.kz) / s.m; }, 1);
-  add([&](double k) { return (s.GJ * k * k + s.krz) / s.Ip; }, 0);
+  }
   return w;
 }
 
@@ -99,15 +113,11 @@ TEST(NetworkFoundation, ModesAreNamedByTheMotionWhoseFoundationAndStrainHoldThei
   const NetworkModes modes = ComputeNetworkModes(net, request);
   ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
   auto kind_of = [&](double w) {
-    for (int n = 0; n < 30; ++n) {
-      const double k = n * M_PI / L;
-      auto near = [&](double w2) { return std::abs(w / std::sqrt(w2) - 1.0) < 1e-9; };
-      if (n > 0 && near((s.EIx * std::pow(k, 4) + s.Gx * k * k + s.kx) / s.m))
-        return ModeKind::kBendingX;
-      if (n > 0 && near((s.EIy * std::pow(k, 4) + s.Gy * k * k + s.ky) / s.m))
-        return ModeKind::kBendingY;
-      if (n > 0 && near((s.EA * k * k + s.kz) / s.m)) return ModeKind::kAxial;
-      if (near((s.GJ * k * k + s.krz) / s.Ip)) return ModeKind::kTorsion;
+    for (int p = 0; p < kMemberMotions; ++p) {
+      const auto motion = static_cast<MemberMotion>(p);
+      for (int n = FirstRootIndex(motion); n < 30; ++n)
+        if (std::abs(w / PinnedLineRoot(s, motion, n * M_PI / L) - 1.0) < 1e-9)
+          return static_cast<ModeKind>(p);  // ModeKind lists the motions in MemberMotion's order
     }
     return ModeKind::kCoupled;
   };
@@ -230,8 +240,7 @@ TEST(NetworkFoundation, FrequencyDerivativesAreTheClosedFormsAndCentralDifferenc
   int checked = 0;
   for (size_t i = 0; i < w.size(); ++i) {
     for (int n = 1; n < 20; ++n) {
-      const double k = n * M_PI / L;
-      const double x = std::sqrt((s.EIx * std::pow(k, 4) + s.Gx * k * k + s.kx) / s.m);
+      const double x = PinnedLineRoot(s, MemberMotion::kBendingX, n * M_PI / L);
       if (std::abs(w[i] / x - 1.0) > 1e-9) continue;
       // Both members carry the foundation over their lengths 0.4 L and 0.6 L: the mode's
       // sin^2 shares of the energy split d w / d kx between them.
@@ -241,7 +250,7 @@ TEST(NetworkFoundation, FrequencyDerivativesAreTheClosedFormsAndCentralDifferenc
       EXPECT_NEAR(g.d_omega(i, 6), 0.0, kGradientForm * total) << i;
       ++checked;
     }
-    const double t = std::sqrt(s.krz / s.Ip);
+    const double t = PinnedLineRoot(s, MemberMotion::kTorsion, 0.0);
     if (std::abs(w[i] / t - 1.0) < 1e-9) {
       // The rigid rotation about the axis on its torsional foundation: uniform twist, so the
       // two members share d w / d krz in proportion to their lengths.
