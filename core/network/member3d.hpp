@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -106,6 +107,12 @@ inline constexpr int kAppendageAccumulatedRoots = 1 << 20;
 /// The motions of a 3-D member, for energy bookkeeping (mode kinds).
 enum class MemberMotion { kBendingX = 0, kBendingY = 1, kTorsion = 2, kAxial = 3 };
 inline constexpr int kMemberMotions = 4;
+
+/// Which of a member's motions a network solves (indexed by MemberMotion): all four in 3-D,
+/// those in its plane in a plane network (SolvedMotions, core/network/network.hpp). The others
+/// are not part of the problem: no stiffness, no clamped-end roots, their properties unused.
+using MotionSet = std::array<bool, kMemberMotions>;
+inline constexpr MotionSet kAllMotions{true, true, true, true};
 
 /// x cot x and x csc x as functions of s = x^2 (smooth at 0: series for |s| < 1e-4, error
 /// below 1e-22 relative there; closed forms above; for s < 0, x = i y, they are y coth y and
@@ -271,15 +278,16 @@ void AddMotionBlock(MemberMotion motion, const Matrix4<T>& Kp, Matrix12<T>* K) {
 }
 
 /// Local 12x12 dynamic stiffness of the member: end forces and moments the nodes apply to the
-/// member, in the local frame, = K d_local.
+/// member, in the local frame, = K d_local (the solved motions' blocks; zero elsewhere).
 template <class T>
-Matrix12<T> LocalDynamicStiffness(const Section<T>& s, const T& L, const T& omega) {
+Matrix12<T> LocalDynamicStiffness(const Section<T>& s, const T& L, const T& omega,
+                                  const MotionSet& motions = kAllMotions) {
   Matrix12<T> K;
   for (int r = 0; r < 12; ++r)
     for (int c = 0; c < 12; ++c) K(r, c) = T(0.0);
   for (int p = 0; p < kMemberMotions; ++p) {
     const auto motion = static_cast<MemberMotion>(p);
-    AddMotionBlock(motion, MotionDynamicStiffness(s, L, omega, motion), &K);
+    if (motions[p]) AddMotionBlock(motion, MotionDynamicStiffness(s, L, omega, motion), &K);
   }
   return K;
 }
@@ -295,13 +303,18 @@ Vector4<T> MotionDisplacements(MemberMotion motion, const Vector12<T>& d_local) 
 
 /// Wittrick-Williams clamped-end count of the whole member: the four motions decouple when
 /// both ends are clamped, so J0 is the sum of theirs (of the effective section with an
-/// appendage; the roots accumulated at omega_a are not included: NetworkOperator adds them).
-inline int LocalClampedEndCount(const Section<double>& section, double L, double omega) {
+/// appendage; the roots accumulated at omega_a are not included: NetworkOperator adds them),
+/// of the solved motions.
+inline int LocalClampedEndCount(const Section<double>& section, double L, double omega,
+                                const MotionSet& motions = kAllMotions) {
   const Section<double> s = EffectiveSection(section, omega);
-  return BendingClampedEndCount(L, PlaneOf(s, MemberMotion::kBendingX), omega) +
-         BendingClampedEndCount(L, PlaneOf(s, MemberMotion::kBendingY), omega) +
-         RodClampedEndCount(s.EA, s.m, s.kz, L, omega) +
-         RodClampedEndCount(s.GJ, s.Ip, s.krz, L, omega);
+  auto solved = [&](MemberMotion p) { return motions[static_cast<int>(p)]; };
+  int count = 0;
+  for (const MemberMotion p : {MemberMotion::kBendingX, MemberMotion::kBendingY})
+    if (solved(p)) count += BendingClampedEndCount(L, PlaneOf(s, p), omega);
+  if (solved(MemberMotion::kAxial)) count += RodClampedEndCount(s.EA, s.m, s.kz, L, omega);
+  if (solved(MemberMotion::kTorsion)) count += RodClampedEndCount(s.GJ, s.Ip, s.krz, L, omega);
+  return count;
 }
 
 /// The templates above instantiated once, in core/network/member3d.cpp (core/scalars.hpp).
@@ -311,7 +324,8 @@ inline int LocalClampedEndCount(const Section<double>& section, double L, double
   EXTERN template Matrix4<T> BendingDynamicStiffness(const T&, const BendingPlane<T>&, const T&); \
   EXTERN template Matrix4<T> MotionDynamicStiffness(const Section<T>&, const T&, const T&,        \
                                                     MemberMotion);                                \
-  EXTERN template Matrix12<T> LocalDynamicStiffness(const Section<T>&, const T&, const T&);
+  EXTERN template Matrix12<T> LocalDynamicStiffness(const Section<T>&, const T&, const T&,        \
+                                                    const MotionSet&);
 HOLZER_EXTERN_INSTANCES(HOLZER_MEMBER3D_INSTANCES)
 
 }  // namespace holzer

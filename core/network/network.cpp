@@ -72,7 +72,38 @@ std::string Join(const std::vector<std::string>& names) {
   return text;
 }
 
+std::string SolvedDofNames(const std::array<bool, 6>& solved) {
+  std::vector<std::string> names;
+  for (int k = 0; k < 6; ++k)
+    if (solved[k]) names.push_back(kNodeDofNames[k]);
+  return names.empty() ? "none" : Join(names);
+}
+
 }  // namespace
+
+MotionSet SolvedMotions(const std::array<bool, 6>& solved, const Matrix12<double>& Tm,
+                        bool* coupled) {
+  MotionSet out{};
+  if (coupled != nullptr) *coupled = false;
+  for (int p = 0; p < kMemberMotions; ++p) {
+    const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
+    double in = 0.0, out_of = 0.0;
+    for (int r = 0; r < sel.size; ++r)
+      for (int c = 0; c < 12; ++c) {
+        double& largest = solved[c % 6] ? in : out_of;
+        largest = std::max(largest, std::abs(Tm(sel.index[r], c)));
+      }
+    const double tiny = 1e-9 * std::max(in, out_of);
+    out[p] = in > tiny;
+    if (coupled != nullptr && out[p] && out_of > tiny) *coupled = true;
+  }
+  return out;
+}
+
+MotionSet SolvedMotions(const Network<double>& net, int member) {
+  if (net.solved == kAllNodeDofs) return kAllMotions;
+  return SolvedMotions(net.solved, MemberTransformation(net, member, Geometry(net, member)));
+}
 
 template <class T>
 int Network<T>::FindNode(const std::string& node_name) const {
@@ -117,6 +148,7 @@ void Network<T>::Validate() const {
     if (name.empty()) fail(std::string(what) + ": expected a name, got an empty one");
     if (!names.insert(name).second) fail(std::string(what) + " '" + name + "': name repeats");
   };
+  if (solved == std::array<bool, 6>{}) fail("network '" + name + "': no DOF is solved");
   std::set<std::string> node_names;
   for (const auto& n : nodes) {
     if (!node_names.insert(n.name).second) fail("node '" + n.name + "': name repeats");
@@ -132,12 +164,49 @@ void Network<T>::Validate() const {
       fail(where + ": node index out of range");
     if (m.node_a == m.node_b) fail(where + ": expected two different nodes");
     ++touched[m.node_a], ++touched[m.node_b];
+    const Vector3<T> axis = nodes[m.node_b].x + m.offset_b - nodes[m.node_a].x - m.offset_a;
+    const double L = std::sqrt(Value(axis.dot(axis)));
+    if (!(L > 0.0) || !std::isfinite(L)) fail(where + ": expected end points apart (length > 0)");
+    const Vector3<T> ez = axis / T(L);
+    const double ref = std::sqrt(Value(m.ref.dot(m.ref)));
+    const Vector3<T> normal = m.ref - m.ref.dot(ez) * ez;
+    if (!(ref > 0.0) || std::sqrt(Value(normal.dot(normal))) < 1e-6 * ref)
+      fail(where + ": expected a reference vector not along the member axis");
+    // The motions solved (all in 3-D); a plane network's members must lie in its plane.
+    MotionSet solved_motions = kAllMotions;
+    if (solved != kAllNodeDofs) {
+      const int index = static_cast<int>(&m - members.data());
+      const Matrix12<T> Tm = MemberTransformation(*this, index, Geometry(*this, index));
+      Matrix12<double> values;
+      for (int r = 0; r < 12; ++r)
+        for (int c = 0; c < 12; ++c) values(r, c) = Value(Tm(r, c));
+      bool coupled = false;
+      solved_motions = SolvedMotions(solved, values, &coupled);
+      if (coupled)
+        fail(where + ": lies out of the plane of the DOFs the network solves (" +
+             SolvedDofNames(solved) + "): a motion of it moves both solved and unsolved DOFs");
+    }
+    auto needed = [&](std::initializer_list<MemberMotion> of) {
+      for (const MemberMotion p : of)
+        if (solved_motions[static_cast<int>(p)]) return true;
+      return false;
+    };
     const Section<T>& s = m.section;
-    const std::pair<const char*, T> positive[] = {{"EA", s.EA},   {"GJ", s.GJ}, {"EIx", s.EIx},
-                                                  {"EIy", s.EIy}, {"m", s.m},   {"Ip", s.Ip}};
-    for (const auto& [key, v] : positive)
-      if (!(Value(v) > 0.0) || !finite(v))
+    using M = MemberMotion;
+    const std::tuple<const char*, T, bool> positive[] = {
+        {"EA", s.EA, needed({M::kAxial})},
+        {"GJ", s.GJ, needed({M::kTorsion})},
+        {"EIx", s.EIx, needed({M::kBendingX})},
+        {"EIy", s.EIy, needed({M::kBendingY})},
+        {"m", s.m, needed({M::kBendingX, M::kBendingY, M::kAxial})},
+        {"Ip", s.Ip, needed({M::kTorsion})}};
+    for (const auto& [key, v, in_problem] : positive) {
+      if (in_problem && (!(Value(v) > 0.0) || !finite(v)))
         fail(where + ": expected " + key + " > 0 (finite), got " + std::to_string(Value(v)));
+      if (!in_problem && (!(Value(v) >= 0.0) || !finite(v)))
+        fail(where + ": expected " + key + " >= 0 (finite; its motion is not solved), got " +
+             std::to_string(Value(v)));
+    }
     const std::pair<const char*, T> non_negative[] = {
         {"kGAx", s.kGAx}, {"kGAy", s.kGAy}, {"rIx", s.rIx}, {"rIy", s.rIy}, {"kx", s.kx},
         {"ky", s.ky},     {"kz", s.kz},     {"krz", s.krz}, {"Gx", s.Gx},   {"Gy", s.Gy}};
@@ -171,14 +240,6 @@ void Network<T>::Validate() const {
         fail(where + ": a foundation k" + plane + " / G" + plane + " with Timoshenko shear kGA" +
              plane +
              " > 0 is not provided: the member on a foundation is Euler-Bernoulli in that plane");
-    const Vector3<T> axis = nodes[m.node_b].x + m.offset_b - nodes[m.node_a].x - m.offset_a;
-    const double L = std::sqrt(Value(axis.dot(axis)));
-    if (!(L > 0.0) || !std::isfinite(L)) fail(where + ": expected end points apart (length > 0)");
-    const Vector3<T> ez = axis / T(L);
-    const double ref = std::sqrt(Value(m.ref.dot(m.ref)));
-    const Vector3<T> normal = m.ref - m.ref.dot(ez) * ez;
-    if (!(ref > 0.0) || std::sqrt(Value(normal.dot(normal))) < 1e-6 * ref)
-      fail(where + ": expected a reference vector not along the member axis");
   }
   for (int i = 0; i < n_nodes; ++i)
     if (!touched[i]) fail("node '" + nodes[i].name + "': no member touches it");
@@ -198,13 +259,24 @@ void Network<T>::Validate() const {
            ")");
     for (int i = 0; i < 3; ++i)
       if (!finite(b.c(i))) fail(where + ": expected a finite c.g. offset");
+    const Matrix6<T> M = BodyMassMatrix(b);
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c)
+        if (solved[r] && !solved[c] && Value(M(r, c)) != 0.0)
+          fail(where + ": its inertia couples the solved DOF " + kNodeDofNames[r] +
+               " to the unsolved " + kNodeDofNames[c] + " (the network solves " +
+               SolvedDofNames(solved) + "): put its c.g. and principal axes in the plane");
   }
   for (const auto& s : springs) {
     unique(s.name, "spring");
     if (s.node < 0 || s.node >= n_nodes) fail("spring '" + s.name + "': node index out of range");
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < 6; ++i) {
       if (!(Value(s.k(i)) >= 0.0) || !finite(s.k(i)))
         fail("spring '" + s.name + "': expected stiffnesses >= 0 (finite)");
+      if (!solved[i] && Value(s.k(i)) != 0.0)
+        fail("spring '" + s.name + "': a stiffness on " + kNodeDofNames[i] +
+             ", which the network does not solve (it solves " + SolvedDofNames(solved) + ")");
+    }
   }
   std::vector<int> supported(nodes.size(), 0);
   for (const auto& s : supports) {

@@ -67,6 +67,12 @@ struct NetworkSupport {
   std::array<bool, 6> fixed{};  ///< (ux, uy, uz, rx, ry, rz) held at zero
 };
 
+/// The six node DOFs by name: "ux", "uy", "uz", "rx", "ry", "rz".
+inline constexpr const char* kNodeDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+
+/// The node DOFs of a network in 3-D: all six solved.
+inline constexpr std::array<bool, 6> kAllNodeDofs{true, true, true, true, true, true};
+
 template <class T>
 struct Network {
   std::string name;
@@ -76,6 +82,13 @@ struct Network {
   std::vector<NetworkBody<T>> bodies;
   std::vector<NetworkSpring<T>> springs;
   std::vector<NetworkSupport> supports;
+  /// The node DOFs the network is solved in, the same at every node: all six in 3-D. A plane
+  /// network solves its in-plane motions only, at the cost of a plane problem: (ux, uy, rz) for
+  /// a frame in the x-y plane, (uy, rz) for a beam along x bending in x-y (a planar model file,
+  /// core/io/model_file.hpp). Every member motion then lies wholly in the solved DOFs or wholly
+  /// outside them (SolvedMotions; Validate checks it); those outside are not part of the
+  /// problem, and neither are bodies' and springs' terms on unsolved DOFs.
+  std::array<bool, 6> solved = kAllNodeDofs;
 
   int FindNode(const std::string& node_name) const;
   /// Index of the member called member_name, or -1.
@@ -89,7 +102,10 @@ struct Network {
   const T& Parameter(const std::string& parameter_name) const;
   /// Throws std::invalid_argument on a bad model: property out of range, repeated name, bad
   /// index, zero-length member, reference vector along the axis, inertia tensor not positive
-  /// semi-definite, a node touched by no member, a node supported twice.
+  /// semi-definite, a node touched by no member, a node supported twice; in a plane network
+  /// (solved not all six) a member motion, body or spring that couples solved and unsolved DOFs
+  /// or a spring on an unsolved DOF. The section properties of a motion that is not solved are
+  /// only required to be finite and >= 0.
   void Validate() const;
   template <class U>
   Network<U> Cast() const;
@@ -170,12 +186,35 @@ Matrix12<T> MemberTransformation(const Network<T>& net, int member, const Member
   return Tm;
 }
 
-/// The member's 12x12 dynamic stiffness on its nodes' global DOFs, T^T K_local T.
+/// The member motions that a network solving the node DOFs `solved` solves, from the member's
+/// transformation Tm (MemberTransformation, values): motion p is solved when its local end
+/// displacements (MotionSelection's rows of Tm) depend on a solved DOF. *coupled (if given)
+/// receives true when a solved motion also depends on an unsolved DOF (a member out of the
+/// network's plane). Entries below 1e-9 of the motion's largest count as zero.
+MotionSet SolvedMotions(const std::array<bool, 6>& solved, const Matrix12<double>& Tm,
+                        bool* coupled = nullptr);
+
+/// The motions that net solves of a member whose transformation is Tm (kAllMotions in 3-D).
+template <class T>
+MotionSet SolvedMotions(const Network<T>& net, const Matrix12<T>& Tm) {
+  if (net.solved == kAllNodeDofs) return kAllMotions;
+  Matrix12<double> values;
+  for (int r = 0; r < 12; ++r)
+    for (int c = 0; c < 12; ++c) values(r, c) = Value(Tm(r, c));
+  return SolvedMotions(net.solved, values);
+}
+/// The same for member `member` of net (its transformation computed here).
+MotionSet SolvedMotions(const Network<double>& net, int member);
+
+/// The member's 12x12 dynamic stiffness on its nodes' global DOFs, T^T K_local T (of its
+/// solved motions).
 template <class T>
 Matrix12<T> MemberGlobalStiffness(const Network<T>& net, int member, const T& omega) {
   const MemberGeometry<T> g = Geometry(net, member);
   const Matrix12<T> Tm = MemberTransformation(net, member, g);
-  return Tm.transpose() * LocalDynamicStiffness(net.members[member].section, g.L, omega) * Tm;
+  return Tm.transpose() *
+         LocalDynamicStiffness(net.members[member].section, g.L, omega, SolvedMotions(net, Tm)) *
+         Tm;
 }
 
 /// The body's 6x6 mass matrix on its node's DOFs: kinetic energy (1/2) v_cg^T m v_cg +
@@ -218,6 +257,7 @@ Network<U> Network<T>::Cast() const {
   out.name = name;
   out.units = units;
   out.supports = supports;
+  out.solved = solved;
   for (const auto& n : nodes) out.nodes.push_back({n.name, v3(n.x)});
   for (const auto& m : members) {
     const Section<T>& s = m.section;

@@ -19,12 +19,13 @@ NetworkDofMap NumberNetworkDofs(const Network<double>& net) {
   int next = 0;
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 6; ++k)
-      if (!fixed[i][k]) dofs.node_dof[i][k] = next++;
+      if (net.solved[k] && !fixed[i][k]) dofs.node_dof[i][k] = next++;
   dofs.n_dofs = next;
   return dofs;
 }
 
-double NetworkBendingWaveLength(const Section<double>& section, double L, double omega) {
+double NetworkBendingWaveLength(const Section<double>& section, double L, double omega,
+                                const MotionSet& motions) {
   // With an appendage: the effective section's |m| (negative in a band gap).
   Section<double> s = EffectiveSection(section, omega);
   s.m = std::abs(s.m);
@@ -43,7 +44,10 @@ double NetworkBendingWaveLength(const Section<double>& section, double L, double
     const double k2 = disc >= 0.0 ? (N + std::sqrt(disc)) / (2.0 * p.EI) : std::sqrt(-a / p.EI);
     return std::sqrt(std::abs(k2));
   };
-  return L * std::max(bending(MemberMotion::kBendingX), bending(MemberMotion::kBendingY));
+  double largest = 0.0;
+  for (const MemberMotion p : {MemberMotion::kBendingX, MemberMotion::kBendingY})
+    if (motions[static_cast<int>(p)]) largest = std::max(largest, bending(p));
+  return L * largest;
 }
 
 std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega) {
@@ -51,7 +55,8 @@ std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double ome
   counts.reserve(net.members.size());
   for (size_t i = 0; i < net.members.size(); ++i) {
     const MemberGeometry<double> g = Geometry(net, static_cast<int>(i));
-    const double lambda = NetworkBendingWaveLength(net.members[i].section, g.L, omega);
+    const double lambda = NetworkBendingWaveLength(net.members[i].section, g.L, omega,
+                                                   SolvedMotions(net, static_cast<int>(i)));
     const double pieces = std::ceil(lambda / kNetworkSubdivisionLambda);
     counts.push_back(static_cast<int>(std::clamp(pieces, 1.0, double(kNetworkMaxSubdivisions))));
   }
@@ -64,7 +69,10 @@ std::pair<int, double> NetworkRodDeterminant(const Network<double>& net, double 
   for (size_t i = 0; i < net.members.size(); ++i) {
     const Section<double> s = EffectiveSection(net.members[i].section, omega);
     const double L = Geometry(net, static_cast<int>(i)).L;
-    for (const auto& [S, mu, k] : {std::tuple{s.EA, s.m, s.kz}, std::tuple{s.GJ, s.Ip, s.krz}}) {
+    const MotionSet motions = SolvedMotions(net, static_cast<int>(i));
+    for (const auto& [S, mu, k, motion] : {std::tuple{s.EA, s.m, s.kz, MemberMotion::kAxial},
+                                           std::tuple{s.GJ, s.Ip, s.krz, MemberMotion::kTorsion}}) {
+      if (!motions[static_cast<int>(motion)]) continue;
       const double x2 = RodFrequencyParameter(S, mu, k, L, omega);
       const double x = std::sqrt(std::abs(x2));
       if (x < 1e-4) continue;  // sin x / x = 1 - x^2 / 6 + ...: log below 2e-9, positive
@@ -117,6 +125,9 @@ Topology FindTopology(const Network<double>& net) {
     for (int k = 0; k < 6; ++k) t.held[s.node][k] = t.held[s.node][k] || s.fixed[k];
   for (const auto& s : net.springs)
     for (int k = 0; k < 6; ++k) t.held[s.node][k] = t.held[s.node][k] || s.k(k) > 0.0;
+  // A plane network's unsolved DOFs are zero: its rigid motions are the in-plane ones.
+  for (auto& held : t.held)
+    for (int k = 0; k < 6; ++k) held[k] = held[k] || !net.solved[k];
   std::vector<int> part_of_root(n, -1);
   for (int i = 0; i < n; ++i) {
     const int root = find(i);
@@ -264,9 +275,14 @@ double NetworkCharacteristicFrequency(const Network<double>& net) {
   for (size_t i = 0; i < net.members.size(); ++i) {
     const Section<double>& s = net.members[i].section;
     const double L = Geometry(net, static_cast<int>(i)).L;
-    const double bend = std::sqrt(std::min(s.EIx, s.EIy) / s.m) / (L * L);
-    const double axial = std::sqrt(s.EA / s.m) / L, torsion = std::sqrt(s.GJ / s.Ip) / L;
-    w = std::min({w, bend, axial, torsion});
+    const MotionSet motions = SolvedMotions(net, static_cast<int>(i));
+    using M = MemberMotion;
+    const std::pair<M, double> scales[] = {{M::kBendingX, std::sqrt(s.EIx / s.m) / (L * L)},
+                                           {M::kBendingY, std::sqrt(s.EIy / s.m) / (L * L)},
+                                           {M::kAxial, std::sqrt(s.EA / s.m) / L},
+                                           {M::kTorsion, std::sqrt(s.GJ / s.Ip) / L}};
+    for (const auto& [motion, scale] : scales)
+      if (motions[static_cast<int>(motion)]) w = std::min(w, scale);
   }
   return w;
 }

@@ -39,16 +39,18 @@ NetworkDofMap NumberNetworkDofs(const Network<double>& net);
 inline constexpr double kNetworkSubdivisionLambda = 2.5;
 inline constexpr int kNetworkMaxSubdivisions = 256;
 
-/// The largest bending wavenumber times length of a member at omega (both planes, the effective
-/// section with an appendage; rods are not split: their matrices are exact at any length).
-double NetworkBendingWaveLength(const Section<double>& s, double L, double omega);
+/// The largest bending wavenumber times length of a member at omega (of its solved bending
+/// planes, the effective section with an appendage; rods are not split: their matrices are
+/// exact at any length).
+double NetworkBendingWaveLength(const Section<double>& s, double L, double omega,
+                                const MotionSet& motions = kAllMotions);
 
 /// Pieces per member at omega: every piece has NetworkBendingWaveLength <=
 /// kNetworkSubdivisionLambda (at most kNetworkMaxSubdivisions pieces).
 std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega);
 
-/// The product over the members' rods (axial and torsion, x^2 = RodFrequencyParameter with the
-/// effective m and Ip of an appendage and the foundation kz, krz; sinh x / x where x^2 < 0) of
+/// The product over the members' solved rods (axial and torsion, x^2 = RodFrequencyParameter with
+/// the effective m and Ip of an appendage and the foundation kz, krz; sinh x / x where x^2 < 0) of
 /// their clamped-clamped determinants sin x / x, as (sign,
 /// log|.|); sign 0 at a zero. Each rod's K = (S / L) / sin x [x cos x, -x; -x, x cos x] has a
 /// simple pole there whose residue has rank 1 (det of the bracket = -x^2 sin^2 x), so it raises
@@ -155,7 +157,8 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearFormsOfColumns(
     // Local end displacements d = T u (vectors, not T^T K T: 12 x cheaper on duals).
     const MemberGeometry<T> g = Geometry(net, static_cast<int>(m));
     const Matrix12<T> Tm = MemberTransformation(net, static_cast<int>(m), g);
-    Matrix12<T> K = LocalDynamicStiffness(net.members[m].section, g.L, omega);
+    Matrix12<T> K =
+        LocalDynamicStiffness(net.members[m].section, g.L, omega, SolvedMotions(net, Tm));
     MakeCoherent(K, zero);
     for (int i = 0; i < r; ++i) {
       const Eigen::Matrix<double, 12, 1> u =
@@ -269,7 +272,7 @@ int NetworkRigidBodyModeCount(const Network<double>& net);
 std::string NetworkTopologyNote(const Network<double>& net);
 
 /// A frequency scale of the network: the smallest of its members' first clamped-clamped
-/// bending, torsion and axial frequency scales (rad/s).
+/// bending, torsion and axial frequency scales (rad/s), of the solved motions.
 double NetworkCharacteristicFrequency(const Network<double>& net);
 
 }  // namespace holzer

@@ -43,7 +43,9 @@ std::array<Eigen::MatrixXd, 4> MotionStrainEnergies(const Network<double>& struc
       d[i] = Tm * MemberNodeDisplacements(structure, dofs, static_cast<int>(m),
                                           Eigen::VectorXd(U.col(i)));
     const Section<Dual>& s1 = constants.members[m].section;
+    const MotionSet solved = SolvedMotions(structure, Tm);
     for (int p = 0; p < kMemberMotions; ++p) {
+      if (!solved[p]) continue;
       const auto motion = static_cast<MemberMotion>(p);
       const Matrix4<Dual> K = MotionDynamicStiffness(s1, c(g.L), w, motion);
       Matrix4<double> E;

@@ -68,7 +68,8 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   Inertia inertia;
   for (size_t m = 0; m < structure_.net.members.size(); ++m)
     inertia.clamped_count += LocalClampedEndCount(
-        structure_.net.members[m].section, Geometry(structure_.net, static_cast<int>(m)).L, omega);
+        structure_.net.members[m].section, Geometry(structure_.net, static_cast<int>(m)).L, omega,
+        SolvedMotions(structure_.net, static_cast<int>(m)));
   // The roots accumulated below each appendage frequency, once per member of the model (not per
   // piece: the offset must not depend on the subdivision).
   for (const NetworkMember<double>& m : net_.members)

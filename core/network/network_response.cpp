@@ -20,6 +20,11 @@ Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const Networ
       throw std::invalid_argument("network '" + structure.name + "': load at node '" +
                                   structure.nodes[load.node].name + "' is not finite");
     for (int k = 0; k < 6; ++k) {
+      if (!structure.solved[k] && load.load(k) != 0.0)
+        throw std::invalid_argument("network '" + structure.name + "': a load on " +
+                                    kNodeDofNames[k] + " at node '" +
+                                    structure.nodes[load.node].name +
+                                    "', which the network does not solve (it is a plane network)");
       const int g = dofs.node_dof[load.node][k];
       if (g >= 0) f(g) += load.load(k);
     }
@@ -51,8 +56,8 @@ void RodParticularFactors(double s, double* c, double* sn) {
 }  // namespace
 
 Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& section, double L,
-                                                      double omega,
-                                                      const Eigen::Vector3d& q_local) {
+                                                      double omega, const Eigen::Vector3d& q_local,
+                                                      const MotionSet& motions) {
   const Section<double> s = EffectiveSection(section, omega);
   Eigen::Matrix<double, 12, 1> f = Eigen::Matrix<double, 12, 1>::Zero();
   auto scatter = [&f](MemberMotion motion, const Vector4<double>& fp) {
@@ -61,7 +66,7 @@ Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& sec
   };
   for (const MemberMotion motion : {MemberMotion::kBendingX, MemberMotion::kBendingY}) {
     const double q = q_local(motion == MemberMotion::kBendingX ? 0 : 1);
-    if (q == 0.0) continue;
+    if (q == 0.0 || !motions[static_cast<int>(motion)]) continue;
     const BendingPlane<double> p = PlaneOf(s, motion);
     if (IsTimoshenko(p.kGA))
       throw std::invalid_argument(
@@ -76,7 +81,7 @@ Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& sec
     Fp << 0.0, 0.0, -z(3), z(2);
     scatter(motion, BendingDynamicStiffness(L, p, omega) * dp - Fp);
   }
-  if (q_local(2) != 0.0) {
+  if (q_local(2) != 0.0 && motions[static_cast<int>(MemberMotion::kAxial)]) {
     // S u'' + (m w^2 - k) u = -q: u_p(L) = -(q L^2 / S) C, S u_p'(L) = -q L Sn, end forces
     // (-S u'(0), S u'(L)) = (0, -q L Sn).
     const double q = q_local(2), x2 = RodFrequencyParameter(s.EA, s.m, s.kz, L, omega);
@@ -151,11 +156,20 @@ Eigen::VectorXd NetworkResponseSolver::LoadVector(
                                   structure_.net.members[FirstPiece(load.member)].name +
                                   "' is not finite");
     const Eigen::Vector3d q_local = member_axes_[load.member] * load.q;
+    const MotionSet solved = SolvedMotions(structure_.net, FirstPiece(load.member));
+    const MemberMotion carried[3] = {MemberMotion::kBendingX, MemberMotion::kBendingY,
+                                     MemberMotion::kAxial};
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(q_local(k)) > 1e-12 * q_local.norm() && !solved[static_cast<int>(carried[k])])
+        throw std::invalid_argument(
+            "network '" + name_ + "': a distributed load on member '" +
+            structure_.net.members[FirstPiece(load.member)].name +
+            "' along a motion the network does not solve (it is a plane network)");
     for (int j = FirstPiece(load.member); j < first_piece_[load.member + 1]; ++j) {
       const MemberGeometry<double> g = Geometry(structure_.net, j);
       const Eigen::Matrix<double, 12, 1> fe =
           MemberTransformation(structure_.net, j, g).transpose() *
-          DistributedLoadEndForces(structure_.net.members[j].section, g.L, omega_, q_local);
+          DistributedLoadEndForces(structure_.net.members[j].section, g.L, omega_, q_local, solved);
       const std::array<int, 12> index = MemberDofIndices(structure_.net, structure_.dofs, j);
       for (int k = 0; k < 12; ++k)
         if (index[k] >= 0) f(index[k]) += fe(k);
@@ -169,16 +183,16 @@ Eigen::Matrix<double, 12, 1> NetworkResponseSolver::PieceEndForces(
     const std::vector<MemberDistributedLoad>& distributed) const {
   const Network<double>& net = structure_.net;
   const MemberGeometry<double> g = Geometry(net, piece);
+  const Matrix12<double> Tm = MemberTransformation(net, piece, g);
   const Eigen::Matrix<double, 12, 1> f =
-      LocalDynamicStiffness(net.members[piece].section, g.L, omega_) *
-      (MemberTransformation(net, piece, g) *
-       MemberNodeDisplacements(net, structure_.dofs, piece, u));
+      LocalDynamicStiffness(net.members[piece].section, g.L, omega_, SolvedMotions(net, Tm)) *
+      (Tm * MemberNodeDisplacements(net, structure_.dofs, piece, u));
   Eigen::Matrix<double, 12, 1> fe = Eigen::Matrix<double, 12, 1>::Zero();
   for (const MemberDistributedLoad& load : distributed)
     if (load.member >= 0 && load.member + 1 < static_cast<int>(first_piece_.size()) &&
         piece >= first_piece_[load.member] && piece < first_piece_[load.member + 1])
       fe += DistributedLoadEndForces(net.members[piece].section, g.L, omega_,
-                                     member_axes_[load.member] * load.q);
+                                     member_axes_[load.member] * load.q, SolvedMotions(net, Tm));
   return f - fe;
 }
 

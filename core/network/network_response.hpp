@@ -34,10 +34,11 @@ struct MemberDistributedLoad {
 /// the particular solution of zero state at end a (seed 000's particular response; bending:
 /// AxialParticularState, for pieces with bending wavenumber x length <= 2.5 as the network's
 /// subdivision makes them; the rod in closed form, u_p = -(q / S) (1 - cos kz) / k^2). The
-/// member's end forces under the load are K d - f. Throws std::invalid_argument for a bending
-/// load on a Timoshenko plane (not provided).
+/// member's end forces under the load are K d - f; only the solved motions are loaded. Throws
+/// std::invalid_argument for a bending load on a Timoshenko plane (not provided).
 Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& s, double L,
-                                                      double omega, const Eigen::Vector3d& q_local);
+                                                      double omega, const Eigen::Vector3d& q_local,
+                                                      const MotionSet& motions = kAllMotions);
 
 /// K(omega) of a network, factorised once (sparse LU) for any number of right-hand sides
 /// (loads, and the adjoint unit vectors of derivatives).

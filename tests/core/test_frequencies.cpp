@@ -7,22 +7,14 @@
 #include "core/chain.hpp"
 #include "core/frequencies.hpp"
 #include "core/reference_models.hpp"
+#include "tests/support/beam_roots.hpp"
 
 namespace holzer {
 namespace {
 
 constexpr double kRootTolerance = 1e-10;  // relative, modes 1..100 (issue requirement)
 
-/// n-th root of cos x cosh x = -1 by Newton on cos x + sech x in long double.
-double CantileverRoot(int n) {
-  long double x = (2 * n - 1) * M_PI / 2.0;
-  for (int it = 0; it < 50; ++it) {
-    const long double f = std::cos(x) + 1 / std::cosh(x);
-    const long double df = -std::sin(x) - std::tanh(x) / std::cosh(x);
-    x -= f / df;
-  }
-  return static_cast<double>(x);
-}
+using test::CantileverRoot;
 
 /// Roots of 1 + cos x cosh x + mu x (cos x sinh x - sin x cosh x) = 0 (tip mass ratio mu),
 /// divided by cosh for scale, by bisection on a fine grid in long double.

@@ -11,6 +11,7 @@
 #include "core/io/model_file.hpp"
 #include "studies/driver.hpp"
 #include "tests/studies/run_driver.hpp"
+#include "tests/support/beam_roots.hpp"
 
 namespace holzer {
 namespace {
@@ -23,16 +24,7 @@ constexpr double kArithmetic = 1e-15;  // relative: one or two roundings
 constexpr double kSeedTable = 5e-4;    // relative: seed 001 prints 4 significant digits
 constexpr long double kPi = 3.141592653589793238462643383279502884L;
 
-/// n-th root of cos x cosh x = -1 by Newton on cos x + sech x in long double.
-long double CantileverRoot(int n) {
-  long double x = (2 * n - 1) * kPi / 2;
-  for (int it = 0; it < 60; ++it) {
-    const long double f = std::cos(x) + 1 / std::cosh(x);
-    const long double df = -std::sin(x) - std::tanh(x) / std::cosh(x);
-    x -= f / df;
-  }
-  return x;
-}
+using test::CantileverRoot;
 
 /// The first roots of 1 + cos x cosh x + mu x (cos x sinh x - sin x cosh x) = 0 (tip mass
 /// ratio mu, no rotary inertia), divided by cosh x, by a scan and bisection in long double.

@@ -16,35 +16,16 @@
 #include "core/network/network_operator.hpp"
 #include "core/network/reference_networks.hpp"
 #include "tests/core/network/line_networks.hpp"
+#include "tests/support/beam_roots.hpp"
 
 namespace holzer {
 namespace {
 
+using test::CantileverRoot;
+using test::ClampedClampedRoot;
 using test::PinnedLine;
 using test::SkewAxis;
 using test::WorstRelativeError;
-
-/// Roots of cos x cosh x = 1 (clamped-clamped, x > 0), by Newton from the asymptote.
-double ClampedClampedRoot(int n) {
-  double x = (n + 0.5) * M_PI;
-  for (int it = 0; it < 60; ++it) {
-    const double f = std::cos(x) * std::cosh(x) - 1.0;
-    const double df = -std::sin(x) * std::cosh(x) + std::cos(x) * std::sinh(x);
-    x -= f / df;
-  }
-  return x;
-}
-
-/// Roots of cos x cosh x = -1 (cantilever), by Newton from the asymptote.
-double CantileverRoot(int n) {
-  double x = n == 1 ? 1.875 : (n - 0.5) * M_PI;
-  for (int it = 0; it < 60; ++it) {
-    const double f = std::cos(x) * std::cosh(x) + 1.0;
-    const double df = -std::sin(x) * std::cosh(x) + std::cos(x) * std::sinh(x);
-    x -= f / df;
-  }
-  return x;
-}
 
 Network<double> Cantilever(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                            const Eigen::Vector3d& ref, const Section<double>& s) {
