@@ -10,6 +10,10 @@ holzer_add_test(test_network
           network/test_network_foundation.cpp network/test_network_response.cpp
           network/test_plane_network.cpp
   LIBS holzer::ad holzer_test_fe)
+holzer_add_test(test_planar_model_network SOURCES network/test_planar_model_network.cpp
+  LIBS holzer::ad holzer::io)
+target_compile_definitions(test_planar_model_network PRIVATE
+  HOLZER_MODELS_DIR="${PROJECT_SOURCE_DIR}/studies/models")
 holzer_add_test(test_network_appendage SOURCES network/test_network_appendage.cpp LIBS holzer::ad)
 holzer_add_test(test_timoshenko_beam SOURCES test_timoshenko_beam.cpp LIBS holzer::core)
 holzer_add_test(test_tails SOURCES test_tails.cpp LIBS holzer::ad holzer::io)

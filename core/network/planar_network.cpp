@@ -1,0 +1,146 @@
+#include "core/network/planar_network.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace holzer {
+
+namespace {
+
+/// The number of derivative directions of the model's parameters (0 on double).
+template <class T>
+int DerivativeDirections(const Model<T>& model) {
+  int n = 0;
+  if constexpr (std::is_same_v<T, Dual>) {
+    for (const Member<T>& m : model.members)
+      for (const T* v : {&m.beam.L, &m.beam.EI, &m.beam.m, &m.beam.k, &m.beam.F0, &m.beam.G})
+        n = std::max(n, static_cast<int>(v->derivatives().size()));
+    for (const Body<T>& b : model.bodies)
+      for (const T* v : {&b.body.m, &b.body.J, &b.body.rL, &b.body.rR, &b.body.kw, &b.body.kt})
+        n = std::max(n, static_cast<int>(v->derivatives().size()));
+  }
+  return n;
+}
+
+/// Positions along x of the model's nodes: x_b = x_a + rR(a) + L + rL(b) over every member, by
+/// a sweep from each part's first node (at 0). Throws where a loop of members does not close.
+template <class T>
+std::vector<T> NodePositions(const Model<T>& model, const std::vector<int>& body_at,
+                             const T& zero) {
+  const int n = static_cast<int>(model.nodes.size());
+  auto after = [&](int node) {
+    return body_at[node] < 0 ? zero : model.bodies[body_at[node]].body.rR;
+  };
+  auto before = [&](int node) {
+    return body_at[node] < 0 ? zero : model.bodies[body_at[node]].body.rL;
+  };
+  std::vector<T> x(n, zero);
+  std::vector<bool> placed(n, false);
+  std::vector<std::vector<int>> members_at(n);
+  for (size_t i = 0; i < model.members.size(); ++i) {
+    members_at[model.members[i].node_a].push_back(static_cast<int>(i));
+    members_at[model.members[i].node_b].push_back(static_cast<int>(i));
+  }
+  for (int start = 0; start < n; ++start) {
+    if (placed[start]) continue;
+    placed[start] = true;
+    std::vector<int> stack = {start};
+    while (!stack.empty()) {
+      const int node = stack.back();
+      stack.pop_back();
+      for (const int i : members_at[node]) {
+        const Member<T>& m = model.members[i];
+        const T span = after(m.node_a) + m.beam.L + before(m.node_b);
+        const int other = node == m.node_a ? m.node_b : m.node_a;
+        const T x_other = node == m.node_a ? T(x[node] + span) : T(x[node] - span);
+        if (!placed[other]) {
+          placed[other] = true;
+          x[other] = x_other;
+          stack.push_back(other);
+          continue;
+        }
+        const double gap = std::abs(Value(x_other) - Value(x[other]));
+        if (gap > 1e-12 * std::max(1.0, std::abs(Value(x[other])))) {
+          char text[300];
+          std::snprintf(text, sizeof(text),
+                        "planar model '%s': the members around node '%s' do not close: member "
+                        "'%s' puts it at x = %.17g, another path at x = %.17g (a loop of members "
+                        "on one line needs lengths that add up)",
+                        model.name.c_str(), model.nodes[other].c_str(), m.name.c_str(),
+                        Value(x_other), Value(x[other]));
+          throw std::invalid_argument(text);
+        }
+      }
+    }
+  }
+  return x;
+}
+
+}  // namespace
+
+template <class T>
+Network<T> PlanarModelNetwork(const Model<T>& model) {
+  model.Validate();
+  if (!model.tails.empty())
+    throw std::invalid_argument("planar model '" + model.name + "': tail '" +
+                                model.tails.front().name +
+                                "' (a semi-infinite member) is not yet provided on networks");
+  const int directions = DerivativeDirections(model);
+  T zero(0.0);
+  if constexpr (std::is_same_v<T, Dual>) zero = MakeConstant(0.0, directions);
+  const int n = static_cast<int>(model.nodes.size());
+  std::vector<int> body_at(n, -1);
+  for (size_t b = 0; b < model.bodies.size(); ++b)
+    body_at[model.bodies[b].node] = static_cast<int>(b);
+  const std::vector<T> x = NodePositions(model, body_at, zero);
+
+  Network<T> net;
+  net.name = model.name;
+  net.units = model.units;
+  net.solved = kPlanarModelDofs;
+  auto along_x = [&](const T& v) { return Vector3<T>(v, zero, zero); };
+  for (int i = 0; i < n; ++i) net.nodes.push_back({model.nodes[i], along_x(x[i])});
+  for (const Member<T>& m : model.members) {
+    Section<T> s{zero, zero, m.beam.EI, zero, m.beam.m, zero};
+    s.F0 = m.beam.F0;
+    s.kx = m.beam.k;
+    s.Gx = m.beam.G;
+    for (T* v : {&s.kGAx, &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t, &s.omega_t,
+                 &s.ky, &s.kz, &s.krz, &s.Gy})
+      *v = zero;
+    const int ba = body_at[m.node_a], bb = body_at[m.node_b];
+    net.members.push_back({m.name, m.node_a, m.node_b, s, Vector3<T>(zero, zero + 1.0, zero),
+                           along_x(ba < 0 ? zero : T(model.bodies[ba].body.rR)),
+                           along_x(bb < 0 ? zero : T(-model.bodies[bb].body.rL))});
+  }
+  for (const Body<T>& b : model.bodies) {
+    NetworkBody<T> body;
+    body.name = b.name;
+    body.node = b.node;
+    body.m = b.body.m;
+    body.Jxx = body.Jyy = body.Jxy = body.Jxz = body.Jyz = zero;
+    body.Jzz = b.body.J;
+    body.c = along_x(zero);
+    net.bodies.push_back(body);
+    Vector6<T> k;
+    k << zero, b.body.kw, zero, zero, zero, b.body.kt;
+    net.springs.push_back({b.name + "#spring", b.node, k});
+  }
+  for (const Support& s : model.supports) {
+    if (s.kind == SupportKind::kFree) continue;
+    NetworkSupport support;
+    support.node = s.node;
+    support.fixed[1] = s.kind == SupportKind::kClamped || s.kind == SupportKind::kPinned;
+    support.fixed[5] = s.kind == SupportKind::kClamped || s.kind == SupportKind::kSliding;
+    net.supports.push_back(support);
+  }
+  return net;
+}
+
+template Network<double> PlanarModelNetwork(const Model<double>&);
+template Network<Dual> PlanarModelNetwork(const Model<Dual>&);
+
+}  // namespace holzer
