@@ -64,8 +64,10 @@ Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
 
 NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net,
                                                       const NetworkModes& modes,
-                                                      const std::vector<std::string>& names) {
-  for (const std::string& name : names) net.Parameter(name);  // throws on an unknown name
+                                                      const std::vector<std::string>& names,
+                                                      const NetworkSeeder& seed) {
+  const NetworkSeeder seeder = seed ? seed : OwnParameters(net);
+  seeder(names, static_cast<int>(names.size()), 0);  // throws on an unknown name
   NetworkFrequencyGradients out;
   out.names = names;
   const int n_modes = static_cast<int>(modes.modes.size());
@@ -79,8 +81,8 @@ NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net
     const std::vector<std::string> part(names.begin() + c0,
                                         names.begin() + std::min(names.size(), c0 + chunk));
     const int np = static_cast<int>(part.size());
-    out.d_omega.middleCols(c0, np) = NetworkFrequencyDerivativesSeeded(
-        net, SeedParameters(net, part, np + 1, 0), np, modes, &out.directional);
+    out.d_omega.middleCols(c0, np) = NetworkFrequencyDerivativesSeeded(net, seeder(part, np + 1, 0),
+                                                                       np, modes, &out.directional);
   }
   return out;
 }

@@ -24,11 +24,13 @@ struct NetworkFrequencyGradients {
   std::vector<bool> directional;
 };
 
-/// Derivatives of every mode in `modes` (computed on `net`) with respect to `names` (any of
-/// net.ParameterNames()). Throws std::invalid_argument on an unknown name.
+/// Derivatives of every mode in `modes` (computed on `net`) with respect to `names`: any of
+/// net.ParameterNames(), or with `seed` the names it seeds (a planar file's: LoadedModel::Seeder).
+/// Throws std::invalid_argument on an unknown name.
 NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net,
                                                       const NetworkModes& modes,
-                                                      const std::vector<std::string>& names);
+                                                      const std::vector<std::string>& names,
+                                                      const NetworkSeeder& seed = nullptr);
 
 /// The same for np directions carried by a network whose parameters are Duals of width np + 1
 /// (any functions of np unknowns, e.g. several members sharing one estimated EI; the last

@@ -61,8 +61,10 @@ NetworkResponseGradients NetworkResponseDerivativesSeeded(const NetworkResponseS
 NetworkResponseGradients NetworkResponseDerivatives(const Network<double>& net, double omega,
                                                     const std::vector<NodeLoad>& loads,
                                                     const std::vector<NodeDof>& outputs,
-                                                    const std::vector<std::string>& names) {
-  for (const std::string& name : names) net.Parameter(name);  // throws on an unknown name
+                                                    const std::vector<std::string>& names,
+                                                    const NetworkSeeder& seed) {
+  const NetworkSeeder seeder = seed ? seed : OwnParameters(net);
+  seeder(names, static_cast<int>(names.size()), 0);  // throws on an unknown name
   const NetworkResponseSolver solver(net, omega);
   NetworkResponseGradients out;
   const int chunk = kMaxDerivatives - 1;
@@ -70,8 +72,8 @@ NetworkResponseGradients NetworkResponseDerivatives(const Network<double>& net, 
     const std::vector<std::string> part(names.begin() + std::min(names.size(), c0),
                                         names.begin() + std::min(names.size(), c0 + chunk));
     const int np = static_cast<int>(part.size());
-    const NetworkResponseGradients g = NetworkResponseDerivativesSeeded(
-        solver, SeedParameters(net, part, np + 1, 0), np, loads, outputs);
+    const NetworkResponseGradients g =
+        NetworkResponseDerivativesSeeded(solver, seeder(part, np + 1, 0), np, loads, outputs);
     if (c0 == 0) {
       out = g;
       out.d_values = Eigen::MatrixXd::Zero(outputs.size(), names.size());

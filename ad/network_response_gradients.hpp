@@ -40,11 +40,13 @@ NetworkResponseGradients NetworkResponseDerivativesSeeded(const NetworkResponseS
                                                           const std::vector<NodeDof>& outputs);
 
 /// The response of `net` at omega to `loads` at `outputs`, with the derivatives with respect to
-/// `names` (any of net.ParameterNames(), in chunks of kMaxDerivatives - 1) and omega. Throws
-/// std::invalid_argument on an unknown name and as NetworkResponseSolver does.
+/// `names` (any of net.ParameterNames(), or with `seed` the names it seeds; in chunks of
+/// kMaxDerivatives - 1) and omega. Throws std::invalid_argument on an unknown name and as
+/// NetworkResponseSolver does.
 NetworkResponseGradients NetworkResponseDerivatives(const Network<double>& net, double omega,
                                                     const std::vector<NodeLoad>& loads,
                                                     const std::vector<NodeDof>& outputs,
-                                                    const std::vector<std::string>& names);
+                                                    const std::vector<std::string>& names,
+                                                    const NetworkSeeder& seed = nullptr);
 
 }  // namespace holzer

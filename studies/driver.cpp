@@ -17,6 +17,7 @@
 #include "ad/frequency_gradients.hpp"
 #include "ad/network_gradients.hpp"
 #include "core/frequencies.hpp"
+#include "core/io/loaded_model.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/network_file.hpp"
 #include "core/network/network_response.hpp"
@@ -46,7 +47,6 @@ std::string CheckFrequency(std::string& text) {
   if (!(v >= 0.0) || !std::isfinite(v)) return "expected a finite omega >= 0 (rad/s), got " + text;
   return std::string();
 }
-constexpr const char* kNotAvailable = "n/a";
 
 using Json = nlohmann::ordered_json;  // keys in the order written
 
@@ -132,22 +132,28 @@ Model<double> LoadModel(const ModelOptions& options) {
 /// True when the model file is a 3-D network file (kind: network).
 bool IsNetworkFile(const std::string& path) { return IsNetworkText(ReadModelText(path)); }
 
-template <class AnyModel>
-std::string UnitsText(const AnyModel& model) {
-  if (model.units.empty()) return "units not declared";
+/// The model file of either kind with the --set overrides applied. Throws
+/// std::invalid_argument.
+LoadedModel LoadAnyModel(const ModelOptions& options) {
+  return ApplySets(LoadAnyModelFile(options.model_path), options);
+}
+
+/// A model's declared units for a table's title line.
+std::string UnitsText(const std::string& units) {
+  if (units.empty()) return "units not declared";
   std::string text = "units:";
-  for (const auto& [quantity, unit] : SplitUnits(model.units))
+  for (const auto& [quantity, unit] : SplitUnits(units))
     text += (quantity.empty() ? " " : " " + quantity + " ") + unit + ",";
   text.pop_back();
   return text;
 }
 
-template <class AnyModel>
-Json UnitsJson(const AnyModel& model) {
-  Json units = Json::object();
-  for (const auto& [quantity, unit] : SplitUnits(model.units))
-    units[quantity.empty() ? "text" : quantity] = unit;
-  return units;
+/// A model's declared units as a JSON object (quantity: unit).
+Json UnitsJson(const std::string& units) {
+  Json out = Json::object();
+  for (const auto& [quantity, unit] : SplitUnits(units))
+    out[quantity.empty() ? "text" : quantity] = unit;
+  return out;
 }
 
 /// A double as JSON: null when not finite (an undefined derivative).
@@ -410,7 +416,7 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
   if (options.format == "json") {
     Json doc;
     doc["model"] = net.name;
-    doc["units"] = UnitsJson(net);
+    doc["units"] = UnitsJson(net.units);
     doc["omega_rad_s"] = response.omega;
     Json list = Json::array();
     for (size_t i = 0; i < rows.size(); ++i) {
@@ -445,7 +451,8 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     return 0;
   }
   out << fmt::format("network {} ({}), {} response at omega = {:g} rad/s\n", net.name,
-                     UnitsText(net), response.omega == 0.0 ? "static" : "harmonic", response.omega);
+                     UnitsText(net.units), response.omega == 0.0 ? "static" : "harmonic",
+                     response.omega);
   out << fmt::format("{:>16}", "point");
   for (const char* d : dofs) out << fmt::format(" {:>16}", d);
   out << "\n";
@@ -529,7 +536,7 @@ int RunResponse(const ModelOptions& options, const ResponseOptions& response, st
   if (options.format == "json") {
     Json doc;
     doc["model"] = model.name;
-    doc["units"] = UnitsJson(model);
+    doc["units"] = UnitsJson(model.units);
     doc["omega_rad_s"] = response.omega;
     if (complex) doc["complex"] = true;
     Json list = Json::array();
@@ -569,7 +576,7 @@ int RunResponse(const ModelOptions& options, const ResponseOptions& response, st
     return 0;
   }
   out << fmt::format("model {} ({}), {} response at omega = {:g} rad/s{}\n", model.name,
-                     UnitsText(model), response.omega == 0.0 ? "static" : "harmonic",
+                     UnitsText(model.units), response.omega == 0.0 ? "static" : "harmonic",
                      response.omega,
                      complex ? " (above a tail's cut-off sqrt(k / m): complex, radiating)" : "");
   out << fmt::format("{:>12} {:>12}", "member", "x");
@@ -646,7 +653,7 @@ int RunInfluence(const ModelOptions& options, const InfluenceOptions& influence,
   if (options.format == "json") {
     Json doc;
     doc["model"] = model.name;
-    doc["units"] = UnitsJson(model);
+    doc["units"] = UnitsJson(model.units);
     doc["omega_rad_s"] = influence.omega;
     doc["at"] = {{"member", at_name}, {"x", point.x}};
     doc["quantity"] = influence.quantity;
@@ -667,8 +674,9 @@ int RunInfluence(const ModelOptions& options, const InfluenceOptions& influence,
     return 0;
   }
   out << fmt::format("model {} ({}), {} influence line of {} at {}@{:g} (omega = {:g} rad/s)\n",
-                     model.name, UnitsText(model), influence.omega == 0.0 ? "static" : "harmonic",
-                     influence.quantity, at_name, point.x, influence.omega);
+                     model.name, UnitsText(model.units),
+                     influence.omega == 0.0 ? "static" : "harmonic", influence.quantity, at_name,
+                     point.x, influence.omega);
   out << fmt::format("{:>12} {:>12} {:>20}\n", "load member", "load x", influence.quantity);
   for (size_t i = 0; i < positions.size(); ++i)
     out << fmt::format("{:>12} {:>12.6g} {:>20.12g}\n", model.members[positions[i].member].name,
@@ -680,13 +688,12 @@ int RunInfluence(const ModelOptions& options, const InfluenceOptions& influence,
 
 // --- holzer params ---------------------------------------------------------------------------
 
-template <class AnyModel>
-int PrintParams(const AnyModel& model, const ModelOptions& options, std::ostream& out) {
+int PrintParams(const LoadedModel& model, const ModelOptions& options, std::ostream& out) {
   const std::vector<std::string> names = model.ParameterNames();
   if (options.format == "json") {
     Json doc;
-    doc["model"] = model.name;
-    doc["units"] = UnitsJson(model);
+    doc["model"] = model.name();
+    doc["units"] = UnitsJson(model.units());
     Json parameters = Json::object();
     for (const std::string& name : names) parameters[name] = model.Parameter(name);
     doc["parameters"] = parameters;
@@ -698,7 +705,7 @@ int PrintParams(const AnyModel& model, const ModelOptions& options, std::ostream
   } else {
     size_t width = 9;
     for (const std::string& name : names) width = std::max(width, name.size());
-    out << fmt::format("model {} ({})\n", model.name, UnitsText(model));
+    out << fmt::format("model {} ({})\n", model.name(), UnitsText(model.units()));
     out << fmt::format("{:<{}}  {}\n", "parameter", width, "value");
     for (const std::string& name : names)
       out << fmt::format("{:<{}}  {}\n", name, width, model.Parameter(name));
@@ -707,9 +714,7 @@ int PrintParams(const AnyModel& model, const ModelOptions& options, std::ostream
 }
 
 int RunParams(const ModelOptions& options, std::ostream& out) {
-  if (IsNetworkFile(options.model_path))
-    return PrintParams(ApplySets(LoadNetworkFile(options.model_path), options), options, out);
-  return PrintParams(LoadModel(options), options, out);
+  return PrintParams(LoadAnyModel(options), options, out);
 }
 
 // --- holzer modes ----------------------------------------------------------------------------
@@ -732,12 +737,19 @@ std::vector<std::string> WrtNames(const AnyModel& model, const ModesOptions& mod
   return wrt;
 }
 
-/// holzer modes on a 3-D network: each mode with its kind and multiplicity; derivatives of a
-/// repeated root are its directional derivatives ("directional": true).
+/// holzer modes on a model file of either kind (one engine: a planar model is its plane
+/// network): each mode with its kind and multiplicity; derivatives with respect to the file's
+/// parameters, those of a repeated root its directional derivatives ("directional": true).
 int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
                     const FrequencyRequest& request, std::ostream& out, std::ostream& err) {
-  const Network<double> net = ApplySets(LoadNetworkFile(options.model_path), options);
-  const std::vector<std::string> wrt = WrtNames(net, modes);
+  const LoadedModel model = LoadAnyModel(options);
+  if (model.planar() && !model.planar_model().tails.empty())
+    throw std::invalid_argument("model '" + model.name() +
+                                "' has semi-infinite members (tails): its spectrum is continuous "
+                                "above their cut-off, so natural frequencies are not defined; use "
+                                "'holzer response' for its static and harmonic responses");
+  const Network<double> net = model.network();
+  const std::vector<std::string> wrt = WrtNames(model, modes);
   const NetworkModes result = ComputeNetworkModes(net, request);
   if (result.status != ComputationStatus::kSuccess) {
     err << "holzer modes: the computation of the modes of " << net.name << " reported status '"
@@ -745,12 +757,12 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
     return 1;
   }
   NetworkFrequencyGradients g;
-  if (!wrt.empty()) g = NetworkFrequencyDerivatives(net, result, wrt);
+  if (!wrt.empty()) g = NetworkFrequencyDerivatives(net, result, wrt, model.Seeder());
   const size_t n_modes = result.modes.size();
   if (options.format == "json") {
     Json doc;
     doc["model"] = net.name;
-    doc["units"] = UnitsJson(net);
+    doc["units"] = UnitsJson(net.units);
     Json list = Json::array();
     for (size_t i = 0; i < n_modes; ++i) {
       const NetworkMode& m = result.modes[i];
@@ -801,7 +813,7 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
     }
     return 0;
   }
-  out << fmt::format("model {} ({})\n", net.name, UnitsText(net));
+  out << fmt::format("model {} ({})\n", net.name, UnitsText(net.units));
   out << fmt::format("{:>4}  {:>17}  {:>17}  {:<10}  {:>12}", "n", "Hz", "rad/s", "kind",
                      "multiplicity");
   for (const std::string& name : wrt) out << fmt::format("  {:>17}", "d Hz/d " + name);
@@ -840,86 +852,7 @@ int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostrea
   } else {
     request.count = modes.count > 0 ? modes.count : kDefaultCount;
   }
-  if (IsNetworkFile(options.model_path)) return RunNetworkModes(options, modes, request, out, err);
-  Model<double> model = LoadModel(options);
-  const std::vector<std::string> wrt = WrtNames(model, modes);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult result = NaturalFrequencies(op, request);
-  if (result.status != ComputationStatus::kSuccess) {
-    err << "holzer modes: the computation of the natural frequencies of " << model.name
-        << " reported status '" << ToString(result.status) << "': " << result.message << "\n";
-    return 1;
-  }
-  // d Hz / d p = (d omega / d p) / (2 pi); NaN rows for repeated and zero roots.
-  Eigen::MatrixXd d_hz(result.omega.size(), wrt.size());
-  if (!wrt.empty()) d_hz = FrequencyGradients(op, result, wrt) / kTwoPi;
-  const size_t n_modes = result.omega.size();
-
-  if (options.format == "json") {
-    Json doc;
-    doc["model"] = model.name;
-    doc["units"] = UnitsJson(model);
-    Json list = Json::array();
-    for (size_t i = 0; i < n_modes; ++i) {
-      Json mode;
-      mode["n"] = i + 1;
-      mode["hz"] = result.omega[i] / kTwoPi;
-      mode["rad_s"] = result.omega[i];
-      mode["kind"] = result.omega[i] == 0.0 ? "rigid" : "bending-x";  // planar: the x-z plane
-      mode["multiplicity"] = result.multiplicity[i];
-      if (!wrt.empty()) {
-        Json d = Json::object();
-        for (size_t k = 0; k < wrt.size(); ++k) d[wrt[k]] = Number(d_hz(i, k));
-        mode["d_hz"] = d;
-      }
-      list.push_back(mode);
-    }
-    doc["modes"] = list;
-    doc["evaluations"] = result.evaluations;
-    out << doc.dump(2) << "\n";
-    return 0;
-  }
-
-  auto derivative_text = [&](size_t i, size_t k, const char* spec) {
-    const double d = d_hz(i, k);
-    return std::isfinite(d) ? fmt::format(spec, d) : std::string(kNotAvailable);
-  };
-  if (options.format == "csv") {
-    out << "n,hz,rad_s,multiplicity";
-    for (const std::string& name : wrt) out << ",d_hz(" << name << ")";
-    out << "\n";
-    for (size_t i = 0; i < n_modes; ++i) {
-      out << fmt::format("{},{},{},{}", i + 1, result.omega[i] / kTwoPi, result.omega[i],
-                         result.multiplicity[i]);
-      for (size_t k = 0; k < wrt.size(); ++k) out << "," << derivative_text(i, k, "{}");
-      out << "\n";
-    }
-    return 0;
-  }
-
-  out << fmt::format("model {} ({})\n", model.name, UnitsText(model));
-  std::vector<std::string> headers;
-  std::vector<size_t> widths;
-  for (const std::string& name : wrt) {
-    headers.push_back("d Hz/d " + name);
-    widths.push_back(std::max<size_t>(15, headers.back().size()));
-  }
-  out << fmt::format("{:>4}  {:>17}  {:>17}  {:>12}", "n", "Hz", "rad/s", "multiplicity");
-  for (size_t k = 0; k < wrt.size(); ++k) out << fmt::format("  {:>{}}", headers[k], widths[k]);
-  out << "\n";
-  for (size_t i = 0; i < n_modes; ++i) {
-    out << fmt::format("{:>4}  {:>17.10g}  {:>17.10g}  {:>12}", i + 1, result.omega[i] / kTwoPi,
-                       result.omega[i], result.multiplicity[i]);
-    for (size_t k = 0; k < wrt.size(); ++k)
-      out << fmt::format("  {:>{}}", derivative_text(i, k, "{:.9g}"), widths[k]);
-    out << "\n";
-  }
-  if (n_modes == 0) out << "(no natural frequency in the requested range)\n";
-  if (!wrt.empty()) {
-    out << "d Hz/d p: Hz per unit of p in the file's units. n/a: undefined for repeated roots\n"
-           "(multiplicity > 1: only directional derivatives exist) and for rigid-body modes.\n";
-  }
-  return 0;
+  return RunNetworkModes(options, modes, request, out, err);
 }
 
 constexpr const char* kExitStatus =

@@ -650,26 +650,26 @@ Model<double> ParseModel(const std::string& yaml_text, const std::string& source
   return BuildModel(source, documents[0], source_name);
 }
 
-Model<double> LoadModelFile(const std::string& path) {
+std::string ReadModelText(const std::string& path) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) {
+  if (ec || !std::filesystem::exists(status))
     throw ModelFileError(path, 0, 0, "", "expected a model file, got no file at this path");
-  }
-  if (std::filesystem::is_directory(status)) {
+  if (std::filesystem::is_directory(status))
     throw ModelFileError(path, 0, 0, "", "expected a model file, got a directory");
-  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  if (!in)
     throw ModelFileError(path, 0, 0, "",
                          "expected a readable model file, got one that cannot be opened");
-  }
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) {
+  if (in.bad())
     throw ModelFileError(path, 0, 0, "", "expected a readable model file, got a read error");
-  }
-  return ParseModel(text.str(), path);
+  return text.str();
+}
+
+Model<double> LoadModelFile(const std::string& path) {
+  return ParseModel(ReadModelText(path), path);
 }
 
 }  // namespace holzer

@@ -99,6 +99,10 @@ class ModelFileError : public std::invalid_argument {
 /// is path. Throws ModelFileError, also when the file is missing or unreadable.
 Model<double> LoadModelFile(const std::string& path);
 
+/// The text of a model file (either kind); throws ModelFileError for a missing, unreadable or
+/// directory path.
+std::string ReadModelText(const std::string& path);
+
 /// Parses a model from YAML text; source_name names it in errors and its stem is the default
 /// model name. Throws ModelFileError.
 Model<double> ParseModel(const std::string& yaml_text, const std::string& source_name);

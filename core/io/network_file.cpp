@@ -1,35 +1,14 @@
 #include "core/io/network_file.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
-#include <system_error>
 
 #include "core/io/yaml_reader.hpp"
 
 namespace holzer {
 
 using namespace io_detail;  // NOLINT: the shared YAML reading helpers
-
-std::string ReadModelText(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status))
-    throw ModelFileError(path, 0, 0, "", "expected a model file, got no file at this path");
-  if (std::filesystem::is_directory(status))
-    throw ModelFileError(path, 0, 0, "", "expected a model file, got a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw ModelFileError(path, 0, 0, "",
-                         "expected a readable model file, got one that cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-    throw ModelFileError(path, 0, 0, "", "expected a readable model file, got a read error");
-  return text.str();
-}
 
 bool IsNetworkText(const std::string& yaml_text) {
   try {

@@ -60,7 +60,4 @@ Network<double> ParseNetwork(const std::string& yaml_text, const std::string& so
 /// Reads and parses the network file at path. Throws ModelFileError.
 Network<double> LoadNetworkFile(const std::string& path);
 
-/// The text of a model file; throws ModelFileError for a missing, unreadable or directory path.
-std::string ReadModelText(const std::string& path);
-
 }  // namespace holzer

@@ -303,6 +303,12 @@ Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::
   return out;
 }
 
+NetworkSeeder OwnParameters(const Network<double>& net) {
+  return [net](const std::vector<std::string>& names, int n_directions, int first_direction) {
+    return SeedParameters(net, names, n_directions, first_direction);
+  };
+}
+
 template struct Network<double>;
 template struct Network<Dual>;
 HOLZER_INSTANTIATE(HOLZER_NETWORK_INSTANCES, double)

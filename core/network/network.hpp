@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -246,6 +247,15 @@ HOLZER_EXTERN_INSTANCES(HOLZER_NETWORK_INSTANCES)
 /// first .. first + names.size() - 1 of n_directions.
 Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::string>& names,
                              int n_directions, int first_direction = 0);
+
+/// The network on Dual with named parameters seeded as SeedParameters does, by the names that
+/// address the model: a network's own (SeedParameters on it), or those of the file it came from
+/// (a planar file's member.L, body.kw: LoadedModel::Seeder, core/io/loaded_model.hpp).
+using NetworkSeeder = std::function<Network<Dual>(const std::vector<std::string>& names,
+                                                  int n_directions, int first_direction)>;
+
+/// SeedParameters on net as a NetworkSeeder.
+NetworkSeeder OwnParameters(const Network<double>& net);
 
 template <class T>
 template <class U>

@@ -149,19 +149,25 @@ TEST(Driver, DerivativesMatchCentralDifferences) {
       {"beam1.L", "beam1.EI", "beam2.m", "bay10.m", "bay10.J", "tip.m", "tip.J", "tip.rL"}, 5);
 }
 
-TEST(Driver, UndefinedDerivativesAreNull) {
-  // A free-free beam (two rigid-body modes at 0 Hz) and two identical disconnected cantilevers
-  // (every root double): their derivatives are not defined by one vector.
+TEST(Driver, RigidAndRepeatedRootsOfAPlanarFileHaveTheirDerivatives) {
+  // A free-free beam (two rigid-body modes at 0 Hz, which stay at 0: derivative 0) and two
+  // identical disconnected cantilevers (every root double). Only the left one stiffens with
+  // left.EI: the pair's directional derivatives are 0 and d hz / d EI = hz / (2 EI) of one
+  // cantilever (omega ~ sqrt(EI)), ascending.
   const TemporaryModel free_free("free_free.yaml",
                                  "members:\n  - {name: beam, from: a, to: b, L: 1, EI: 1, m: 1}\n");
   const nlohmann::json doc =
       RunJson({"modes", free_free.path(), "--count", "3", "--wrt", "beam.EI"});
   ASSERT_EQ(doc["modes"].size(), 3u);
-  EXPECT_EQ(doc["modes"][0]["hz"].get<double>(), 0.0);
-  EXPECT_EQ(doc["modes"][0]["multiplicity"].get<int>(), 2);
-  EXPECT_TRUE(doc["modes"][0]["d_hz"]["beam.EI"].is_null());
-  EXPECT_TRUE(doc["modes"][1]["d_hz"]["beam.EI"].is_null());
-  EXPECT_TRUE(doc["modes"][2]["d_hz"]["beam.EI"].is_number());
+  for (int n : {0, 1}) {
+    EXPECT_EQ(doc["modes"][n]["hz"].get<double>(), 0.0);
+    EXPECT_EQ(doc["modes"][n]["multiplicity"].get<int>(), 2);
+    EXPECT_EQ(doc["modes"][n]["kind"], "rigid");
+    EXPECT_EQ(doc["modes"][n]["d_hz"]["beam.EI"].get<double>(), 0.0);
+  }
+  const double hz = doc["modes"][2]["hz"].get<double>();
+  EXPECT_NEAR(doc["modes"][2]["d_hz"]["beam.EI"].get<double>(), hz / 2.0, 1e-9 * hz);
+  EXPECT_FALSE(doc["modes"][2]["directional"].get<bool>());
 
   const TemporaryModel twins("twins.yaml",
                              "members:\n"
@@ -170,14 +176,20 @@ TEST(Driver, UndefinedDerivativesAreNull) {
                              "supports:\n  - {at: a, type: clamped}\n  - {at: c, type: clamped}\n");
   const nlohmann::json pair = RunJson({"modes", twins.path(), "--count", "4", "--wrt", "left.EI"});
   ASSERT_EQ(pair["modes"].size(), 4u);
-  for (const nlohmann::json& mode : pair["modes"]) {
+  for (size_t n = 0; n < 4; ++n) {
+    const nlohmann::json& mode = pair["modes"][n];
     EXPECT_EQ(mode["multiplicity"].get<int>(), 2);
-    EXPECT_TRUE(mode["d_hz"]["left.EI"].is_null());
+    EXPECT_TRUE(mode["directional"].get<bool>());
+    const double d = mode["d_hz"]["left.EI"].get<double>(), f = mode["hz"].get<double>();
+    if (n % 2 == 0)
+      EXPECT_NEAR(d, 0.0, 1e-9 * f) << "mode " << n + 1;
+    else
+      EXPECT_NEAR(d, f / 2.0, 1e-9 * f) << "mode " << n + 1;
   }
   const RunResult table = RunDriver({"modes", twins.path(), "--count", "2", "--wrt", "left.EI"});
   EXPECT_EQ(table.code, 0) << table.err;
-  EXPECT_NE(table.out.find("n/a"), std::string::npos) << table.out;
-  EXPECT_NE(table.out.find("repeated roots"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("*"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("directional"), std::string::npos) << table.out;
 }
 
 TEST(Driver, JsonHasTheKeys) {
@@ -230,9 +242,9 @@ TEST(Driver, CsvAndTable) {
   std::vector<std::string> rows;
   for (std::string line; std::getline(lines, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 7u + 1u);
-  EXPECT_EQ(rows[0], "n,hz,rad_s,multiplicity,d_hz(beam.EI),d_hz(beam.m)");
+  EXPECT_EQ(rows[0], "n,hz,rad_s,kind,multiplicity,d_hz(beam.EI),d_hz(beam.m)");
   for (size_t i = 1; i < rows.size(); ++i)
-    EXPECT_EQ(std::count(rows[i].begin(), rows[i].end(), ','), 5) << rows[i];
+    EXPECT_EQ(std::count(rows[i].begin(), rows[i].end(), ','), 6) << rows[i];
 
   const RunResult table =
       RunDriver({"modes", ModelPath("minimast_planar.yaml"), "--count", "3", "--wrt", "tip.m"});
@@ -279,6 +291,7 @@ TEST(Driver, ExitCodes) {
       {{}, "subcommand"},
       {{"estimate", model}, "estimate"},
       {{"params", model, "--set", "beam.q=1"}, "beam.q"},
+      {{"modes", ModelPath("rail_tails.yaml")}, "natural frequencies are not defined"},
   };
   for (const Case& c : bad) {
     const RunResult r = RunDriver(c.args);
