@@ -50,29 +50,40 @@ double NetworkBendingWaveLength(const Section<double>& section, double L, double
   return L * largest;
 }
 
-std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega) {
+std::vector<MemberFrame> MemberFrames(const Network<double>& net) {
+  std::vector<MemberFrame> frames;
+  frames.reserve(net.members.size());
+  for (size_t i = 0; i < net.members.size(); ++i) {
+    const int m = static_cast<int>(i);
+    const MemberGeometry<double> g = Geometry(net, m);
+    frames.push_back({g.L, SolvedMotions(net, MemberTransformation(net, m, g))});
+  }
+  return frames;
+}
+
+std::vector<int> NetworkSubdivisionCounts(const Network<double>& net,
+                                          const std::vector<MemberFrame>& frames, double omega) {
   std::vector<int> counts;
   counts.reserve(net.members.size());
   for (size_t i = 0; i < net.members.size(); ++i) {
-    const MemberGeometry<double> g = Geometry(net, static_cast<int>(i));
-    const double lambda = NetworkBendingWaveLength(net.members[i].section, g.L, omega,
-                                                   SolvedMotions(net, static_cast<int>(i)));
+    const double lambda =
+        NetworkBendingWaveLength(net.members[i].section, frames[i].L, omega, frames[i].motions);
     const double pieces = std::ceil(lambda / kNetworkSubdivisionLambda);
     counts.push_back(static_cast<int>(std::clamp(pieces, 1.0, double(kNetworkMaxSubdivisions))));
   }
   return counts;
 }
 
-std::pair<int, double> NetworkRodDeterminant(const Network<double>& net, double omega) {
+std::pair<int, double> NetworkRodDeterminant(const Network<double>& net,
+                                             const std::vector<MemberFrame>& frames, double omega) {
   int sign = 1;
   double log_abs = 0.0;
   for (size_t i = 0; i < net.members.size(); ++i) {
     const Section<double> s = EffectiveSection(net.members[i].section, omega);
-    const double L = Geometry(net, static_cast<int>(i)).L;
-    const MotionSet motions = SolvedMotions(net, static_cast<int>(i));
+    const double L = frames[i].L;
     for (const auto& [S, mu, k, motion] : {std::tuple{s.EA, s.m, s.kz, MemberMotion::kAxial},
                                            std::tuple{s.GJ, s.Ip, s.krz, MemberMotion::kTorsion}}) {
-      if (!motions[static_cast<int>(motion)]) continue;
+      if (!frames[i].motions[static_cast<int>(motion)]) continue;
       const double x2 = RodFrequencyParameter(S, mu, k, L, omega);
       const double x = std::sqrt(std::abs(x2));
       if (x < 1e-4) continue;  // sin x / x = 1 - x^2 / 6 + ...: log below 2e-9, positive

@@ -45,19 +45,29 @@ inline constexpr int kNetworkMaxSubdivisions = 256;
 double NetworkBendingWaveLength(const Section<double>& s, double L, double omega,
                                 const MotionSet& motions = kAllMotions);
 
-/// Pieces per member at omega: every piece has NetworkBendingWaveLength <=
-/// kNetworkSubdivisionLambda (at most kNetworkMaxSubdivisions pieces).
-std::vector<int> NetworkSubdivisionCounts(const Network<double>& net, double omega);
+/// What the solver needs of a member's geometry at every omega, computed once: its length and
+/// the motions the network solves (SolvedMotions).
+struct MemberFrame {
+  double L = 0.0;
+  MotionSet motions = kAllMotions;
+};
+std::vector<MemberFrame> MemberFrames(const Network<double>& net);
 
-/// The product over the members' solved rods (axial and torsion, x^2 = RodFrequencyParameter with
-/// the effective m and Ip of an appendage and the foundation kz, krz; sinh x / x where x^2 < 0) of
-/// their clamped-clamped determinants sin x / x, as (sign,
-/// log|.|); sign 0 at a zero. Each rod's K = (S / L) / sin x [x cos x, -x; -x, x cos x] has a
-/// simple pole there whose residue has rank 1 (det of the bracket = -x^2 sin^2 x), so it raises
-/// the order of det K's pole by one at most: det K times this product has no rod poles (the
-/// Wittrick-Williams frequency determinant, up to the bending factors, which are positive on
-/// pieces with beta L <= 2.5). Its sign is (-1)^(rod J0).
-std::pair<int, double> NetworkRodDeterminant(const Network<double>& net, double omega);
+/// Pieces per member at omega: every piece has NetworkBendingWaveLength <=
+/// kNetworkSubdivisionLambda (at most kNetworkMaxSubdivisions pieces); frames: MemberFrames(net).
+std::vector<int> NetworkSubdivisionCounts(const Network<double>& net,
+                                          const std::vector<MemberFrame>& frames, double omega);
+
+/// The product over the members' solved rods (axial and torsion, x^2 = RodFrequencyParameter
+/// with the effective m and Ip of an appendage and the foundation kz, krz; sinh x / x where
+/// x^2 < 0) of their clamped-clamped determinants sin x / x, as (sign, log|.|); sign 0 at a
+/// zero. Each rod's K = (S / L) / sin x [x cos x, -x; -x, x cos x] has a simple pole there whose
+/// residue has rank 1 (det of the bracket = -x^2 sin^2 x), so it raises the order of det K's
+/// pole by one at most: det K times this product has no rod poles (the Wittrick-Williams
+/// frequency determinant, up to the bending factors, which are positive on pieces with
+/// beta L <= 2.5). Its sign is (-1)^(rod J0). frames: MemberFrames(net).
+std::pair<int, double> NetworkRodDeterminant(const Network<double>& net,
+                                             const std::vector<MemberFrame>& frames, double omega);
 
 /// The network with member i split into counts[i] equal pieces "name#k" along the straight
 /// line between its end points; the new nodes "name#k" (k = 1..n-1) are appended after the
@@ -102,10 +112,11 @@ Network<T> SubdivideNetwork(const Network<T>& net, const std::vector<int>& count
 std::array<int, 12> MemberDofIndices(const Network<double>& net, const NetworkDofMap& dofs,
                                      int member);
 
-/// The 6 DOF values of node i from a global vector (0 where held).
-template <class U>
-Eigen::Matrix<U, 6, 1> NodeDisplacements(const NetworkDofMap& dofs, int node,
-                                         const Eigen::Matrix<U, Eigen::Dynamic, 1>& u) {
+/// The 6 DOF values of node i from a global vector, or a column of a matrix (0 where held).
+template <class Vector>
+Eigen::Matrix<typename Vector::Scalar, 6, 1> NodeDisplacements(const NetworkDofMap& dofs, int node,
+                                                               const Vector& u) {
+  using U = typename Vector::Scalar;
   Eigen::Matrix<U, 6, 1> d;
   for (int k = 0; k < 6; ++k) {
     const int g = dofs.node_dof[node][k];
@@ -114,29 +125,45 @@ Eigen::Matrix<U, 6, 1> NodeDisplacements(const NetworkDofMap& dofs, int node,
   return d;
 }
 
-/// The 12 global DOF values of member i's nodes from a global vector.
-template <class T>
+/// The 12 global DOF values of member i's nodes from a global vector or a column of a matrix.
+template <class T, class Vector>
 Eigen::Matrix<double, 12, 1> MemberNodeDisplacements(const Network<T>& net,
                                                      const NetworkDofMap& dofs, int member,
-                                                     const Eigen::VectorXd& u) {
+                                                     const Vector& u) {
   Eigen::Matrix<double, 12, 1> d;
   d.head<6>() = NodeDisplacements(dofs, net.members[member].node_a, u);
   d.tail<6>() = NodeDisplacements(dofs, net.members[member].node_b, u);
   return d;
 }
 
-/// The 6x6 ground matrix of the bodies and springs at every node at omega: springs minus
-/// omega^2 times the bodies' mass matrices (nodes without either: zero).
+/// The bodies and the springs at each node of a network (indices into its lists).
+struct NodeAttachments {
+  std::vector<std::vector<int>> bodies, springs;
+};
 template <class T>
-std::vector<Matrix6<T>> NodeGroundMatrices(const Network<T>& net, const T& omega) {
-  std::vector<Matrix6<T>> G(net.nodes.size());
+NodeAttachments AttachmentsAtNodes(const Network<T>& net) {
+  NodeAttachments at;
+  at.bodies.resize(net.nodes.size());
+  at.springs.resize(net.nodes.size());
+  for (size_t b = 0; b < net.bodies.size(); ++b)
+    at.bodies[net.bodies[b].node].push_back(static_cast<int>(b));
+  for (size_t s = 0; s < net.springs.size(); ++s)
+    at.springs[net.springs[s].node].push_back(static_cast<int>(s));
+  return at;
+}
+
+/// The 6x6 ground matrix of node n at omega: its springs minus omega^2 times its bodies' mass
+/// matrices.
+template <class T>
+Matrix6<T> NodeGroundMatrix(const Network<T>& net, const NodeAttachments& at, int n,
+                            const T& omega) {
+  Matrix6<T> G;
   const T zero = omega * 0.0;
-  for (auto& g : G)
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < 6; ++c) g(r, c) = zero;
-  for (const NetworkBody<T>& b : net.bodies) G[b.node] -= omega * omega * BodyMassMatrix(b);
-  for (const NetworkSpring<T>& s : net.springs)
-    for (int k = 0; k < 6; ++k) G[s.node](k, k) += s.k(k);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) G(r, c) = zero;
+  for (const int b : at.bodies[n]) G -= omega * omega * BodyMassMatrix(net.bodies[b]);
+  for (const int s : at.springs[n])
+    for (int k = 0; k < 6; ++k) G(k, k) += net.springs[s].k(k);
   return G;
 }
 
@@ -162,7 +189,7 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearFormsOfColumns(
     MakeCoherent(K, zero);
     for (int i = 0; i < r; ++i) {
       const Eigen::Matrix<double, 12, 1> u =
-          MemberNodeDisplacements(net, dofs, static_cast<int>(m), Eigen::VectorXd(U.col(i)));
+          MemberNodeDisplacements(net, dofs, static_cast<int>(m), U.col(i));
       for (int a = 0; a < 12; ++a) {
         dl[i](a) = zero;
         for (int b = 0; b < 12; ++b)
@@ -180,22 +207,19 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearFormsOfColumns(
         Q(i, j) += sum;
       }
   }
-  const std::vector<Matrix6<T>> G = NodeGroundMatrices(net, omega);
+  const NodeAttachments at = AttachmentsAtNodes(net);
   for (size_t n = 0; n < net.nodes.size(); ++n) {
-    bool any = false;
-    for (const auto& b : net.bodies) any |= b.node == static_cast<int>(n);
-    for (const auto& s : net.springs) any |= s.node == static_cast<int>(n);
-    if (!any) continue;
+    if (at.bodies[n].empty() && at.springs[n].empty()) continue;
+    const Matrix6<T> G = NodeGroundMatrix(net, at, static_cast<int>(n), omega);
     for (int i = 0; i < r; ++i) {
-      const Eigen::Matrix<double, 6, 1> di =
-          NodeDisplacements(dofs, static_cast<int>(n), Eigen::VectorXd(U.col(i)));
+      const Eigen::Matrix<double, 6, 1> di = NodeDisplacements(dofs, static_cast<int>(n), U.col(i));
       for (int j = i; j < r; ++j) {
         const Eigen::Matrix<double, 6, 1> dj =
-            NodeDisplacements(dofs, static_cast<int>(n), Eigen::VectorXd(U.col(j)));
+            NodeDisplacements(dofs, static_cast<int>(n), U.col(j));
         T s = zero;
         for (int a = 0; a < 6; ++a)
           for (int b = 0; b < 6; ++b)
-            if (dj(a) != 0.0 && di(b) != 0.0) s += dj(a) * G[n](a, b) * di(b);
+            if (dj(a) != 0.0 && di(b) != 0.0) s += dj(a) * G(a, b) * di(b);
         Q(i, j) += s;
       }
     }
@@ -233,7 +257,8 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearForms(const Netw
 /// (core/scalars.hpp).
 #define HOLZER_NETWORK_ASSEMBLY_INSTANCES(EXTERN, T)                                              \
   EXTERN template Network<T> SubdivideNetwork(const Network<T>&, const std::vector<int>&);        \
-  EXTERN template std::vector<Matrix6<T>> NodeGroundMatrices(const Network<T>&, const T&);        \
+  EXTERN template Matrix6<T> NodeGroundMatrix(const Network<T>&, const NodeAttachments&, int,     \
+                                              const T&);                                          \
   EXTERN template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearFormsOfColumns( \
       const Network<T>&, const NetworkDofMap&, const T&, const Eigen::MatrixXd&);                 \
   EXTERN template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearForms(          \

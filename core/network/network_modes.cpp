@@ -40,8 +40,7 @@ std::array<Eigen::MatrixXd, 4> MotionStrainEnergies(const Network<double>& struc
     const Matrix12<double> Tm = MemberTransformation(structure, static_cast<int>(m), g);
     std::vector<Vector12<double>> d(r);
     for (int i = 0; i < r; ++i)
-      d[i] = Tm * MemberNodeDisplacements(structure, dofs, static_cast<int>(m),
-                                          Eigen::VectorXd(U.col(i)));
+      d[i] = Tm * MemberNodeDisplacements(structure, dofs, static_cast<int>(m), U.col(i));
     const Section<Dual>& s1 = constants.members[m].section;
     const MotionSet solved = SolvedMotions(structure, Tm);
     for (int p = 0; p < kMemberMotions; ++p) {

@@ -12,10 +12,13 @@
 
 namespace holzer {
 
-NetworkOperator::NetworkOperator(const Network<double>& net) : net_(net) { net_.Validate(); }
+NetworkOperator::NetworkOperator(const Network<double>& net) : net_(net) {
+  net_.Validate();
+  frames_ = MemberFrames(net_);
+}
 
 std::vector<int> NetworkOperator::SolverCounts(double omega) const {
-  return NetworkSubdivisionCounts(net_, omega);
+  return NetworkSubdivisionCounts(net_, frames_, omega);
 }
 
 const NetworkOperator::Structure& NetworkOperator::StructureAt(double omega) {
@@ -28,36 +31,102 @@ void NetworkOperator::Rebuild(const std::vector<int>& counts) {
   structure_.counts = counts;
   structure_.net = SubdivideNetwork(net_, counts);
   structure_.dofs = NumberNetworkDofs(structure_.net);
+  piece_frames_ = MemberFrames(structure_.net);
+  PlanAssembly();
   built_ = true;
   ldlt_analyzed_ = lu_analyzed_ = false;
 }
 
-void NetworkOperator::Assemble(double omega) {
+namespace {
+
+/// The position of entry (row, col) among the values of the compressed column-major K.
+int SlotOf(const Eigen::SparseMatrix<double>& K, int row, int col) {
+  const int* begin = K.innerIndexPtr() + K.outerIndexPtr()[col];
+  const int* end = K.innerIndexPtr() + K.outerIndexPtr()[col + 1];
+  return static_cast<int>(std::lower_bound(begin, end, row) - K.innerIndexPtr());
+}
+
+}  // namespace
+
+void NetworkOperator::PlanAssembly() {
   const Network<double>& s = structure_.net;
   const NetworkDofMap& dofs = structure_.dofs;
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(s.members.size() * 144 + s.nodes.size() * 36);
+  // Per piece the (global DOF, T entry) terms of each local end displacement of its solved
+  // motions, then every product pair within a motion's block.
+  struct Pending {
+    int row, col, local;
+    double c;
+  };
+  std::vector<std::vector<Pending>> pending(s.members.size());
+  std::vector<Eigen::Triplet<double>> pattern;
   for (size_t m = 0; m < s.members.size(); ++m) {
-    const Matrix12<double> K = MemberGlobalStiffness(s, static_cast<int>(m), omega);
-    const std::array<int, 12> g = MemberDofIndices(s, dofs, static_cast<int>(m));
-    for (int r = 0; r < 12; ++r)
-      for (int c = 0; c < 12; ++c)
-        if (g[r] >= 0 && g[c] >= 0) triplets.emplace_back(g[r], g[c], K(r, c));
+    const int i = static_cast<int>(m);
+    const Matrix12<double> Tm = MemberTransformation(s, i, Geometry(s, i));
+    const std::array<int, 12> g = MemberDofIndices(s, dofs, i);
+    std::array<std::vector<std::pair<int, double>>, 12> terms;
+    for (int p = 0; p < kMemberMotions; ++p) {
+      if (!piece_frames_[m].motions[p]) continue;
+      const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
+      for (int a = 0; a < sel.size; ++a)
+        for (int c = 0; c < 12; ++c)
+          if (g[c] >= 0 && Tm(sel.index[a], c) != 0.0)
+            terms[sel.index[a]].emplace_back(g[c], Tm(sel.index[a], c));
+      for (int a = 0; a < sel.size; ++a)
+        for (int b = 0; b < sel.size; ++b)
+          for (const auto& [ga, ta] : terms[sel.index[a]])
+            for (const auto& [gb, tb] : terms[sel.index[b]]) {
+              pending[m].push_back({ga, gb, sel.index[a] + 12 * sel.index[b], ta * tb});
+              pattern.emplace_back(ga, gb, 0.0);
+            }
+    }
   }
-  const std::vector<Matrix6<double>> G = NodeGroundMatrices(s, omega);
+  // The bodies' and springs' 6x6 blocks; every diagonal entry, so that the pattern does not
+  // depend on the values.
+  std::vector<Matrix6<double>> springs(s.nodes.size(), Matrix6<double>::Zero());
+  std::vector<Matrix6<double>> masses(s.nodes.size(), Matrix6<double>::Zero());
+  for (const NetworkBody<double>& b : s.bodies) masses[b.node] += BodyMassMatrix(b);
+  for (const NetworkSpring<double>& sp : s.springs) springs[sp.node].diagonal() += sp.k;
+  struct PendingGround {
+    int row, col;
+    double k, m;
+  };
+  std::vector<PendingGround> ground;
   for (size_t n = 0; n < s.nodes.size(); ++n)
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) {
         const int gr = dofs.node_dof[n][r], gc = dofs.node_dof[n][c];
-        // Diagonal entries always, so the pattern does not depend on the values.
-        if (gr >= 0 && gc >= 0 && (r == c || G[n](r, c) != 0.0))
-          triplets.emplace_back(gr, gc, G[n](r, c));
+        if (gr < 0 || gc < 0) continue;
+        if (r != c && springs[n](r, c) == 0.0 && masses[n](r, c) == 0.0) continue;
+        ground.push_back({gr, gc, springs[n](r, c), masses[n](r, c)});
+        pattern.emplace_back(gr, gc, 0.0);
       }
-  Eigen::SparseMatrix<double> K(dofs.n_dofs, dofs.n_dofs);
-  K.setFromTriplets(triplets.begin(), triplets.end());
-  if (K.nonZeros() != matrix_.nonZeros() || K.rows() != matrix_.rows())
-    ldlt_analyzed_ = lu_analyzed_ = false;
-  matrix_ = std::move(K);
+  matrix_ = Eigen::SparseMatrix<double>(dofs.n_dofs, dofs.n_dofs);
+  matrix_.setFromTriplets(pattern.begin(), pattern.end());
+  matrix_.makeCompressed();
+  piece_updates_.assign(s.members.size(), {});
+  for (size_t m = 0; m < s.members.size(); ++m) {
+    piece_updates_[m].reserve(pending[m].size());
+    for (const Pending& p : pending[m])
+      piece_updates_[m].push_back({SlotOf(matrix_, p.row, p.col), p.local, p.c});
+  }
+  ground_updates_.clear();
+  for (const PendingGround& p : ground)
+    ground_updates_.push_back({SlotOf(matrix_, p.row, p.col), p.k, p.m});
+}
+
+void NetworkOperator::Assemble(double omega) {
+  double* values = matrix_.valuePtr();
+  std::fill(values, values + matrix_.nonZeros(), 0.0);
+  const Network<double>& s = structure_.net;
+  for (size_t m = 0; m < s.members.size(); ++m) {
+    if (piece_updates_[m].empty()) continue;
+    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, piece_frames_[m].L,
+                                                     omega, piece_frames_[m].motions);
+    const double* k = K.data();
+    for (const MemberUpdate& u : piece_updates_[m]) values[u.slot] += u.c * k[u.local];
+  }
+  const double w2 = omega * omega;
+  for (const GroundUpdate& u : ground_updates_) values[u.slot] += u.k - w2 * u.m;
 }
 
 Inertia NetworkOperator::Factor(double omega) { return Factor(omega, SolverCounts(omega)); }
@@ -68,8 +137,7 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   Inertia inertia;
   for (size_t m = 0; m < structure_.net.members.size(); ++m)
     inertia.clamped_count += LocalClampedEndCount(
-        structure_.net.members[m].section, Geometry(structure_.net, static_cast<int>(m)).L, omega,
-        SolvedMotions(structure_.net, static_cast<int>(m)));
+        structure_.net.members[m].section, piece_frames_[m].L, omega, piece_frames_[m].motions);
   // The roots accumulated below each appendage frequency, once per member of the model (not per
   // piece: the offset must not depend on the subdivision).
   for (const NetworkMember<double>& m : net_.members)
@@ -77,7 +145,7 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
       if (w0 > 0.0 && omega > w0) inertia.clamped_count += kAppendageAccumulatedRoots;
   // The determinant reported is det K times the rods' clamped-clamped determinants (no rod
   // poles), as StableDeterminant's.
-  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, omega);
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, piece_frames_, omega);
   if (rod_sign == 0) inertia.singular = true;
   inertia.det_sign *= rod_sign == 0 ? 1 : rod_sign;
   inertia.log_abs_det += rod_log;
@@ -107,7 +175,7 @@ std::pair<int, double> NetworkOperator::StableDeterminant(double omega,
                                                           const std::vector<int>& counts) {
   const auto [sign, log_abs] = StableDeterminantOfK(omega, counts);
   if (sign == 0) return {sign, log_abs};
-  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, omega);
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, piece_frames_, omega);
   if (rod_sign == 0) return {0, -std::numeric_limits<double>::infinity()};
   return {sign * rod_sign, log_abs + rod_log};
 }

@@ -53,15 +53,37 @@ class NetworkOperator {
   const Eigen::SparseMatrix<double>& Matrix() const { return matrix_; }
 
  private:
+  /// The structure for counts: subdivided, numbered, and the assembly's plan (below).
   void Rebuild(const std::vector<int>& counts);
+  /// The sparsity pattern of K on the structure and the updates that fill its values.
+  void PlanAssembly();
   std::pair<int, double> StableDeterminantOfK(double omega, const std::vector<int>& counts);
+  /// K(omega) of the current structure into matrix_'s values (pattern fixed by PlanAssembly).
   void Assemble(double omega);
+
+  /// values[slot] += c K_local(local) of a piece: K_local's entry local (column-major 12x12)
+  /// between two of its solved motions' end displacements, c the product of their
+  /// transformation entries onto the two global DOFs of the slot (T^T K T term by term, zeros
+  /// of T skipped: a plane network's piece costs its plane's 4x4 block).
+  struct MemberUpdate {
+    int slot, local;
+    double c;
+  };
+  /// values[slot] += k - omega^2 m of the springs and bodies at a node.
+  struct GroundUpdate {
+    int slot;
+    double k, m;
+  };
 
   static constexpr int kDenseLuLimit = 60;
   Network<double> net_;
+  std::vector<MemberFrame> frames_;  // of net_'s members
   Structure structure_;
+  std::vector<MemberFrame> piece_frames_;  // of structure_.net's members
+  std::vector<std::vector<MemberUpdate>> piece_updates_;
+  std::vector<GroundUpdate> ground_updates_;
   bool built_ = false;
-  Eigen::SparseMatrix<double> matrix_;
+  Eigen::SparseMatrix<double> matrix_;  // full symmetric pattern of the structure
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
   bool ldlt_analyzed_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_lu_;

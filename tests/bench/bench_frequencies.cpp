@@ -4,6 +4,10 @@
 //   BM_FrequenciesBuildOperator/CASE  the same with the operator built in every iteration
 //   BM_FrequenciesAndGradients/CASE   first 10 roots + their gradients in 6 parameters
 //   BM_Gradients/CASE                 the gradients alone (roots computed outside the loop)
+//   BM_OnNetwork/CASE, BM_OnNetworkAndGradients/CASE
+//                                     BM_Frequencies and BM_FrequenciesAndGradients on the
+//                                     one engine: the planar model as its plane network
+//                                     (PlanarModelNetwork), gradients in the planar names
 //   BM_TimePerRoot/members:N/distinct:D  uniform cantilever of N members, first 10 roots;
 //                                     D = 1 keeps the members distinct (EI 1 and 1 + 1e-9);
 //                                     counters per_root and per_root_per_member (CPU seconds),
@@ -34,9 +38,12 @@
 #include <vector>
 
 #include "ad/frequency_gradients.hpp"
+#include "ad/network_gradients.hpp"
 #include "core/euler_beam.hpp"
 #include "core/frequencies.hpp"
 #include "core/model.hpp"
+#include "core/network/network_modes.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
 #include "core/scalars.hpp"
 
@@ -160,6 +167,38 @@ void BM_Gradients(benchmark::State& state, Case c) {
   }
 }
 
+/// The planar model's plane network and the planar names' seeder.
+NetworkSeeder PlanarSeeder(const Model<double>& model) {
+  return [model](const std::vector<std::string>& names, int n, int first) {
+    return PlanarModelNetwork(SeedParameters(model, names, n, first));
+  };
+}
+
+void BM_OnNetwork(benchmark::State& state, Case c) {
+  const Network<double> net = PlanarModelNetwork(CaseModel(c));
+  NetworkOperator op(net);
+  if (!CheckSolve(state, NetworkNaturalFrequencies(op, kRequest))) return;
+  int evaluations = 0;
+  for (auto _ : state) {
+    FrequencyResult r = NetworkNaturalFrequencies(op, kRequest);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r.omega.data());
+  }
+  state.counters["evals"] = evaluations;
+}
+
+void BM_OnNetworkAndGradients(benchmark::State& state, Case c) {
+  const Network<double> net = PlanarModelNetwork(CaseModel(c));
+  const NetworkSeeder seed = PlanarSeeder(CaseModel(c));
+  NetworkOperator op(net);
+  if (!CheckSolve(state, NetworkNaturalFrequencies(op, kRequest))) return;
+  for (auto _ : state) {
+    const NetworkModes modes = ComputeNetworkModes(op, kRequest);
+    NetworkFrequencyGradients g = NetworkFrequencyDerivatives(net, modes, CaseParameters(c), seed);
+    benchmark::DoNotOptimize(g.d_omega.data());
+  }
+}
+
 #define HOLZER_BENCH_CASES(FN, UNIT)                                               \
   BENCHMARK_CAPTURE(FN, minimast, Case::kMinimast)->Unit(benchmark::kMicrosecond); \
   BENCHMARK_CAPTURE(FN, chain1000, Case::kChain)->Unit(UNIT);                      \
@@ -169,6 +208,8 @@ HOLZER_BENCH_CASES(BM_Frequencies, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_FrequenciesBuildOperator, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_FrequenciesAndGradients, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_Gradients, benchmark::kMillisecond);
+HOLZER_BENCH_CASES(BM_OnNetwork, benchmark::kMillisecond);
+HOLZER_BENCH_CASES(BM_OnNetworkAndGradients, benchmark::kMillisecond);
 
 // ---------------------------------------------------------------------------------------------
 // (c) time per root against the member count
@@ -369,6 +410,11 @@ void PrintSummary(const RatioReporter& rep) {
     PrintRatio("1 + gradients alone / frequencies", f + g, f);
     PrintRatio("operator built inside / outside the loop",
                rep.Seconds("BM_FrequenciesBuildOperator/" + s), f);
+    PrintRatio("one engine (plane network) / planar engine, frequencies",
+               rep.Seconds("BM_OnNetwork/" + s), f);
+    PrintRatio("one engine / planar engine, frequencies + gradients",
+               rep.Seconds("BM_OnNetworkAndGradients/" + s),
+               rep.Seconds("BM_FrequenciesAndGradients/" + s));
   }
   for (int distinct : {0, 1}) {
     const std::string suffix = "/distinct:" + std::to_string(distinct);
