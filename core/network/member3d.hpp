@@ -70,6 +70,15 @@ struct Section {
   T Gy = T(0.0);
 };
 
+/// The section on scalar U, every property converted by f (e.g. ScalarCast<U>, or to Dual
+/// constants of a given derivative length).
+template <class U, class T, class F>
+Section<U> MapSection(const Section<T>& s, F&& f) {
+  return {f(s.EA),      f(s.GJ),   f(s.EIx), f(s.EIy), f(s.m),     f(s.Ip),      f(s.F0),
+          f(s.kGAx),    f(s.kGAy), f(s.rIx), f(s.rIy), f(s.phi_a), f(s.omega_a), f(s.phi_t),
+          f(s.omega_t), f(s.kx),   f(s.ky),  f(s.kz),  f(s.krz),   f(s.Gx),      f(s.Gy)};
+}
+
 /// The factor 1 - phi + phi / (1 - omega^2 / omega_0^2) of EffectiveSection (1 without absorbers).
 template <class T>
 T AbsorberFactor(const T& phi, const T& omega_0, const T& omega) {

@@ -269,18 +269,10 @@ Network<U> Network<T>::Cast() const {
   out.supports = supports;
   out.solved = solved;
   for (const auto& n : nodes) out.nodes.push_back({n.name, v3(n.x)});
-  for (const auto& m : members) {
-    const Section<T>& s = m.section;
-    Section<U> t{ScalarCast<U>(s.EA),      ScalarCast<U>(s.GJ),    ScalarCast<U>(s.EIx),
-                 ScalarCast<U>(s.EIy),     ScalarCast<U>(s.m),     ScalarCast<U>(s.Ip),
-                 ScalarCast<U>(s.F0),      ScalarCast<U>(s.kGAx),  ScalarCast<U>(s.kGAy),
-                 ScalarCast<U>(s.rIx),     ScalarCast<U>(s.rIy),   ScalarCast<U>(s.phi_a),
-                 ScalarCast<U>(s.omega_a), ScalarCast<U>(s.phi_t), ScalarCast<U>(s.omega_t),
-                 ScalarCast<U>(s.kx),      ScalarCast<U>(s.ky),    ScalarCast<U>(s.kz),
-                 ScalarCast<U>(s.krz),     ScalarCast<U>(s.Gx),    ScalarCast<U>(s.Gy)};
-    out.members.push_back(
-        {m.name, m.node_a, m.node_b, t, v3(m.ref), v3(m.offset_a), v3(m.offset_b)});
-  }
+  for (const auto& m : members)
+    out.members.push_back({m.name, m.node_a, m.node_b,
+                           MapSection<U>(m.section, [](const T& v) { return ScalarCast<U>(v); }),
+                           v3(m.ref), v3(m.offset_a), v3(m.offset_b)});
   for (const auto& b : bodies)
     out.bodies.push_back({b.name, b.node, ScalarCast<U>(b.m), ScalarCast<U>(b.Jxx),
                           ScalarCast<U>(b.Jyy), ScalarCast<U>(b.Jzz), ScalarCast<U>(b.Jxy),

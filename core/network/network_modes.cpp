@@ -104,7 +104,7 @@ std::vector<NetworkMode> RootModes(NetworkOperator& op, double omega, double ome
     }
     return failed;
   }
-  const Eigen::MatrixXd B = GeneralisedMass(s.net, s.dofs, omega_eval, U);
+  const Eigen::MatrixXd B = -op.FrequencySlopes(omega_eval, U) / (2.0 * omega_eval);
   const std::array<Eigen::MatrixXd, 4> S = MotionStrainEnergies(s.net, s.dofs, omega_eval, U);
   // A basis of the subspace that diagonalises a weighted sum of the motions' energies
   // (distinct weights) with respect to the generalised mass: where the subspace holds pure

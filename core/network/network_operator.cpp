@@ -107,11 +107,11 @@ void NetworkOperator::PlanAssembly() {
   for (size_t m = 0; m < s.members.size(); ++m) {
     piece_updates_[m].reserve(pending[m].size());
     for (const Pending& p : pending[m])
-      piece_updates_[m].push_back({SlotOf(matrix_, p.row, p.col), p.local, p.c});
+      piece_updates_[m].push_back({SlotOf(matrix_, p.row, p.col), p.local, p.c, p.row, p.col});
   }
   ground_updates_.clear();
   for (const PendingGround& p : ground)
-    ground_updates_.push_back({SlotOf(matrix_, p.row, p.col), p.k, p.m});
+    ground_updates_.push_back({SlotOf(matrix_, p.row, p.col), p.k, p.m, p.row, p.col});
 }
 
 void NetworkOperator::Assemble(double omega) {
@@ -257,16 +257,36 @@ double NetworkOperator::RootConditioning(double omega) {
   constexpr double kRoundingFactor = 2.0;
   const Eigen::MatrixXd u = NullSpace(omega, 1);
   if (u.size() == 0) return 0.0;
-  const Network<Dual> seeded = SeedParameters(structure_.net, {}, 1);
-  const Dual slope =
-      NetworkBilinearForms(seeded, structure_.dofs, MakeVariable(omega, 1, 0), u)(0, 0);
+  const double derivative = std::abs(FrequencySlopes(omega, u)(0, 0));
   Assemble(omega);
   const Eigen::VectorXd abs_u = u.col(0).cwiseAbs();
   const double scale = abs_u.dot(matrix_.cwiseAbs() * abs_u);
-  const double derivative = slope.derivatives().size() ? std::abs(slope.derivatives()(0)) : 0.0;
   const double bound =
       kRoundingFactor * std::numeric_limits<double>::epsilon() * scale / (derivative * omega);
   return std::isfinite(bound) ? bound : 1.0;
+}
+
+Eigen::MatrixXd NetworkOperator::FrequencySlopes(double omega, const Eigen::MatrixXd& U) {
+  Rebuild(SolverCounts(omega));
+  const int r = static_cast<int>(U.cols());
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(r, r);
+  const Dual w = MakeVariable(omega, 1, 0);
+  auto constant = [](double v) { return MakeConstant(v, 1); };
+  const Network<double>& s = structure_.net;
+  for (size_t m = 0; m < s.members.size(); ++m) {
+    if (piece_updates_[m].empty()) continue;
+    const Matrix12<Dual> K =
+        LocalDynamicStiffness(MapSection<Dual>(s.members[m].section, constant),
+                              constant(piece_frames_[m].L), w, piece_frames_[m].motions);
+    for (const MemberUpdate& u : piece_updates_[m]) {
+      const auto& d = K.data()[u.local].derivatives();
+      if (d.size() == 0 || d(0) == 0.0) continue;
+      S.noalias() += (u.c * d(0)) * U.row(u.row).transpose() * U.row(u.col);
+    }
+  }
+  for (const GroundUpdate& u : ground_updates_)
+    if (u.m != 0.0) S.noalias() += (-2.0 * omega * u.m) * U.row(u.row).transpose() * U.row(u.col);
+  return S;
 }
 
 std::vector<double> AppendageFrequencies(const Network<double>& net) {

@@ -44,6 +44,11 @@ class NetworkOperator {
   std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
   double RootConditioning(double omega);
 
+  /// U^T K'(omega) U (K' = dK/domega, exact: each piece's local stiffness on Duals in omega
+  /// alone, bodies -2 omega M) for vectors U (columns) on StructureAt(omega). The generalised
+  /// mass matrix is -U^T K' U / (2 omega).
+  Eigen::MatrixXd FrequencySlopes(double omega, const Eigen::MatrixXd& U);
+
   /// An orthonormal basis (columns) of the null space of K(omega) of the given dimension, on
   /// StructureAt(omega), by block inverse iteration and a Rayleigh-Ritz step;
   /// relative_residual receives max_j |K u_j| / max|K_ij|.
@@ -68,11 +73,13 @@ class NetworkOperator {
   struct MemberUpdate {
     int slot, local;
     double c;
+    int row, col;  ///< the slot's global DOFs
   };
   /// values[slot] += k - omega^2 m of the springs and bodies at a node.
   struct GroundUpdate {
     int slot;
     double k, m;
+    int row, col;
   };
 
   static constexpr int kDenseLuLimit = 60;
