@@ -15,6 +15,9 @@ Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
   const int n_modes = static_cast<int>(modes.modes.size());
   Eigen::MatrixXd d_omega = Eigen::MatrixXd::Zero(n_modes, np);
   if (directional) directional->assign(n_modes, false);
+  std::vector<int> counts;
+  NetworkDofMap dofs;
+  Network<Dual> pieces;
   for (int i = 0; i < n_modes;) {
     const NetworkMode& first = modes.modes[i];
     const int r = std::min(std::max(1, first.multiplicity), n_modes - i);
@@ -32,9 +35,12 @@ Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
     }
     Eigen::MatrixXd U(first.u.size(), r);
     for (int k = 0; k < r; ++k) U.col(k) = modes.modes[i + k].u;
-    const NetworkDofMap dofs = NumberNetworkDofs(SubdivideNetwork(net, first.counts));
-    const auto Q = NetworkBilinearForms(SubdivideNetwork(seeded, first.counts), dofs,
-                                        MakeVariable(first.omega, np + 1, np), U);
+    if (first.counts != counts) {  // roots on one discretisation share its structure
+      counts = first.counts;
+      dofs = NumberNetworkDofs(SubdivideNetwork(net, counts));
+      pieces = SubdivideNetwork(seeded, counts);
+    }
+    const auto Q = NetworkBilinearForms(pieces, dofs, MakeVariable(first.omega, np + 1, np), U);
     auto derivative = [&](int a, int b, int direction) {
       const auto& d = Q(a, b).derivatives();
       return d.size() ? d(direction) : 0.0;

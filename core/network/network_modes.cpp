@@ -33,15 +33,14 @@ std::array<Eigen::MatrixXd, 4> MotionStrainEnergies(const Network<double>& struc
   for (auto& s : S) s = Eigen::MatrixXd::Zero(r, r);
   const Dual w = MakeVariable(omega, 1, 0);
   auto c = [](double v) { return MakeConstant(v, 1); };
-  // Every property (foundations and appendages included) as a constant of one direction.
-  const Network<Dual> constants = SeedParameters(structure, {}, 1);
   for (size_t m = 0; m < structure.members.size(); ++m) {
     const MemberGeometry<double> g = Geometry(structure, static_cast<int>(m));
     const Matrix12<double> Tm = MemberTransformation(structure, static_cast<int>(m), g);
     std::vector<Vector12<double>> d(r);
     for (int i = 0; i < r; ++i)
       d[i] = Tm * MemberNodeDisplacements(structure, dofs, static_cast<int>(m), U.col(i));
-    const Section<Dual>& s1 = constants.members[m].section;
+    // Every property (foundations and appendages included) as a constant of one direction.
+    const Section<Dual> s1 = MapSection<Dual>(structure.members[m].section, c);
     const MotionSet solved = SolvedMotions(structure, Tm);
     for (int p = 0; p < kMemberMotions; ++p) {
       if (!solved[p]) continue;
