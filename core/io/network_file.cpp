@@ -29,9 +29,9 @@ double Optional(const MapView& map, const std::string& key, double fallback) {
 Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
                              const std::string& source_name) {
   const MapView top(source, root, Where{}, "a mapping of model keys");
-  top.CheckKeys(
-      {"holzer", "kind", "name", "units", "nodes", "members", "bodies", "springs", "supports"},
-      "at the top of a network file");
+  top.CheckKeys({"holzer", "kind", "name", "units", "solve", "nodes", "members", "bodies",
+                 "springs", "supports"},
+                "at the top of a network file");
   CheckVersionAndKind(source, top, "network");
   Network<double> net;
   net.name = top.Has("name") ? top.Name("name", "a model name")
@@ -45,6 +45,32 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
         net.units += (net.units.empty() ? "" : ", ") + std::string(q) + ": " +
                      units.String(q, "a unit name");
   }
+  // A list of node DOF names (ux, uy, uz, rx, ry, rz) as flags.
+  auto dof_list = [&](const MapView& map, const char* key) {
+    std::array<bool, 6> flags{};
+    const YAML::Node list = map.Get(key);
+    if (!list.IsSequence())
+      source.Fail(map.ValueWhere(key),
+                  "expected a list of ux, uy, uz, rx, ry, rz, got " + Describe(list));
+    for (size_t k = 0; k < list.size(); ++k) {
+      const YAML::Node d = list[k];
+      const auto* it =
+          d.IsScalar() ? std::find(std::begin(kNodeDofNames), std::end(kNodeDofNames), d.Scalar())
+                       : std::end(kNodeDofNames);
+      if (it == std::end(kNodeDofNames))
+        source.Fail(map.ValueWhere(key),
+                    "expected DOF names among ux, uy, uz, rx, ry, rz, got " + Describe(d));
+      flags[it - std::begin(kNodeDofNames)] = true;
+    }
+    return flags;
+  };
+  if (top.Has("solve")) {
+    net.solved = dof_list(top, "solve");
+    if (net.solved == std::array<bool, 6>{})
+      source.Fail(top.ValueWhere("solve"), "expected at least one DOF to solve, got none");
+  }
+  // In a plane network a member gives the properties of its solved motions only.
+  const bool plane = net.solved != kAllNodeDofs;
   std::map<std::string, Where> where_of;  // item name -> where it is, for Validate's verdict
   auto claim = [&](const MapView& item, const char* what) {
     const std::string name = item.Name("name", std::string("a ") + what + " name");
@@ -82,12 +108,14 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
   const Where member_list = top.ValueWhere("members");
   const std::vector<YAML::Node> members = ListOf(source, top, "members", "members");
   if (members.empty()) source.Fail(member_list, "expected at least one member, got none");
-  const std::vector<std::string> required = {"name", "from", "to", "EA", "GJ",
-                                             "EIx",  "EIy",  "m",  "Ip"};
+  const std::vector<std::string> section = {"EA", "GJ", "EIx", "EIy", "m", "Ip"};
+  std::vector<std::string> required = {"name", "from", "to"};
+  if (!plane) required.insert(required.end(), section.begin(), section.end());
   for (size_t i = 0; i < members.size(); ++i) {
     const MapView item(source, members[i], ItemWhere(member_list, members[i], i, "members"),
                        "a member (a mapping)");
-    std::vector<std::string> allowed = required;
+    std::vector<std::string> allowed = {"name", "from", "to"};
+    allowed.insert(allowed.end(), section.begin(), section.end());
     for (const char* k :
          {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy", "phi_a", "omega_a",
           "phi_t", "omega_t", "kx", "ky", "kz", "krz", "Gx", "Gy"})
@@ -100,8 +128,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     m.node_a = node_index(item, "from");
     m.node_b = node_index(item, "to");
     Section<double>& s = m.section;
-    s.EA = item.Number("EA"), s.GJ = item.Number("GJ"), s.EIx = item.Number("EIx");
-    s.EIy = item.Number("EIy"), s.m = item.Number("m"), s.Ip = item.Number("Ip");
+    s.EA = Optional(item, "EA", 0.0), s.GJ = Optional(item, "GJ", 0.0);
+    s.EIx = Optional(item, "EIx", 0.0), s.EIy = Optional(item, "EIy", 0.0);
+    s.m = Optional(item, "m", 0.0), s.Ip = Optional(item, "Ip", 0.0);
     s.F0 = Optional(item, "F0", 0.0), s.kGAx = Optional(item, "kGAx", 0.0);
     s.kGAy = Optional(item, "kGAy", 0.0), s.rIx = Optional(item, "rIx", 0.0);
     s.rIy = Optional(item, "rIy", 0.0);
@@ -165,7 +194,6 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
   if (top.Has("supports")) {
     const Where list = top.ValueWhere("supports");
     const std::vector<YAML::Node> items = ListOf(source, top, "supports", "supports");
-    const std::vector<std::string> dof_names = {"ux", "uy", "uz", "rx", "ry", "rz"};
     for (size_t i = 0; i < items.size(); ++i) {
       const MapView item(source, items[i], ItemWhere(list, items[i], i, "supports"),
                          "a support (a mapping with at and type or fix)");
@@ -188,19 +216,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
                       "expected clamped, pinned or free, got '" + type + "'");
         }
       } else {
-        const YAML::Node fix = item.Get("fix");
-        if (!fix.IsSequence())
-          source.Fail(item.ValueWhere("fix"),
-                      "expected a list of ux, uy, uz, rx, ry, rz, got " + Describe(fix));
-        for (size_t k = 0; k < fix.size(); ++k) {
-          const YAML::Node d = fix[k];
-          const auto it = d.IsScalar() ? std::find(dof_names.begin(), dof_names.end(), d.Scalar())
-                                       : dof_names.end();
-          if (it == dof_names.end())
-            source.Fail(item.ValueWhere("fix"),
-                        "expected DOF names among ux, uy, uz, rx, ry, rz, got " + Describe(d));
-          s.fixed[it - dof_names.begin()] = true;
-        }
+        s.fixed = dof_list(item, "fix");
       }
       for (const auto& other : net.supports)
         if (other.node == s.node)

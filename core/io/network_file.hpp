@@ -8,6 +8,9 @@
 //   kind: network              # required for this schema (planar files have no `kind`)
 //   name: minimast             # optional, default: the file stem
 //   units: {length: ft, mass: slug, time: s, force: lbf}   # optional, reported, never converted
+//   solve: [ux, uy, rz]        # optional, default all six: the node DOFs solved (a plane
+//                              #   network, Network::solved); its members then need only the
+//                              #   properties of their solved motions (the others default to 0)
 //   nodes:                     # required: every node with its position
 //     - {name: base, x: 0, y: 0, z: 0}
 //   members:                   # required, non-empty

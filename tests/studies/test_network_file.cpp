@@ -2,12 +2,16 @@
 // with file, line, key and what was expected.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <sstream>
 #include <string>
 
 #include "core/io/network_file.hpp"
+#include "core/network/network_operator.hpp"
 #include "core/network/reference_networks.hpp"
 #include "studies/minimast_pdemod.hpp"
+#include "tests/support/beam_roots.hpp"
 
 namespace holzer {
 namespace {
@@ -89,11 +93,42 @@ TEST(NetworkFile, BadInputNamesLineKeyAndExpectation) {
       {std::string(kGood) + "bodies:\n  - {name: w, at: a, m: 1, Jxx: 1, Jyy: 1, Jxy: 5}\n",
        "positive semi-definite inertia tensor"},
       {std::string(kGood) + "supports:\n", "expected each key once"},
+      {"solve: [uy, rq]\n" + std::string(kGood), "expected DOF names among ux"},
+      {"solve: []\n" + std::string(kGood), "expected at least one DOF to solve"},
+      // A plane network needs the properties of its solved motions, and only those.
+      {"solve: [uy, rz]\n" + replace(kGood, "EIx: 1, ", ""), "expected EIx > 0"},
+      {"solve: [ux, uy, uz]\n" + std::string(kGood), "lies out of the plane"},
   };
   for (const Case& c : cases) {
     const std::string error = ErrorOf(c.text);
     EXPECT_NE(error.find(c.expected), std::string::npos)
         << "expected '" << c.expected << "' in: " << error;
+  }
+}
+
+TEST(NetworkFile, PlaneNetworkSolvesItsPlaneWithItsPlanesProperties) {
+  // A cantilever along x solved in (uy, rz): bending along e_x = y (EIx) and m only; the Euler
+  // cantilever's roots, nothing else.
+  const Network<double> net = ParseNetwork(R"(kind: network
+solve: [uy, rz]
+nodes:
+  - {name: a, x: 0, y: 0, z: 0}
+  - {name: b, x: 2, y: 0, z: 0}
+members:
+  - {name: beam, from: a, to: b, EIx: 3, m: 0.5}
+supports:
+  - {at: a, type: clamped}
+)",
+                                           "plane.yaml");
+  EXPECT_EQ(net.solved, (std::array<bool, 6>{false, true, false, false, false, true}));
+  FrequencyRequest request;
+  request.count = 12;
+  const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  ASSERT_EQ(r.omega.size(), 12u);
+  for (int n = 1; n <= 12; ++n) {
+    const double x = static_cast<double>(test::CantileverRoot(n));
+    EXPECT_NEAR(r.omega[n - 1] / (x * x * std::sqrt(3.0 / (0.5 * 16.0))), 1.0, 1e-10) << n;
   }
 }
 
