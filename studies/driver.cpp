@@ -743,11 +743,6 @@ std::vector<std::string> WrtNames(const AnyModel& model, const ModesOptions& mod
 int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
                     const FrequencyRequest& request, std::ostream& out, std::ostream& err) {
   const LoadedModel model = LoadAnyModel(options);
-  if (model.planar() && !model.planar_model().tails.empty())
-    throw std::invalid_argument("model '" + model.name() +
-                                "' has semi-infinite members (tails): its spectrum is continuous "
-                                "above their cut-off, so natural frequencies are not defined; use "
-                                "'holzer response' for its static and harmonic responses");
   const Network<double> net = model.network();
   const std::vector<std::string> wrt = WrtNames(model, modes);
   const NetworkModes result = ComputeNetworkModes(net, request);

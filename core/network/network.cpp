@@ -12,7 +12,7 @@ namespace {
 
 struct NamedScalar {
   std::string name;
-  int kind;  // 0 node, 1 member, 2 body, 3 spring
+  int kind;  // 0 node, 1 member, 2 body, 3 spring, 4 tail
   int index;
   int field;
 };
@@ -30,8 +30,9 @@ T* Field(Network<T>& net, int kind, int index, int field) {
   switch (kind) {
     case 0:
       return &net.nodes[index].x(field);
-    case 1: {
-      Section<T>& s = net.members[index].section;
+    case 1:
+    case 4: {
+      Section<T>& s = kind == 1 ? net.members[index].section : net.tails[index].section;
       T* f[] = {&s.EA,      &s.GJ,   &s.EIx, &s.EIy, &s.m,     &s.Ip,      &s.F0,
                 &s.kGAx,    &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t,
                 &s.omega_t, &s.kx,   &s.ky,  &s.kz,  &s.krz,   &s.Gx,      &s.Gy};
@@ -43,7 +44,7 @@ T* Field(Network<T>& net, int kind, int index, int field) {
       T* f[] = {&b.m, &b.Jxx, &b.Jyy, &b.Jzz, &b.Jxy, &b.Jxz, &b.Jyz, &b.c(0), &b.c(1), &b.c(2)};
       return f[field];
     }
-    default:
+    default:  // 3
       return &net.springs[index].k(field);
   }
 }
@@ -63,6 +64,9 @@ std::vector<NamedScalar> AllParameters(const Network<T>& net) {
   for (size_t i = 0; i < net.springs.size(); ++i)
     for (int f = 0; f < 6; ++f)
       out.push_back({net.springs[i].name + "." + kSpringFields[f], 3, static_cast<int>(i), f});
+  for (size_t i = 0; i < net.tails.size(); ++i)
+    for (int f = 0; f < kMemberFieldCount; ++f)
+      out.push_back({net.tails[i].name + "." + kMemberFields[f], 4, static_cast<int>(i), f});
   return out;
 }
 
@@ -103,6 +107,16 @@ MotionSet SolvedMotions(const std::array<bool, 6>& solved, const Matrix12<double
 MotionSet SolvedMotions(const Network<double>& net, int member) {
   if (net.solved == kAllNodeDofs) return kAllMotions;
   return SolvedMotions(net.solved, MemberTransformation(net, member, Geometry(net, member)));
+}
+
+MotionSet TailSolvedMotions(const Network<double>& net, int tail, bool* coupled) {
+  if (coupled != nullptr) *coupled = false;
+  if (net.solved == kAllNodeDofs) return kAllMotions;
+  const Matrix6<double> Tt = TailTransformation(net, tail, TailFrame(net, tail));
+  Matrix12<double> T2 = Matrix12<double>::Zero();  // both "ends" at the start
+  T2.topLeftCorner<6, 6>() = Tt;
+  T2.bottomRightCorner<6, 6>() = Tt;
+  return SolvedMotions(net.solved, T2, coupled);
 }
 
 template <class T>
@@ -278,6 +292,61 @@ void Network<T>::Validate() const {
              ", which the network does not solve (it solves " + SolvedDofNames(solved) + ")");
     }
   }
+  for (size_t i = 0; i < tails.size(); ++i) {
+    const NetworkTail<T>& t = tails[i];
+    unique(t.name, "tail");
+    const std::string where = "tail '" + t.name + "'";
+    if (t.node < 0 || t.node >= n_nodes) fail(where + ": node index out of range");
+    for (int k = 0; k < 3; ++k)
+      if (!finite(t.direction(k)) || !finite(t.ref(k)) || !finite(t.offset(k)))
+        fail(where + ": expected a finite direction, reference vector and offset");
+    const double d = std::sqrt(Value(t.direction.dot(t.direction)));
+    if (!(d > 0.0)) fail(where + ": expected a direction (a nonzero vector)");
+    const Vector3<T> ez = t.direction / T(d);
+    const Vector3<T> normal = t.ref - t.ref.dot(ez) * ez;
+    const double ref = std::sqrt(Value(t.ref.dot(t.ref)));
+    if (!(ref > 0.0) || std::sqrt(Value(normal.dot(normal))) < 1e-6 * ref)
+      fail(where + ": expected a reference vector not along the tail's direction");
+    bool coupled = false;
+    const MotionSet motions = TailSolvedMotions(Cast<double>(), static_cast<int>(i), &coupled);
+    if (coupled)
+      fail(where + ": lies out of the plane of the DOFs the network solves (" +
+           SolvedDofNames(solved) + ")");
+    const Section<T>& s = t.section;
+    using M = MemberMotion;
+    auto solved_motion = [&](M p) { return motions[static_cast<int>(p)]; };
+    const std::tuple<const char*, T, bool> positive[] = {
+        {"EA", s.EA, solved_motion(M::kAxial)},
+        {"GJ", s.GJ, solved_motion(M::kTorsion)},
+        {"EIx", s.EIx, solved_motion(M::kBendingX)},
+        {"EIy", s.EIy, solved_motion(M::kBendingY)},
+        {"m", s.m,
+         solved_motion(M::kBendingX) || solved_motion(M::kBendingY) || solved_motion(M::kAxial)},
+        {"Ip", s.Ip, solved_motion(M::kTorsion)}};
+    for (const auto& [key, v, in_problem] : positive)
+      if ((in_problem && !(Value(v) > 0.0)) || !(Value(v) >= 0.0) || !finite(v))
+        fail(where + ": expected " + key + (in_problem ? " > 0" : " >= 0") + " (finite), got " +
+             std::to_string(Value(v)));
+    for (const auto& [key, v] :
+         {std::pair<const char*, T>{"kx", s.kx}, {"ky", s.ky}, {"kz", s.kz}, {"krz", s.krz}})
+      if (!(Value(v) >= 0.0) || !finite(v))
+        fail(where + ": expected " + key + " >= 0 (finite), got " + std::to_string(Value(v)));
+    for (const auto& [key, v] : {std::pair<const char*, T>{"F0", s.F0},
+                                 {"kGAx", s.kGAx},
+                                 {"kGAy", s.kGAy},
+                                 {"rIx", s.rIx},
+                                 {"rIy", s.rIy},
+                                 {"phi_a", s.phi_a},
+                                 {"omega_a", s.omega_a},
+                                 {"phi_t", s.phi_t},
+                                 {"omega_t", s.omega_t},
+                                 {"Gx", s.Gx},
+                                 {"Gy", s.Gy}})
+      if (Value(v) != 0.0)
+        fail(where + ": " + key +
+             " is not provided on a tail (an Euler-Bernoulli member on Winkler foundations "
+             "without preload or appendage)");
+  }
   std::vector<int> supported(nodes.size(), 0);
   for (const auto& s : supports) {
     if (s.node < 0 || s.node >= n_nodes) fail("support: node index out of range");
@@ -297,6 +366,10 @@ Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::
   for (NetworkMember<Dual>& m : out.members)  // geometry that is not a parameter
     for (int i = 0; i < 3; ++i)
       for (Dual* v : {&m.ref(i), &m.offset_a(i), &m.offset_b(i)})
+        v->derivatives() = DualVector::Zero(n_directions);
+  for (NetworkTail<Dual>& t : out.tails)
+    for (int i = 0; i < 3; ++i)
+      for (Dual* v : {&t.direction(i), &t.ref(i), &t.offset(i)})
         v->derivatives() = DualVector::Zero(n_directions);
   for (size_t i = 0; i < names.size(); ++i)
     out.Parameter(names[i]).derivatives()(first_direction + static_cast<int>(i)) = 1.0;

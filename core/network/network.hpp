@@ -63,6 +63,23 @@ struct NetworkSpring {
   Vector6<T> k;  ///< (kx, ky, kz, krx, kry, krz)
 };
 
+/// A semi-infinite member (a tail, seed 002's infinite rail beyond a model) from a node along
+/// `direction` to infinity: uniform, Euler-Bernoulli in both bending planes on its Winkler
+/// foundations (EIx, EIy, m, kx, ky), with the axial and torsional rods (EA, m, kz; GJ, Ip,
+/// krz), in its own frame: e_z along direction, e_x from ref as for a member; it starts at the
+/// node plus offset (a rigid link). Its end stiffness (core/network/network_tails.hpp) is real
+/// below every motion's cut-off sqrt(k / m) and complex above (radiation). Parameters
+/// TAIL.PROPERTY with the member's property names.
+template <class T>
+struct NetworkTail {
+  std::string name;
+  int node = -1;
+  Vector3<T> direction;
+  Section<T> section;
+  Vector3<T> ref;
+  Vector3<T> offset;
+};
+
 struct NetworkSupport {
   int node = -1;
   std::array<bool, 6> fixed{};  ///< (ux, uy, uz, rx, ry, rz) held at zero
@@ -83,6 +100,9 @@ struct Network {
   std::vector<NetworkBody<T>> bodies;
   std::vector<NetworkSpring<T>> springs;
   std::vector<NetworkSupport> supports;
+  /// Semi-infinite members: a network with tails has a continuous spectrum (no natural
+  /// frequencies); its responses are real below the tails' cut-offs and complex above.
+  std::vector<NetworkTail<T>> tails;
   /// The node DOFs the network is solved in, the same at every node: all six in 3-D. A plane
   /// network solves its in-plane motions only, at the cost of a plane problem: (ux, uy, rz) for
   /// a frame in the x-y plane, (uy, rz) for a beam along x bending in x-y (a planar model file,
@@ -96,7 +116,7 @@ struct Network {
   int FindMember(const std::string& member_name) const;
   /// All parameter names in model order: node x, y, z; member EA, GJ, EIx, EIy, m, Ip, F0,
   /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t, kx, ky, kz, krz, Gx, Gy; body m, Jxx,
-  /// Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry, krz.
+  /// Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry, krz; tail: the member's.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
   T& Parameter(const std::string& parameter_name);
@@ -187,6 +207,42 @@ Matrix12<T> MemberTransformation(const Network<T>& net, int member, const Member
   return Tm;
 }
 
+/// A tail's start point (node plus offset) and local frame (rows e_x, e_y, e_z; e_z along its
+/// direction, e_x from its reference vector).
+template <class T>
+struct TailGeometry {
+  Vector3<T> start;
+  Matrix3<T> R;
+};
+
+template <class T>
+TailGeometry<T> TailFrame(const Network<T>& net, int tail) {
+  using std::sqrt;
+  const NetworkTail<T>& t = net.tails[tail];
+  TailGeometry<T> g;
+  g.start = net.nodes[t.node].x + t.offset;
+  const Vector3<T> ez = t.direction / sqrt(t.direction.dot(t.direction));
+  Vector3<T> ex = t.ref - t.ref.dot(ez) * ez;
+  ex /= sqrt(ex.dot(ex));
+  g.R.row(0) = ex.transpose();
+  g.R.row(1) = ez.cross(ex).transpose();
+  g.R.row(2) = ez.transpose();
+  return g;
+}
+
+/// The tail's 6 local start displacements from its node's 6 global DOFs:
+/// blockdiag(R, R) E(offset) (as a member's end a).
+template <class T>
+Matrix6<T> TailTransformation(const Network<T>& net, int tail, const TailGeometry<T>& g) {
+  const T zero = g.R(0, 0) * 0.0;
+  Matrix6<T> E = RigidLink(net.tails[tail].offset), RR = Matrix6<T>::Zero();
+  RR.template topLeftCorner<3, 3>() = g.R;
+  RR.template bottomRightCorner<3, 3>() = g.R;
+  MakeCoherent(E, zero);
+  MakeCoherent(RR, zero);
+  return RR * E;
+}
+
 /// The member motions that a network solving the node DOFs `solved` solves, from the member's
 /// transformation Tm (MemberTransformation, values): motion p is solved when its local end
 /// displacements (MotionSelection's rows of Tm) depend on a solved DOF. *coupled (if given)
@@ -206,6 +262,8 @@ MotionSet SolvedMotions(const Network<T>& net, const Matrix12<T>& Tm) {
 }
 /// The same for member `member` of net (its transformation computed here).
 MotionSet SolvedMotions(const Network<double>& net, int member);
+/// The motions of tail `tail` that net solves; *coupled as for a member.
+MotionSet TailSolvedMotions(const Network<double>& net, int tail, bool* coupled = nullptr);
 
 /// The member's 12x12 dynamic stiffness on its nodes' global DOFs, T^T K_local T (of its
 /// solved motions).
@@ -240,7 +298,9 @@ Matrix6<T> BodyMassMatrix(const NetworkBody<T>& b) {
   EXTERN template Matrix12<T> MemberTransformation(const Network<T>&, int,             \
                                                    const MemberGeometry<T>&);          \
   EXTERN template Matrix12<T> MemberGlobalStiffness(const Network<T>&, int, const T&); \
-  EXTERN template Matrix6<T> BodyMassMatrix(const NetworkBody<T>&);
+  EXTERN template Matrix6<T> BodyMassMatrix(const NetworkBody<T>&);                    \
+  EXTERN template TailGeometry<T> TailFrame(const Network<T>&, int);                   \
+  EXTERN template Matrix6<T> TailTransformation(const Network<T>&, int, const TailGeometry<T>&);
 HOLZER_EXTERN_INSTANCES(HOLZER_NETWORK_INSTANCES)
 
 /// A copy of the network on Dual with the named parameters seeded as directions
@@ -282,6 +342,10 @@ Network<U> Network<T>::Cast() const {
     for (int i = 0; i < 6; ++i) k(i) = ScalarCast<U>(s.k(i));
     out.springs.push_back({s.name, s.node, k});
   }
+  for (const auto& t : tails)
+    out.tails.push_back({t.name, t.node, v3(t.direction),
+                         MapSection<U>(t.section, [](const T& v) { return ScalarCast<U>(v); }),
+                         v3(t.ref), v3(t.offset)});
   return out;
 }
 

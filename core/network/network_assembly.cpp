@@ -182,6 +182,32 @@ void AddFoundationRows(const Network<double>& net, int member, double scale,
   if (s.Gy > 0.0) rotation(ex);
 }
 
+/// The rows a tail's foundations add: statically a tail on a Winkler foundation k along e_x
+/// (e_y) holds its start's deflection along e_x and its slope, the rotation about e_y (e_x); kz
+/// the axial displacement, krz the torsional rotation (its static end stiffness is positive
+/// definite there, and zero without the foundation).
+void AddTailFoundationRows(const Network<double>& net, int tail, double scale,
+                           std::vector<Eigen::Matrix<double, 1, 6>>* rows) {
+  const Section<double>& s = net.tails[tail].section;
+  const TailGeometry<double> g = TailFrame(net, tail);
+  auto translation = [&](const Eigen::Vector3d& e) {
+    Eigen::Matrix<double, 1, 6> row;
+    row << e.transpose(), (g.start / scale).cross(e).transpose();
+    rows->push_back(row);
+  };
+  auto rotation = [&](const Eigen::Vector3d& e) {
+    Eigen::Matrix<double, 1, 6> row;
+    row << Eigen::RowVector3d::Zero(), e.transpose();
+    rows->push_back(row);
+  };
+  const Eigen::Vector3d ex = g.R.row(0).transpose(), ey = g.R.row(1).transpose();
+  const Eigen::Vector3d ez = g.R.row(2).transpose();
+  if (s.kx > 0.0) translation(ex), rotation(ey);
+  if (s.ky > 0.0) translation(ey), rotation(ex);
+  if (s.kz > 0.0) translation(ez);
+  if (s.krz > 0.0) rotation(ez);
+}
+
 /// The rigid motions of one part that its held DOFs and its members' foundations leave free,
 /// as columns (a, theta) of a 6 x r matrix: node i moves by u = a + theta x x_i, r = theta.
 /// The held DOFs and the foundations (AddFoundationRows) give the rows of C (a, theta') = 0
@@ -201,6 +227,9 @@ Eigen::MatrixXd FreeRigidMotions(const Network<double>& net, const std::vector<i
   for (size_t m = 0; m < net.members.size(); ++m)
     if (std::binary_search(nodes.begin(), nodes.end(), net.members[m].node_a))
       AddFoundationRows(net, static_cast<int>(m), scale, &rows);
+  for (size_t t = 0; t < net.tails.size(); ++t)
+    if (std::binary_search(nodes.begin(), nodes.end(), net.tails[t].node))
+      AddTailFoundationRows(net, static_cast<int>(t), scale, &rows);
   Eigen::MatrixXd kernel = Eigen::MatrixXd::Identity(6, 6);
   if (!rows.empty()) {
     Eigen::MatrixXd C(rows.size(), 6);

@@ -339,6 +339,12 @@ void CheckAppendageWindow(const Network<double>& net, const FrequencyRequest& re
 }
 
 FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRequest& request) {
+  if (!op.network().tails.empty())
+    throw std::invalid_argument(
+        "model '" + op.network().name + "' has semi-infinite members (tails, e.g. '" +
+        op.network().tails.front().name +
+        "'): its spectrum is continuous above their cut-off, so natural frequencies are not "
+        "defined; compute its static and harmonic responses instead");
   CheckAppendageWindow(op.network(), request);
   return FindNaturalFrequencies(op, request, NetworkCharacteristicFrequency(op.network()),
                                 NetworkRigidBodyModeCount(op.network()));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/network/network_assembly.hpp"
+#include "core/network/network_tails.hpp"
 
 namespace holzer {
 
@@ -115,31 +116,84 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
     first_piece_.push_back(first_piece_.back() + std::max(1, structure_.counts[i]));
     member_axes_.push_back(Geometry(net, static_cast<int>(i)).R);
   }
-  if (structure_.dofs.n_dofs > 0) {
-    op_.Factor(omega, structure_.counts);  // assembles K(omega)
-    lu_.compute(op_.Matrix());
+  const int n = structure_.dofs.n_dofs;
+  if (n == 0) return;
+  op_.Factor(omega, structure_.counts);  // assembles K(omega)
+  matrix_ = op_.Matrix();
+  // The tails' end stiffnesses on their nodes' DOFs: real parts into K, imaginary apart.
+  std::vector<Eigen::Triplet<double>> re, im;
+  for (size_t t = 0; t < structure_.net.tails.size(); ++t) {
+    const int tail = static_cast<int>(t);
+    const auto [kr, ki] =
+        TailGlobalStiffness(structure_.net, tail, omega, TailSolvedMotions(structure_.net, tail));
+    const std::array<int, 6>& g = structure_.dofs.node_dof[structure_.net.tails[t].node];
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) {
+        if (g[r] < 0 || g[c] < 0) continue;
+        if (kr(r, c) != 0.0) re.emplace_back(g[r], g[c], kr(r, c));
+        if (ki(r, c) != 0.0) im.emplace_back(g[r], g[c], ki(r, c));
+      }
   }
+  Eigen::SparseMatrix<double> tails(n, n);
+  tails.setFromTriplets(re.begin(), re.end());
+  matrix_ += tails;
+  imag_.resize(n, n);
+  imag_.setFromTriplets(im.begin(), im.end());
+  radiating_ = imag_.nonZeros() > 0;
+  if (!radiating_) {
+    lu_.compute(matrix_);
+    return;
+  }
+  const Eigen::SparseMatrix<std::complex<double>> K =
+      matrix_.cast<std::complex<double>>() +
+      std::complex<double>(0.0, 1.0) * imag_.cast<std::complex<double>>();
+  complex_lu_.compute(K);
+}
+
+ComputationStatus NetworkResponseSolver::CheckResidual(double residual, bool finite,
+                                                       std::string* message) const {
+  if (finite && residual <= 1e-8) return ComputationStatus::kSuccess;
+  *message = "network '" + name_ + "': K(" + std::to_string(omega_) +
+             " rad/s) u = f solved only to a relative residual " + std::to_string(residual) +
+             " (omega at or near a natural frequency?)";
+  return ComputationStatus::kNumericalIssue;
 }
 
 ComputationStatus NetworkResponseSolver::Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x,
                                                std::string* message) const {
   *x = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
   if (structure_.dofs.n_dofs == 0) return ComputationStatus::kSuccess;
-  const std::string at = "K(" + std::to_string(omega_) + " rad/s)";
+  if (radiating_)
+    throw std::invalid_argument("network '" + name_ + "': at " + std::to_string(omega_) +
+                                " rad/s a tail radiates, so the response is complex: a real "
+                                "solve (and its derivatives) is not defined there");
   if (lu_.info() != Eigen::Success) {
-    *message = "network '" + name_ + "': " + at +
-               " is singular (at omega > 0: a natural frequency of the network)";
+    *message = "network '" + name_ + "': K(" + std::to_string(omega_) +
+               " rad/s) is singular (at omega > 0: a natural frequency of the network)";
     return ComputationStatus::kNumericalIssue;
   }
   *x = lu_.solve(f);
-  const double scale = f.norm() + 1e-300;
-  const double residual = (op_.Matrix() * *x - f).norm() / scale;
-  if (!x->allFinite() || residual > 1e-8) {
-    *message = "network '" + name_ + "': " + at + " u = f solved only to a relative residual " +
-               std::to_string(residual) + " (omega at or near a natural frequency?)";
+  const double residual = (matrix_ * *x - f).norm() / (f.norm() + 1e-300);
+  return CheckResidual(residual, x->allFinite(), message);
+}
+
+ComputationStatus NetworkResponseSolver::SolveComplex(const Eigen::VectorXd& f, Eigen::VectorXd* re,
+                                                      Eigen::VectorXd* im,
+                                                      std::string* message) const {
+  *im = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  if (!radiating_) return Solve(f, re, message);
+  *re = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  if (complex_lu_.info() != Eigen::Success) {
+    *message =
+        "network '" + name_ + "': the complex K(" + std::to_string(omega_) + " rad/s) is singular";
     return ComputationStatus::kNumericalIssue;
   }
-  return ComputationStatus::kSuccess;
+  const Eigen::VectorXcd x = complex_lu_.solve(f.cast<std::complex<double>>());
+  *re = x.real();
+  *im = x.imag();
+  const Eigen::VectorXd r_re = matrix_ * *re - imag_ * *im - f, r_im = matrix_ * *im + imag_ * *re;
+  const double residual = std::sqrt(r_re.squaredNorm() + r_im.squaredNorm()) / (f.norm() + 1e-300);
+  return CheckResidual(residual, re->allFinite() && im->allFinite(), message);
 }
 
 Eigen::VectorXd NetworkResponseSolver::LoadVector(
@@ -200,7 +254,7 @@ NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega
                                         const std::vector<NodeLoad>& loads,
                                         const std::vector<MemberDistributedLoad>& distributed) {
   const NetworkPointResponse r = NetworkResponseAtPoints(net, omega, loads, {}, {}, distributed);
-  return {r.status, r.message, r.node_displacements};
+  return {r.status, r.message, r.node_displacements, r.complex, r.node_displacements_imag};
 }
 
 NetworkResponse NetworkStaticDeflection(const Network<double>& net,
@@ -294,6 +348,58 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   return out;
 }
 
+namespace {
+
+/// The network with every tail that carries points made a member up to beyond its farthest
+/// point (length 2 s_max; the mean member length when all its points are at s = 0) followed by
+/// the tail from the member's far end, and the points on tails made points on those members.
+/// Exact: the tail's field is the member's up to the new node and the tail's beyond it.
+struct TailsExpanded {
+  Network<double> net;
+  std::vector<NetworkMemberPoint> points;
+};
+
+TailsExpanded ExpandTailsAt(const Network<double>& net,
+                            const std::vector<NetworkMemberPoint>& points) {
+  TailsExpanded out{net, points};
+  std::vector<double> farthest(net.tails.size(), -1.0);
+  for (const NetworkMemberPoint& p : points) {
+    if (p.member >= 0 || p.tail < 0) continue;
+    if (p.tail >= static_cast<int>(net.tails.size()))
+      throw std::invalid_argument("network '" + net.name + "': point on tail index " +
+                                  std::to_string(p.tail) + ", expected 0.." +
+                                  std::to_string(static_cast<int>(net.tails.size()) - 1));
+    if (!(p.s >= 0.0) || !std::isfinite(p.s))
+      throw std::invalid_argument("network '" + net.name + "': point " + net.tails[p.tail].name +
+                                  "@" + std::to_string(p.s) +
+                                  ", expected s >= 0 (finite) along the tail");
+    farthest[p.tail] = std::max(farthest[p.tail], p.s);
+  }
+  double mean_length = 0.0;
+  for (size_t i = 0; i < net.members.size(); ++i)
+    mean_length += Geometry(net, static_cast<int>(i)).L / net.members.size();
+  std::vector<int> member_of(net.tails.size(), -1);
+  for (size_t t = 0; t < net.tails.size(); ++t) {
+    if (farthest[t] < 0.0) continue;
+    NetworkTail<double>& tail = out.net.tails[t];
+    const TailGeometry<double> g = TailFrame(net, static_cast<int>(t));
+    const double length = farthest[t] > 0.0 ? 2.0 * farthest[t] : mean_length;
+    out.net.nodes.push_back(
+        {tail.name + "#far", Eigen::Vector3d(g.start + length * g.R.row(2).transpose())});
+    const int far = static_cast<int>(out.net.nodes.size()) - 1;
+    out.net.members.push_back({tail.name + "#near", tail.node, far, tail.section, tail.ref,
+                               tail.offset, Eigen::Vector3d::Zero()});
+    member_of[t] = static_cast<int>(out.net.members.size()) - 1;
+    tail.node = far;
+    tail.offset.setZero();
+  }
+  for (NetworkMemberPoint& p : out.points)
+    if (p.member < 0 && p.tail >= 0) p = {member_of[p.tail], p.s, -1};
+  return out;
+}
+
+}  // namespace
+
 NetworkPointResponse NetworkResponseAtPoints(
     const Network<double>& net, double omega, const std::vector<NodeLoad>& node_loads,
     const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,
@@ -305,7 +411,8 @@ NetworkPointResponse NetworkResponseAtPoints(
       throw std::invalid_argument("network '" + net.name + "': distributed load on member index " +
                                   std::to_string(l.member) + ", expected 0.." +
                                   std::to_string(net.members.size() - 1));
-  const NetworkWithPoints split = InsertMemberPoints(net, points);
+  const TailsExpanded expanded = ExpandTailsAt(net, points);
+  const NetworkWithPoints split = InsertMemberPoints(expanded.net, expanded.points);
   // A load (F, M) at a point o from its node is (F, M + o x F) at the node.
   std::vector<NodeLoad> loads = node_loads;
   for (size_t k = 0; k < member_loads.size(); ++k) {
@@ -324,29 +431,39 @@ NetworkPointResponse NetworkResponseAtPoints(
   const NetworkResponseSolver solver(split.net, omega);
   const NetworkOperator::Structure& structure = solver.structure();
   NetworkPointResponse out;
-  out.point_displacements = Eigen::MatrixXd::Zero(at.size(), 6);
-  out.point_resultants = Eigen::MatrixXd::Zero(at.size(), 6);
-  out.node_displacements = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
-  Eigen::VectorXd u;
-  out.status = solver.Solve(solver.LoadVector(loads, pieces), &u, &out.message);
+  out.complex = solver.radiating();
+  for (Eigen::MatrixXd* M : {&out.point_displacements, &out.point_resultants,
+                             &out.point_displacements_imag, &out.point_resultants_imag})
+    *M = Eigen::MatrixXd::Zero(at.size(), 6);
+  out.node_displacements = out.node_displacements_imag = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
+  Eigen::VectorXd u, ui;
+  out.status = solver.SolveComplex(solver.LoadVector(loads, pieces), &u, &ui, &out.message);
   if (out.status != ComputationStatus::kSuccess) return out;
-  for (size_t n = 0; n < net.nodes.size(); ++n)
+  for (size_t n = 0; n < net.nodes.size(); ++n) {
     out.node_displacements.row(n) =
         NodeDisplacements(structure.dofs, static_cast<int>(n), u).transpose();
+    out.node_displacements_imag.row(n) =
+        NodeDisplacements(structure.dofs, static_cast<int>(n), ui).transpose();
+  }
   for (size_t p = 0; p < at.size(); ++p) {
-    const Eigen::Matrix<double, 6, 1> d = NodeDisplacements(structure.dofs, split.node[p], u);
-    out.point_displacements.row(p) = (RigidLink(split.offset[p]) * d).transpose();
+    const Matrix6<double> E = RigidLink(split.offset[p]);
+    out.point_displacements.row(p) =
+        (E * NodeDisplacements(structure.dofs, split.node[p], u)).transpose();
+    out.point_displacements_imag.row(p) =
+        (E * NodeDisplacements(structure.dofs, split.node[p], ui)).transpose();
     // The end forces the nodes apply to the piece of the structure that starts (end 0) or ends
     // (end 1) at the point: at its end a they are the part before the point acting on the part
-    // beyond, so the resultant is minus them; at end b they are the resultant itself.
+    // beyond, so the resultant is minus them; at end b they are the resultant itself. The
+    // distributed loads are real: the imaginary part has none.
     const int m = split.piece[p];
     const int piece =
         split.end[p] == 0 ? solver.FirstPiece(m) : solver.FirstPiece(m) + solver.PieceCount(m) - 1;
-    const Eigen::Matrix<double, 12, 1> f = solver.PieceEndForces(piece, u, pieces);
-    const Eigen::Matrix<double, 6, 1> resultant = split.end[p] == 0
-                                                      ? Eigen::Matrix<double, 6, 1>(-f.head<6>())
-                                                      : Eigen::Matrix<double, 6, 1>(f.tail<6>());
-    out.point_resultants.row(p) = resultant.transpose();
+    auto resultant = [&](const Eigen::Matrix<double, 12, 1>& f) {
+      return split.end[p] == 0 ? Eigen::Matrix<double, 6, 1>(-f.head<6>())
+                               : Eigen::Matrix<double, 6, 1>(f.tail<6>());
+    };
+    out.point_resultants.row(p) = resultant(solver.PieceEndForces(piece, u, pieces)).transpose();
+    out.point_resultants_imag.row(p) = resultant(solver.PieceEndForces(piece, ui, {})).transpose();
   }
   return out;
 }

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseLU>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -68,19 +69,35 @@ class NetworkResponseSolver {
   int FirstPiece(int member) const { return first_piece_[member]; }
   int PieceCount(int member) const { return first_piece_[member + 1] - first_piece_[member]; }
 
+  /// True when a tail radiates at omega: K(omega) is complex and so is the response (use
+  /// SolveComplex).
+  bool radiating() const { return radiating_; }
+
   /// x with K(omega) x = f (f on structure()'s DOFs); kNumericalIssue and a message when
   /// K(omega) is singular (omega a natural frequency) or the solve leaves a relative residual
-  /// above 1e-8.
+  /// above 1e-8. Throws std::invalid_argument when K is complex (radiating()).
   ComputationStatus Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x, std::string* message) const;
+  /// The same in any regime: x = re + i im (the complex amplitudes of the response to f
+  /// cos(omega t), time factor e^(i omega t)); im is 0 unless radiating().
+  ComputationStatus SolveComplex(const Eigen::VectorXd& f, Eigen::VectorXd* re, Eigen::VectorXd* im,
+                                 std::string* message) const;
 
  private:
+  /// kNumericalIssue and a message when x is not finite or leaves a residual above 1e-8.
+  ComputationStatus CheckResidual(double residual, bool finite, std::string* message) const;
+
   std::string name_;
   double omega_;
   NetworkOperator op_;
   NetworkOperator::Structure structure_;
   std::vector<int> first_piece_;  ///< per member of the network, and the total at the end
   std::vector<Eigen::Matrix3d> member_axes_;  ///< R (rows e_x, e_y, e_z) of each member
+  /// K(omega) with the tails' real parts, and their imaginary parts.
+  Eigen::SparseMatrix<double> matrix_, imag_;
+  bool radiating_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+  Eigen::SparseLU<Eigen::SparseMatrix<std::complex<double>>, Eigen::COLAMDOrdering<int>>
+      complex_lu_;
 };
 
 struct NetworkResponse {
@@ -88,6 +105,9 @@ struct NetworkResponse {
   std::string message;
   /// (ux, uy, uz, rx, ry, rz) of every node (rows), global axes; supported DOFs are 0.
   Eigen::MatrixXd node_displacements;
+  /// Above a tail's cut-off: true, and the imaginary parts (NetworkPointResponse).
+  bool complex = false;
+  Eigen::MatrixXd node_displacements_imag;
 };
 
 /// The response at omega (rad/s) to `loads` (NetworkResponseAtPoints without points). Throws
@@ -102,10 +122,12 @@ NetworkResponse NetworkStaticDeflection(const Network<double>& net,
                                         const std::vector<NodeLoad>& loads);
 
 /// A point on a member: s from its end a along its axis, 0 <= s <= L (the ends are the member's
-/// end points, at the end offsets from its nodes).
+/// end points, at the end offsets from its nodes); or, with member -1 and tail >= 0, on a
+/// tail at s >= 0 from its start.
 struct NetworkMemberPoint {
   int member = -1;
   double s = 0.0;
+  int tail = -1;
 };
 
 /// Force (Fx, Fy, Fz) and moment (Mx, My, Mz) applied at a point on a member, global axes.
@@ -145,13 +167,19 @@ struct NetworkPointResponse {
   Eigen::MatrixXd point_resultants;
   /// The same of every node of the network (rows).
   Eigen::MatrixXd node_displacements;
+  /// Above a tail's cut-off the response is complex: the quantities above are the real parts
+  /// and these the imaginary parts of the complex amplitudes (q(t) = Re((q + i q_imag)
+  /// e^(i omega t)) for loads F cos(omega t)); zero otherwise.
+  bool complex = false;
+  Eigen::MatrixXd point_displacements_imag, point_resultants_imag, node_displacements_imag;
 };
 
 /// The response at omega to forces and moments at nodes and at points on members and to uniform
 /// loads on members, at points on members: the members are split exactly at every loaded and
-/// requested point (InsertMemberPoints) and NetworkResponseSolver answers on the split
-/// network. Throws as InsertMemberPoints and NetworkResponseSolver do, and on a distributed
-/// load on a member that does not exist.
+/// requested point (InsertMemberPoints; a tail with points becomes a member up to beyond its
+/// farthest point followed by the tail, which is exact) and NetworkResponseSolver answers on
+/// the split network, in complex arithmetic when a tail radiates. Throws as InsertMemberPoints and
+/// NetworkResponseSolver do, and on a distributed load on a member that does not exist.
 NetworkPointResponse NetworkResponseAtPoints(
     const Network<double>& net, double omega, const std::vector<NodeLoad>& node_loads,
     const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,

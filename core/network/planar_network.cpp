@@ -84,10 +84,6 @@ std::vector<T> NodePositions(const Model<T>& model, const std::vector<int>& body
 template <class T>
 Network<T> PlanarModelNetwork(const Model<T>& model) {
   model.Validate();
-  if (!model.tails.empty())
-    throw std::invalid_argument("planar model '" + model.name + "': tail '" +
-                                model.tails.front().name +
-                                "' (a semi-infinite member) is not yet provided on networks");
   const int directions = DerivativeDirections(model);
   T zero(0.0);
   if constexpr (std::is_same_v<T, Dual>) zero = MakeConstant(0.0, directions);
@@ -128,6 +124,19 @@ Network<T> PlanarModelNetwork(const Model<T>& model) {
     Vector6<T> k;
     k << zero, b.body.kw, zero, zero, zero, b.body.kt;
     net.springs.push_back({b.name + "#spring", b.node, k});
+  }
+  for (const Tail<T>& t : model.tails) {
+    Section<T> s{zero, zero, t.EI, zero, t.m, zero};
+    s.kx = t.k;
+    for (T* v : {&s.F0, &s.kGAx, &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t,
+                 &s.omega_t, &s.ky, &s.kz, &s.krz, &s.Gx, &s.Gy})
+      *v = zero;
+    const int b = body_at[t.node];
+    const T offset = b < 0             ? zero
+                     : t.direction > 0 ? T(model.bodies[b].body.rR)
+                                       : T(-model.bodies[b].body.rL);
+    net.tails.push_back({t.name, t.node, along_x(zero + double(t.direction)), s,
+                         Vector3<T>(zero, zero + 1.0, zero), along_x(offset)});
   }
   for (const Support& s : model.supports) {
     if (s.kind == SupportKind::kFree) continue;

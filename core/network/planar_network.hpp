@@ -19,12 +19,14 @@ inline constexpr std::array<bool, 6> kPlanarModelDofs{false, true, false, false,
 ///   kx = k, Gx = G, F0 and m as given; the motions not solved have zero properties;
 /// - bodies at their nodes with m and Jzz = J; a spring "BODY#spring" (ky = kw, krz = kt) for
 ///   every body;
-/// - supports: clamped holds uy and rz, pinned uy, sliding rz.
+/// - supports: clamped holds uy and rz, pinned uy, sliding rz;
+/// - tails along +x or -x from their nodes (offset rR or -rL of a body there), EIx = EI,
+///   kx = k, m as given.
 /// On T = Dual the derivatives of the model's parameters carry over (member.L and body.rL,
 /// rR move the node positions and offsets), so derivatives with respect to the model's own
 /// parameter names come from the network. Throws std::invalid_argument for a model the
 /// network cannot express: members that do not close around a loop (two positions for one
-/// node), and tails (semi-infinite members, not yet on networks).
+/// node).
 template <class T>
 Network<T> PlanarModelNetwork(const Model<T>& model);
 
