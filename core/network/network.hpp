@@ -140,6 +140,20 @@ struct MemberGeometry {
   Matrix3<T> R;
 };
 
+/// The section frame of an axis along the unit vector ez: rows e_x (ref's part normal to
+/// the axis, normalised), e_y = e_z x e_x, e_z.
+template <class T>
+Matrix3<T> SectionFrame(const Vector3<T>& ez, const Vector3<T>& ref) {
+  using std::sqrt;
+  Vector3<T> ex = ref - ref.dot(ez) * ez;
+  ex /= sqrt(ex.dot(ex));
+  Matrix3<T> R;
+  R.row(0) = ex.transpose();
+  R.row(1) = ez.cross(ex).transpose();
+  R.row(2) = ez.transpose();
+  return R;
+}
+
 template <class T>
 MemberGeometry<T> Geometry(const Network<T>& net, int member) {
   using std::sqrt;
@@ -149,13 +163,7 @@ MemberGeometry<T> Geometry(const Network<T>& net, int member) {
   g.end_b = net.nodes[mem.node_b].x + mem.offset_b;
   const Vector3<T> axis = g.end_b - g.end_a;
   g.L = sqrt(axis.dot(axis));
-  const Vector3<T> ez = axis / g.L;
-  Vector3<T> ex = mem.ref - mem.ref.dot(ez) * ez;
-  ex /= sqrt(ex.dot(ex));
-  const Vector3<T> ey = ez.cross(ex);
-  g.R.row(0) = ex.transpose();
-  g.R.row(1) = ey.transpose();
-  g.R.row(2) = ez.transpose();
+  g.R = SectionFrame(Vector3<T>(axis / g.L), mem.ref);
   return g;
 }
 
@@ -221,12 +229,7 @@ TailGeometry<T> TailFrame(const Network<T>& net, int tail) {
   const NetworkTail<T>& t = net.tails[tail];
   TailGeometry<T> g;
   g.start = net.nodes[t.node].x + t.offset;
-  const Vector3<T> ez = t.direction / sqrt(t.direction.dot(t.direction));
-  Vector3<T> ex = t.ref - t.ref.dot(ez) * ez;
-  ex /= sqrt(ex.dot(ex));
-  g.R.row(0) = ex.transpose();
-  g.R.row(1) = ez.cross(ex).transpose();
-  g.R.row(2) = ez.transpose();
+  g.R = SectionFrame(Vector3<T>(t.direction / sqrt(t.direction.dot(t.direction))), t.ref);
   return g;
 }
 

@@ -156,30 +156,39 @@ Topology FindTopology(const Network<double>& net) {
 /// displacement e . (a + theta x p) at both end points p (it is linear along the member), a
 /// torsional one (krz) the rotation theta . e_z, and a Pasternak layer the slope of its plane's
 /// deflection, (theta x e_z) . e_x = theta . e_y for Gx and -theta . e_x for Gy.
+using RigidRow = Eigen::Matrix<double, 1, 6>;
+
+/// The row of (a, theta') that gives the displacement along e of the point p under the rigid
+/// motion, e . (a + theta x p), with theta = theta' / scale.
+RigidRow TranslationRow(const Eigen::Vector3d& e, const Eigen::Vector3d& p, double scale) {
+  RigidRow row;
+  row << e.transpose(), (p / scale).cross(e).transpose();
+  return row;
+}
+
+/// The row that gives the rotation about e, theta . e.
+RigidRow RotationRow(const Eigen::Vector3d& e) {
+  RigidRow row;
+  row << Eigen::RowVector3d::Zero(), e.transpose();
+  return row;
+}
+
 void AddFoundationRows(const Network<double>& net, int member, double scale,
-                       std::vector<Eigen::Matrix<double, 1, 6>>* rows) {
+                       std::vector<RigidRow>* rows) {
   const Section<double>& s = net.members[member].section;
   const MemberGeometry<double> g = Geometry(net, member);
   auto translation = [&](const Eigen::Vector3d& e) {
-    for (const Eigen::Vector3d& p : {g.end_a, g.end_b}) {
-      Eigen::Matrix<double, 1, 6> row;
-      row << e.transpose(), (p / scale).cross(e).transpose();
-      rows->push_back(row);
-    }
-  };
-  auto rotation = [&](const Eigen::Vector3d& e) {
-    Eigen::Matrix<double, 1, 6> row;
-    row << Eigen::RowVector3d::Zero(), e.transpose();
-    rows->push_back(row);
+    for (const Eigen::Vector3d& p : {g.end_a, g.end_b})
+      rows->push_back(TranslationRow(e, p, scale));
   };
   const Eigen::Vector3d ex = g.R.row(0).transpose(), ey = g.R.row(1).transpose();
   const Eigen::Vector3d ez = g.R.row(2).transpose();
   if (s.kx > 0.0) translation(ex);
   if (s.ky > 0.0) translation(ey);
   if (s.kz > 0.0) translation(ez);
-  if (s.krz > 0.0) rotation(ez);
-  if (s.Gx > 0.0) rotation(ey);
-  if (s.Gy > 0.0) rotation(ex);
+  if (s.krz > 0.0) rows->push_back(RotationRow(ez));
+  if (s.Gx > 0.0) rows->push_back(RotationRow(ey));
+  if (s.Gy > 0.0) rows->push_back(RotationRow(ex));
 }
 
 /// The rows a tail's foundations add: statically a tail on a Winkler foundation k along e_x
@@ -187,25 +196,15 @@ void AddFoundationRows(const Network<double>& net, int member, double scale,
 /// the axial displacement, krz the torsional rotation (its static end stiffness is positive
 /// definite there, and zero without the foundation).
 void AddTailFoundationRows(const Network<double>& net, int tail, double scale,
-                           std::vector<Eigen::Matrix<double, 1, 6>>* rows) {
+                           std::vector<RigidRow>* rows) {
   const Section<double>& s = net.tails[tail].section;
   const TailGeometry<double> g = TailFrame(net, tail);
-  auto translation = [&](const Eigen::Vector3d& e) {
-    Eigen::Matrix<double, 1, 6> row;
-    row << e.transpose(), (g.start / scale).cross(e).transpose();
-    rows->push_back(row);
-  };
-  auto rotation = [&](const Eigen::Vector3d& e) {
-    Eigen::Matrix<double, 1, 6> row;
-    row << Eigen::RowVector3d::Zero(), e.transpose();
-    rows->push_back(row);
-  };
   const Eigen::Vector3d ex = g.R.row(0).transpose(), ey = g.R.row(1).transpose();
   const Eigen::Vector3d ez = g.R.row(2).transpose();
-  if (s.kx > 0.0) translation(ex), rotation(ey);
-  if (s.ky > 0.0) translation(ey), rotation(ex);
-  if (s.kz > 0.0) translation(ez);
-  if (s.krz > 0.0) rotation(ez);
+  if (s.kx > 0.0) rows->insert(rows->end(), {TranslationRow(ex, g.start, scale), RotationRow(ey)});
+  if (s.ky > 0.0) rows->insert(rows->end(), {TranslationRow(ey, g.start, scale), RotationRow(ex)});
+  if (s.kz > 0.0) rows->push_back(TranslationRow(ez, g.start, scale));
+  if (s.krz > 0.0) rows->push_back(RotationRow(ez));
 }
 
 /// The rigid motions of one part that its held DOFs and its members' foundations leave free,
