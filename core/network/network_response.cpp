@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/network/network_assembly.hpp"
@@ -153,9 +154,12 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
 ComputationStatus NetworkResponseSolver::CheckResidual(double residual, bool finite,
                                                        std::string* message) const {
   if (finite && residual <= 1e-8) return ComputationStatus::kSuccess;
-  *message = "network '" + name_ + "': K(" + std::to_string(omega_) +
-             " rad/s) u = f solved only to a relative residual " + std::to_string(residual) +
-             " (omega at or near a natural frequency?)";
+  char text[200];
+  std::snprintf(text, sizeof(text),
+                "': K(%.9g rad/s) u = f solved only to a relative residual %.3g (omega at or "
+                "near a natural frequency?)",
+                omega_, residual);
+  *message = "network '" + name_ + text;
   return ComputationStatus::kNumericalIssue;
 }
 
@@ -192,7 +196,8 @@ ComputationStatus NetworkResponseSolver::SolveComplex(const Eigen::VectorXd& f, 
   *re = x.real();
   *im = x.imag();
   const Eigen::VectorXd r_re = matrix_ * *re - imag_ * *im - f, r_im = matrix_ * *im + imag_ * *re;
-  const double residual = std::sqrt(r_re.squaredNorm() + r_im.squaredNorm()) / (f.norm() + 1e-300);
+  const double residual =
+      std::sqrt(r_re.squaredNorm() + r_im.squaredNorm()) / (f.norm() + 1e-300);
   return CheckResidual(residual, re->allFinite() && im->allFinite(), message);
 }
 
@@ -285,13 +290,16 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
                                   std::to_string(net.members.size() - 1));
     const NetworkMember<double>& m = net.members[q.member];
     const double L = Geometry(net, q.member).L;
-    if (!(q.s >= 0.0 && q.s <= L))
+    // Within rounding of an end (a length given as arithmetic, a length computed from the
+    // nodes) the point is the end: a piece of zero length has no stiffness.
+    const double tolerance = 1e-12 * L;
+    if (!(q.s >= -tolerance && q.s <= L + tolerance))
       throw std::invalid_argument("network '" + net.name + "': point " + m.name + "@" +
                                   std::to_string(q.s) +
                                   ", expected 0 <= s <= L = " + std::to_string(L));
-    if (q.s == 0.0) {
+    if (q.s <= tolerance) {
       out.node[p] = m.node_a, out.offset[p] = m.offset_a;
-    } else if (q.s == L) {
+    } else if (q.s >= L - tolerance) {
       out.node[p] = m.node_b, out.offset[p] = m.offset_b;
     } else {
       on_member[q.member].push_back(p);
@@ -341,7 +349,8 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   }
   for (size_t p = 0; p < points.size(); ++p) {
     if (out.piece[p] >= 0) continue;
-    const bool at_b = points[p].s > 0.0;  // end points: s = 0 or s = L
+    // End points: s = 0 or s = L (within rounding).
+    const bool at_b = points[p].s > 0.5 * Geometry(net, points[p].member).L;
     out.piece[p] = at_b ? last_piece[points[p].member] : first_piece[points[p].member];
     out.end[p] = at_b ? 1 : 0;
   }

@@ -74,8 +74,8 @@ class NetworkResponseSolver {
   bool radiating() const { return radiating_; }
 
   /// x with K(omega) x = f (f on structure()'s DOFs); kNumericalIssue and a message when
-  /// K(omega) is singular (omega a natural frequency) or the solve leaves a relative residual
-  /// above 1e-8. Throws std::invalid_argument when K is complex (radiating()).
+  /// K(omega) is singular (omega a natural frequency) or the solve fails (CheckResidual).
+  /// Throws std::invalid_argument when K is complex (radiating()).
   ComputationStatus Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x, std::string* message) const;
   /// The same in any regime: x = re + i im (the complex amplitudes of the response to f
   /// cos(omega t), time factor e^(i omega t)); im is 0 unless radiating().
@@ -83,7 +83,8 @@ class NetworkResponseSolver {
                                  std::string* message) const;
 
  private:
-  /// kNumericalIssue and a message when x is not finite or leaves a residual above 1e-8.
+  /// kNumericalIssue and a message when x is not finite or |K x - f| / |f| exceeds 1e-8 (K
+  /// singular to about that precision: omega at or next to a natural frequency).
   ComputationStatus CheckResidual(double residual, bool finite, std::string* message) const;
 
   std::string name_;

@@ -1,10 +1,13 @@
 #include "core/network/planar_network.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "core/network/network_response.hpp"
 
 namespace holzer {
 
@@ -147,6 +150,91 @@ Network<T> PlanarModelNetwork(const Model<T>& model) {
     net.supports.push_back(support);
   }
   return net;
+}
+
+namespace {
+
+/// The network point of a planar point (checked against the model).
+NetworkMemberPoint NetworkPoint(const Model<double>& model, const PlanarPoint& p) {
+  if (p.tail >= 0) {
+    if (p.tail >= static_cast<int>(model.tails.size()))
+      throw std::invalid_argument("planar model '" + model.name + "': tail index " +
+                                  std::to_string(p.tail) + " out of range");
+    return {-1, p.x, p.tail};
+  }
+  if (p.member < 0 || p.member >= static_cast<int>(model.members.size()))
+    throw std::invalid_argument("planar model '" + model.name + "': member index " +
+                                std::to_string(p.member) + " out of range");
+  return {p.member, p.x, -1};
+}
+
+}  // namespace
+
+PlanarResponse PlanarResponseOnNetwork(const Model<double>& model, const LoadSet& loads,
+                                       double omega, const std::vector<PlanarPoint>& at) {
+  const Network<double> net = PlanarModelNetwork(model);
+  std::vector<MemberPointLoad> point_loads;
+  for (const PointLoad& l : loads.points) {
+    MemberPointLoad load;
+    load.at = NetworkPoint(model, {l.tail >= 0 ? -1 : l.member, l.tail, l.x});
+    load.load(1) = l.force;
+    load.load(5) = l.moment;
+    point_loads.push_back(load);
+  }
+  std::vector<MemberDistributedLoad> distributed;
+  for (const DistributedLoad& l : loads.distributed) {
+    NetworkPoint(model, {l.member, -1, 0.0});  // checks the index
+    distributed.push_back({l.member, Eigen::Vector3d(0.0, l.q, 0.0)});
+  }
+  std::vector<NetworkMemberPoint> points;
+  for (const PlanarPoint& p : at) points.push_back(NetworkPoint(model, p));
+  const NetworkPointResponse r =
+      NetworkResponseAtPoints(net, omega, {}, point_loads, points, distributed);
+  PlanarResponse out;
+  out.status = r.status;
+  out.message = r.message;
+  out.complex = r.complex;
+  if (r.status != ComputationStatus::kSuccess) return out;
+  for (size_t i = 0; i < at.size(); ++i) {
+    const double d = at[i].tail >= 0 ? model.tails[at[i].tail].direction : 1.0;
+    auto state = [&](const Eigen::MatrixXd& u, const Eigen::MatrixXd& R) {
+      Vector4<double> z;
+      z << u(i, 1), u(i, 5), R(i, 4), -d * R(i, 0);
+      return z;
+    };
+    const Vector4<double> re = state(r.point_displacements, r.point_resultants);
+    const Vector4<double> im = state(r.point_displacements_imag, r.point_resultants_imag);
+    Vector4C z;
+    for (int k = 0; k < 4; ++k) z(k) = {re(k), im(k)};
+    out.states.push_back(z);
+  }
+  return out;
+}
+
+std::vector<Vector4<double>> PlanarInfluenceLineOnNetwork(const Model<double>& model,
+                                                          const PlanarPoint& point,
+                                                          const std::vector<PlanarPoint>& positions,
+                                                          double omega, const LoadSet& loads,
+                                                          std::string* message) {
+  std::vector<Vector4<double>> line;
+  line.reserve(positions.size());
+  for (const PlanarPoint& p : positions) {
+    LoadSet with_unit = loads;
+    PointLoad unit;
+    unit.member = std::max(p.member, 0);
+    unit.tail = p.tail;
+    unit.x = p.x;
+    unit.force = 1.0;
+    with_unit.points.push_back(unit);
+    const PlanarResponse r = PlanarResponseOnNetwork(model, with_unit, omega, {point});
+    if (r.status != ComputationStatus::kSuccess) {
+      if (message != nullptr) *message = r.message;
+      line.push_back(Vector4<double>::Constant(std::nan("")));
+      continue;
+    }
+    line.push_back(r.states[0].real());
+  }
+  return line;
 }
 
 template Network<double> PlanarModelNetwork(const Model<double>&);

@@ -2,8 +2,15 @@
 // one plane) as a plane network (core/network/network.hpp), so that one engine answers both.
 #pragma once
 
+#include <complex>
+#include <string>
+#include <vector>
+
 #include "core/model.hpp"
 #include "core/network/network.hpp"
+#include "core/response.hpp"
+#include "core/semi_infinite.hpp"
+#include "core/status.hpp"
 
 namespace holzer {
 
@@ -29,6 +36,43 @@ inline constexpr std::array<bool, 6> kPlanarModelDofs{false, true, false, false,
 /// node).
 template <class T>
 Network<T> PlanarModelNetwork(const Model<T>& model);
+
+/// A point of a planar model: on member `member` at x (0 <= x <= L) from its first end, or, with
+/// tail >= 0, on tail `tail` at s = x >= 0 from its start.
+struct PlanarPoint {
+  int member = -1;
+  int tail = -1;
+  double x = 0.0;
+};
+
+/// The planar state (w, theta, M, V) at points, as complex amplitudes (imaginary parts zero
+/// unless a tail radiates: complex true).
+struct PlanarResponse {
+  ComputationStatus status = ComputationStatus::kSuccess;
+  std::string message;
+  bool complex = false;
+  std::vector<Vector4C> states;
+};
+
+/// The response of a planar model at omega (static at 0) to its LoadSet, at points, answered by
+/// the one engine: NetworkResponseAtPoints on PlanarModelNetwork (forces along +w = +y, moments
+/// along +theta = +z, distributed q along +y). w = uy and theta = rz at the point; M = EI
+/// d2w/dx2 and V = EI d3w/dx3 from the stress resultants R (local axes) that the part beyond
+/// the point exerts on the part before it: M = R_My, V = -d R_Fx, d the direction of the member
+/// (+1) or tail (+-1) along x (own derivation: the +x side acting on the -x side carries the
+/// moment EI w'' about +z and the force -EI w''' along +w). Throws std::invalid_argument on a
+/// bad model, load or point.
+PlanarResponse PlanarResponseOnNetwork(const Model<double>& model, const LoadSet& loads,
+                                       double omega, const std::vector<PlanarPoint>& at);
+
+/// Influence line (the planar InfluenceLine's contract) on the one engine: the state at `point`
+/// for a unit force (+w) at each of `positions` in turn, with `loads` acting as well; a
+/// position whose solve fails is NaN-filled with the message in *message.
+std::vector<Vector4<double>> PlanarInfluenceLineOnNetwork(const Model<double>& model,
+                                                          const PlanarPoint& point,
+                                                          const std::vector<PlanarPoint>& positions,
+                                                          double omega, const LoadSet& loads,
+                                                          std::string* message);
 
 extern template Network<double> PlanarModelNetwork(const Model<double>&);
 extern template Network<Dual> PlanarModelNetwork(const Model<Dual>&);

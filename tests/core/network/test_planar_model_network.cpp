@@ -17,6 +17,7 @@
 #include "core/network/network_modes.hpp"
 #include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
+#include "core/response.hpp"
 
 namespace holzer {
 namespace {
@@ -38,7 +39,7 @@ Model<double> EveryPlanarFeature() {
   member("m3", "c", "d", {1.5, 4.0, 0.5, 0.0, -0.8, 0.0});
   member("m4", "d", "e", {0.6, 2.5, 1.1});
   member("m5", "c", "f", {0.7, 1.8, 0.6});
-  model.bodies.push_back({"b1", model.FindNode("b"), {0.3, 0.02, 0.1, 0.05, 20.0, 1.0}});
+  model.bodies.push_back({"b1", model.FindNode("b"), {0.3, 0.02, 0.1, 0.05, 2000.0, 50.0}});
   model.bodies.push_back({"b2", model.FindNode("d"), {0.5, 0.01, 0.0, 0.12}});
   model.bodies.push_back({"b3", model.FindNode("e"), {0.2, 0.005, 0.07, 0.0}});
   model.supports.push_back({model.FindNode("a"), SupportKind::kPinned});
@@ -114,6 +115,94 @@ TEST(PlanarModelNetwork, HasThePlanarDerivativesUnderThePlanarNames) {
     for (int j = 0; j < np; ++j)
       EXPECT_NEAR(d(i, j), expected(i, j), kSameGradient * scale)
           << "mode " << i + 1 << ", " << names[j];
+  }
+}
+
+/// The largest |z_network - z_planar| over the points, per state component, relative to the
+/// largest |z_planar| of that component.
+Vector4<double> WorstStateDifference(const Model<double>& model, const LoadSet& loads, double omega,
+                                     const std::vector<PlanarPoint>& points) {
+  const Response planar = SolveResponse(model, loads, omega);
+  const PlanarResponse network = PlanarResponseOnNetwork(model, loads, omega, points);
+  EXPECT_EQ(planar.status, ComputationStatus::kSuccess) << planar.message;
+  EXPECT_EQ(network.status, ComputationStatus::kSuccess) << network.message;
+  EXPECT_EQ(network.complex, planar.IsComplex());
+  Vector4<double> scale = Vector4<double>::Zero(), worst = Vector4<double>::Zero();
+  std::vector<Vector4C> reference;
+  for (const PlanarPoint& p : points)
+    reference.push_back(p.tail >= 0 ? planar.ComplexTailStateAt(p.tail, p.x)
+                                    : planar.ComplexStateAt(p.member, p.x));
+  for (size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 4; ++k) {
+      scale(k) = std::max(scale(k), std::abs(reference[i](k)));
+      worst(k) = std::max(worst(k), std::abs(network.states[i](k) - reference[i](k)));
+    }
+  return worst.cwiseQuotient(scale);
+}
+
+TEST(PlanarModelNetwork, HasThePlanarEnginesResponseEverywhere) {
+  // Every feature, static and harmonic: forces, moments and uniform loads; w, theta, M, V at
+  // three points of every member. The network splits its members at every load and point, so
+  // points are kept apart: a piece of length h costs about eps (L / h)^3 in precision (a point
+  // 0.004 from a load on a 0.8 member: 1e-9).
+  const Model<double> model = EveryPlanarFeature();
+  LoadSet loads;
+  loads.points.push_back({1, 0.5, 2.0, 0.0});
+  loads.points.push_back({2, 1.1, -0.7, 0.4});
+  loads.points.push_back({4, 0.7, 0.0, 0.9});  // at the end of the branch
+  loads.distributed.push_back({0, 1.3});
+  loads.distributed.push_back({3, -0.6});
+  std::vector<PlanarPoint> points;
+  for (size_t m = 0; m < model.members.size(); ++m)
+    for (double t : {0.0, 0.37, 1.0})
+      points.push_back({static_cast<int>(m), -1, t * model.members[m].beam.L});
+  for (double omega : {0.0, 1.7, 9.0}) {
+    SCOPED_TRACE("omega " + std::to_string(omega));
+    const Vector4<double> worst = WorstStateDifference(model, loads, omega, points);
+    for (int k = 0; k < 4; ++k) EXPECT_LT(worst(k), 1e-10) << "component " << k;
+  }
+  // The infinite rail of rail_tails.yaml, statically and radiating, loads and points on the
+  // tails too.
+  const Model<double> rail = LoadModelFile(std::string(HOLZER_MODELS_DIR) + "/rail_tails.yaml");
+  LoadSet on_rail;
+  on_rail.points.push_back({0, 1.0, 1e5, 0.0});
+  PointLoad on_tail;
+  on_tail.tail = 1;
+  on_tail.x = 0.4;
+  on_tail.force = -3e4;
+  on_rail.points.push_back(on_tail);
+  const std::vector<PlanarPoint> rail_points = {
+      {0, -1, 0.5}, {0, -1, 1.0}, {-1, 0, 2.0}, {-1, 1, 0.4}, {-1, 1, 3.0}};
+  for (double omega : {0.0, 300.0, 1500.0}) {
+    SCOPED_TRACE("rail, omega " + std::to_string(omega));
+    const Vector4<double> worst = WorstStateDifference(rail, on_rail, omega, rail_points);
+    for (int k = 0; k < 4; ++k) EXPECT_LT(worst(k), 1e-10) << "component " << k;
+  }
+}
+
+TEST(PlanarModelNetwork, HasThePlanarEnginesInfluenceLine) {
+  const Model<double> model = EveryPlanarFeature();
+  std::vector<MemberPoint> positions;
+  std::vector<PlanarPoint> planar_positions;
+  for (size_t m = 0; m < model.members.size(); ++m)
+    for (int i = 0; i <= 4; ++i) {
+      const double x = model.members[m].beam.L * i / 4.0;
+      positions.push_back({static_cast<int>(m), x});
+      planar_positions.push_back({static_cast<int>(m), -1, x});
+    }
+  std::string message;
+  const std::vector<Vector4<double>> planar =
+      InfluenceLine(model, {2, 0.6}, positions, 0.0, {}, &message);
+  const std::vector<Vector4<double>> network =
+      PlanarInfluenceLineOnNetwork(model, {2, -1, 0.6}, planar_positions, 0.0, {}, &message);
+  ASSERT_EQ(network.size(), planar.size());
+  for (int k = 0; k < 4; ++k) {
+    double scale = 0.0, worst = 0.0;
+    for (size_t i = 0; i < planar.size(); ++i) {
+      scale = std::max(scale, std::abs(planar[i](k)));
+      worst = std::max(worst, std::abs(network[i](k) - planar[i](k)));
+    }
+    EXPECT_LT(worst, 1e-10 * scale) << "component " << k;
   }
 }
 
