@@ -55,7 +55,95 @@ void RodParticularFactors(double s, double* c, double* sn) {
   *sn = std::sinh(y) / y;
 }
 
+/// cos of sqrt(s) (cosh of sqrt(-s) for s < 0).
+double CosOfRoot(double s) { return s >= 0.0 ? std::cos(std::sqrt(s)) : std::cosh(std::sqrt(-s)); }
+
+/// sin(sqrt(s)) / sqrt(s) (sinh for s < 0), 1 at s = 0.
+double SincOfRoot(double s) {
+  double c, sn;
+  RodParticularFactors(s, &c, &sn);
+  return sn;
+}
+
+/// A rod's (u, S u') at z in [0, L] from its end displacements (u_a, u_b) and a uniform load q
+/// along it: S u'' + (mu omega^2 - k) u = -q (own derivation: u = u_a sin(x (1 - zeta)) / sin x +
+/// u_b sin(x zeta) / sin x, zeta = z / L, x^2 = RodFrequencyParameter, written with
+/// sin(x y) / sin x = y SincOfRoot(x^2 y^2) / SincOfRoot(x^2); the particular solution of zero
+/// state at z = 0 is u_p = -(q z^2 / S) C(x^2 zeta^2), S u_p' = -q z Sn(x^2 zeta^2), and the
+/// homogeneous part takes the end displacements less u_p's).
+Eigen::Vector2d RodStateAt(double S, double mu, double k, double L, double omega, double u_a,
+                           double u_b, double q, double z) {
+  const double s = RodFrequencyParameter(S, mu, k, L, omega), zeta = z / L;
+  double c_end = 0.0, sn_end = 1.0, c_z = 0.0, sn_z = 1.0;
+  if (q != 0.0) {
+    RodParticularFactors(s, &c_end, &sn_end);
+    RodParticularFactors(s * zeta * zeta, &c_z, &sn_z);
+  }
+  const double ub = u_b + (q != 0.0 ? q * L * L / S * c_end : 0.0);  // less u_p(L)
+  const double den = SincOfRoot(s), a = 1.0 - zeta;
+  const double u =
+      (u_a * a * SincOfRoot(s * a * a) + ub * zeta * SincOfRoot(s * zeta * zeta)) / den;
+  const double du = (-u_a * CosOfRoot(s * a * a) + ub * CosOfRoot(s * zeta * zeta)) / (L * den);
+  if (q == 0.0) return {u, S * du};
+  return {u - q * z * z / S * c_z, S * du - q * z * sn_z};
+}
+
 }  // namespace
+
+void PieceStateAt(const Section<double>& section, double L, double omega, const MotionSet& motions,
+                  const Eigen::Matrix<double, 12, 1>& d, const Eigen::Vector3d& q_local, double z,
+                  Vector6<double>* u, Vector6<double>* resultant) {
+  const Section<double> s = EffectiveSection(section, omega);
+  u->setZero();
+  resultant->setZero();
+  for (const MemberMotion p : {MemberMotion::kBendingX, MemberMotion::kBendingY}) {
+    if (!motions[static_cast<int>(p)]) continue;
+    const BendingPlane<double> plane = PlaneOf(s, p);
+    const Vector4<double> dp = MotionDisplacements(p, Vector12<double>(d));
+    const double q = q_local(p == MemberMotion::kBendingX ? 0 : 1);
+    Vector4<double> state;  // (w, theta, M, V)
+    if (IsTimoshenko(plane.kGA)) {
+      if (q != 0.0)
+        throw std::invalid_argument(
+            "a distributed load across a Timoshenko bending plane (kGAx, kGAy > 0) is not "
+            "provided");
+      state = TimoshenkoStateAt(
+          TimoshenkoProperties<double>{L, plane.EI, plane.kGA, plane.m, plane.rI}, omega, dp, z);
+      state(3) = -state(3);  // V = -Q
+    } else {
+      const BeamProperties<double> beam{L, plane.EI, plane.m, plane.k, plane.F0, plane.G};
+      Vector4<double> dh = dp;
+      Vector4<double> particular = Vector4<double>::Zero();
+      if (q != 0.0) {
+        const Vector4<double> end = AxialParticularState(beam, omega, q, L);
+        dh(2) -= end(0);
+        dh(3) -= end(1);
+        particular = AxialParticularState(beam, omega, q, z);
+      }
+      state = BeamStateAt(beam, omega, dh, z) + particular;
+    }
+    // The part beyond the point acting on the part before: the moment EI w'' about the
+    // plane's rotation axis and the force -EI w''' along w (PlanarResponseOnNetwork's rule in
+    // the local frame; bending along e_y turns about -e_x).
+    if (p == MemberMotion::kBendingX) {
+      (*u)(0) = state(0), (*u)(4) = state(1);
+      (*resultant)(0) = -state(3), (*resultant)(4) = state(2);
+    } else {
+      (*u)(1) = state(0), (*u)(3) = -state(1);
+      (*resultant)(1) = -state(3), (*resultant)(3) = -state(2);
+    }
+  }
+  if (motions[static_cast<int>(MemberMotion::kAxial)]) {
+    const Eigen::Vector2d r = RodStateAt(s.EA, s.m, s.kz, L, omega, d(2), d(8), q_local(2), z);
+    (*u)(2) = r(0), (*resultant)(2) = r(1);
+  }
+  if (motions[static_cast<int>(MemberMotion::kTorsion)]) {
+    const Eigen::Vector2d r = RodStateAt(s.GJ, s.Ip, s.krz, L, omega, d(5), d(11), 0.0, z);
+    (*u)(5) = r(0), (*resultant)(5) = r(1);
+  }
+}
+
+namespace {}  // namespace
 
 Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& section, double L,
                                                       double omega, const Eigen::Vector3d& q_local,
@@ -196,8 +284,7 @@ ComputationStatus NetworkResponseSolver::SolveComplex(const Eigen::VectorXd& f, 
   *re = x.real();
   *im = x.imag();
   const Eigen::VectorXd r_re = matrix_ * *re - imag_ * *im - f, r_im = matrix_ * *im + imag_ * *re;
-  const double residual =
-      std::sqrt(r_re.squaredNorm() + r_im.squaredNorm()) / (f.norm() + 1e-300);
+  const double residual = std::sqrt(r_re.squaredNorm() + r_im.squaredNorm()) / (f.norm() + 1e-300);
   return CheckResidual(residual, re->allFinite() && im->allFinite(), message);
 }
 
@@ -420,16 +507,23 @@ NetworkPointResponse NetworkResponseAtPoints(
       throw std::invalid_argument("network '" + net.name + "': distributed load on member index " +
                                   std::to_string(l.member) + ", expected 0.." +
                                   std::to_string(net.members.size() - 1));
+  // Tails with points become members; the members are split at the loads only (the requested
+  // points are read from the exact field of the piece they fall in: no short pieces).
   const TailsExpanded expanded = ExpandTailsAt(net, points);
-  const NetworkWithPoints split = InsertMemberPoints(expanded.net, expanded.points);
+  const std::vector<NetworkMemberPoint> load_points(expanded.points.begin() + at.size(),
+                                                    expanded.points.end());
+  const NetworkWithPoints split = InsertMemberPoints(expanded.net, load_points);
+  // The requested points must lie on their members (InsertMemberPoints checks the loads').
+  InsertMemberPoints(expanded.net,
+                     std::vector<NetworkMemberPoint>(expanded.points.begin(),
+                                                     expanded.points.begin() + at.size()));
   // A load (F, M) at a point o from its node is (F, M + o x F) at the node.
   std::vector<NodeLoad> loads = node_loads;
   for (size_t k = 0; k < member_loads.size(); ++k) {
-    const size_t p = at.size() + k;
     NodeLoad l;
-    l.node = split.node[p];
+    l.node = split.node[k];
     l.load = member_loads[k].load;
-    l.load.tail<3>() += split.offset[p].cross(Eigen::Vector3d(member_loads[k].load.head<3>()));
+    l.load.tail<3>() += split.offset[k].cross(Eigen::Vector3d(member_loads[k].load.head<3>()));
     loads.push_back(l);
   }
   // A uniform load on a member loads every piece it was split into.
@@ -455,24 +549,49 @@ NetworkPointResponse NetworkResponseAtPoints(
         NodeDisplacements(structure.dofs, static_cast<int>(n), ui).transpose();
   }
   for (size_t p = 0; p < at.size(); ++p) {
-    const Matrix6<double> E = RigidLink(split.offset[p]);
-    out.point_displacements.row(p) =
-        (E * NodeDisplacements(structure.dofs, split.node[p], u)).transpose();
-    out.point_displacements_imag.row(p) =
-        (E * NodeDisplacements(structure.dofs, split.node[p], ui)).transpose();
-    // The end forces the nodes apply to the piece of the structure that starts (end 0) or ends
-    // (end 1) at the point: at its end a they are the part before the point acting on the part
-    // beyond, so the resultant is minus them; at end b they are the resultant itself. The
-    // distributed loads are real: the imaginary part has none.
-    const int m = split.piece[p];
-    const int piece =
-        split.end[p] == 0 ? solver.FirstPiece(m) : solver.FirstPiece(m) + solver.PieceCount(m) - 1;
-    auto resultant = [&](const Eigen::Matrix<double, 12, 1>& f) {
-      return split.end[p] == 0 ? Eigen::Matrix<double, 6, 1>(-f.head<6>())
-                               : Eigen::Matrix<double, 6, 1>(f.tail<6>());
-    };
-    out.point_resultants.row(p) = resultant(solver.PieceEndForces(piece, u, pieces)).transpose();
-    out.point_resultants_imag.row(p) = resultant(solver.PieceEndForces(piece, ui, {})).transpose();
+    // The split member (of the point's member) that starts at or before s and reaches it (the
+    // one beyond a load point at s; the last one at s = L), then its solver piece.
+    const NetworkMemberPoint& q = expanded.points[p];
+    std::vector<int> parts;
+    for (size_t m = 0; m < split.net.members.size(); ++m)
+      if (split.origin[m] == q.member) parts.push_back(static_cast<int>(m));
+    int member = parts.back();
+    double start = 0.0;
+    for (const int m : parts) {
+      const double length = Geometry(split.net, m).L;
+      if (q.s < start + length || m == parts.back()) {
+        member = m;
+        break;
+      }
+      start += length;
+    }
+    const double length = Geometry(split.net, member).L;
+    const double local = std::clamp(q.s - start, 0.0, length);
+    const int n = solver.PieceCount(member);
+    const double h = length / n;
+    const int k = std::min(n - 1, static_cast<int>(std::floor(local / h)));
+    const int piece = solver.FirstPiece(member) + k;
+    const double z = std::clamp(local - k * h, 0.0, h);
+    const MemberGeometry<double> g = Geometry(structure.net, piece);
+    const Matrix12<double> Tm = MemberTransformation(structure.net, piece, g);
+    const MotionSet motions = SolvedMotions(structure.net, Tm);
+    Eigen::Vector3d q_local = Eigen::Vector3d::Zero();
+    for (const MemberDistributedLoad& l : distributed)
+      if (l.member == q.member) q_local += g.R * l.q;
+    Matrix6<double> to_global = Matrix6<double>::Zero();
+    to_global.topLeftCorner<3, 3>() = g.R.transpose();
+    to_global.bottomRightCorner<3, 3>() = g.R.transpose();
+    // The imaginary part carries no load (the loads are real).
+    for (const bool imaginary : {false, true}) {
+      const Eigen::Matrix<double, 12, 1> d =
+          Tm * MemberNodeDisplacements(structure.net, structure.dofs, piece, imaginary ? ui : u);
+      Vector6<double> displacement, resultant;
+      PieceStateAt(structure.net.members[piece].section, g.L, omega, motions, d,
+                   imaginary ? Eigen::Vector3d::Zero() : q_local, z, &displacement, &resultant);
+      (imaginary ? out.point_displacements_imag : out.point_displacements).row(p) =
+          (to_global * displacement).transpose();
+      (imaginary ? out.point_resultants_imag : out.point_resultants).row(p) = resultant.transpose();
+    }
   }
   return out;
 }

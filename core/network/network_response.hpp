@@ -30,6 +30,19 @@ struct MemberDistributedLoad {
   Eigen::Vector3d q = Eigen::Vector3d::Zero();
 };
 
+/// The state at z (0 <= z <= L) along a piece of section s and length L vibrating at omega with
+/// local end displacements d (the 12 of LocalDynamicStiffness) under a uniform load q_local per
+/// length (local axes), by each solved motion's exact field: the six local displacements u and
+/// the stress resultants R that the part beyond z exerts on the part before (Fx, Fy, Fz = N,
+/// Mx, My, Mz = T). Bending: BeamStateAt (with the particular solution AxialParticularState) or
+/// TimoshenkoStateAt, with M = EI w'' and V = EI w''' giving R_Fx = -V, R_My = M along e_x and
+/// R_Fy = -V, R_Mx = -M along e_y; the rods in closed form (RodStateAt in the .cpp).
+/// Undefined at a clamped-clamped frequency of the piece. Throws std::invalid_argument for a
+/// load across a Timoshenko plane.
+void PieceStateAt(const Section<double>& s, double L, double omega, const MotionSet& motions,
+                  const Eigen::Matrix<double, 12, 1>& d, const Eigen::Vector3d& q_local, double z,
+                  Vector6<double>* u, Vector6<double>* resultant);
+
 /// Equivalent end forces (local 12 layout of LocalDynamicStiffness) of a uniform load q_local
 /// per length (local axes) on a member of section s and length L at omega: f = K d_p - F_p with
 /// the particular solution of zero state at end a (seed 000's particular response; bending:

@@ -142,12 +142,11 @@ Vector4<double> WorstStateDifference(const Model<double>& model, const LoadSet& 
 
 TEST(PlanarModelNetwork, HasThePlanarEnginesResponseEverywhere) {
   // Every feature, static and harmonic: forces, moments and uniform loads; w, theta, M, V at
-  // three points of every member. The network splits its members at every load and point, so
-  // points are kept apart: a piece of length h costs about eps (L / h)^3 in precision (a point
-  // 0.004 from a load on a 0.8 member: 1e-9).
+  // three points of every member, one of them 0.004 from a load (the network splits members
+  // at loads only and reads points from the exact fields: no short pieces, no lost digits).
   const Model<double> model = EveryPlanarFeature();
   LoadSet loads;
-  loads.points.push_back({1, 0.5, 2.0, 0.0});
+  loads.points.push_back({1, 0.3, 2.0, 0.0});
   loads.points.push_back({2, 1.1, -0.7, 0.4});
   loads.points.push_back({4, 0.7, 0.0, 0.9});  // at the end of the branch
   loads.distributed.push_back({0, 1.3});
