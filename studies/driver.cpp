@@ -21,6 +21,7 @@
 #include "core/io/model_file.hpp"
 #include "core/io/network_file.hpp"
 #include "core/network/network_response.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/response.hpp"
 #include "studies/estimate_command.hpp"
 
@@ -502,15 +503,20 @@ int RunResponse(const ModelOptions& options, const ResponseOptions& response, st
   if (response.at.empty())
     throw std::invalid_argument("expected at least one --at MEMBER@X or TAIL@S");
   std::vector<ResponsePoint> points;
-  for (const std::string& a : response.at) points.push_back(ParseResponsePoint(model, a, "--at"));
-  const Response r = SolveResponse(model, loads, response.omega);
+  std::vector<PlanarPoint> planar_points;
+  for (const std::string& a : response.at) {
+    points.push_back(ParseResponsePoint(model, a, "--at"));
+    planar_points.push_back({points.back().member, points.back().tail, points.back().x});
+  }
+  // The one engine: the planar model as its plane network.
+  const PlanarResponse r = PlanarResponseOnNetwork(model, loads, response.omega, planar_points);
   if (r.status != ComputationStatus::kSuccess) {
     err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
     return 1;
   }
   // Above a tail's cut-off the response is complex (radiation): each quantity is reported as
   // amplitude and phase, q(t) = amplitude cos(omega t + phase) for loads F cos(omega t).
-  const bool complex = r.IsComplex();
+  const bool complex = r.complex;
   struct Row {
     std::string name;
     bool on_tail;
@@ -519,13 +525,13 @@ int RunResponse(const ModelOptions& options, const ResponseOptions& response, st
     std::complex<double> pressure;
   };
   std::vector<Row> rows;
-  for (const ResponsePoint& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const ResponsePoint& p = points[i];
+    const Vector4C& z = r.states[i];
     if (p.tail >= 0) {
-      const Vector4C z = r.ComplexTailStateAt(p.tail, p.x);
       rows.push_back({model.tails[p.tail].name, true, p.x, z, model.tails[p.tail].k * z(0)});
       continue;
     }
-    const Vector4C z = r.ComplexStateAt(p.member, p.x);
     const BeamProperties<double>& beam = model.members[p.member].beam;
     // Winkler k w and the Pasternak layer's -G w'' = -G M / EI (Response::FoundationPressure).
     rows.push_back(
@@ -618,7 +624,8 @@ struct InfluenceOptions {
   int points = 20;
 };
 
-/// Influence line (core/response.hpp: InfluenceLine): the quantity at --at for a unit force
+/// Influence line (PlanarInfluenceLineOnNetwork, the one engine): the quantity at --at for a unit
+/// force
 /// (+w) at each of points + 1 equally spaced positions x = L i / points along every member
 /// of --along (default: all members, in model order).
 int RunInfluence(const ModelOptions& options, const InfluenceOptions& influence, std::ostream& out,
@@ -637,13 +644,13 @@ int RunInfluence(const ModelOptions& options, const InfluenceOptions& influence,
     members.push_back(MemberIndex(model, Trim(name), "--along"));
   if (members.empty())
     for (size_t i = 0; i < model.members.size(); ++i) members.push_back(static_cast<int>(i));
-  std::vector<MemberPoint> positions;
+  std::vector<PlanarPoint> positions;
   for (int m : members)
     for (int i = 0; i <= influence.points; ++i)
-      positions.push_back({m, model.members[m].beam.L * i / influence.points});
+      positions.push_back({m, -1, model.members[m].beam.L * i / influence.points});
   std::string message;
-  const std::vector<Vector4<double>> line =
-      InfluenceLine(model, point, positions, influence.omega, {}, &message);
+  const std::vector<Vector4<double>> line = PlanarInfluenceLineOnNetwork(
+      model, {point.member, -1, point.x}, positions, influence.omega, {}, &message);
   for (const Vector4<double>& z : line)
     if (!std::isfinite(z(component))) {
       err << "holzer influence: " << message << "\n";
