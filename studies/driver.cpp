@@ -263,8 +263,8 @@ PointLoad LoadAt(const ResponsePoint& p, double force, double moment) {
   return load;
 }
 
-/// A point of `holzer response` on a network: a node, or MEMBER@S on a member (s from its end
-/// a along its axis, 0 <= s <= L).
+/// A point of `holzer response` on a network: a node, MEMBER@S on a member (s from its end a
+/// along its axis, 0 <= s <= L) or TAIL@S on a tail (s >= 0 from its start).
 struct NetworkPlace {
   int node = -1;
   NetworkMemberPoint point;
@@ -282,21 +282,34 @@ NetworkPlace ParseNetworkPlace(const Network<double>& net, const std::string& te
   const size_t at = text.find('@');
   const std::string name = Trim(text.substr(0, at));
   NetworkPlace place;
-  if (at == std::string::npos)
+  if (at == std::string::npos) {
     place.node = net.FindNode(name);
-  else
+  } else {
     place.point.member = net.FindMember(name);
-  if (place.node < 0 && place.point.member < 0) {
-    std::string nodes;
+    for (size_t t = 0; t < net.tails.size(); ++t)
+      if (net.tails[t].name == name) place.point.tail = static_cast<int>(t);
+  }
+  if (place.node < 0 && place.point.member < 0 && place.point.tail < 0) {
+    std::string nodes, tails;
     for (const NetworkNode<double>& n : net.nodes) nodes += " " + n.name;
-    throw std::invalid_argument(option + ": expected a node NAME or MEMBER@S, one of" + nodes +
-                                " (nodes)," + MemberNames(net) + " (members), got '" + text + "'");
+    for (const NetworkTail<double>& t : net.tails) tails += " " + t.name;
+    throw std::invalid_argument(option + ": expected a node NAME, MEMBER@S or TAIL@S, one of" +
+                                nodes + " (nodes)," + MemberNames(net) + " (members)" +
+                                (tails.empty() ? "" : "," + tails + " (tails)") + ", got '" + text +
+                                "'");
   }
   if (at == std::string::npos) return place;
   try {
     place.point.s = EvaluateArithmetic(text.substr(at + 1));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(option + " " + text + ": " + e.what());
+  }
+  if (place.point.tail >= 0) {
+    if (!(place.point.s >= 0.0) || !std::isfinite(place.point.s))
+      throw std::invalid_argument(option + " " + text +
+                                  ": expected a distance S >= 0 along the tail, got " +
+                                  fmt::format("{:g}", place.point.s));
+    return place;
   }
   const double L = Geometry(net, place.point.member).L;
   if (!(place.point.s >= 0.0 && place.point.s <= L))
@@ -378,7 +391,7 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     throw std::invalid_argument(
         "expected at least one load (--force NODE=FX,FY,FZ, --moment or --q MEMBER=QX,QY,QZ)");
   if (response.at.empty())
-    throw std::invalid_argument("expected at least one --at NODE or MEMBER@S");
+    throw std::invalid_argument("expected at least one --at NODE, MEMBER@S or TAIL@S");
   std::vector<NetworkPlace> at;
   std::vector<NetworkMemberPoint> points;
   for (const std::string& a : response.at) {
@@ -391,47 +404,69 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
     return 1;
   }
-  // One row per --at: its name, its six displacements and, at a member point, the stress
-  // resultants in the member's axes.
+  // One row per --at: its name, its six displacements and, at a point on a member or tail, the
+  // stress resultants in its axes; complex amplitudes above a tail's cut-off.
+  using Row6 = Eigen::Matrix<std::complex<double>, 1, 6>;
   struct Row {
     std::string name;
-    Eigen::Matrix<double, 1, 6> u;
+    Row6 u;
     bool on_member;
-    Eigen::Matrix<double, 1, 6> resultants;
+    Row6 resultants;
+  };
+  auto complex_row = [](const Eigen::MatrixXd& re, const Eigen::MatrixXd& im, Eigen::Index i) {
+    Row6 z;
+    // + 0.0: a value that is -0 (a zero of a negated sum) prints as 0.
+    for (int k = 0; k < 6; ++k) z(k) = {re(i, k) + 0.0, im(i, k) + 0.0};
+    return z;
   };
   std::vector<Row> rows;
   size_t p = 0;  // the next of r's member points
   for (size_t i = 0; i < at.size(); ++i) {
     if (at[i].node >= 0) {
-      rows.push_back({net.nodes[at[i].node].name, r.node_displacements.row(at[i].node), false,
-                      Eigen::Matrix<double, 1, 6>::Zero()});
+      rows.push_back({net.nodes[at[i].node].name,
+                      complex_row(r.node_displacements, r.node_displacements_imag, at[i].node),
+                      false, Row6::Zero()});
       continue;
     }
-    // + 0.0: a resultant that is -0 (a zero of a negated sum) prints as 0.
-    rows.push_back({Trim(response.at[i]), r.point_displacements.row(p), true,
-                    r.point_resultants.row(p).array() + 0.0});
+    rows.push_back({Trim(response.at[i]),
+                    complex_row(r.point_displacements, r.point_displacements_imag, p), true,
+                    complex_row(r.point_resultants, r.point_resultants_imag, p)});
     ++p;
   }
+  const bool complex = r.complex;
   const char* const dofs[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
   const char* const resultants[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  // A quantity as JSON keys: q, or q_amplitude and q_phase_rad of a complex response.
+  auto put = [complex](Json& json, const std::string& key, std::complex<double> v) {
+    if (!complex) {
+      json[key] = v.real();
+      return;
+    }
+    json[key + "_amplitude"] = std::abs(v);
+    json[key + "_phase_rad"] = std::arg(v);
+  };
   if (options.format == "json") {
     Json doc;
     doc["model"] = net.name;
     doc["units"] = UnitsJson(net.units);
     doc["omega_rad_s"] = response.omega;
+    if (complex) doc["complex"] = true;
     Json list = Json::array();
     for (size_t i = 0; i < rows.size(); ++i) {
       Json point;
       if (at[i].node >= 0) {
         point["node"] = rows[i].name;
+      } else if (at[i].point.tail >= 0) {
+        point["tail"] = net.tails[at[i].point.tail].name;
+        point["s"] = at[i].point.s;
       } else {
         point["member"] = net.members[at[i].point.member].name;
         point["s"] = at[i].point.s;
       }
-      for (int k = 0; k < 6; ++k) point[dofs[k]] = rows[i].u(k);
+      for (int k = 0; k < 6; ++k) put(point, dofs[k], rows[i].u(k));
       if (rows[i].on_member) {
         Json f;
-        for (int k = 0; k < 6; ++k) f[resultants[k]] = rows[i].resultants(k);
+        for (int k = 0; k < 6; ++k) put(f, resultants[k], rows[i].resultants(k));
         point["resultants_local"] = f;
       }
       list.push_back(point);
@@ -440,39 +475,59 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     out << doc.dump(2) << "\n";
     return 0;
   }
+  // A quantity in a CSV row or a table cell: the value, or amplitude and phase.
+  auto cells = [complex](std::complex<double> v, const char* spec) {
+    return complex ? fmt::format(fmt::runtime(spec), std::abs(v)) +
+                         fmt::format(fmt::runtime(spec), std::arg(v))
+                   : fmt::format(fmt::runtime(spec), v.real());
+  };
   if (options.format == "csv") {
-    out << "point,ux,uy,uz,rx,ry,rz,Fx,Fy,Fz,Mx,My,Mz\n";
+    out << "point";
+    for (const char* const* names : {dofs, resultants})
+      for (int k = 0; k < 6; ++k)
+        out << (complex ? fmt::format(",{0}_amplitude,{0}_phase_rad", names[k])
+                        : fmt::format(",{}", names[k]));
+    out << "\n";
     for (const Row& row : rows) {
       out << row.name;
-      for (int k = 0; k < 6; ++k) out << fmt::format(",{:.17g}", row.u(k));
+      for (int k = 0; k < 6; ++k) out << cells(row.u(k), ",{:.17g}");
       for (int k = 0; k < 6; ++k)
-        out << (row.on_member ? fmt::format(",{:.17g}", row.resultants(k)) : std::string(","));
+        out << (row.on_member ? cells(row.resultants(k), ",{:.17g}")
+                              : std::string(complex ? ",," : ","));
       out << "\n";
     }
     return 0;
   }
-  out << fmt::format("network {} ({}), {} response at omega = {:g} rad/s\n", net.name,
+  out << fmt::format("network {} ({}), {} response at omega = {:g} rad/s{}\n", net.name,
                      UnitsText(net.units), response.omega == 0.0 ? "static" : "harmonic",
-                     response.omega);
-  out << fmt::format("{:>16}", "point");
-  for (const char* d : dofs) out << fmt::format(" {:>16}", d);
-  out << "\n";
+                     response.omega,
+                     complex ? " (above a tail's cut-off: complex, radiating)" : "");
+  auto header = [&](const char* const* names) {
+    out << fmt::format("{:>16}", "point");
+    for (int k = 0; k < 6; ++k)
+      out << (complex ? fmt::format(" {:>16} {:>16}", std::string("|") + names[k] + "|",
+                                    std::string("arg ") + names[k])
+                      : fmt::format(" {:>16}", names[k]));
+    out << "\n";
+  };
+  header(dofs);
   for (const Row& row : rows) {
     out << fmt::format("{:>16}", row.name);
-    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", row.u(k));
+    for (int k = 0; k < 6; ++k) out << cells(row.u(k), " {:>16.9g}");
     out << "\n";
   }
-  out << "Displacements and rotations (radians) in global axes; undamped: in phase with the\n"
-         "loads where positive, in antiphase where negative.\n";
+  out << (complex ? "Displacements and rotations (radians) in global axes as complex amplitudes:\n"
+                    "q(t) = |q| cos(omega t + arg q) for loads F cos(omega t); arg in rad.\n"
+                  : "Displacements and rotations (radians) in global axes; undamped: in phase "
+                    "with the\nloads where positive, in antiphase where negative.\n");
   if (std::none_of(rows.begin(), rows.end(), [](const Row& row) { return row.on_member; }))
     return 0;
-  out << fmt::format("\n{:>16}", "point");
-  for (const char* f : resultants) out << fmt::format(" {:>16}", f);
   out << "\n";
+  header(resultants);
   for (const Row& row : rows) {
     if (!row.on_member) continue;
     out << fmt::format("{:>16}", row.name);
-    for (int k = 0; k < 6; ++k) out << fmt::format(" {:>16.9g}", row.resultants(k));
+    for (int k = 0; k < 6; ++k) out << cells(row.resultants(k), " {:>16.9g}");
     out << "\n";
   }
   out << "Stress resultants in the member's axes (e_x, e_y, e_z from end a): the force and\n"

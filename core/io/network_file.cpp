@@ -30,7 +30,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
                              const std::string& source_name) {
   const MapView top(source, root, Where{}, "a mapping of model keys");
   top.CheckKeys({"holzer", "kind", "name", "units", "solve", "nodes", "members", "bodies",
-                 "springs", "supports"},
+                 "springs", "tails", "supports"},
                 "at the top of a network file");
   CheckVersionAndKind(source, top, "network");
   Network<double> net;
@@ -189,6 +189,40 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
       s.node = node_index(item, "at");
       for (int k = 0; k < 6; ++k) s.k(k) = Optional(item, keys[k], 0.0);
       net.springs.push_back(s);
+    }
+  }
+  if (top.Has("tails")) {
+    const Where list = top.ValueWhere("tails");
+    const std::vector<YAML::Node> items = ListOf(source, top, "tails", "tails");
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "tails"),
+                         "a tail (a mapping)");
+      std::vector<std::string> allowed = {"name", "at", "direction", "ref", "offset"};
+      allowed.insert(allowed.end(), section.begin(), section.end());
+      for (const char* k : {"kx", "ky", "kz", "krz"}) allowed.push_back(k);
+      item.CheckKeys(allowed, "for a tail (an Euler-Bernoulli member on Winkler foundations)");
+      std::vector<std::string> needed = {"name", "at", "direction"};
+      if (!plane) needed.insert(needed.end(), section.begin(), section.end());
+      for (const std::string& k : needed)
+        if (!item.Has(k)) item.Missing(k, "every tail has " + JoinNames(needed));
+      NetworkTail<double> t;
+      t.name = claim(item, "tail");
+      t.node = node_index(item, "at");
+      t.direction = Vector(source, item, "direction");
+      Section<double>& s = t.section;
+      s.EA = Optional(item, "EA", 0.0), s.GJ = Optional(item, "GJ", 0.0);
+      s.EIx = Optional(item, "EIx", 0.0), s.EIy = Optional(item, "EIy", 0.0);
+      s.m = Optional(item, "m", 0.0), s.Ip = Optional(item, "Ip", 0.0);
+      s.kx = Optional(item, "kx", 0.0), s.ky = Optional(item, "ky", 0.0);
+      s.kz = Optional(item, "kz", 0.0), s.krz = Optional(item, "krz", 0.0);
+      t.offset = item.Has("offset") ? Vector(source, item, "offset") : Eigen::Vector3d::Zero();
+      if (item.Has("ref")) {
+        t.ref = Vector(source, item, "ref");
+      } else {
+        const bool along_x = std::abs(t.direction.normalized().x()) > 0.999;
+        t.ref = along_x ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+      }
+      net.tails.push_back(t);
     }
   }
   if (top.Has("supports")) {

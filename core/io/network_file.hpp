@@ -37,13 +37,21 @@
 //       c: [0, 0, 0]           # optional c.g. offset from the node (global)
 //   springs:                   # optional point springs to the ground (global axes, >= 0)
 //     - {name: mount, at: base, kx: 0, ky: 0, kz: 0, krx: 0, kry: 0, krz: 0}
+//   tails:                     # optional semi-infinite members (NetworkTail): a model with
+//     - name: right            #   tails has no natural frequencies, only responses
+//       at: bay18              # the node it starts at (plus offset: [x, y, z], optional)
+//       direction: [0, 0, 1]   # along the tail, away from the node (any length)
+//       EA: 1, GJ: 1, EIx: 1, EIy: 1, m: 1, Ip: 1   # as for a member (> 0)
+//       kx: 0, ky: 0, kz: 0, krz: 0                 # optional Winkler foundations (>= 0)
+//       ref: [1, 0, 0]         # optional, as for a member
 //   supports:                  # optional, at most one per node
 //     - at: base
 //       type: clamped          # clamped (all six) | pinned (the three translations) | free
 //     - at: other
 //       fix: [ux, uy, rz]      # or: the held DOFs among ux, uy, uz, rx, ry, rz
 // Numbers may be arithmetic ("66.24*10/18"), as in planar files. Parameters for --set/--wrt:
-// NODE.x|y|z, MEMBER.EA|GJ|EIx|EIy|m|Ip, BODY.m|Jxx|...|cx|cy|cz, SPRING.kx|...|krz.
+// NODE.x|y|z, MEMBER.EA|GJ|EIx|EIy|m|Ip, BODY.m|Jxx|...|cx|cy|cz, SPRING.kx|...|krz,
+// TAIL.EA|...|krz (the member's names).
 #pragma once
 
 #include <string>

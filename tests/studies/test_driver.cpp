@@ -432,7 +432,7 @@ TEST(Driver, ResponseOfANetworkBadInputExitsTwo) {
       {{"--force", "beam1@99=1,0,0", "--at", "bay18"}, "expected 0 <= S <= L"},
       {{"--force", "top=1,0,0", "--at", "bay18"}, "one of base bay10 bay18 (nodes), beam1"},
       {{"--force", "bay18=1,x,0", "--at", "bay18"}, "--force bay18=1,x,0"},
-      {{"--force", "bay18=1,0,0", "--at", "nowhere@2"}, "expected a node NAME or MEMBER@S"},
+      {{"--force", "bay18=1,0,0", "--at", "nowhere@2"}, "expected a node NAME, MEMBER@S or TAIL@S"},
       {{"--q", "beam1=1", "--at", "bay18"}, "--q MEMBER=QX,QY,QZ (per length, global axes), three"},
       {{"--q", "beam7=1,0,0", "--at", "bay18"}, "with a member, one of beam1 beam2"},
       {{"--at", "bay18"}, "expected at least one load"},
@@ -532,6 +532,56 @@ TEST(Driver, ResponseOnTailsIsTheInfiniteRailStaticAndRadiating) {
   const RunResult real_csv =
       RunDriver({"response", model, "--force", "rail@1=1e5", "--at", "right@1", "--format", "csv"});
   EXPECT_EQ(real_csv.out.rfind("member,x,w,theta,M,V,pressure\nright,1,", 0), 0u) << real_csv.out;
+}
+
+TEST(Driver, ResponseOfANetworkWithTailsIsTheInfiniteRail) {
+  // A network file of one member along x with a tail at each end (the rail of rail_tails.yaml
+  // bending along y): Hetenyi's beam statically, the radiating closed form above the cut-off,
+  // at points on the member and on a tail.
+  const TemporaryModel rail("network_rail.yaml", R"(kind: network
+solve: [uy, rz]
+nodes:
+  - {name: a, x: 0, y: 0, z: 0}
+  - {name: b, x: 2, y: 0, z: 0}
+members:
+  - {name: rail, from: a, to: b, EIx: 6.4e6, m: 60, kx: 4e7}
+tails:
+  - {name: left, at: a, direction: [-1, 0, 0], EIx: 6.4e6, m: 60, kx: 4e7}
+  - {name: right, at: b, direction: [1, 0, 0], EIx: 6.4e6, m: 60, kx: 4e7}
+)");
+  const double EI = 6.4e6, m = 60.0, k = 4e7, P = 1e5;
+  const nlohmann::json statics = RunJson({"response", rail.path(), "--force", "rail@1=0,1e5,0",
+                                          "--at", "rail@1.5", "--at", "right@0.7"});
+  ASSERT_EQ(statics["points"].size(), 2u);
+  EXPECT_FALSE(statics.contains("complex"));
+  EXPECT_EQ(statics["points"][1]["tail"], "right");
+  const double beta = std::pow(k / (4 * EI), 0.25), w_scale = P * beta / (2 * k);
+  const std::vector<double> x = {0.5, 1.7};
+  for (size_t i = 0; i < 2; ++i)
+    EXPECT_NEAR(statics["points"][i]["uy"].get<double>(),
+                InfiniteBeamPointLoad(WinklerBeam<double>{EI, k}, P, x[i]).w, 1e-12 * w_scale)
+        << i;
+  const double omega = 1500.0, kappa = std::pow((m * omega * omega - k) / EI, 0.25);
+  const nlohmann::json radiating =
+      RunJson({"response", rail.path(), "--force", "right@0.4=0,1e5,0", "--at", "rail@0.5", "--at",
+               "right@3", "--omega", "1500"});
+  EXPECT_EQ(radiating["complex"], true);
+  const std::vector<double> from_load = {0.5 - 2.4, 2.6};
+  for (size_t i = 0; i < 2; ++i) {
+    const nlohmann::json& p = radiating["points"][i];
+    const std::complex<double> w =
+        std::polar(p["uy_amplitude"].get<double>(), p["uy_phase_rad"].get<double>());
+    const std::complex<double> ref =
+        InfiniteBeamHarmonicPointLoad(EI, m, k, omega, P, from_load[i]).w;
+    EXPECT_NEAR(std::abs(w - ref), 0.0, 1e-11 * P / (4 * EI * kappa * kappa * kappa)) << i;
+  }
+  const RunResult table = RunDriver(
+      {"response", rail.path(), "--force", "rail@1=0,1e5,0", "--at", "left@1", "--omega", "1500"});
+  EXPECT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("|uy|"), std::string::npos) << table.out;
+  const RunResult modes = RunDriver({"modes", rail.path()});
+  EXPECT_EQ(modes.code, 2);
+  EXPECT_NE(modes.err.find("natural frequencies are not defined"), std::string::npos) << modes.err;
 }
 
 TEST(Driver, ResponseOnTailsBadInputExitsTwo) {

@@ -98,6 +98,12 @@ TEST(NetworkFile, BadInputNamesLineKeyAndExpectation) {
       // A plane network needs the properties of its solved motions, and only those.
       {"solve: [uy, rz]\n" + replace(kGood, "EIx: 1, ", ""), "expected EIx > 0"},
       {"solve: [ux, uy, uz]\n" + std::string(kGood), "lies out of the plane"},
+      {std::string(kGood) + "tails:\n  - {name: t, at: b, direction: [1, 0, 0], EA: 1, GJ: 1, "
+                            "EIx: 1, EIy: 1, m: 1, Ip: 1, F0: 2}\n",
+       "unknown key 'F0'"},
+      {std::string(kGood) + "tails:\n  - {name: t, at: b, EA: 1, GJ: 1, EIx: 1, EIy: 1, m: 1, "
+                            "Ip: 1}\n",
+       "tails[0].direction: expected the required key 'direction'"},
   };
   for (const Case& c : cases) {
     const std::string error = ErrorOf(c.text);
