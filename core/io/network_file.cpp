@@ -105,6 +105,26 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     }
     return i;
   };
+  // A member's or tail's section: every property key, absent ones 0.
+  auto section_of = [&](const MapView& item) {
+    Section<double> s{};
+    const std::pair<const char*, double*> keys[] = {
+        {"EA", &s.EA},           {"GJ", &s.GJ},       {"EIx", &s.EIx},
+        {"EIy", &s.EIy},         {"m", &s.m},         {"Ip", &s.Ip},
+        {"F0", &s.F0},           {"kGAx", &s.kGAx},   {"kGAy", &s.kGAy},
+        {"rIx", &s.rIx},         {"rIy", &s.rIy},     {"phi_a", &s.phi_a},
+        {"omega_a", &s.omega_a}, {"phi_t", &s.phi_t}, {"omega_t", &s.omega_t},
+        {"kx", &s.kx},           {"ky", &s.ky},       {"kz", &s.kz},
+        {"krz", &s.krz},         {"Gx", &s.Gx},       {"Gy", &s.Gy}};
+    for (const auto& [key, field] : keys) *field = Optional(item, key, 0.0);
+    return s;
+  };
+  // The reference vector: given, or global x (global y for an axis along x).
+  auto ref_of = [&](const MapView& item, const Eigen::Vector3d& axis) -> Eigen::Vector3d {
+    if (item.Has("ref")) return Vector(source, item, "ref");
+    const bool along_x = std::abs(axis.normalized().x()) > 0.999;
+    return along_x ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+  };
   const Where member_list = top.ValueWhere("members");
   const std::vector<YAML::Node> members = ListOf(source, top, "members", "members");
   if (members.empty()) source.Fail(member_list, "expected at least one member, got none");
@@ -127,30 +147,12 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     m.name = claim(item, "member");
     m.node_a = node_index(item, "from");
     m.node_b = node_index(item, "to");
-    Section<double>& s = m.section;
-    s.EA = Optional(item, "EA", 0.0), s.GJ = Optional(item, "GJ", 0.0);
-    s.EIx = Optional(item, "EIx", 0.0), s.EIy = Optional(item, "EIy", 0.0);
-    s.m = Optional(item, "m", 0.0), s.Ip = Optional(item, "Ip", 0.0);
-    s.F0 = Optional(item, "F0", 0.0), s.kGAx = Optional(item, "kGAx", 0.0);
-    s.kGAy = Optional(item, "kGAy", 0.0), s.rIx = Optional(item, "rIx", 0.0);
-    s.rIy = Optional(item, "rIy", 0.0);
-    s.phi_a = Optional(item, "phi_a", 0.0), s.omega_a = Optional(item, "omega_a", 0.0);
-    s.phi_t = Optional(item, "phi_t", 0.0), s.omega_t = Optional(item, "omega_t", 0.0);
-    s.kx = Optional(item, "kx", 0.0), s.ky = Optional(item, "ky", 0.0);
-    s.kz = Optional(item, "kz", 0.0), s.krz = Optional(item, "krz", 0.0);
-    s.Gx = Optional(item, "Gx", 0.0), s.Gy = Optional(item, "Gy", 0.0);
+    m.section = section_of(item);
     m.offset_a =
         item.Has("offset_from") ? Vector(source, item, "offset_from") : Eigen::Vector3d::Zero();
     m.offset_b =
         item.Has("offset_to") ? Vector(source, item, "offset_to") : Eigen::Vector3d::Zero();
-    if (item.Has("ref")) {
-      m.ref = Vector(source, item, "ref");
-    } else {
-      const Eigen::Vector3d axis =
-          net.nodes[m.node_b].x + m.offset_b - net.nodes[m.node_a].x - m.offset_a;
-      const bool along_x = std::abs(axis.normalized().x()) > 0.999;
-      m.ref = along_x ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
-    }
+    m.ref = ref_of(item, net.nodes[m.node_b].x + m.offset_b - net.nodes[m.node_a].x - m.offset_a);
     net.members.push_back(m);
   }
   if (top.Has("bodies")) {
@@ -209,19 +211,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
       t.name = claim(item, "tail");
       t.node = node_index(item, "at");
       t.direction = Vector(source, item, "direction");
-      Section<double>& s = t.section;
-      s.EA = Optional(item, "EA", 0.0), s.GJ = Optional(item, "GJ", 0.0);
-      s.EIx = Optional(item, "EIx", 0.0), s.EIy = Optional(item, "EIy", 0.0);
-      s.m = Optional(item, "m", 0.0), s.Ip = Optional(item, "Ip", 0.0);
-      s.kx = Optional(item, "kx", 0.0), s.ky = Optional(item, "ky", 0.0);
-      s.kz = Optional(item, "kz", 0.0), s.krz = Optional(item, "krz", 0.0);
+      t.section = section_of(item);  // CheckKeys allowed the tail's keys only
       t.offset = item.Has("offset") ? Vector(source, item, "offset") : Eigen::Vector3d::Zero();
-      if (item.Has("ref")) {
-        t.ref = Vector(source, item, "ref");
-      } else {
-        const bool along_x = std::abs(t.direction.normalized().x()) > 0.999;
-        t.ref = along_x ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
-      }
+      t.ref = ref_of(item, t.direction);
       net.tails.push_back(t);
     }
   }
