@@ -308,7 +308,13 @@ void Network<T>::Validate() const {
     if (!(ref > 0.0) || std::sqrt(Value(normal.dot(normal))) < 1e-6 * ref)
       fail(where + ": expected a reference vector not along the tail's direction");
     bool coupled = false;
-    const MotionSet motions = TailSolvedMotions(Cast<double>(), static_cast<int>(i), &coupled);
+    MotionSet motions = kAllMotions;
+    if (solved != kAllNodeDofs) {
+      if constexpr (std::is_same_v<T, double>)
+        motions = TailSolvedMotions(*this, static_cast<int>(i), &coupled);
+      else
+        motions = TailSolvedMotions(Cast<double>(), static_cast<int>(i), &coupled);
+    }
     if (coupled)
       fail(where + ": lies out of the plane of the DOFs the network solves (" +
            SolvedDofNames(solved) + ")");

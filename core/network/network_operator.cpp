@@ -129,6 +129,13 @@ void NetworkOperator::Assemble(double omega) {
   for (const GroundUpdate& u : ground_updates_) values[u.slot] += u.k - w2 * u.m;
 }
 
+const Eigen::SparseMatrix<double>& NetworkOperator::AssembleAt(double omega,
+                                                               const std::vector<int>& counts) {
+  Rebuild(counts);
+  Assemble(omega);
+  return matrix_;
+}
+
 Inertia NetworkOperator::Factor(double omega) { return Factor(omega, SolverCounts(omega)); }
 
 Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {

@@ -38,6 +38,8 @@ class NetworkOperator {
   const Structure& StructureAt(double omega);
 
   std::vector<int> SolverCounts(double omega) const;
+  /// K(omega) assembled on the structure of `counts` (no factorisation, no count).
+  const Eigen::SparseMatrix<double>& AssembleAt(double omega, const std::vector<int>& counts);
   Inertia Factor(double omega);
   Inertia Factor(double omega, const std::vector<int>& counts);
   /// (sign, log|.|) of det K(omega) NetworkRodDeterminant(omega), det K by a pivoted LU.

@@ -207,8 +207,7 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
   }
   const int n = structure_.dofs.n_dofs;
   if (n == 0) return;
-  op_.Factor(omega, structure_.counts);  // assembles K(omega)
-  matrix_ = op_.Matrix();
+  matrix_ = op_.AssembleAt(omega, structure_.counts);
   // The tails' end stiffnesses on their nodes' DOFs: real parts into K, imaginary apart.
   std::vector<Eigen::Triplet<double>> re, im;
   for (size_t t = 0; t < structure_.net.tails.size(); ++t) {
@@ -354,6 +353,25 @@ NetworkResponse NetworkStaticDeflection(const Network<double>& net,
   return NetworkHarmonicResponse(net, 0.0, loads);
 }
 
+namespace {
+
+/// A point this close (relative to L) to a member end is the end.
+constexpr double kEndTolerance = 1e-12;
+
+}  // namespace
+
+void CheckMemberPoint(const Network<double>& net, const NetworkMemberPoint& q) {
+  if (q.member < 0 || q.member >= static_cast<int>(net.members.size()))
+    throw std::invalid_argument("network '" + net.name + "': point on member index " +
+                                std::to_string(q.member) + ", expected 0.." +
+                                std::to_string(net.members.size() - 1));
+  const double L = Geometry(net, q.member).L;
+  if (!(q.s >= -kEndTolerance * L && q.s <= L * (1.0 + kEndTolerance)))
+    throw std::invalid_argument("network '" + net.name + "': point " + net.members[q.member].name +
+                                "@" + std::to_string(q.s) +
+                                ", expected 0 <= s <= L = " + std::to_string(L));
+}
+
 NetworkWithPoints InsertMemberPoints(const Network<double>& net,
                                      const std::vector<NetworkMemberPoint>& points) {
   NetworkWithPoints out;
@@ -371,19 +389,12 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   std::vector<std::vector<size_t>> on_member(net.members.size());
   for (size_t p = 0; p < points.size(); ++p) {
     const NetworkMemberPoint& q = points[p];
-    if (q.member < 0 || q.member >= static_cast<int>(net.members.size()))
-      throw std::invalid_argument("network '" + net.name + "': point on member index " +
-                                  std::to_string(q.member) + ", expected 0.." +
-                                  std::to_string(net.members.size() - 1));
+    CheckMemberPoint(net, q);
     const NetworkMember<double>& m = net.members[q.member];
     const double L = Geometry(net, q.member).L;
     // Within rounding of an end (a length given as arithmetic, a length computed from the
     // nodes) the point is the end: a piece of zero length has no stiffness.
-    const double tolerance = 1e-12 * L;
-    if (!(q.s >= -tolerance && q.s <= L + tolerance))
-      throw std::invalid_argument("network '" + net.name + "': point " + m.name + "@" +
-                                  std::to_string(q.s) +
-                                  ", expected 0 <= s <= L = " + std::to_string(L));
+    const double tolerance = kEndTolerance * L;
     if (q.s <= tolerance) {
       out.node[p] = m.node_a, out.offset[p] = m.offset_a;
     } else if (q.s >= L - tolerance) {
@@ -514,9 +525,7 @@ NetworkPointResponse NetworkResponseAtPoints(
                                                     expanded.points.end());
   const NetworkWithPoints split = InsertMemberPoints(expanded.net, load_points);
   // The requested points must lie on their members (InsertMemberPoints checks the loads').
-  InsertMemberPoints(expanded.net,
-                     std::vector<NetworkMemberPoint>(expanded.points.begin(),
-                                                     expanded.points.begin() + at.size()));
+  for (size_t p = 0; p < at.size(); ++p) CheckMemberPoint(expanded.net, expanded.points[p]);
   // A load (F, M) at a point o from its node is (F, M + o x F) at the node.
   std::vector<NodeLoad> loads = node_loads;
   for (size_t k = 0; k < member_loads.size(); ++k) {

@@ -165,7 +165,10 @@ struct NetworkWithPoints {
 };
 
 /// Throws std::invalid_argument naming the point for a member index out of range or s outside
-/// [0, L] (or not finite).
+/// [0, L] (or not finite; within 1e-12 L of an end it is the end).
+void CheckMemberPoint(const Network<double>& net, const NetworkMemberPoint& point);
+
+/// Throws as CheckMemberPoint for any of the points.
 NetworkWithPoints InsertMemberPoints(const Network<double>& net,
                                      const std::vector<NetworkMemberPoint>& points);
 

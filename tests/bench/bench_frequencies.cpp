@@ -8,6 +8,11 @@
 //                                     BM_Frequencies and BM_FrequenciesAndGradients on the
 //                                     one engine: the planar model as its plane network
 //                                     (PlanarModelNetwork), gradients in the planar names
+//   BM_Hetenyi{Planar,OnNetwork}/OMEGA  the infinite rail of rail_tails.yaml (one member, two
+//                                     tails), a force at rail@1, w, theta, M, V at 5 points on
+//                                     the member and the tails: the planar engine's
+//                                     SolveResponse against PlanarResponseOnNetwork, static
+//                                     (0) and radiating (1500 rad/s)
 //   BM_TimePerRoot/members:N/distinct:D  uniform cantilever of N members, first 10 roots;
 //                                     D = 1 keeps the members distinct (EI 1 and 1 + 1e-9);
 //                                     counters per_root and per_root_per_member (CPU seconds),
@@ -45,6 +50,7 @@
 #include "core/network/network_modes.hpp"
 #include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
+#include "core/response.hpp"
 #include "core/scalars.hpp"
 
 namespace holzer {
@@ -198,6 +204,51 @@ void BM_OnNetworkAndGradients(benchmark::State& state, Case c) {
     benchmark::DoNotOptimize(g.d_omega.data());
   }
 }
+
+/// The infinite rail of studies/models/rail_tails.yaml.
+Model<double> InfiniteRail() {
+  Model<double> rail;
+  rail.name = "rail_tails";
+  rail.members.push_back({"rail", rail.AddNode("a"), rail.AddNode("b"), {2.0, 6.4e6, 60.0, 4e7}});
+  rail.tails.push_back({"left", 0, -1, 6.4e6, 60.0, 4e7});
+  rail.tails.push_back({"right", 1, 1, 6.4e6, 60.0, 4e7});
+  return rail;
+}
+
+const std::vector<PlanarPoint> kRailPoints = {
+    {0, -1, 0.5}, {0, -1, 1.5}, {-1, 0, 2.0}, {-1, 1, 0.4}, {-1, 1, 3.0}};
+
+LoadSet RailLoad() {
+  LoadSet loads;
+  loads.points.push_back({0, 1.0, 1e5, 0.0});
+  return loads;
+}
+
+void BM_HetenyiPlanar(benchmark::State& state) {
+  const Model<double> rail = InfiniteRail();
+  const LoadSet loads = RailLoad();
+  const double omega = static_cast<double>(state.range(0));
+  for (auto _ : state) {
+    const Response r = SolveResponse(rail, loads, omega);
+    for (const PlanarPoint& p : kRailPoints) {
+      const Vector4C z =
+          p.tail >= 0 ? r.ComplexTailStateAt(p.tail, p.x) : r.ComplexStateAt(p.member, p.x);
+      benchmark::DoNotOptimize(z.data());
+    }
+  }
+}
+BENCHMARK(BM_HetenyiPlanar)->Arg(0)->Arg(1500)->Unit(benchmark::kMicrosecond);
+
+void BM_HetenyiOnNetwork(benchmark::State& state) {
+  const Model<double> rail = InfiniteRail();
+  const LoadSet loads = RailLoad();
+  const double omega = static_cast<double>(state.range(0));
+  for (auto _ : state) {
+    const PlanarResponse r = PlanarResponseOnNetwork(rail, loads, omega, kRailPoints);
+    benchmark::DoNotOptimize(r.states.data());
+  }
+}
+BENCHMARK(BM_HetenyiOnNetwork)->Arg(0)->Arg(1500)->Unit(benchmark::kMicrosecond);
 
 #define HOLZER_BENCH_CASES(FN, UNIT)                                               \
   BENCHMARK_CAPTURE(FN, minimast, Case::kMinimast)->Unit(benchmark::kMicrosecond); \
@@ -415,6 +466,13 @@ void PrintSummary(const RatioReporter& rep) {
     PrintRatio("one engine / planar engine, frequencies + gradients",
                rep.Seconds("BM_OnNetworkAndGradients/" + s),
                rep.Seconds("BM_FrequenciesAndGradients/" + s));
+  }
+  for (const char* omega : {"0", "1500"}) {
+    const double planar = rep.Seconds(std::string("BM_HetenyiPlanar/") + omega);
+    if (!std::isfinite(planar)) continue;
+    std::printf(" Hetenyi's rail, omega = %s rad/s\n", omega);
+    PrintRatio("one engine (plane network) / planar engine, response",
+               rep.Seconds(std::string("BM_HetenyiOnNetwork/") + omega), planar);
   }
   for (int distinct : {0, 1}) {
     const std::string suffix = "/distinct:" + std::to_string(distinct);
