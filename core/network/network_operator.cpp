@@ -23,18 +23,27 @@ std::vector<int> NetworkOperator::SolverCounts(double omega) const {
 
 const NetworkOperator::Structure& NetworkOperator::StructureAt(double omega) {
   Rebuild(SolverCounts(omega));
-  return structure_;
+  return plan_.structure;
 }
 
 void NetworkOperator::Rebuild(const std::vector<int>& counts) {
-  if (built_ && counts == structure_.counts) return;
-  structure_.counts = counts;
-  structure_.net = SubdivideNetwork(net_, counts);
-  structure_.dofs = NumberNetworkDofs(structure_.net);
-  piece_frames_ = MemberFrames(structure_.net);
+  if (built_ && counts == plan_.structure.counts) return;
+  ldlt_analyzed_ = lu_analyzed_ = false;
+  if (built_) {
+    for (Plan& cached : cache_)
+      if (cached.structure.counts == counts) {
+        std::swap(plan_, cached);
+        return;
+      }
+    cache_.push_back(std::move(plan_));
+    if (cache_.size() > kCachedPlans) cache_.erase(cache_.begin());
+    plan_ = Plan();
+  }
+  plan_.structure.counts = counts;
+  plan_.structure.net = SubdivideNetwork(net_, counts);
+  plan_.structure.dofs = NumberNetworkDofs(plan_.structure.net);
   PlanAssembly();
   built_ = true;
-  ldlt_analyzed_ = lu_analyzed_ = false;
 }
 
 namespace {
@@ -49,8 +58,8 @@ int SlotOf(const Eigen::SparseMatrix<double>& K, int row, int col) {
 }  // namespace
 
 void NetworkOperator::PlanAssembly() {
-  const Network<double>& s = structure_.net;
-  const NetworkDofMap& dofs = structure_.dofs;
+  const Network<double>& s = plan_.structure.net;
+  const NetworkDofMap& dofs = plan_.structure.dofs;
   // Per piece the (global DOF, T entry) terms of each local end displacement of its solved
   // motions, then every product pair within a motion's block.
   struct Pending {
@@ -59,13 +68,16 @@ void NetworkOperator::PlanAssembly() {
   };
   std::vector<std::vector<Pending>> pending(s.members.size());
   std::vector<Eigen::Triplet<double>> pattern;
+  plan_.frames.resize(s.members.size());
   for (size_t m = 0; m < s.members.size(); ++m) {
     const int i = static_cast<int>(m);
-    const Matrix12<double> Tm = MemberTransformation(s, i, Geometry(s, i));
+    const MemberGeometry<double> geometry = Geometry(s, i);
+    const Matrix12<double> Tm = MemberTransformation(s, i, geometry);
+    plan_.frames[m] = {geometry.L, SolvedMotions(s, Tm)};
     const std::array<int, 12> g = MemberDofIndices(s, dofs, i);
     std::array<std::vector<std::pair<int, double>>, 12> terms;
     for (int p = 0; p < kMemberMotions; ++p) {
-      if (!piece_frames_[m].motions[p]) continue;
+      if (!plan_.frames[m].motions[p]) continue;
       const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
       for (int a = 0; a < sel.size; ++a)
         for (int c = 0; c < 12; ++c)
@@ -100,40 +112,40 @@ void NetworkOperator::PlanAssembly() {
         ground.push_back({gr, gc, springs[n](r, c), masses[n](r, c)});
         pattern.emplace_back(gr, gc, 0.0);
       }
-  matrix_ = Eigen::SparseMatrix<double>(dofs.n_dofs, dofs.n_dofs);
-  matrix_.setFromTriplets(pattern.begin(), pattern.end());
-  matrix_.makeCompressed();
-  piece_updates_.assign(s.members.size(), {});
+  plan_.matrix = Eigen::SparseMatrix<double>(dofs.n_dofs, dofs.n_dofs);
+  plan_.matrix.setFromTriplets(pattern.begin(), pattern.end());
+  plan_.matrix.makeCompressed();
+  plan_.updates.assign(s.members.size(), {});
   for (size_t m = 0; m < s.members.size(); ++m) {
-    piece_updates_[m].reserve(pending[m].size());
+    plan_.updates[m].reserve(pending[m].size());
     for (const Pending& p : pending[m])
-      piece_updates_[m].push_back({SlotOf(matrix_, p.row, p.col), p.local, p.c, p.row, p.col});
+      plan_.updates[m].push_back({SlotOf(plan_.matrix, p.row, p.col), p.local, p.c, p.row, p.col});
   }
-  ground_updates_.clear();
+  plan_.ground.clear();
   for (const PendingGround& p : ground)
-    ground_updates_.push_back({SlotOf(matrix_, p.row, p.col), p.k, p.m, p.row, p.col});
+    plan_.ground.push_back({SlotOf(plan_.matrix, p.row, p.col), p.k, p.m, p.row, p.col});
 }
 
 void NetworkOperator::Assemble(double omega) {
-  double* values = matrix_.valuePtr();
-  std::fill(values, values + matrix_.nonZeros(), 0.0);
-  const Network<double>& s = structure_.net;
+  double* values = plan_.matrix.valuePtr();
+  std::fill(values, values + plan_.matrix.nonZeros(), 0.0);
+  const Network<double>& s = plan_.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
-    if (piece_updates_[m].empty()) continue;
-    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, piece_frames_[m].L,
-                                                     omega, piece_frames_[m].motions);
+    if (plan_.updates[m].empty()) continue;
+    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, plan_.frames[m].L, omega,
+                                                     plan_.frames[m].motions);
     const double* k = K.data();
-    for (const MemberUpdate& u : piece_updates_[m]) values[u.slot] += u.c * k[u.local];
+    for (const MemberUpdate& u : plan_.updates[m]) values[u.slot] += u.c * k[u.local];
   }
   const double w2 = omega * omega;
-  for (const GroundUpdate& u : ground_updates_) values[u.slot] += u.k - w2 * u.m;
+  for (const GroundUpdate& u : plan_.ground) values[u.slot] += u.k - w2 * u.m;
 }
 
 const Eigen::SparseMatrix<double>& NetworkOperator::AssembleAt(double omega,
                                                                const std::vector<int>& counts) {
   Rebuild(counts);
   Assemble(omega);
-  return matrix_;
+  return plan_.matrix;
 }
 
 Inertia NetworkOperator::Factor(double omega) { return Factor(omega, SolverCounts(omega)); }
@@ -142,9 +154,9 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   Rebuild(counts);
   Assemble(omega);
   Inertia inertia;
-  for (size_t m = 0; m < structure_.net.members.size(); ++m)
+  for (size_t m = 0; m < plan_.structure.net.members.size(); ++m)
     inertia.clamped_count += LocalClampedEndCount(
-        structure_.net.members[m].section, piece_frames_[m].L, omega, piece_frames_[m].motions);
+        plan_.structure.net.members[m].section, plan_.frames[m].L, omega, plan_.frames[m].motions);
   // The roots accumulated below each appendage frequency, once per member of the model (not per
   // piece: the offset must not depend on the subdivision).
   for (const NetworkMember<double>& m : net_.members)
@@ -152,16 +164,16 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
       if (w0 > 0.0 && omega > w0) inertia.clamped_count += kAppendageAccumulatedRoots;
   // The determinant reported is det K times the rods' clamped-clamped determinants (no rod
   // poles), as StableDeterminant's.
-  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, piece_frames_, omega);
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(plan_.structure.net, plan_.frames, omega);
   if (rod_sign == 0) inertia.singular = true;
   inertia.det_sign *= rod_sign == 0 ? 1 : rod_sign;
   inertia.log_abs_det += rod_log;
-  if (structure_.dofs.n_dofs == 0) return inertia;
+  if (plan_.structure.dofs.n_dofs == 0) return inertia;
   if (!ldlt_analyzed_) {
-    ldlt_.analyzePattern(matrix_);
+    ldlt_.analyzePattern(plan_.matrix);
     ldlt_analyzed_ = true;
   }
-  ldlt_.factorize(matrix_);
+  ldlt_.factorize(plan_.matrix);
   const Eigen::VectorXd D = ldlt_.vectorD();
   for (Eigen::Index i = 0; i < D.size(); ++i) {
     const double d = D(i);
@@ -182,7 +194,7 @@ std::pair<int, double> NetworkOperator::StableDeterminant(double omega,
                                                           const std::vector<int>& counts) {
   const auto [sign, log_abs] = StableDeterminantOfK(omega, counts);
   if (sign == 0) return {sign, log_abs};
-  const auto [rod_sign, rod_log] = NetworkRodDeterminant(structure_.net, piece_frames_, omega);
+  const auto [rod_sign, rod_log] = NetworkRodDeterminant(plan_.structure.net, plan_.frames, omega);
   if (rod_sign == 0) return {0, -std::numeric_limits<double>::infinity()};
   return {sign * rod_sign, log_abs + rod_log};
 }
@@ -191,10 +203,10 @@ std::pair<int, double> NetworkOperator::StableDeterminantOfK(double omega,
                                                              const std::vector<int>& counts) {
   Rebuild(counts);
   Assemble(omega);
-  const int n = structure_.dofs.n_dofs;
+  const int n = plan_.structure.dofs.n_dofs;
   if (n == 0) return {1, 0.0};
   if (n <= kDenseLuLimit) {
-    const Eigen::MatrixXd dense = Eigen::MatrixXd(matrix_);
+    const Eigen::MatrixXd dense = Eigen::MatrixXd(plan_.matrix);
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense);
     const Eigen::MatrixXd& LU = lu.matrixLU();
     int sign = static_cast<int>(lu.permutationP().determinant());
@@ -208,17 +220,17 @@ std::pair<int, double> NetworkOperator::StableDeterminantOfK(double omega,
     return {sign, log_abs};
   }
   if (!lu_analyzed_) {
-    sparse_lu_.analyzePattern(matrix_);
+    sparse_lu_.analyzePattern(plan_.matrix);
     lu_analyzed_ = true;
   }
-  sparse_lu_.factorize(matrix_);
+  sparse_lu_.factorize(plan_.matrix);
   if (sparse_lu_.info() != Eigen::Success) return {0, -std::numeric_limits<double>::infinity()};
   return {static_cast<int>(sparse_lu_.signDeterminant()), sparse_lu_.logAbsDeterminant()};
 }
 
 Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* relative_residual) {
   Rebuild(SolverCounts(omega));
-  const int n = structure_.dofs.n_dofs;
+  const int n = plan_.structure.dofs.n_dofs;
   Eigen::MatrixXd X(n, dimension);
   if (n == 0 || dimension <= 0) return X;
   // Deterministic start vectors (a fixed linear congruential sequence).
@@ -233,7 +245,7 @@ Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* 
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
   for (int attempt = 0; attempt < 4; ++attempt) {
     Assemble(shift);
-    lu.compute(matrix_);
+    lu.compute(plan_.matrix);
     if (lu.info() == Eigen::Success) break;
     shift = omega * (1.0 + 1e-13 * std::pow(10.0, attempt));
   }
@@ -249,12 +261,12 @@ Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* 
   }
   Assemble(omega);
   // Rayleigh-Ritz in the subspace.
-  const Eigen::MatrixXd H = X.transpose() * (matrix_ * X);
+  const Eigen::MatrixXd H = X.transpose() * (plan_.matrix * X);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (H + H.transpose()));
   X = X * eig.eigenvectors();
   if (relative_residual) {
-    const double scale = matrix_.coeffs().cwiseAbs().maxCoeff();
-    const Eigen::MatrixXd R = matrix_ * X;
+    const double scale = plan_.matrix.coeffs().cwiseAbs().maxCoeff();
+    const Eigen::MatrixXd R = plan_.matrix * X;
     *relative_residual = R.cwiseAbs().maxCoeff() / scale;
   }
   return X;
@@ -267,7 +279,7 @@ double NetworkOperator::RootConditioning(double omega) {
   const double derivative = std::abs(FrequencySlopes(omega, u)(0, 0));
   Assemble(omega);
   const Eigen::VectorXd abs_u = u.col(0).cwiseAbs();
-  const double scale = abs_u.dot(matrix_.cwiseAbs() * abs_u);
+  const double scale = abs_u.dot(plan_.matrix.cwiseAbs() * abs_u);
   const double bound =
       kRoundingFactor * std::numeric_limits<double>::epsilon() * scale / (derivative * omega);
   return std::isfinite(bound) ? bound : 1.0;
@@ -279,19 +291,19 @@ Eigen::MatrixXd NetworkOperator::FrequencySlopes(double omega, const Eigen::Matr
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(r, r);
   const Dual w = MakeVariable(omega, 1, 0);
   auto constant = [](double v) { return MakeConstant(v, 1); };
-  const Network<double>& s = structure_.net;
+  const Network<double>& s = plan_.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
-    if (piece_updates_[m].empty()) continue;
+    if (plan_.updates[m].empty()) continue;
     const Matrix12<Dual> K =
         LocalDynamicStiffness(MapSection<Dual>(s.members[m].section, constant),
-                              constant(piece_frames_[m].L), w, piece_frames_[m].motions);
-    for (const MemberUpdate& u : piece_updates_[m]) {
+                              constant(plan_.frames[m].L), w, plan_.frames[m].motions);
+    for (const MemberUpdate& u : plan_.updates[m]) {
       const auto& d = K.data()[u.local].derivatives();
       if (d.size() == 0 || d(0) == 0.0) continue;
       S.noalias() += (u.c * d(0)) * U.row(u.row).transpose() * U.row(u.col);
     }
   }
-  for (const GroundUpdate& u : ground_updates_)
+  for (const GroundUpdate& u : plan_.ground)
     if (u.m != 0.0) S.noalias() += (-2.0 * omega * u.m) * U.row(u.row).transpose() * U.row(u.col);
   return S;
 }

@@ -57,7 +57,7 @@ class NetworkOperator {
   Eigen::MatrixXd NullSpace(double omega, int dimension, double* relative_residual = nullptr);
 
   /// K(omega) of the current structure (assembled in double).
-  const Eigen::SparseMatrix<double>& Matrix() const { return matrix_; }
+  const Eigen::SparseMatrix<double>& Matrix() const { return plan_.matrix; }
 
  private:
   /// The structure for counts: subdivided, numbered, and the assembly's plan (below).
@@ -84,15 +84,24 @@ class NetworkOperator {
     int row, col;
   };
 
+  /// A discretisation and its assembly plan.
+  struct Plan {
+    Structure structure;
+    std::vector<MemberFrame> frames;  // of structure.net's members
+    std::vector<std::vector<MemberUpdate>> updates;
+    std::vector<GroundUpdate> ground;
+    Eigen::SparseMatrix<double> matrix;  // full symmetric pattern of the structure
+  };
+
   static constexpr int kDenseLuLimit = 60;
+  /// Plans kept besides the current one: a root's bracket alternates between the
+  /// discretisations of its two ends.
+  static constexpr size_t kCachedPlans = 3;
   Network<double> net_;
   std::vector<MemberFrame> frames_;  // of net_'s members
-  Structure structure_;
-  std::vector<MemberFrame> piece_frames_;  // of structure_.net's members
-  std::vector<std::vector<MemberUpdate>> piece_updates_;
-  std::vector<GroundUpdate> ground_updates_;
+  Plan plan_;
+  std::vector<Plan> cache_;
   bool built_ = false;
-  Eigen::SparseMatrix<double> matrix_;  // full symmetric pattern of the structure
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
   bool ldlt_analyzed_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_lu_;
