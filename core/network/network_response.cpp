@@ -605,4 +605,31 @@ NetworkPointResponse NetworkResponseAtPoints(
   return out;
 }
 
+std::vector<Vector12<double>> NetworkInfluenceLine(
+    const Network<double>& net, const NetworkMemberPoint& at,
+    const std::vector<NetworkMemberPoint>& positions, const Eigen::Vector3d& direction,
+    double omega, const std::vector<MemberPointLoad>& loads,
+    const std::vector<MemberDistributedLoad>& distributed, std::string* message) {
+  std::vector<Vector12<double>> line;
+  line.reserve(positions.size());
+  for (const NetworkMemberPoint& position : positions) {
+    std::vector<MemberPointLoad> with_unit = loads;
+    MemberPointLoad unit;
+    unit.at = position;
+    unit.load.head<3>() = direction;
+    with_unit.push_back(unit);
+    const NetworkPointResponse r =
+        NetworkResponseAtPoints(net, omega, {}, with_unit, {at}, distributed);
+    if (r.status != ComputationStatus::kSuccess) {
+      if (message != nullptr) *message = r.message;
+      line.push_back(Vector12<double>::Constant(std::nan("")));
+      continue;
+    }
+    Vector12<double> row;
+    row << r.point_displacements.row(0).transpose(), r.point_resultants.row(0).transpose();
+    line.push_back(row);
+  }
+  return line;
+}
+
 }  // namespace holzer

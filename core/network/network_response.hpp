@@ -202,6 +202,17 @@ NetworkPointResponse NetworkResponseAtPoints(
     const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,
     const std::vector<MemberDistributedLoad>& distributed = {});
 
+/// Influence line: the response at the point `at` (its six displacements in global axes, then
+/// its six resultants in its member's axes, as NetworkResponseAtPoints) for a unit force along
+/// `direction` (global) at each of `positions` in turn, with `loads` and `distributed` acting
+/// as well; static, or harmonic at omega (real parts). A position whose solve does not succeed
+/// gives a NaN row and its message in *message.
+std::vector<Vector12<double>> NetworkInfluenceLine(
+    const Network<double>& net, const NetworkMemberPoint& at,
+    const std::vector<NetworkMemberPoint>& positions, const Eigen::Vector3d& direction,
+    double omega, const std::vector<MemberPointLoad>& loads = {},
+    const std::vector<MemberDistributedLoad>& distributed = {}, std::string* message = nullptr);
+
 /// The load vector of `loads` on a structure's DOFs (supported DOFs dropped).
 Eigen::VectorXd NetworkLoadVector(const Network<double>& structure, const NetworkDofMap& dofs,
                                   const std::vector<NodeLoad>& loads);

@@ -168,42 +168,61 @@ NetworkMemberPoint NetworkPoint(const Model<double>& model, const PlanarPoint& p
   return {p.member, p.x, -1};
 }
 
-}  // namespace
+/// A planar LoadSet as the network's loads: forces along +y, moments about +z, q along +y.
+struct NetworkLoads {
+  std::vector<MemberPointLoad> points;
+  std::vector<MemberDistributedLoad> distributed;
+};
 
-PlanarResponse PlanarResponseOnNetwork(const Model<double>& model, const LoadSet& loads,
-                                       double omega, const std::vector<PlanarPoint>& at) {
-  const Network<double> net = PlanarModelNetwork(model);
-  std::vector<MemberPointLoad> point_loads;
+NetworkLoads NetworkLoadsOf(const Model<double>& model, const LoadSet& loads) {
+  NetworkLoads out;
   for (const PointLoad& l : loads.points) {
     MemberPointLoad load;
     load.at = NetworkPoint(model, {l.tail >= 0 ? -1 : l.member, l.tail, l.x});
     load.load(1) = l.force;
     load.load(5) = l.moment;
-    point_loads.push_back(load);
+    out.points.push_back(load);
   }
-  std::vector<MemberDistributedLoad> distributed;
   for (const DistributedLoad& l : loads.distributed) {
     NetworkPoint(model, {l.member, -1, 0.0});  // checks the index
-    distributed.push_back({l.member, Eigen::Vector3d(0.0, l.q, 0.0)});
+    out.distributed.push_back({l.member, Eigen::Vector3d(0.0, l.q, 0.0)});
   }
+  return out;
+}
+
+/// The planar state (w, theta, M, V) of a point's displacements u (global) and resultants R
+/// (local), d its member's (+1) or tail's direction along x.
+Vector4<double> PlanarState(const Vector6<double>& u, const Vector6<double>& R, double d) {
+  Vector4<double> z;
+  z << u(1), u(5), R(4), -d * R(0);
+  return z;
+}
+
+double PointDirection(const Model<double>& model, const PlanarPoint& p) {
+  return p.tail >= 0 ? model.tails[p.tail].direction : 1.0;
+}
+
+}  // namespace
+
+PlanarResponse PlanarResponseOnNetwork(const Model<double>& model, const LoadSet& loads,
+                                       double omega, const std::vector<PlanarPoint>& at) {
+  const Network<double> net = PlanarModelNetwork(model);
+  const NetworkLoads mapped = NetworkLoadsOf(model, loads);
   std::vector<NetworkMemberPoint> points;
   for (const PlanarPoint& p : at) points.push_back(NetworkPoint(model, p));
   const NetworkPointResponse r =
-      NetworkResponseAtPoints(net, omega, {}, point_loads, points, distributed);
+      NetworkResponseAtPoints(net, omega, {}, mapped.points, points, mapped.distributed);
   PlanarResponse out;
   out.status = r.status;
   out.message = r.message;
   out.complex = r.complex;
   if (r.status != ComputationStatus::kSuccess) return out;
   for (size_t i = 0; i < at.size(); ++i) {
-    const double d = at[i].tail >= 0 ? model.tails[at[i].tail].direction : 1.0;
-    auto state = [&](const Eigen::MatrixXd& u, const Eigen::MatrixXd& R) {
-      Vector4<double> z;
-      z << u(i, 1), u(i, 5), R(i, 4), -d * R(i, 0);
-      return z;
-    };
-    const Vector4<double> re = state(r.point_displacements, r.point_resultants);
-    const Vector4<double> im = state(r.point_displacements_imag, r.point_resultants_imag);
+    const double d = PointDirection(model, at[i]);
+    const Vector4<double> re = PlanarState(r.point_displacements.row(i).transpose(),
+                                           r.point_resultants.row(i).transpose(), d);
+    const Vector4<double> im = PlanarState(r.point_displacements_imag.row(i).transpose(),
+                                           r.point_resultants_imag.row(i).transpose(), d);
     Vector4C z;
     for (int k = 0; k < 4; ++k) z(k) = {re(k), im(k)};
     out.states.push_back(z);
@@ -216,25 +235,17 @@ std::vector<Vector4<double>> PlanarInfluenceLineOnNetwork(const Model<double>& m
                                                           const std::vector<PlanarPoint>& positions,
                                                           double omega, const LoadSet& loads,
                                                           std::string* message) {
-  std::vector<Vector4<double>> line;
-  line.reserve(positions.size());
-  for (const PlanarPoint& p : positions) {
-    LoadSet with_unit = loads;
-    PointLoad unit;
-    unit.member = std::max(p.member, 0);
-    unit.tail = p.tail;
-    unit.x = p.x;
-    unit.force = 1.0;
-    with_unit.points.push_back(unit);
-    const PlanarResponse r = PlanarResponseOnNetwork(model, with_unit, omega, {point});
-    if (r.status != ComputationStatus::kSuccess) {
-      if (message != nullptr) *message = r.message;
-      line.push_back(Vector4<double>::Constant(std::nan("")));
-      continue;
-    }
-    line.push_back(r.states[0].real());
-  }
-  return line;
+  const NetworkLoads mapped = NetworkLoadsOf(model, loads);
+  std::vector<NetworkMemberPoint> at;
+  for (const PlanarPoint& p : positions) at.push_back(NetworkPoint(model, p));
+  const std::vector<Vector12<double>> line = NetworkInfluenceLine(
+      PlanarModelNetwork(model), NetworkPoint(model, point), at, Eigen::Vector3d::UnitY(), omega,
+      mapped.points, mapped.distributed, message);
+  std::vector<Vector4<double>> out;
+  const double d = PointDirection(model, point);
+  for (const Vector12<double>& row : line)
+    out.push_back(PlanarState(row.head<6>(), row.tail<6>(), d));
+  return out;
 }
 
 template Network<double> PlanarModelNetwork(const Model<double>&);

@@ -254,6 +254,45 @@ TEST(NetworkResponse, ReciprocityBetweenPointsOnDifferentObliqueMembers) {
     }
 }
 
+TEST(NetworkResponse, InfluenceLineIsTheResponseToAUnitForceAtThePoint) {
+  // Maxwell-Betti along an oblique diagonal of a space truss: the displacement along b at A for
+  // a unit force along a at each position equals the displacement along a at each position for
+  // a unit force along b at A (one response), statically and harmonically.
+  const Network<double> tower = SpaceTrussTower(2, 1.0);
+  int diagonal = -1, other = -1;
+  for (size_t i = 0; i < tower.members.size(); ++i) {
+    const MemberGeometry<double> g = Geometry(tower, static_cast<int>(i));
+    if (g.end_a.z() > 0.5 && ((g.end_b - g.end_a) / g.L).cwiseAbs().maxCoeff() < 0.99)
+      (diagonal < 0 ? diagonal : other) = static_cast<int>(i);
+  }
+  ASSERT_GE(other, 0);
+  const double L = Geometry(tower, diagonal).L;
+  const Eigen::Vector3d a = Eigen::Vector3d(0.3, -1.0, 0.7).normalized();
+  const Eigen::Vector3d b = Eigen::Vector3d(-0.5, 0.4, 1.0).normalized();
+  const NetworkMemberPoint A{other, 0.4 * Geometry(tower, other).L};
+  std::vector<NetworkMemberPoint> positions;
+  for (int i = 0; i <= 6; ++i) positions.push_back({diagonal, L * i / 6.0});
+  for (double omega : {0.0, 3.0}) {
+    std::string message;
+    const std::vector<Vector12<double>> line =
+        NetworkInfluenceLine(tower, A, positions, a, omega, {}, {}, &message);
+    MemberPointLoad at_A;
+    at_A.at = A;
+    at_A.load.head<3>() = b;
+    const NetworkPointResponse r = NetworkResponseAtPoints(tower, omega, {}, {at_A}, positions);
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    ASSERT_EQ(line.size(), positions.size());
+    double scale = 0.0;
+    for (size_t i = 0; i < positions.size(); ++i)
+      scale = std::max(scale, std::abs(line[i].head<3>().dot(b)));
+    ASSERT_GT(scale, 0.0);
+    for (size_t i = 0; i < positions.size(); ++i)
+      EXPECT_NEAR(line[i].head<3>().dot(b), r.point_displacements.row(i).head<3>().dot(a),
+                  kReciprocity * scale)
+          << "omega " << omega << ", position " << i;
+  }
+}
+
 TEST(NetworkResponse, UniformLoadsOnASkewPinnedLineAreTheClosedForms) {
   // A skew pinned line (simply supported in both planes, axial fixed-fixed) under a uniform
   // load q_x e_x + q_y e_y + q_z e_z per length (local axes), on Winkler foundations kx, ky,
