@@ -673,11 +673,106 @@ int RunResponse(const ModelOptions& options, const ResponseOptions& response, st
 // --- holzer influence ------------------------------------------------------------------------
 
 struct InfluenceOptions {
-  std::string at, quantity = "w";
+  std::string at, quantity = "w", direction;
   std::vector<std::string> along;
   double omega = 0.0;
   int points = 20;
 };
+
+/// holzer influence on a network file: the quantity (a displacement in global axes or a stress
+/// resultant in the member's axes) at --at for a unit force along --direction at each of
+/// points + 1 equally spaced positions s = L i / points along every member of --along (default
+/// all members, in model order): NetworkInfluenceLine.
+int RunNetworkInfluence(const ModelOptions& options, const InfluenceOptions& influence,
+                        std::ostream& out, std::ostream& err) {
+  const Network<double> net = ApplySets(LoadNetworkFile(options.model_path), options);
+  const NetworkPlace place = ParseNetworkPlace(net, influence.at, "--at");
+  if (place.node >= 0)
+    throw std::invalid_argument(
+        "--at: a network's influence line is read at MEMBER@S or "
+        "TAIL@S (a node is MEMBER@0 of a member at it), got '" +
+        influence.at + "'");
+  const std::vector<std::string> quantities = {"ux", "uy", "uz", "rx", "ry", "rz",
+                                               "Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  const auto q = std::find(quantities.begin(), quantities.end(), influence.quantity);
+  if (q == quantities.end())
+    throw std::invalid_argument(
+        "--quantity: a network takes ux, uy, uz, rx, ry, rz (global axes) or Fx, Fy, Fz, Mx, My, "
+        "Mz (the member's axes), got '" +
+        influence.quantity + "'");
+  const int component = static_cast<int>(q - quantities.begin());
+  if (influence.direction.empty())
+    throw std::invalid_argument("--direction: a network's unit force needs a direction X,Y,Z");
+  Eigen::Vector3d direction = ParseComponents(influence.direction, influence.direction,
+                                              "--direction", "--direction: expected X,Y,Z");
+  if (!(direction.norm() > 0.0))
+    throw std::invalid_argument("--direction: expected a nonzero vector, got '" +
+                                influence.direction + "'");
+  direction.normalize();
+  std::vector<int> members;
+  for (const std::string& name : influence.along) {
+    const int m = net.FindMember(Trim(name));
+    if (m < 0)
+      throw std::invalid_argument("--along: expected a member, one of" + MemberNames(net) +
+                                  ", got '" + name + "'");
+    members.push_back(m);
+  }
+  if (members.empty())
+    for (size_t i = 0; i < net.members.size(); ++i) members.push_back(static_cast<int>(i));
+  std::vector<NetworkMemberPoint> positions;
+  for (int m : members)
+    for (int i = 0; i <= influence.points; ++i)
+      positions.push_back({m, Geometry(net, m).L * i / influence.points, -1});
+  std::string message;
+  const std::vector<Vector12<double>> line = NetworkInfluenceLine(
+      net, place.point, positions, direction, influence.omega, {}, {}, &message);
+  for (const Vector12<double>& row : line)
+    if (!std::isfinite(row(component))) {
+      err << "holzer influence: " << message << "\n";
+      return 1;
+    }
+  const std::string at_name = place.point.tail >= 0 ? net.tails[place.point.tail].name
+                                                    : net.members[place.point.member].name;
+  if (options.format == "json") {
+    Json doc;
+    doc["model"] = net.name;
+    doc["units"] = UnitsJson(net.units);
+    doc["omega_rad_s"] = influence.omega;
+    doc["at"] = {{place.point.tail >= 0 ? "tail" : "member", at_name}, {"s", place.point.s}};
+    doc["quantity"] = influence.quantity;
+    doc["direction"] = {direction(0), direction(1), direction(2)};
+    Json list = Json::array();
+    for (size_t i = 0; i < positions.size(); ++i)
+      list.push_back({{"member", net.members[positions[i].member].name},
+                      {"s", positions[i].s},
+                      {"value", line[i](component) + 0.0}});
+    doc["points"] = list;
+    out << doc.dump(2) << "\n";
+    return 0;
+  }
+  if (options.format == "csv") {
+    out << "member,s," << influence.quantity << "\n";
+    for (size_t i = 0; i < positions.size(); ++i)
+      out << fmt::format("{},{:.17g},{:.17g}\n", net.members[positions[i].member].name,
+                         positions[i].s, line[i](component) + 0.0);
+    return 0;
+  }
+  out << fmt::format(
+      "network {} ({}), {} influence line of {} at {}@{:g} for a unit force along ({:g}, {:g}, "
+      "{:g}) (omega = {:g} rad/s)\n",
+      net.name, UnitsText(net.units), influence.omega == 0.0 ? "static" : "harmonic",
+      influence.quantity, at_name, place.point.s, direction(0), direction(1), direction(2),
+      influence.omega);
+  out << fmt::format("{:>12} {:>12} {:>20}\n", "load member", "load s", influence.quantity);
+  for (size_t i = 0; i < positions.size(); ++i)
+    out << fmt::format("{:>12} {:>12.6g} {:>20.12g}\n", net.members[positions[i].member].name,
+                       positions[i].s, line[i](component) + 0.0);
+  out << "value per unit force at the load position; displacements in global axes, resultants\n"
+         "in the member's axes (Maxwell-Betti: the influence line of a displacement along d\n"
+         "equals the displacement along the force's direction for a unit force along d at the\n"
+         "point).\n";
+  return 0;
+}
 
 /// Influence line (PlanarInfluenceLineOnNetwork, the one engine): the quantity at --at for a unit
 /// force
@@ -685,7 +780,11 @@ struct InfluenceOptions {
 /// of --along (default: all members, in model order).
 int RunInfluence(const ModelOptions& options, const InfluenceOptions& influence, std::ostream& out,
                  std::ostream& err) {
+  if (IsNetworkFile(options.model_path)) return RunNetworkInfluence(options, influence, out, err);
   const Model<double> model = LoadModel(options);
+  if (!influence.direction.empty())
+    throw std::invalid_argument("--direction: a planar model's unit force is along +w; "
+                                "--direction is for network files");
   if (influence.at.empty()) throw std::invalid_argument("expected --at MEMBER@X");
   const MemberPoint point = ParsePoint(model, influence.at, "--at");
   const std::vector<std::string> quantities = {"w", "theta", "M", "V"};
@@ -992,9 +1091,14 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "Influence line: w, theta, M or V at one point for a unit force (+w) moved along\n"
       "members (static, or harmonic at --omega).");
   AddModelOptions(*influence_command, influence_model);
-  influence_command->add_option("--at", influence.at, "the point MEMBER@X")->required();
-  influence_command->add_option("--quantity", influence.quantity, "w, theta, M or V at the point")
+  influence_command->add_option("--at", influence.at, "the point MEMBER@X (network: or TAIL@S)")
+      ->required();
+  influence_command
+      ->add_option("--quantity", influence.quantity,
+                   "w, theta, M or V at the point (network: ux..rz, Fx..Mz)")
       ->capture_default_str();
+  influence_command->add_option("--direction", influence.direction,
+                                "network files: the unit force's direction X,Y,Z (global)");
   influence_command
       ->add_option("--along", influence.along,
                    "members the unit force moves along (default all); repeatable")

@@ -664,6 +664,50 @@ TEST(Driver, InfluenceBadInputExitsTwoAndResonanceOne) {
   EXPECT_EQ(RunDriver({"influence", "--help"}).code, 0);
 }
 
+TEST(Driver, InfluenceLineOfANetworkIsItsMaxwellBettiResponse) {
+  // The clamped 3-D Mini-MAST: uy at beam2@5 for a unit force along (1, 2, 0) moved along
+  // beam1 equals the displacement along (1, 2, 0) / sqrt(5) at each position for a unit force
+  // along y at beam2@5.
+  const std::string model = ModelPath("minimast_clamped.yaml");
+  const nlohmann::json line =
+      RunJson({"influence", model, "--at", "beam2@5", "--quantity", "uy", "--direction", "1,2,0",
+               "--along", "beam1", "--points", "4"});
+  ASSERT_EQ(line["points"].size(), 5u);
+  std::vector<std::string> args = {"response", model, "--force", "beam2@5=0,1,0"};
+  for (const auto& p : line["points"]) {
+    std::ostringstream at;
+    at.precision(17);
+    at << "beam1@" << p["s"].get<double>();
+    args.insert(args.end(), {"--at", at.str()});
+  }
+  const nlohmann::json response = RunJson(args);
+  ASSERT_EQ(response["points"].size(), 5u);
+  double scale = 0.0;
+  for (const auto& p : line["points"]) scale = std::max(scale, std::abs(p["value"].get<double>()));
+  ASSERT_GT(scale, 0.0);
+  for (size_t i = 0; i < 5; ++i) {
+    const nlohmann::json& r = response["points"][i];
+    const double along = (r["ux"].get<double>() + 2.0 * r["uy"].get<double>()) / std::sqrt(5.0);
+    EXPECT_NEAR(line["points"][i]["value"].get<double>(), along, 1e-12 * scale) << i;
+  }
+  for (const auto& [args2, expected] :
+       std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--at", "beam2@5", "--quantity", "uy"}, "--direction"},
+           {{"--at", "beam2@5", "--quantity", "w", "--direction", "0,1,0"}, "--quantity"},
+           {{"--at", "bay10", "--quantity", "uy", "--direction", "0,1,0"}, "MEMBER@S"},
+           {{"--at", "beam2@5", "--quantity", "uy", "--direction", "0,0,0"}, "nonzero"}}) {
+    std::vector<std::string> full = {"influence", model};
+    full.insert(full.end(), args2.begin(), args2.end());
+    const RunResult r = RunDriver(full);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
+  const RunResult planar = RunDriver(
+      {"influence", ModelPath("cantilever.yaml"), "--at", "beam@0.5", "--direction", "0,1,0"});
+  EXPECT_EQ(planar.code, 2);
+  EXPECT_NE(planar.err.find("--direction is for network files"), std::string::npos) << planar.err;
+}
+
 TEST(Driver, NetworkWithAppendagesIsAskedForInWindows) {
   // The Mini-MAST file with absorbers on both beams at 15 Hz (94.25 rad/s): a count is refused
   // with the reason, windows on either side of the absorber frequency work.
