@@ -783,8 +783,9 @@ int RunInfluence(const ModelOptions& options, const InfluenceOptions& influence,
   if (IsNetworkFile(options.model_path)) return RunNetworkInfluence(options, influence, out, err);
   const Model<double> model = LoadModel(options);
   if (!influence.direction.empty())
-    throw std::invalid_argument("--direction: a planar model's unit force is along +w; "
-                                "--direction is for network files");
+    throw std::invalid_argument(
+        "--direction: a planar model's unit force is along +w; "
+        "--direction is for network files");
   if (influence.at.empty()) throw std::invalid_argument("expected --at MEMBER@X");
   const MemberPoint point = ParsePoint(model, influence.at, "--at");
   const std::vector<std::string> quantities = {"w", "theta", "M", "V"};

@@ -195,23 +195,29 @@ Matrix6<T> RigidLink(const Vector3<T>& o) {
   return E;
 }
 
+/// The 6 local displacements of a member end (or a tail's start) in the frame R at offset o
+/// from its node, from the node's 6 global DOFs: blockdiag(R, R) E(o) (RigidLink). `zero`
+/// carries the working scalar's derivative length (MakeCoherent).
+template <class T>
+Matrix6<T> EndTransformation(const Matrix3<T>& R, const Vector3<T>& o, const T& zero) {
+  Matrix6<T> E = RigidLink(o), RR = Matrix6<T>::Zero();
+  RR.template topLeftCorner<3, 3>() = R;
+  RR.template bottomRightCorner<3, 3>() = R;
+  MakeCoherent(E, zero);
+  MakeCoherent(RR, zero);
+  return RR * E;
+}
+
 /// The member's 12 local end displacements from its nodes' 12 global DOFs: d = T u,
-/// T = blockdiag(R, R, R, R) blockdiag(E_a, E_b).
+/// T = blockdiag(EndTransformation at end a, at end b).
 template <class T>
 Matrix12<T> MemberTransformation(const Network<T>& net, int member, const MemberGeometry<T>& g) {
   const NetworkMember<T>& mem = net.members[member];
   const T zero = g.L * 0.0;
   Matrix12<T> Tm = Matrix12<T>::Zero();
-  Matrix6<T> Ea = RigidLink(mem.offset_a), Eb = RigidLink(mem.offset_b);
-  Matrix6<T> RR = Matrix6<T>::Zero();
-  RR.template topLeftCorner<3, 3>() = g.R;
-  RR.template bottomRightCorner<3, 3>() = g.R;
-  MakeCoherent(Ea, zero);
-  MakeCoherent(Eb, zero);
-  MakeCoherent(RR, zero);
   MakeCoherent(Tm, zero);
-  Tm.template topLeftCorner<6, 6>() = RR * Ea;
-  Tm.template bottomRightCorner<6, 6>() = RR * Eb;
+  Tm.template topLeftCorner<6, 6>() = EndTransformation(g.R, mem.offset_a, zero);
+  Tm.template bottomRightCorner<6, 6>() = EndTransformation(g.R, mem.offset_b, zero);
   return Tm;
 }
 
@@ -233,17 +239,11 @@ TailGeometry<T> TailFrame(const Network<T>& net, int tail) {
   return g;
 }
 
-/// The tail's 6 local start displacements from its node's 6 global DOFs:
-/// blockdiag(R, R) E(offset) (as a member's end a).
+/// The tail's 6 local start displacements from its node's 6 global DOFs (EndTransformation,
+/// as a member's end a).
 template <class T>
 Matrix6<T> TailTransformation(const Network<T>& net, int tail, const TailGeometry<T>& g) {
-  const T zero = g.R(0, 0) * 0.0;
-  Matrix6<T> E = RigidLink(net.tails[tail].offset), RR = Matrix6<T>::Zero();
-  RR.template topLeftCorner<3, 3>() = g.R;
-  RR.template bottomRightCorner<3, 3>() = g.R;
-  MakeCoherent(E, zero);
-  MakeCoherent(RR, zero);
-  return RR * E;
+  return EndTransformation(g.R, net.tails[tail].offset, T(g.R(0, 0) * 0.0));
 }
 
 /// The member motions that a network solving the node DOFs `solved` solves, from the member's
@@ -296,13 +296,14 @@ Matrix6<T> BodyMassMatrix(const NetworkBody<T>& b) {
 }
 
 /// The templates above instantiated once, in core/network/network.cpp (core/scalars.hpp).
-#define HOLZER_NETWORK_INSTANCES(EXTERN, T)                                            \
-  EXTERN template MemberGeometry<T> Geometry(const Network<T>&, int);                  \
-  EXTERN template Matrix12<T> MemberTransformation(const Network<T>&, int,             \
-                                                   const MemberGeometry<T>&);          \
-  EXTERN template Matrix12<T> MemberGlobalStiffness(const Network<T>&, int, const T&); \
-  EXTERN template Matrix6<T> BodyMassMatrix(const NetworkBody<T>&);                    \
-  EXTERN template TailGeometry<T> TailFrame(const Network<T>&, int);                   \
+#define HOLZER_NETWORK_INSTANCES(EXTERN, T)                                                     \
+  EXTERN template MemberGeometry<T> Geometry(const Network<T>&, int);                           \
+  EXTERN template Matrix12<T> MemberTransformation(const Network<T>&, int,                      \
+                                                   const MemberGeometry<T>&);                   \
+  EXTERN template Matrix12<T> MemberGlobalStiffness(const Network<T>&, int, const T&);          \
+  EXTERN template Matrix6<T> BodyMassMatrix(const NetworkBody<T>&);                             \
+  EXTERN template Matrix6<T> EndTransformation(const Matrix3<T>&, const Vector3<T>&, const T&); \
+  EXTERN template TailGeometry<T> TailFrame(const Network<T>&, int);                            \
   EXTERN template Matrix6<T> TailTransformation(const Network<T>&, int, const TailGeometry<T>&);
 HOLZER_EXTERN_INSTANCES(HOLZER_NETWORK_INSTANCES)
 

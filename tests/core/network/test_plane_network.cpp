@@ -23,7 +23,7 @@ using test::CantileverRoot;
 using test::ClampedClampedRoot;
 using test::WorstRelativeError;
 
-constexpr double kPlaneClosedForm = 1e-10;                                           // relative
+constexpr double kPlaneClosedForm = 1e-10;                                      // relative
 constexpr std::array<bool, 6> kBeamXY{false, true, false, false, false, true};  // uy, rz
 constexpr std::array<bool, 6> kFrameXY{true, true, false, false, false, true};  // ux, uy, rz
 constexpr std::array<bool, 6> kOutOfXY{false, false, true, true, true, false};  // uz, rx, ry
