@@ -482,15 +482,18 @@ TailsExpanded ExpandTailsAt(const Network<double>& net,
                                   ", expected s >= 0 (finite) along the tail");
     farthest[p.tail] = std::max(farthest[p.tail], p.s);
   }
-  double mean_length = 0.0;
-  for (size_t i = 0; i < net.members.size(); ++i)
-    mean_length += Geometry(net, static_cast<int>(i)).L / net.members.size();
+  // Only for a tail whose points are all at its start (any length is exact).
+  auto mean_length = [&net] {
+    double sum = 0.0;
+    for (size_t i = 0; i < net.members.size(); ++i) sum += Geometry(net, static_cast<int>(i)).L;
+    return sum / net.members.size();
+  };
   std::vector<int> member_of(net.tails.size(), -1);
   for (size_t t = 0; t < net.tails.size(); ++t) {
     if (farthest[t] < 0.0) continue;
     NetworkTail<double>& tail = out.net.tails[t];
     const TailGeometry<double> g = TailFrame(net, static_cast<int>(t));
-    const double length = farthest[t] > 0.0 ? 2.0 * farthest[t] : mean_length;
+    const double length = farthest[t] > 0.0 ? 2.0 * farthest[t] : mean_length();
     out.net.nodes.push_back(
         {tail.name + "#far", Eigen::Vector3d(g.start + length * g.R.row(2).transpose())});
     const int far = static_cast<int>(out.net.nodes.size()) - 1;
@@ -557,13 +560,15 @@ NetworkPointResponse NetworkResponseAtPoints(
     out.node_displacements_imag.row(n) =
         NodeDisplacements(structure.dofs, static_cast<int>(n), ui).transpose();
   }
+  // The split members of each member, in order along it.
+  std::vector<std::vector<int>> parts_of(expanded.net.members.size());
+  for (size_t m = 0; m < split.net.members.size(); ++m)
+    parts_of[split.origin[m]].push_back(static_cast<int>(m));
   for (size_t p = 0; p < at.size(); ++p) {
     // The split member (of the point's member) that starts at or before s and reaches it (the
     // one beyond a load point at s; the last one at s = L), then its solver piece.
     const NetworkMemberPoint& q = expanded.points[p];
-    std::vector<int> parts;
-    for (size_t m = 0; m < split.net.members.size(); ++m)
-      if (split.origin[m] == q.member) parts.push_back(static_cast<int>(m));
+    const std::vector<int>& parts = parts_of[q.member];
     int member = parts.back();
     double start = 0.0;
     for (const int m : parts) {
