@@ -36,6 +36,14 @@ double Value(const Eigen::AutoDiffScalar<Derivatives>& x) {
   return x.value();
 }
 
+/// True when x is zero with no derivative (a structural zero: the terms it scales vanish, and
+/// so do their derivatives).
+inline bool IsStructuralZero(double x) { return x == 0.0; }
+template <class Derivatives>
+bool IsStructuralZero(const Eigen::AutoDiffScalar<Derivatives>& x) {
+  return x.value() == 0.0 && (x.derivatives().size() == 0 || x.derivatives().isZero(0.0));
+}
+
 /// A Dual with value v and no derivatives (n directions, all zero).
 inline Dual MakeConstant(double v, int n) { return Dual(v, DualVector::Zero(n)); }
 

@@ -38,29 +38,36 @@ namespace {
 
 /// (1 - cos x) / x^2 and sin x / x as functions of s = x^2 (s < 0: cosh and sinh of
 /// sqrt(-s)), by their series near 0.
-void RodParticularFactors(double s, double* c, double* sn) {
-  if (std::abs(s) < 1e-3) {
+template <class T>
+void RodParticularFactors(const T& s, T* c, T* sn) {
+  using std::cos, std::cosh, std::sin, std::sinh, std::sqrt;
+  if (std::abs(Value(s)) < 1e-3) {
     *c = 0.5 - s * (1.0 / 24.0 - s * (1.0 / 720.0 - s / 40320.0));
     *sn = 1.0 - s * (1.0 / 6.0 - s * (1.0 / 120.0 - s / 5040.0));
     return;
   }
-  if (s > 0.0) {
-    const double x = std::sqrt(s);
-    *c = (1.0 - std::cos(x)) / s;
-    *sn = std::sin(x) / x;
+  if (Value(s) > 0.0) {
+    const T x = sqrt(s);
+    *c = (1.0 - cos(x)) / s;
+    *sn = sin(x) / x;
     return;
   }
-  const double y = std::sqrt(-s);
-  *c = (std::cosh(y) - 1.0) / -s;
-  *sn = std::sinh(y) / y;
+  const T y = sqrt(-s);
+  *c = (cosh(y) - 1.0) / -s;
+  *sn = sinh(y) / y;
 }
 
 /// cos of sqrt(s) (cosh of sqrt(-s) for s < 0).
-double CosOfRoot(double s) { return s >= 0.0 ? std::cos(std::sqrt(s)) : std::cosh(std::sqrt(-s)); }
+template <class T>
+T CosOfRoot(const T& s) {
+  using std::cos, std::cosh, std::sqrt;
+  return Value(s) >= 0.0 ? T(cos(sqrt(s))) : T(cosh(sqrt(-s)));
+}
 
 /// sin(sqrt(s)) / sqrt(s) (sinh for s < 0), 1 at s = 0.
-double SincOfRoot(double s) {
-  double c, sn;
+template <class T>
+T SincOfRoot(const T& s) {
+  T c, sn;
   RodParticularFactors(s, &c, &sn);
   return sn;
 }
@@ -71,56 +78,64 @@ double SincOfRoot(double s) {
 /// sin(x y) / sin x = y SincOfRoot(x^2 y^2) / SincOfRoot(x^2); the particular solution of zero
 /// state at z = 0 is u_p = -(q z^2 / S) C(x^2 zeta^2), S u_p' = -q z Sn(x^2 zeta^2), and the
 /// homogeneous part takes the end displacements less u_p's).
-Eigen::Vector2d RodStateAt(double S, double mu, double k, double L, double omega, double u_a,
-                           double u_b, double q, double z) {
-  const double s = RodFrequencyParameter(S, mu, k, L, omega), zeta = z / L;
-  double c_end = 0.0, sn_end = 1.0, c_z = 0.0, sn_z = 1.0;
-  if (q != 0.0) {
+template <class T>
+Eigen::Matrix<T, 2, 1> RodStateAt(const T& S, const T& mu, const T& k, const T& L, const T& omega,
+                                  const T& u_a, const T& u_b, const T& q, const T& z) {
+  const T s = RodFrequencyParameter(S, mu, k, L, omega), zeta = z / L;
+  const bool loaded = !IsStructuralZero(q);
+  T c_end = 0.0 * s, sn_end = 1.0 + 0.0 * s, c_z = c_end, sn_z = sn_end;
+  if (loaded) {
     RodParticularFactors(s, &c_end, &sn_end);
-    RodParticularFactors(s * zeta * zeta, &c_z, &sn_z);
+    RodParticularFactors(T(s * zeta * zeta), &c_z, &sn_z);
   }
-  const double ub = u_b + (q != 0.0 ? q * L * L / S * c_end : 0.0);  // less u_p(L)
-  const double den = SincOfRoot(s), a = 1.0 - zeta;
-  const double u =
-      (u_a * a * SincOfRoot(s * a * a) + ub * zeta * SincOfRoot(s * zeta * zeta)) / den;
-  const double du = (-u_a * CosOfRoot(s * a * a) + ub * CosOfRoot(s * zeta * zeta)) / (L * den);
-  if (q == 0.0) return {u, S * du};
-  return {u - q * z * z / S * c_z, S * du - q * z * sn_z};
+  const T ub = loaded ? T(u_b + q * L * L / S * c_end) : u_b;  // less u_p(L)
+  const T den = SincOfRoot(s), a = 1.0 - zeta;
+  const T u =
+      (u_a * a * SincOfRoot(T(s * a * a)) + ub * zeta * SincOfRoot(T(s * zeta * zeta))) / den;
+  const T du = (-u_a * CosOfRoot(T(s * a * a)) + ub * CosOfRoot(T(s * zeta * zeta))) / (L * den);
+  Eigen::Matrix<T, 2, 1> out;
+  if (!loaded) {
+    out << u, S * du;
+    return out;
+  }
+  out << u - q * z * z / S * c_z, S * du - q * z * sn_z;
+  return out;
 }
 
 }  // namespace
 
-void PieceStateAt(const Section<double>& section, double L, double omega, const MotionSet& motions,
-                  const Eigen::Matrix<double, 12, 1>& d, const Eigen::Vector3d& q_local, double z,
-                  Vector6<double>* u, Vector6<double>* resultant) {
-  const Section<double> s = EffectiveSection(section, omega);
-  u->setZero();
-  resultant->setZero();
+template <class T>
+void PieceStateAt(const Section<T>& section, const T& L, const T& omega, const MotionSet& motions,
+                  const Vector12<T>& d, const Vector3<T>& q_local, const T& z, Vector6<T>* u,
+                  Vector6<T>* resultant) {
+  const Section<T> s = EffectiveSection(section, omega);
+  const T zero = L * 0.0 + omega * 0.0 + z * 0.0;
+  for (int k = 0; k < 6; ++k) (*u)(k) = (*resultant)(k) = zero;
   for (const MemberMotion p : {MemberMotion::kBendingX, MemberMotion::kBendingY}) {
     if (!motions[static_cast<int>(p)]) continue;
-    const BendingPlane<double> plane = PlaneOf(s, p);
-    const Vector4<double> dp = MotionDisplacements(p, Vector12<double>(d));
-    const double q = q_local(p == MemberMotion::kBendingX ? 0 : 1);
-    Vector4<double> state;  // (w, theta, M, V)
+    const BendingPlane<T> plane = PlaneOf(s, p);
+    const Vector4<T> dp = MotionDisplacements(p, d);
+    const T q = q_local(p == MemberMotion::kBendingX ? 0 : 1);
+    Vector4<T> state;  // (w, theta, M, V)
     if (IsTimoshenko(plane.kGA)) {
-      if (q != 0.0)
+      if (!IsStructuralZero(q))
         throw std::invalid_argument(
             "a distributed load across a Timoshenko bending plane (kGAx, kGAy > 0) is not "
             "provided");
-      state = TimoshenkoStateAt(
-          TimoshenkoProperties<double>{L, plane.EI, plane.kGA, plane.m, plane.rI}, omega, dp, z);
+      state = TimoshenkoStateAt(TimoshenkoProperties<T>{L, plane.EI, plane.kGA, plane.m, plane.rI},
+                                omega, dp, z);
       state(3) = -state(3);  // V = -Q
     } else {
-      const BeamProperties<double> beam{L, plane.EI, plane.m, plane.k, plane.F0, plane.G};
-      Vector4<double> dh = dp;
-      Vector4<double> particular = Vector4<double>::Zero();
-      if (q != 0.0) {
-        const Vector4<double> end = AxialParticularState(beam, omega, q, L);
+      const BeamProperties<T> beam{L, plane.EI, plane.m, plane.k, plane.F0, plane.G};
+      Vector4<T> dh = dp;
+      if (IsStructuralZero(q)) {
+        state = BeamStateAt(beam, omega, dh, z);
+      } else {
+        const Vector4<T> end = AxialParticularState(beam, omega, q, L);
         dh(2) -= end(0);
         dh(3) -= end(1);
-        particular = AxialParticularState(beam, omega, q, z);
+        state = BeamStateAt(beam, omega, dh, z) + AxialParticularState(beam, omega, q, z);
       }
-      state = BeamStateAt(beam, omega, dh, z) + particular;
     }
     // The part beyond the point acting on the part before: the moment EI w'' about the
     // plane's rotation axis and the force -EI w''' along w (PlanarResponseOnNetwork's rule in
@@ -134,54 +149,56 @@ void PieceStateAt(const Section<double>& section, double L, double omega, const 
     }
   }
   if (motions[static_cast<int>(MemberMotion::kAxial)]) {
-    const Eigen::Vector2d r = RodStateAt(s.EA, s.m, s.kz, L, omega, d(2), d(8), q_local(2), z);
+    const Eigen::Matrix<T, 2, 1> r =
+        RodStateAt(s.EA, s.m, s.kz, L, omega, d(2), d(8), T(q_local(2)), z);
     (*u)(2) = r(0), (*resultant)(2) = r(1);
   }
   if (motions[static_cast<int>(MemberMotion::kTorsion)]) {
-    const Eigen::Vector2d r = RodStateAt(s.GJ, s.Ip, s.krz, L, omega, d(5), d(11), 0.0, z);
+    const Eigen::Matrix<T, 2, 1> r = RodStateAt(s.GJ, s.Ip, s.krz, L, omega, d(5), d(11), zero, z);
     (*u)(5) = r(0), (*resultant)(5) = r(1);
   }
 }
 
-namespace {}  // namespace
-
-Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& section, double L,
-                                                      double omega, const Eigen::Vector3d& q_local,
-                                                      const MotionSet& motions) {
-  const Section<double> s = EffectiveSection(section, omega);
-  Eigen::Matrix<double, 12, 1> f = Eigen::Matrix<double, 12, 1>::Zero();
-  auto scatter = [&f](MemberMotion motion, const Vector4<double>& fp) {
+template <class T>
+Vector12<T> DistributedLoadEndForces(const Section<T>& section, const T& L, const T& omega,
+                                     const Vector3<T>& q_local, const MotionSet& motions) {
+  const Section<T> s = EffectiveSection(section, omega);
+  const T zero = L * 0.0 + omega * 0.0;
+  Vector12<T> f;
+  for (int k = 0; k < 12; ++k) f(k) = zero;
+  auto scatter = [&f](MemberMotion motion, const Vector4<T>& fp) {
     const MotionDofs sel = MotionSelection(motion);
     for (int r = 0; r < sel.size; ++r) f(sel.index[r]) += sel.sign[r] * fp(r);
   };
   for (const MemberMotion motion : {MemberMotion::kBendingX, MemberMotion::kBendingY}) {
-    const double q = q_local(motion == MemberMotion::kBendingX ? 0 : 1);
-    if (q == 0.0 || !motions[static_cast<int>(motion)]) continue;
-    const BendingPlane<double> p = PlaneOf(s, motion);
+    const T q = q_local(motion == MemberMotion::kBendingX ? 0 : 1);
+    if (IsStructuralZero(q) || !motions[static_cast<int>(motion)]) continue;
+    const BendingPlane<T> p = PlaneOf(s, motion);
     if (IsTimoshenko(p.kGA))
       throw std::invalid_argument(
           "a distributed load across a Timoshenko bending plane (kGAx, kGAy > 0) is not "
           "provided");
-    const BeamProperties<double> beam{L, p.EI, p.m, p.k, p.F0, p.G};
+    const BeamProperties<T> beam{L, p.EI, p.m, p.k, p.F0, p.G};
     // Zero state at x = 0: d_p = (0, 0, w(L), theta(L)); its end forces (V(0), -M(0), -V(L),
     // M(L)) = (0, 0, -V(L), M(L)).
-    const Vector4<double> z = AxialParticularState(beam, omega, q, L);
-    Vector4<double> dp, Fp;
-    dp << 0.0, 0.0, z(0), z(1);
-    Fp << 0.0, 0.0, -z(3), z(2);
+    const Vector4<T> z = AxialParticularState(beam, omega, q, L);
+    Vector4<T> dp, Fp;
+    dp << zero, zero, z(0), z(1);
+    Fp << zero, zero, -z(3), z(2);
     scatter(motion, BendingDynamicStiffness(L, p, omega) * dp - Fp);
   }
-  if (q_local(2) != 0.0 && motions[static_cast<int>(MemberMotion::kAxial)]) {
+  if (!IsStructuralZero(q_local(2)) && motions[static_cast<int>(MemberMotion::kAxial)]) {
     // S u'' + (m w^2 - k) u = -q: u_p(L) = -(q L^2 / S) C, S u_p'(L) = -q L Sn, end forces
     // (-S u'(0), S u'(L)) = (0, -q L Sn).
-    const double q = q_local(2), x2 = RodFrequencyParameter(s.EA, s.m, s.kz, L, omega);
-    double c, sn;
+    const T q = q_local(2), x2 = RodFrequencyParameter(s.EA, s.m, s.kz, L, omega);
+    T c, sn;
     RodParticularFactors(x2, &c, &sn);
-    Vector4<double> dp = Vector4<double>::Zero(), Fp = Vector4<double>::Zero();
-    dp(1) = -q * L * L / s.EA * c;
-    Fp(1) = -q * L * sn;
-    Vector4<double> fp = Vector4<double>::Zero();
-    fp.head<2>() = RodDynamicStiffness(s.EA, s.m, s.kz, L, omega) * dp.head<2>() - Fp.head<2>();
+    Eigen::Matrix<T, 2, 1> dp, Fp;
+    dp << zero, -q * L * L / s.EA * c;
+    Fp << zero, -q * L * sn;
+    const Eigen::Matrix<T, 2, 1> fp2 = RodDynamicStiffness(s.EA, s.m, s.kz, L, omega) * dp - Fp;
+    Vector4<T> fp;
+    fp << fp2(0), fp2(1), zero, zero;
     scatter(MemberMotion::kAxial, fp);
   }
   return f;
@@ -323,24 +340,6 @@ Eigen::VectorXd NetworkResponseSolver::LoadVector(
   return f;
 }
 
-Eigen::Matrix<double, 12, 1> NetworkResponseSolver::PieceEndForces(
-    int piece, const Eigen::VectorXd& u,
-    const std::vector<MemberDistributedLoad>& distributed) const {
-  const Network<double>& net = structure_.net;
-  const MemberGeometry<double> g = Geometry(net, piece);
-  const Matrix12<double> Tm = MemberTransformation(net, piece, g);
-  const Eigen::Matrix<double, 12, 1> f =
-      LocalDynamicStiffness(net.members[piece].section, g.L, omega_, SolvedMotions(net, Tm)) *
-      (Tm * MemberNodeDisplacements(net, structure_.dofs, piece, u));
-  Eigen::Matrix<double, 12, 1> fe = Eigen::Matrix<double, 12, 1>::Zero();
-  for (const MemberDistributedLoad& load : distributed)
-    if (load.member >= 0 && load.member + 1 < static_cast<int>(first_piece_.size()) &&
-        piece >= first_piece_[load.member] && piece < first_piece_[load.member + 1])
-      fe += DistributedLoadEndForces(net.members[piece].section, g.L, omega_,
-                                     member_axes_[load.member] * load.q, SolvedMotions(net, Tm));
-  return f - fe;
-}
-
 NetworkResponse NetworkHarmonicResponse(const Network<double>& net, double omega,
                                         const std::vector<NodeLoad>& loads,
                                         const std::vector<MemberDistributedLoad>& distributed) {
@@ -360,29 +359,32 @@ constexpr double kEndTolerance = 1e-12;
 
 }  // namespace
 
-void CheckMemberPoint(const Network<double>& net, const NetworkMemberPoint& q) {
+template <class T>
+void CheckMemberPoint(const Network<T>& net, const NetworkMemberPoint& q) {
   if (q.member < 0 || q.member >= static_cast<int>(net.members.size()))
     throw std::invalid_argument("network '" + net.name + "': point on member index " +
                                 std::to_string(q.member) + ", expected 0.." +
                                 std::to_string(net.members.size() - 1));
-  const double L = Geometry(net, q.member).L;
+  const double L = Value(Geometry(net, q.member).L);
   if (!(q.s >= -kEndTolerance * L && q.s <= L * (1.0 + kEndTolerance)))
     throw std::invalid_argument("network '" + net.name + "': point " + net.members[q.member].name +
                                 "@" + std::to_string(q.s) +
                                 ", expected 0 <= s <= L = " + std::to_string(L));
 }
 
-NetworkWithPoints InsertMemberPoints(const Network<double>& net,
-                                     const std::vector<NetworkMemberPoint>& points) {
-  NetworkWithPoints out;
+template <class T>
+NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
+                                        const std::vector<NetworkMemberPoint>& points,
+                                        const std::vector<T>& positions) {
+  NetworkWithPoints<T> out;
   out.net = net;
   out.net.members.clear();
-  auto add_member = [&out](const NetworkMember<double>& m, int origin) {
+  auto add_member = [&out](const NetworkMember<T>& m, int origin) {
     out.net.members.push_back(m);
     out.origin.push_back(origin);
   };
   out.node.assign(points.size(), -1);
-  out.offset.assign(points.size(), Eigen::Vector3d::Zero());
+  out.offset.assign(points.size(), Vector3<T>::Zero());
   out.piece.assign(points.size(), -1);
   out.end.assign(points.size(), 0);
   std::vector<int> first_piece(net.members.size()), last_piece(net.members.size());
@@ -390,8 +392,8 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
   for (size_t p = 0; p < points.size(); ++p) {
     const NetworkMemberPoint& q = points[p];
     CheckMemberPoint(net, q);
-    const NetworkMember<double>& m = net.members[q.member];
-    const double L = Geometry(net, q.member).L;
+    const NetworkMember<T>& m = net.members[q.member];
+    const double L = Value(Geometry(net, q.member).L);
     // Within rounding of an end (a length given as arithmetic, a length computed from the
     // nodes) the point is the end: a piece of zero length has no stiffness.
     const double tolerance = kEndTolerance * L;
@@ -404,7 +406,7 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
     }
   }
   for (size_t i = 0; i < net.members.size(); ++i) {
-    const NetworkMember<double>& m = net.members[i];
+    const NetworkMember<T>& m = net.members[i];
     std::vector<size_t>& here = on_member[i];
     first_piece[i] = static_cast<int>(out.net.members.size());
     if (here.empty()) {
@@ -414,8 +416,8 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
     }
     std::sort(here.begin(), here.end(),
               [&](size_t a, size_t b) { return points[a].s < points[b].s; });
-    const MemberGeometry<double> g = Geometry(net, static_cast<int>(i));
-    const Eigen::Vector3d ez = g.R.row(2).transpose();
+    const MemberGeometry<T> g = Geometry(net, static_cast<int>(i));
+    const Vector3<T> ez = g.R.row(2).transpose();
     int previous = m.node_a, piece = 0;
     double previous_s = -1.0;
     for (size_t p : here) {
@@ -424,51 +426,50 @@ NetworkWithPoints InsertMemberPoints(const Network<double>& net,
         out.piece[p] = static_cast<int>(out.net.members.size());
         continue;
       }
-      out.net.nodes.push_back({m.name + "@" + std::to_string(points[p].s),
-                               Eigen::Vector3d(g.end_a + points[p].s * ez)});
+      out.net.nodes.push_back(
+          {m.name + "@" + std::to_string(points[p].s), Vector3<T>(g.end_a + positions[p] * ez)});
       const int node = static_cast<int>(out.net.nodes.size()) - 1;
-      NetworkMember<double> part = m;
+      NetworkMember<T> part = m;
       part.name = m.name + "@" + std::to_string(piece++);
       part.node_a = previous;
       part.node_b = node;
-      if (previous != m.node_a) part.offset_a.setZero();
-      part.offset_b.setZero();
+      // Interior ends have no offset (0 * offset keeps a dual's derivative length).
+      if (previous != m.node_a) part.offset_a = m.offset_a * 0.0;
+      part.offset_b = m.offset_b * 0.0;
       add_member(part, static_cast<int>(i));
       out.node[p] = previous = node;
+      out.offset[p] = m.offset_b * 0.0;
       out.piece[p] = static_cast<int>(out.net.members.size());  // the next piece starts here
       previous_s = points[p].s;
     }
-    NetworkMember<double> last = m;
+    NetworkMember<T> last = m;
     last.name = m.name + "@" + std::to_string(piece);
     last.node_a = previous;
-    last.offset_a.setZero();
+    last.offset_a = m.offset_a * 0.0;
     last_piece[i] = static_cast<int>(out.net.members.size());
     add_member(last, static_cast<int>(i));
   }
   for (size_t p = 0; p < points.size(); ++p) {
     if (out.piece[p] >= 0) continue;
     // End points: s = 0 or s = L (within rounding).
-    const bool at_b = points[p].s > 0.5 * Geometry(net, points[p].member).L;
+    const bool at_b = points[p].s > 0.5 * Value(Geometry(net, points[p].member).L);
     out.piece[p] = at_b ? last_piece[points[p].member] : first_piece[points[p].member];
     out.end[p] = at_b ? 1 : 0;
   }
   return out;
 }
 
-namespace {
+NetworkWithPoints<double> InsertMemberPoints(const Network<double>& net,
+                                             const std::vector<NetworkMemberPoint>& points) {
+  std::vector<double> positions;
+  for (const NetworkMemberPoint& p : points) positions.push_back(p.s);
+  return InsertMemberPoints(net, points, positions);
+}
 
-/// The network with every tail that carries points made a member up to beyond its farthest
-/// point (length 2 s_max; the mean member length when all its points are at s = 0) followed by
-/// the tail from the member's far end, and the points on tails made points on those members.
-/// Exact: the tail's field is the member's up to the new node and the tail's beyond it.
-struct TailsExpanded {
-  Network<double> net;
-  std::vector<NetworkMemberPoint> points;
-};
-
-TailsExpanded ExpandTailsAt(const Network<double>& net,
-                            const std::vector<NetworkMemberPoint>& points) {
-  TailsExpanded out{net, points};
+template <class T>
+NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>& net,
+                                      const std::vector<NetworkMemberPoint>& points) {
+  NetworkTailsExpanded<T> out{net, points};
   std::vector<double> farthest(net.tails.size(), -1.0);
   for (const NetworkMemberPoint& p : points) {
     if (p.member >= 0 || p.tail < 0) continue;
@@ -485,35 +486,36 @@ TailsExpanded ExpandTailsAt(const Network<double>& net,
   // Only for a tail whose points are all at its start (any length is exact).
   auto mean_length = [&net] {
     double sum = 0.0;
-    for (size_t i = 0; i < net.members.size(); ++i) sum += Geometry(net, static_cast<int>(i)).L;
+    for (size_t i = 0; i < net.members.size(); ++i)
+      sum += Value(Geometry(net, static_cast<int>(i)).L);
     return sum / net.members.size();
   };
   std::vector<int> member_of(net.tails.size(), -1);
   for (size_t t = 0; t < net.tails.size(); ++t) {
     if (farthest[t] < 0.0) continue;
-    NetworkTail<double>& tail = out.net.tails[t];
-    const TailGeometry<double> g = TailFrame(net, static_cast<int>(t));
+    NetworkTail<T>& tail = out.net.tails[t];
+    const TailGeometry<T> g = TailFrame(net, static_cast<int>(t));
     const double length = farthest[t] > 0.0 ? 2.0 * farthest[t] : mean_length();
     out.net.nodes.push_back(
-        {tail.name + "#far", Eigen::Vector3d(g.start + length * g.R.row(2).transpose())});
+        {tail.name + "#far", Vector3<T>(g.start + length * g.R.row(2).transpose())});
     const int far = static_cast<int>(out.net.nodes.size()) - 1;
     out.net.members.push_back({tail.name + "#near", tail.node, far, tail.section, tail.ref,
-                               tail.offset, Eigen::Vector3d::Zero()});
+                               tail.offset, Vector3<T>(tail.offset * 0.0)});
     member_of[t] = static_cast<int>(out.net.members.size()) - 1;
     tail.node = far;
-    tail.offset.setZero();
+    tail.offset = tail.offset * 0.0;
   }
   for (NetworkMemberPoint& p : out.points)
     if (p.member < 0 && p.tail >= 0) p = {member_of[p.tail], p.s, -1};
   return out;
 }
 
-}  // namespace
-
-NetworkPointResponse NetworkResponseAtPoints(
-    const Network<double>& net, double omega, const std::vector<NodeLoad>& node_loads,
-    const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,
-    const std::vector<MemberDistributedLoad>& distributed) {
+NetworkPointProblem::NetworkPointProblem(const Network<double>& net, double omega,
+                                         const std::vector<NodeLoad>& node_loads,
+                                         const std::vector<MemberPointLoad>& member_loads,
+                                         const std::vector<NetworkMemberPoint>& at,
+                                         const std::vector<MemberDistributedLoad>& distributed)
+    : omega_(omega), distributed_(distributed) {
   std::vector<NetworkMemberPoint> points = at;
   for (const MemberPointLoad& l : member_loads) points.push_back(l.at);
   for (const MemberDistributedLoad& l : distributed)
@@ -523,27 +525,85 @@ NetworkPointResponse NetworkResponseAtPoints(
                                   std::to_string(net.members.size() - 1));
   // Tails with points become members; the members are split at the loads only (the requested
   // points are read from the exact field of the piece they fall in: no short pieces).
-  const TailsExpanded expanded = ExpandTailsAt(net, points);
-  const std::vector<NetworkMemberPoint> load_points(expanded.points.begin() + at.size(),
-                                                    expanded.points.end());
-  const NetworkWithPoints split = InsertMemberPoints(expanded.net, load_points);
+  expanded_ = ExpandTailsAt(net, points);
+  load_points_.assign(expanded_.points.begin() + at.size(), expanded_.points.end());
+  split_ = InsertMemberPoints(expanded_.net, load_points_);
   // The requested points must lie on their members (InsertMemberPoints checks the loads').
-  for (size_t p = 0; p < at.size(); ++p) CheckMemberPoint(expanded.net, expanded.points[p]);
+  for (size_t p = 0; p < at.size(); ++p) CheckMemberPoint(expanded_.net, expanded_.points[p]);
   // A load (F, M) at a point o from its node is (F, M + o x F) at the node.
-  std::vector<NodeLoad> loads = node_loads;
+  loads_ = node_loads;
   for (size_t k = 0; k < member_loads.size(); ++k) {
     NodeLoad l;
-    l.node = split.node[k];
+    l.node = split_.node[k];
     l.load = member_loads[k].load;
-    l.load.tail<3>() += split.offset[k].cross(Eigen::Vector3d(member_loads[k].load.head<3>()));
-    loads.push_back(l);
+    l.load.tail<3>() += split_.offset[k].cross(Eigen::Vector3d(member_loads[k].load.head<3>()));
+    loads_.push_back(l);
   }
   // A uniform load on a member loads every piece it was split into.
-  std::vector<MemberDistributedLoad> pieces;
-  for (size_t m = 0; m < split.net.members.size(); ++m)
+  for (size_t m = 0; m < split_.net.members.size(); ++m)
     for (const MemberDistributedLoad& l : distributed)
-      if (l.member == split.origin[m]) pieces.push_back({static_cast<int>(m), l.q});
-  const NetworkResponseSolver solver(split.net, omega);
+      if (l.member == split_.origin[m]) pieces_.push_back({static_cast<int>(m), l.q});
+  solver_ = std::make_unique<NetworkResponseSolver>(split_.net, omega);
+  // The split members of each member, in order along it.
+  std::vector<std::vector<int>> parts_of(expanded_.net.members.size());
+  for (size_t m = 0; m < split_.net.members.size(); ++m)
+    parts_of[split_.origin[m]].push_back(static_cast<int>(m));
+  for (size_t p = 0; p < at.size(); ++p) {
+    // The split member (of the point's member) that starts at or before s and reaches it (the
+    // one beyond a load point at s; the last one at s = L), then its solver piece.
+    const NetworkMemberPoint& q = expanded_.points[p];
+    const std::vector<int>& parts = parts_of[q.member];
+    int member = parts.back();
+    double start = 0.0;
+    for (const int m : parts) {
+      const double length = Geometry(split_.net, m).L;
+      if (q.s < start + length || m == parts.back()) {
+        member = m;
+        break;
+      }
+      start += length;
+    }
+    const double length = Geometry(split_.net, member).L;
+    const double local = std::clamp(q.s - start, 0.0, length);
+    const int n = solver_->PieceCount(member);
+    const double h = length / n;
+    const int k = std::min(n - 1, static_cast<int>(std::floor(local / h)));
+    located_.push_back({solver_->FirstPiece(member) + k, std::clamp(local - k * h, 0.0, h)});
+  }
+}
+
+Eigen::Vector3d NetworkPointProblem::DistributedOn(int member) const {
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();
+  for (const MemberDistributedLoad& l : distributed_)
+    if (l.member == member) q += l.q;
+  return q;
+}
+
+template <class T, class Vector>
+void StructurePointState(const Network<T>& structure, const NetworkDofMap& dofs, int piece,
+                         const T& omega, const Vector& u, const Vector3<T>& q_global, const T& z,
+                         Vector6<T>* displacement, Vector6<T>* resultant) {
+  const MemberGeometry<T> g = Geometry(structure, piece);
+  const Matrix12<T> Tm = MemberTransformation(structure, piece, g);
+  const T zero = g.L * 0.0;
+  Vector12<T> nodal;
+  nodal << NodeDisplacements(dofs, structure.members[piece].node_a, u),
+      NodeDisplacements(dofs, structure.members[piece].node_b, u);
+  MakeCoherent(nodal, zero);
+  const Vector12<T> d = Tm * nodal;
+  Vector6<T> local;
+  PieceStateAt(structure.members[piece].section, g.L, omega, SolvedMotions(structure, Tm), d,
+               Vector3<T>(g.R * q_global), z, &local, resultant);
+  displacement->template head<3>() = g.R.transpose() * local.template head<3>();
+  displacement->template tail<3>() = g.R.transpose() * local.template tail<3>();
+}
+
+NetworkPointResponse NetworkResponseAtPoints(
+    const Network<double>& net, double omega, const std::vector<NodeLoad>& node_loads,
+    const std::vector<MemberPointLoad>& member_loads, const std::vector<NetworkMemberPoint>& at,
+    const std::vector<MemberDistributedLoad>& distributed) {
+  const NetworkPointProblem problem(net, omega, node_loads, member_loads, at, distributed);
+  const NetworkResponseSolver& solver = problem.solver();
   const NetworkOperator::Structure& structure = solver.structure();
   NetworkPointResponse out;
   out.complex = solver.radiating();
@@ -552,7 +612,7 @@ NetworkPointResponse NetworkResponseAtPoints(
     *M = Eigen::MatrixXd::Zero(at.size(), 6);
   out.node_displacements = out.node_displacements_imag = Eigen::MatrixXd::Zero(net.nodes.size(), 6);
   Eigen::VectorXd u, ui;
-  out.status = solver.SolveComplex(solver.LoadVector(loads, pieces), &u, &ui, &out.message);
+  out.status = solver.SolveComplex(problem.LoadVector(), &u, &ui, &out.message);
   if (out.status != ComputationStatus::kSuccess) return out;
   for (size_t n = 0; n < net.nodes.size(); ++n) {
     out.node_displacements.row(n) =
@@ -560,50 +620,17 @@ NetworkPointResponse NetworkResponseAtPoints(
     out.node_displacements_imag.row(n) =
         NodeDisplacements(structure.dofs, static_cast<int>(n), ui).transpose();
   }
-  // The split members of each member, in order along it.
-  std::vector<std::vector<int>> parts_of(expanded.net.members.size());
-  for (size_t m = 0; m < split.net.members.size(); ++m)
-    parts_of[split.origin[m]].push_back(static_cast<int>(m));
   for (size_t p = 0; p < at.size(); ++p) {
-    // The split member (of the point's member) that starts at or before s and reaches it (the
-    // one beyond a load point at s; the last one at s = L), then its solver piece.
-    const NetworkMemberPoint& q = expanded.points[p];
-    const std::vector<int>& parts = parts_of[q.member];
-    int member = parts.back();
-    double start = 0.0;
-    for (const int m : parts) {
-      const double length = Geometry(split.net, m).L;
-      if (q.s < start + length || m == parts.back()) {
-        member = m;
-        break;
-      }
-      start += length;
-    }
-    const double length = Geometry(split.net, member).L;
-    const double local = std::clamp(q.s - start, 0.0, length);
-    const int n = solver.PieceCount(member);
-    const double h = length / n;
-    const int k = std::min(n - 1, static_cast<int>(std::floor(local / h)));
-    const int piece = solver.FirstPiece(member) + k;
-    const double z = std::clamp(local - k * h, 0.0, h);
-    const MemberGeometry<double> g = Geometry(structure.net, piece);
-    const Matrix12<double> Tm = MemberTransformation(structure.net, piece, g);
-    const MotionSet motions = SolvedMotions(structure.net, Tm);
-    Eigen::Vector3d q_local = Eigen::Vector3d::Zero();
-    for (const MemberDistributedLoad& l : distributed)
-      if (l.member == q.member) q_local += g.R * l.q;
-    Matrix6<double> to_global = Matrix6<double>::Zero();
-    to_global.topLeftCorner<3, 3>() = g.R.transpose();
-    to_global.bottomRightCorner<3, 3>() = g.R.transpose();
+    const NetworkPointProblem::Location& at_p = problem.located()[p];
+    const Eigen::Vector3d q = problem.DistributedOn(problem.expanded().points[p].member);
     // The imaginary part carries no load (the loads are real).
     for (const bool imaginary : {false, true}) {
-      const Eigen::Matrix<double, 12, 1> d =
-          Tm * MemberNodeDisplacements(structure.net, structure.dofs, piece, imaginary ? ui : u);
       Vector6<double> displacement, resultant;
-      PieceStateAt(structure.net.members[piece].section, g.L, omega, motions, d,
-                   imaginary ? Eigen::Vector3d::Zero() : q_local, z, &displacement, &resultant);
+      StructurePointState(structure.net, structure.dofs, at_p.piece, omega, imaginary ? ui : u,
+                          imaginary ? Eigen::Vector3d::Zero() : q, at_p.z, &displacement,
+                          &resultant);
       (imaginary ? out.point_displacements_imag : out.point_displacements).row(p) =
-          (to_global * displacement).transpose();
+          displacement.transpose();
       (imaginary ? out.point_resultants_imag : out.point_resultants).row(p) = resultant.transpose();
     }
   }
@@ -636,5 +663,22 @@ std::vector<Vector12<double>> NetworkInfluenceLine(
   }
   return line;
 }
+
+#define HOLZER_NETWORK_RESPONSE_INSTANCES(EXTERN, T)                                               \
+  EXTERN template void PieceStateAt(const Section<T>&, const T&, const T&, const MotionSet&,       \
+                                    const Vector12<T>&, const Vector3<T>&, const T&, Vector6<T>*,  \
+                                    Vector6<T>*);                                                  \
+  EXTERN template Vector12<T> DistributedLoadEndForces(const Section<T>&, const T&, const T&,      \
+                                                       const Vector3<T>&, const MotionSet&);       \
+  EXTERN template void CheckMemberPoint(const Network<T>&, const NetworkMemberPoint&);             \
+  EXTERN template NetworkWithPoints<T> InsertMemberPoints(                                         \
+      const Network<T>&, const std::vector<NetworkMemberPoint>&, const std::vector<T>&);           \
+  EXTERN template NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>&,                         \
+                                                        const std::vector<NetworkMemberPoint>&);   \
+  EXTERN template void StructurePointState(const Network<T>&, const NetworkDofMap&, int, const T&, \
+                                           const Eigen::Matrix<T, Eigen::Dynamic, 1>&,             \
+                                           const Vector3<T>&, const T&, Vector6<T>*, Vector6<T>*);
+HOLZER_INSTANTIATE(HOLZER_NETWORK_RESPONSE_INSTANCES, double)
+HOLZER_INSTANTIATE(HOLZER_NETWORK_RESPONSE_INSTANCES, Dual)
 
 }  // namespace holzer

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseLU>
 #include <complex>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,10 +39,12 @@ struct MemberDistributedLoad {
 /// TimoshenkoStateAt, with M = EI w'' and V = EI w''' giving R_Fx = -V, R_My = M along e_x and
 /// R_Fy = -V, R_Mx = -M along e_y; the rods in closed form (RodStateAt in the .cpp).
 /// Undefined at a clamped-clamped frequency of the piece. Throws std::invalid_argument for a
-/// load across a Timoshenko plane.
-void PieceStateAt(const Section<double>& s, double L, double omega, const MotionSet& motions,
-                  const Eigen::Matrix<double, 12, 1>& d, const Eigen::Vector3d& q_local, double z,
-                  Vector6<double>* u, Vector6<double>* resultant);
+/// load across a Timoshenko plane. On T = Dual every input may carry derivatives (a load
+/// that is zero with no derivative is skipped).
+template <class T>
+void PieceStateAt(const Section<T>& s, const T& L, const T& omega, const MotionSet& motions,
+                  const Vector12<T>& d, const Vector3<T>& q_local, const T& z, Vector6<T>* u,
+                  Vector6<T>* resultant);
 
 /// Equivalent end forces (local 12 layout of LocalDynamicStiffness) of a uniform load q_local
 /// per length (local axes) on a member of section s and length L at omega: f = K d_p - F_p with
@@ -50,9 +53,10 @@ void PieceStateAt(const Section<double>& s, double L, double omega, const Motion
 /// subdivision makes them; the rod in closed form, u_p = -(q / S) (1 - cos kz) / k^2). The
 /// member's end forces under the load are K d - f; only the solved motions are loaded. Throws
 /// std::invalid_argument for a bending load on a Timoshenko plane (not provided).
-Eigen::Matrix<double, 12, 1> DistributedLoadEndForces(const Section<double>& s, double L,
-                                                      double omega, const Eigen::Vector3d& q_local,
-                                                      const MotionSet& motions = kAllMotions);
+template <class T>
+Vector12<T> DistributedLoadEndForces(const Section<T>& s, const T& L, const T& omega,
+                                     const Vector3<T>& q_local,
+                                     const MotionSet& motions = kAllMotions);
 
 /// K(omega) of a network, factorised once (sparse LU) for any number of right-hand sides
 /// (loads, and the adjoint unit vectors of derivatives).
@@ -73,11 +77,6 @@ class NetworkResponseSolver {
   /// members (each piece of a subdivided member carries its share exactly).
   Eigen::VectorXd LoadVector(const std::vector<NodeLoad>& node_loads,
                              const std::vector<MemberDistributedLoad>& distributed) const;
-  /// The end forces (local axes) that the nodes apply to piece `piece` of structure() under
-  /// the solution u and the distributed loads: K d - f (DistributedLoadEndForces).
-  Eigen::Matrix<double, 12, 1> PieceEndForces(
-      int piece, const Eigen::VectorXd& u,
-      const std::vector<MemberDistributedLoad>& distributed) const;
   /// The first piece of the network's member i in structure() (its pieces are consecutive).
   int FirstPiece(int member) const { return first_piece_[member]; }
   int PieceCount(int member) const { return first_piece_[member + 1] - first_piece_[member]; }
@@ -155,10 +154,11 @@ struct MemberPointLoad {
 /// offset o from that node: an interior point is its new node (o = 0), an end point is the
 /// end node and the member's end offset (u_point = u + r x o, rigid link). Each point is also
 /// an end of one piece: the piece that starts there (end 0), or at s = L the last (end 1).
+template <class T>
 struct NetworkWithPoints {
-  Network<double> net;
+  Network<T> net;
   std::vector<int> node;
-  std::vector<Eigen::Vector3d> offset;
+  std::vector<Vector3<T>> offset;
   std::vector<int> piece;
   std::vector<int> end;
   std::vector<int> origin;  ///< per member of net: the member of the given network it is part of
@@ -166,11 +166,84 @@ struct NetworkWithPoints {
 
 /// Throws std::invalid_argument naming the point for a member index out of range or s outside
 /// [0, L] (or not finite; within 1e-12 L of an end it is the end).
-void CheckMemberPoint(const Network<double>& net, const NetworkMemberPoint& point);
+template <class T>
+void CheckMemberPoint(const Network<T>& net, const NetworkMemberPoint& point);
 
-/// Throws as CheckMemberPoint for any of the points.
-NetworkWithPoints InsertMemberPoints(const Network<double>& net,
-                                     const std::vector<NetworkMemberPoint>& points);
+/// Throws as CheckMemberPoint for any of the points. On T, `positions` are the points' s (with
+/// their derivatives: a load position that is a parameter moves its node); the topology
+/// (which member, the order along it, the ends) is decided by the points' values.
+template <class T>
+NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
+                                        const std::vector<NetworkMemberPoint>& points,
+                                        const std::vector<T>& positions);
+NetworkWithPoints<double> InsertMemberPoints(const Network<double>& net,
+                                             const std::vector<NetworkMemberPoint>& points);
+
+/// The network with every tail that carries points made a member "TAIL#near" up to beyond its
+/// farthest point (length 2 s_max; the mean member length when all its points are at s = 0)
+/// followed by the tail from the member's far end "TAIL#far", and the points on tails made
+/// points on those members (appended after the network's members, so member indices keep).
+/// Exact: the tail's field is the member's up to the new node and the tail's beyond it.
+template <class T>
+struct NetworkTailsExpanded {
+  Network<T> net;
+  std::vector<NetworkMemberPoint> points;
+};
+template <class T>
+NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>& net,
+                                      const std::vector<NetworkMemberPoint>& points);
+
+/// The state at z along piece `piece` of a structure (NetworkResponseSolver::structure() or
+/// its copy on Dual) from the vector u of its DOFs (any scalar) and the uniform load q_global
+/// (global axes) on the piece: the six displacements in global axes and the resultants in the
+/// piece's axes (PieceStateAt).
+template <class T, class Vector>
+void StructurePointState(const Network<T>& structure, const NetworkDofMap& dofs, int piece,
+                         const T& omega, const Vector& u, const Vector3<T>& q_global, const T& z,
+                         Vector6<T>* displacement, Vector6<T>* resultant);
+
+/// A response problem at points (NetworkResponseAtPoints' steps, kept for its derivatives):
+/// the tails with points expanded (ExpandTailsAt), the members split at the member loads
+/// (InsertMemberPoints), the loads as node loads and per-piece distributed loads, K(omega) of
+/// the split network factorised, and each requested point's piece and distance along it in
+/// the solver's structure. Throws as NetworkResponseAtPoints.
+class NetworkPointProblem {
+ public:
+  NetworkPointProblem(const Network<double>& net, double omega,
+                      const std::vector<NodeLoad>& node_loads,
+                      const std::vector<MemberPointLoad>& member_loads,
+                      const std::vector<NetworkMemberPoint>& at,
+                      const std::vector<MemberDistributedLoad>& distributed);
+
+  /// A requested point's solver piece and its distance z from the piece's end a.
+  struct Location {
+    int piece = -1;
+    double z = 0.0;
+  };
+  double omega() const { return omega_; }
+  const NetworkTailsExpanded<double>& expanded() const { return expanded_; }
+  /// The member loads' points on expanded().net (in the order given).
+  const std::vector<NetworkMemberPoint>& load_points() const { return load_points_; }
+  const NetworkWithPoints<double>& split() const { return split_; }
+  const NetworkResponseSolver& solver() const { return *solver_; }
+  const std::vector<Location>& located() const { return located_; }
+  const std::vector<MemberDistributedLoad>& distributed() const { return distributed_; }
+  /// The load vector on the solver's DOFs.
+  Eigen::VectorXd LoadVector() const { return solver_->LoadVector(loads_, pieces_); }
+  /// The sum of the uniform loads (global) on member `member` of the network.
+  Eigen::Vector3d DistributedOn(int member) const;
+
+ private:
+  double omega_;
+  std::vector<MemberDistributedLoad> distributed_;
+  NetworkTailsExpanded<double> expanded_;
+  std::vector<NetworkMemberPoint> load_points_;
+  NetworkWithPoints<double> split_;
+  std::vector<NodeLoad> loads_;
+  std::vector<MemberDistributedLoad> pieces_;
+  std::unique_ptr<NetworkResponseSolver> solver_;
+  std::vector<Location> located_;
+};
 
 struct NetworkPointResponse {
   ComputationStatus status = ComputationStatus::kSuccess;
