@@ -57,10 +57,13 @@ void RodParticularFactors(const T& s, T* c, T* sn) {
   *sn = sinh(y) / y;
 }
 
-/// cos of sqrt(s) (cosh of sqrt(-s) for s < 0).
+/// cos of sqrt(s) (cosh of sqrt(-s) for s < 0), by its series near 0 (where sqrt has no
+/// derivative).
 template <class T>
 T CosOfRoot(const T& s) {
   using std::cos, std::cosh, std::sqrt;
+  if (std::abs(Value(s)) < 1e-3)
+    return 1.0 - s * (0.5 - s * (1.0 / 24.0 - s * (1.0 / 720.0 - s / 40320.0)));
   return Value(s) >= 0.0 ? T(cos(sqrt(s))) : T(cosh(sqrt(-s)));
 }
 
@@ -202,6 +205,80 @@ Vector12<T> DistributedLoadEndForces(const Section<T>& section, const T& L, cons
     scatter(MemberMotion::kAxial, fp);
   }
   return f;
+}
+
+template <class T>
+Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
+    const Network<T>& net, const NetworkDofMap& dofs, const T& omega, const Eigen::VectorXd& x,
+    Eigen::Matrix<T, Eigen::Dynamic, 1>* imaginary) {
+  const T zero = omega * 0.0;  // every entry carries omega's derivative length
+  Eigen::Matrix<T, Eigen::Dynamic, 1> y(dofs.n_dofs);
+  for (int i = 0; i < dofs.n_dofs; ++i) y(i) = zero;
+  if (imaginary != nullptr) *imaginary = y;
+  auto scatter = [&dofs](int node, const Vector6<T>& f, Eigen::Matrix<T, Eigen::Dynamic, 1>* v) {
+    for (int k = 0; k < 6; ++k)
+      if (dofs.node_dof[node][k] >= 0) (*v)(dofs.node_dof[node][k]) += f(k);
+  };
+  for (size_t m = 0; m < net.members.size(); ++m) {
+    const int member = static_cast<int>(m);
+    const MemberGeometry<T> g = Geometry(net, member);
+    const Matrix12<T> Tm = MemberTransformation(net, member, g);
+    Matrix12<T> K =
+        LocalDynamicStiffness(net.members[m].section, g.L, omega, SolvedMotions(net, Tm));
+    MakeCoherent(K, zero);
+    Vector12<double> xm;
+    xm << NodeDisplacements(dofs, net.members[m].node_a, x),
+        NodeDisplacements(dofs, net.members[m].node_b, x);
+    if (xm.isZero(0.0)) continue;
+    Vector12<T> d;
+    for (int a = 0; a < 12; ++a) {
+      d(a) = zero;
+      for (int b = 0; b < 12; ++b)
+        if (xm(b) != 0.0) d(a) += Tm(a, b) * xm(b);
+    }
+    const Vector12<T> f = Tm.transpose() * Vector12<T>(K * d);
+    scatter(net.members[m].node_a, f.template head<6>(), &y);
+    scatter(net.members[m].node_b, f.template tail<6>(), &y);
+  }
+  const NodeAttachments at = AttachmentsAtNodes(net);
+  for (size_t n = 0; n < net.nodes.size(); ++n) {
+    if (at.bodies[n].empty() && at.springs[n].empty()) continue;
+    const Matrix6<T> G = NodeGroundMatrix(net, at, static_cast<int>(n), omega);
+    const Eigen::Matrix<double, 6, 1> xn = NodeDisplacements(dofs, static_cast<int>(n), x);
+    Vector6<T> f;
+    for (int a = 0; a < 6; ++a) {
+      f(a) = zero;
+      for (int b = 0; b < 6; ++b)
+        if (xn(b) != 0.0) f(a) += G(a, b) * xn(b);
+    }
+    scatter(static_cast<int>(n), f, &y);
+  }
+  for (size_t t = 0; t < net.tails.size(); ++t) {
+    const int tail = static_cast<int>(t);
+    const Eigen::Matrix<double, 6, 1> xn = NodeDisplacements(dofs, net.tails[t].node, x);
+    if (xn.isZero(0.0)) continue;
+    // The solved motions from the values (as TailSolvedMotions).
+    MotionSet motions = kAllMotions;
+    if (net.solved != kAllNodeDofs) {
+      const Matrix6<T> Tt = TailTransformation(net, tail, TailFrame(net, tail));
+      Matrix12<double> T2 = Matrix12<double>::Zero();
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) T2(r, c) = T2(r + 6, c + 6) = Value(Tt(r, c));
+      motions = SolvedMotions(net.solved, T2);
+    }
+    auto [kr, ki] = TailGlobalStiffness(net, tail, omega, motions);
+    MakeCoherent(kr, zero);
+    MakeCoherent(ki, zero);
+    Vector6<T> fr, fi;
+    for (int a = 0; a < 6; ++a) {
+      fr(a) = fi(a) = zero;
+      for (int b = 0; b < 6; ++b)
+        if (xn(b) != 0.0) fr(a) += kr(a, b) * xn(b), fi(a) += ki(a, b) * xn(b);
+    }
+    scatter(net.tails[t].node, fr, &y);
+    if (imaginary != nullptr) scatter(net.tails[t].node, fi, imaginary);
+  }
+  return y;
 }
 
 NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double omega)
@@ -379,9 +456,10 @@ NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
   NetworkWithPoints<T> out;
   out.net = net;
   out.net.members.clear();
-  auto add_member = [&out](const NetworkMember<T>& m, int origin) {
+  auto add_member = [&out](const NetworkMember<T>& m, int origin, double start) {
     out.net.members.push_back(m);
     out.origin.push_back(origin);
+    out.start.push_back(start);
   };
   out.node.assign(points.size(), -1);
   out.offset.assign(points.size(), Vector3<T>::Zero());
@@ -410,7 +488,7 @@ NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
     std::vector<size_t>& here = on_member[i];
     first_piece[i] = static_cast<int>(out.net.members.size());
     if (here.empty()) {
-      add_member(m, static_cast<int>(i));
+      add_member(m, static_cast<int>(i), 0.0);
       last_piece[i] = first_piece[i];
       continue;
     }
@@ -419,7 +497,7 @@ NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
     const MemberGeometry<T> g = Geometry(net, static_cast<int>(i));
     const Vector3<T> ez = g.R.row(2).transpose();
     int previous = m.node_a, piece = 0;
-    double previous_s = -1.0;
+    double previous_s = -1.0, start = 0.0;
     for (size_t p : here) {
       if (points[p].s == previous_s) {  // the same point twice: the same node and piece
         out.node[p] = previous;
@@ -436,7 +514,8 @@ NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
       // Interior ends have no offset (0 * offset keeps a dual's derivative length).
       if (previous != m.node_a) part.offset_a = m.offset_a * 0.0;
       part.offset_b = m.offset_b * 0.0;
-      add_member(part, static_cast<int>(i));
+      add_member(part, static_cast<int>(i), start);
+      start = points[p].s;
       out.node[p] = previous = node;
       out.offset[p] = m.offset_b * 0.0;
       out.piece[p] = static_cast<int>(out.net.members.size());  // the next piece starts here
@@ -447,7 +526,7 @@ NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
     last.node_a = previous;
     last.offset_a = m.offset_a * 0.0;
     last_piece[i] = static_cast<int>(out.net.members.size());
-    add_member(last, static_cast<int>(i));
+    add_member(last, static_cast<int>(i), start);
   }
   for (size_t p = 0; p < points.size(); ++p) {
     if (out.piece[p] >= 0) continue;
@@ -549,22 +628,14 @@ NetworkPointProblem::NetworkPointProblem(const Network<double>& net, double omeg
   for (size_t m = 0; m < split_.net.members.size(); ++m)
     parts_of[split_.origin[m]].push_back(static_cast<int>(m));
   for (size_t p = 0; p < at.size(); ++p) {
-    // The split member (of the point's member) that starts at or before s and reaches it (the
-    // one beyond a load point at s; the last one at s = L), then its solver piece.
+    // The last split member (of the point's member) that starts at or before s (the one
+    // beyond a load at s exactly, by the loads' own s), then its solver piece.
     const NetworkMemberPoint& q = expanded_.points[p];
-    const std::vector<int>& parts = parts_of[q.member];
-    int member = parts.back();
-    double start = 0.0;
-    for (const int m : parts) {
-      const double length = Geometry(split_.net, m).L;
-      if (q.s < start + length || m == parts.back()) {
-        member = m;
-        break;
-      }
-      start += length;
-    }
+    int member = parts_of[q.member].front();
+    for (const int m : parts_of[q.member])
+      if (split_.start[m] <= q.s) member = m;
     const double length = Geometry(split_.net, member).L;
-    const double local = std::clamp(q.s - start, 0.0, length);
+    const double local = std::clamp(q.s - split_.start[member], 0.0, length);
     const int n = solver_->PieceCount(member);
     const double h = length / n;
     const int k = std::min(n - 1, static_cast<int>(std::floor(local / h)));
@@ -677,7 +748,10 @@ std::vector<Vector12<double>> NetworkInfluenceLine(
                                                         const std::vector<NetworkMemberPoint>&);   \
   EXTERN template void StructurePointState(const Network<T>&, const NetworkDofMap&, int, const T&, \
                                            const Eigen::Matrix<T, Eigen::Dynamic, 1>&,             \
-                                           const Vector3<T>&, const T&, Vector6<T>*, Vector6<T>*);
+                                           const Vector3<T>&, const T&, Vector6<T>*, Vector6<T>*); \
+  EXTERN template Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(                       \
+      const Network<T>&, const NetworkDofMap&, const T&, const Eigen::VectorXd&,                   \
+      Eigen::Matrix<T, Eigen::Dynamic, 1>*);
 HOLZER_INSTANTIATE(HOLZER_NETWORK_RESPONSE_INSTANCES, double)
 HOLZER_INSTANTIATE(HOLZER_NETWORK_RESPONSE_INSTANCES, Dual)
 

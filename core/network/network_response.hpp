@@ -161,7 +161,8 @@ struct NetworkWithPoints {
   std::vector<Vector3<T>> offset;
   std::vector<int> piece;
   std::vector<int> end;
-  std::vector<int> origin;  ///< per member of net: the member of the given network it is part of
+  std::vector<int> origin;    ///< per member of net: the member of the given network it is part of
+  std::vector<double> start;  ///< per member of net: s of its end a along that member
 };
 
 /// Throws std::invalid_argument naming the point for a member index out of range or s outside
@@ -201,6 +202,16 @@ template <class T, class Vector>
 void StructurePointState(const Network<T>& structure, const NetworkDofMap& dofs, int piece,
                          const T& omega, const Vector& u, const Vector3<T>& q_global, const T& z,
                          Vector6<T>* displacement, Vector6<T>* resultant);
+
+/// K(omega; p) x for a vector x on the DOFs of dofs, on the scalar T: members, bodies and
+/// springs, and the tails' end stiffnesses (their real parts; the imaginary parts, nonzero
+/// where a tail radiates, into *imaginary when given). With T = Dual the derivatives give
+/// dK/dp x for every seeded direction in one pass (the forward derivatives of a response,
+/// du/dp = K^-1 (df/dp - dK/dp u)).
+template <class T>
+Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
+    const Network<T>& net, const NetworkDofMap& dofs, const T& omega, const Eigen::VectorXd& x,
+    Eigen::Matrix<T, Eigen::Dynamic, 1>* imaginary = nullptr);
 
 /// A response problem at points (NetworkResponseAtPoints' steps, kept for its derivatives):
 /// the tails with points expanded (ExpandTailsAt), the members split at the member loads
