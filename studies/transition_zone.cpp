@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "ad/response_gradients.hpp"
-#include "core/response.hpp"
+#include "ad/network_response_gradients.hpp"
+#include "core/network/planar_network.hpp"
 
 namespace holzer::studies {
 
@@ -134,47 +134,45 @@ TransitionEvaluation EvaluateTransition(const TransitionTrack& track,
   const std::vector<LoadPosition> positions =
       Positions(track, design, model, positions_per_segment);
   const int nv = VariableCount(variables, n);
-  // Names differentiated by ResponseStateGradient: load0.x first, then per segment k, EI, L.
-  std::vector<std::string> names = {"load0.x"};
+  // Names differentiated: the load's position first, then per segment k, EI, L.
+  std::vector<std::string> names = {"load0.s"};
   for (int i = 1; i <= n; ++i) {
     const std::string seg = "t" + std::to_string(i);
     if (variables.k) names.push_back(seg + ".k");
     if (variables.EI) names.push_back(seg + ".EI");
     if (variables.length) names.push_back(seg + ".L");
   }
+  // On the one engine: the model's plane network, differentiated in the model's names.
+  const Network<double> net = PlanarModelNetwork(model);
+  const NetworkSeeder seeder = PlanarModelSeeder(model);
   TransitionEvaluation e;
   std::vector<Dual> theta_dual;
   for (const LoadPosition& p : positions) {
-    LoadSet loads;
-    loads.points.push_back({p.member, p.local, -track.load, 0.0});
+    MemberPointLoad load;  // the wheel, downwards: -w = -y
+    load.at = {p.member, p.local, -1};
+    load.load(1) = -track.load;
     double w = 0.0, theta = 0.0;
     if (!gradient) {
-      const Response r = SolveResponse(model, loads);
+      const NetworkPointResponse r = NetworkResponseAtPoints(net, 0.0, {}, {load}, {load.at});
       if (r.status != ComputationStatus::kSuccess) {
         e.status = r.status;
         e.message = "load at s = " + std::to_string(p.s) + " m: " + r.message;
         return e;
       }
-      const Vector4<double> z = r.StateAt(p.member, p.local);
-      w = -z(0);
-      theta = -z(1);
+      w = -r.point_displacements(0, 1);  // w = uy, theta = rz
+      theta = -r.point_displacements(0, 5);
     } else {
-      // d theta_down / d name, in chunks of kMaxDerivatives names.
-      Eigen::VectorXd d(names.size());
-      for (std::size_t start = 0; start < names.size(); start += kMaxDerivatives) {
-        const std::size_t end = std::min(names.size(), start + kMaxDerivatives);
-        const std::vector<std::string> chunk(names.begin() + start, names.begin() + end);
-        const StateGradient g =
-            ResponseStateGradient(model, loads, 0.0, p.member, p.local, chunk, 0);
-        if (g.status != ComputationStatus::kSuccess) {
-          e.status = g.status;
-          e.message = "load at s = " + std::to_string(p.s) + " m: " + g.message;
-          return e;
-        }
-        w = -g.state(0);
-        theta = -g.state(1);
-        for (std::size_t k = start; k < end; ++k) d(k) = -g.d_state(1, k - start);
+      // d theta_down / d name under the load, moving with it.
+      const NetworkPointGradients g =
+          NetworkPointResponseDerivatives(net, 0.0, {}, {load}, {{{}, 0}}, {}, names, seeder);
+      if (g.status != ComputationStatus::kSuccess) {
+        e.status = g.status;
+        e.message = "load at s = " + std::to_string(p.s) + " m: " + g.message;
+        return e;
       }
+      w = -g.values(0, 1);
+      theta = -g.values(0, 5);
+      const Eigen::VectorXd d = -g.d_values[0].row(5).transpose();
       e.curvature.push_back(2.0 * d(0));  // w_P'' = 2 d theta(s; s) / ds
       // Chain onto the variables.
       DualVector dv = DualVector::Zero(nv);

@@ -15,8 +15,9 @@
 // positions s_j,
 //   f = ( (1/N) sum_j theta_j^(2p) )^(1/(2p)),     max_j |theta_j| / N^(1/(2p)) <= f <= max_j
 //   |theta_j|,
-// differentiated exactly: d theta_j / d v from ResponseStateGradient (implicit differentiation of
-// K u = f, the load moving with a segment when Lt changes), then one Dual evaluation of f. The
+// differentiated exactly: d theta_j / d v from NetworkPointResponseDerivatives on the model's
+// plane network (implicit differentiation of K u = f, the load moving with a segment when Lt
+// changes), then one Dual evaluation of f. The
 // exact maximum over the positions is reported beside f. Positions: N_soft equally spaced over
 // approach / beta_soft before the transition, a fixed number per segment (fractions of the
 // segment, so f is smooth in Lt), N_stiff over approach / beta_stiff after it, none at a node.

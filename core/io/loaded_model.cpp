@@ -43,8 +43,7 @@ Network<double> LoadedModel::network() const {
 Network<Dual> LoadedModel::SeededNetwork(const std::vector<std::string>& names, int n_directions,
                                          int first_direction) const {
   if (planar())
-    return PlanarModelNetwork(
-        SeedParameters(std::get<Model<double>>(model_), names, n_directions, first_direction));
+    return PlanarModelSeeder(std::get<Model<double>>(model_))(names, n_directions, first_direction);
   return SeedParameters(std::get<Network<double>>(model_), names, n_directions, first_direction);
 }
 

@@ -200,12 +200,19 @@ Matrix6<T> RigidLink(const Vector3<T>& o) {
 /// carries the working scalar's derivative length (MakeCoherent).
 template <class T>
 Matrix6<T> EndTransformation(const Matrix3<T>& R, const Vector3<T>& o, const T& zero) {
-  Matrix6<T> E = RigidLink(o), RR = Matrix6<T>::Zero();
-  RR.template topLeftCorner<3, 3>() = R;
-  RR.template bottomRightCorner<3, 3>() = R;
-  MakeCoherent(E, zero);
-  MakeCoherent(RR, zero);
-  return RR * E;
+  // blockdiag(R, R) [I -[o]x; 0 I] = [R, -R [o]x; 0, R], row i of -R [o]x being o x R_i
+  // (r^T [o]x = (r x o)^T), written out: a 6x6 dual product costs 8 x more.
+  Matrix6<T> E;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) E(r, c) = zero;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) E(i, j) = E(i + 3, j + 3) = R(i, j) + zero;
+  for (int i = 0; i < 3; ++i) {
+    E(i, 3) = o(1) * R(i, 2) - o(2) * R(i, 1) + zero;
+    E(i, 4) = o(2) * R(i, 0) - o(0) * R(i, 2) + zero;
+    E(i, 5) = o(0) * R(i, 1) - o(1) * R(i, 0) + zero;
+  }
+  return E;
 }
 
 /// The member's 12 local end displacements from its nodes' 12 global DOFs: d = T u,
@@ -214,8 +221,9 @@ template <class T>
 Matrix12<T> MemberTransformation(const Network<T>& net, int member, const MemberGeometry<T>& g) {
   const NetworkMember<T>& mem = net.members[member];
   const T zero = g.L * 0.0;
-  Matrix12<T> Tm = Matrix12<T>::Zero();
-  MakeCoherent(Tm, zero);
+  Matrix12<T> Tm;
+  for (int r = 0; r < 12; ++r)
+    for (int c = 0; c < 12; ++c) Tm(r, c) = zero;
   Tm.template topLeftCorner<6, 6>() = EndTransformation(g.R, mem.offset_a, zero);
   Tm.template bottomRightCorner<6, 6>() = EndTransformation(g.R, mem.offset_b, zero);
   return Tm;
@@ -317,6 +325,22 @@ Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::
 /// (a planar file's member.L, body.kw: LoadedModel::Seeder, core/io/loaded_model.hpp).
 using NetworkSeeder = std::function<Network<Dual>(const std::vector<std::string>& names,
                                                   int n_directions, int first_direction)>;
+
+/// The network without its members (everything else copied): the start of a network whose
+/// members are rebuilt (split, subdivided) without copying the old ones first.
+template <class T>
+Network<T> WithoutMembers(const Network<T>& net) {
+  Network<T> out;
+  out.name = net.name;
+  out.units = net.units;
+  out.nodes = net.nodes;
+  out.bodies = net.bodies;
+  out.springs = net.springs;
+  out.supports = net.supports;
+  out.tails = net.tails;
+  out.solved = net.solved;
+  return out;
+}
 
 /// SeedParameters on net as a NetworkSeeder.
 NetworkSeeder OwnParameters(const Network<double>& net);

@@ -75,8 +75,8 @@ std::pair<int, double> NetworkRodDeterminant(const Network<double>& net,
 /// piece keeps offset_a, the last offset_b. Exact: the pieces condense to the member.
 template <class T>
 Network<T> SubdivideNetwork(const Network<T>& net, const std::vector<int>& counts) {
-  Network<T> out = net;
-  out.members.clear();
+  Network<T> out = WithoutMembers(net);
+  out.members.reserve(net.members.size());
   for (size_t i = 0; i < net.members.size(); ++i) {
     const NetworkMember<T>& m = net.members[i];
     const int n = counts[i];

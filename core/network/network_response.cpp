@@ -230,13 +230,26 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
     xm << NodeDisplacements(dofs, net.members[m].node_a, x),
         NodeDisplacements(dofs, net.members[m].node_b, x);
     if (xm.isZero(0.0)) continue;
-    Vector12<T> d;
+    // d = Tm x, f = Tm^T K d, skipping the structural zeros of Tm and K (most of them in a
+    // plane network or along an axis).
+    std::array<std::array<bool, 12>, 12> t_nonzero, k_nonzero;
+    for (int a = 0; a < 12; ++a)
+      for (int b = 0; b < 12; ++b) {
+        t_nonzero[a][b] = !IsStructuralZero(Tm(a, b));
+        k_nonzero[a][b] = !IsStructuralZero(K(a, b));
+      }
+    Vector12<T> d, kd, f;
     for (int a = 0; a < 12; ++a) {
-      d(a) = zero;
+      d(a) = kd(a) = f(a) = zero;
       for (int b = 0; b < 12; ++b)
-        if (xm(b) != 0.0) d(a) += Tm(a, b) * xm(b);
+        if (xm(b) != 0.0 && t_nonzero[a][b]) d(a) += Tm(a, b) * xm(b);
     }
-    const Vector12<T> f = Tm.transpose() * Vector12<T>(K * d);
+    for (int a = 0; a < 12; ++a)
+      for (int b = 0; b < 12; ++b)
+        if (k_nonzero[a][b]) kd(a) += K(a, b) * d(b);
+    for (int b = 0; b < 12; ++b)
+      for (int a = 0; a < 12; ++a)
+        if (t_nonzero[a][b]) f(b) += Tm(a, b) * kd(a);
     scatter(net.members[m].node_a, f.template head<6>(), &y);
     scatter(net.members[m].node_b, f.template tail<6>(), &y);
   }
@@ -454,8 +467,7 @@ NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
                                         const std::vector<NetworkMemberPoint>& points,
                                         const std::vector<T>& positions) {
   NetworkWithPoints<T> out;
-  out.net = net;
-  out.net.members.clear();
+  out.net = WithoutMembers(net);
   auto add_member = [&out](const NetworkMember<T>& m, int origin, double start) {
     out.net.members.push_back(m);
     out.origin.push_back(origin);

@@ -152,6 +152,12 @@ Network<T> PlanarModelNetwork(const Model<T>& model) {
   return net;
 }
 
+NetworkSeeder PlanarModelSeeder(const Model<double>& model) {
+  return [model](const std::vector<std::string>& names, int n_directions, int first_direction) {
+    return PlanarModelNetwork(SeedParameters(model, names, n_directions, first_direction));
+  };
+}
+
 namespace {
 
 /// The network point of a planar point (checked against the model).

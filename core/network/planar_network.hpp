@@ -37,6 +37,10 @@ inline constexpr std::array<bool, 6> kPlanarModelDofs{false, true, false, false,
 template <class T>
 Network<T> PlanarModelNetwork(const Model<T>& model);
 
+/// The NetworkSeeder of a planar model: PlanarModelNetwork of the model with its own parameters
+/// (member.L, body.kw, ...) seeded, so that the one engine differentiates in the model's names.
+NetworkSeeder PlanarModelSeeder(const Model<double>& model);
+
 /// A point of a planar model: on member `member` at x (0 <= x <= L) from its first end, or, with
 /// tail >= 0, on tail `tail` at s = x >= 0 from its start.
 struct PlanarPoint {
