@@ -315,6 +315,10 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
   const int n = structure_.dofs.n_dofs;
   if (n == 0) return;
   matrix_ = op_.AssembleAt(omega, structure_.counts);
+  // A tail at its cut-off exactly has no bounded response: a status, as a singular K.
+  for (size_t t = 0; t < structure_.net.tails.size() && cut_off_.empty(); ++t)
+    cut_off_ = NetworkTailAtCutOff(structure_.net, static_cast<int>(t), omega);
+  if (!cut_off_.empty()) return;
   // The tails' end stiffnesses on their nodes' DOFs: real parts into K, imaginary apart.
   std::vector<Eigen::Triplet<double>> re, im;
   for (size_t t = 0; t < structure_.net.tails.size(); ++t) {
@@ -360,6 +364,10 @@ ComputationStatus NetworkResponseSolver::CheckResidual(double residual, bool fin
 ComputationStatus NetworkResponseSolver::Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x,
                                                std::string* message) const {
   *x = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  if (!cut_off_.empty()) {
+    *message = cut_off_;
+    return ComputationStatus::kNumericalIssue;
+  }
   if (structure_.dofs.n_dofs == 0) return ComputationStatus::kSuccess;
   if (radiating_)
     throw std::invalid_argument("network '" + name_ + "': at " + std::to_string(omega_) +
@@ -379,7 +387,7 @@ ComputationStatus NetworkResponseSolver::SolveComplex(const Eigen::VectorXd& f, 
                                                       Eigen::VectorXd* im,
                                                       std::string* message) const {
   *im = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
-  if (!radiating_) return Solve(f, re, message);
+  if (!radiating_ || !cut_off_.empty()) return Solve(f, re, message);
   *re = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
   if (complex_lu_.info() != Eigen::Success) {
     *message =
@@ -574,19 +582,24 @@ NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>& net,
                                   ", expected s >= 0 (finite) along the tail");
     farthest[p.tail] = std::max(farthest[p.tail], p.s);
   }
-  // Only for a tail whose points are all at its start (any length is exact).
-  auto mean_length = [&net] {
+  // Only for a tail whose points are all at its start (any length is exact): the mean member
+  // length, or without members the tail's bending length (4 EI / k)^(1/4) (1 without a
+  // foundation).
+  auto start_length = [&net](const NetworkTail<T>& tail) {
     double sum = 0.0;
     for (size_t i = 0; i < net.members.size(); ++i)
       sum += Value(Geometry(net, static_cast<int>(i)).L);
-    return sum / net.members.size();
+    if (!net.members.empty()) return sum / net.members.size();
+    const double EI = std::max(Value(tail.section.EIx), Value(tail.section.EIy)),
+                 k = std::max(Value(tail.section.kx), Value(tail.section.ky));
+    return EI > 0.0 && k > 0.0 ? std::pow(4.0 * EI / k, 0.25) : 1.0;
   };
   std::vector<int> member_of(net.tails.size(), -1);
   for (size_t t = 0; t < net.tails.size(); ++t) {
     if (farthest[t] < 0.0) continue;
     NetworkTail<T>& tail = out.net.tails[t];
     const TailGeometry<T> g = TailFrame(net, static_cast<int>(t));
-    const double length = farthest[t] > 0.0 ? 2.0 * farthest[t] : mean_length();
+    const double length = farthest[t] > 0.0 ? 2.0 * farthest[t] : start_length(tail);
     out.net.nodes.push_back(
         {tail.name + "#far", Vector3<T>(g.start + length * g.R.row(2).transpose())});
     const int far = static_cast<int>(out.net.nodes.size()) - 1;

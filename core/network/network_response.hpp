@@ -86,7 +86,8 @@ class NetworkResponseSolver {
   bool radiating() const { return radiating_; }
 
   /// x with K(omega) x = f (f on structure()'s DOFs); kNumericalIssue and a message when
-  /// K(omega) is singular (omega a natural frequency) or the solve fails (CheckResidual).
+  /// K(omega) is singular (omega a natural frequency, or a tail's bending cut-off exactly) or
+  /// the solve fails (CheckResidual).
   /// Throws std::invalid_argument when K is complex (radiating()).
   ComputationStatus Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x, std::string* message) const;
   /// The same in any regime: x = re + i im (the complex amplitudes of the response to f
@@ -108,6 +109,7 @@ class NetworkResponseSolver {
   /// K(omega) with the tails' real parts, and their imaginary parts.
   Eigen::SparseMatrix<double> matrix_, imag_;
   bool radiating_ = false;
+  std::string cut_off_;  ///< a tail at its cut-off exactly (NetworkTailAtCutOff), else empty
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   Eigen::SparseLU<Eigen::SparseMatrix<std::complex<double>>, Eigen::COLAMDOrdering<int>>
       complex_lu_;

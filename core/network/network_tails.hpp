@@ -12,6 +12,7 @@
 // i sqrt(S (mu omega^2 - k)). At the cut-off both are 0 (u = u0 everywhere).
 #pragma once
 
+#include <string>
 #include <utility>
 
 #include "core/network/network.hpp"
@@ -76,6 +77,11 @@ std::pair<Matrix6<T>, Matrix6<T>> TailGlobalStiffness(const Network<T>& net, int
   const auto [re, im] = LocalTailStiffness(net.tails[tail], omega, motions);
   return {Tt.transpose() * re * Tt, Tt.transpose() * im * Tt};
 }
+
+/// Empty, or where a solved bending plane of the tail is at its cut-off exactly
+/// (m omega^2 = k: no bounded response, like omega at a natural frequency) the message that
+/// says so.
+std::string NetworkTailAtCutOff(const Network<double>& net, int tail, double omega);
 
 /// True when a solved motion of the tail radiates at omega (above its cut-off: a complex
 /// response).

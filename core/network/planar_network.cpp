@@ -24,6 +24,9 @@ int DerivativeDirections(const Model<T>& model) {
     for (const Body<T>& b : model.bodies)
       for (const T* v : {&b.body.m, &b.body.J, &b.body.rL, &b.body.rR, &b.body.kw, &b.body.kt})
         n = std::max(n, static_cast<int>(v->derivatives().size()));
+    for (const Tail<T>& t : model.tails)
+      for (const T* v : {&t.EI, &t.m, &t.k})
+        n = std::max(n, static_cast<int>(v->derivatives().size()));
   }
   return n;
 }
@@ -158,10 +161,7 @@ NetworkSeeder PlanarModelSeeder(const Model<double>& model) {
   };
 }
 
-namespace {
-
-/// The network point of a planar point (checked against the model).
-NetworkMemberPoint NetworkPoint(const Model<double>& model, const PlanarPoint& p) {
+NetworkMemberPoint PlanarPointOnNetwork(const Model<double>& model, const PlanarPoint& p) {
   if (p.tail >= 0) {
     if (p.tail >= static_cast<int>(model.tails.size()))
       throw std::invalid_argument("planar model '" + model.name + "': tail index " +
@@ -174,38 +174,43 @@ NetworkMemberPoint NetworkPoint(const Model<double>& model, const PlanarPoint& p
   return {p.member, p.x, -1};
 }
 
-/// A planar LoadSet as the network's loads: forces along +y, moments about +z, q along +y.
-struct NetworkLoads {
-  std::vector<MemberPointLoad> points;
-  std::vector<MemberDistributedLoad> distributed;
-};
-
-NetworkLoads NetworkLoadsOf(const Model<double>& model, const LoadSet& loads) {
-  NetworkLoads out;
+PlanarLoadsOnNetwork PlanarLoadsOf(const Model<double>& model, const LoadSet& loads) {
+  PlanarLoadsOnNetwork out;
   for (const PointLoad& l : loads.points) {
     MemberPointLoad load;
-    load.at = NetworkPoint(model, {l.tail >= 0 ? -1 : l.member, l.tail, l.x});
+    load.at = PlanarPointOnNetwork(model, {l.tail >= 0 ? -1 : l.member, l.tail, l.x});
     load.load(1) = l.force;
     load.load(5) = l.moment;
     out.points.push_back(load);
   }
   for (const DistributedLoad& l : loads.distributed) {
-    NetworkPoint(model, {l.member, -1, 0.0});  // checks the index
+    PlanarPointOnNetwork(model, {l.member, -1, 0.0});  // checks the index
     out.distributed.push_back({l.member, Eigen::Vector3d(0.0, l.q, 0.0)});
   }
   return out;
 }
 
+Eigen::Matrix<double, 4, 12> PlanarStateRows(double direction) {
+  Eigen::Matrix<double, 4, 12> S = Eigen::Matrix<double, 4, 12>::Zero();
+  S(0, 1) = 1.0;             // w = uy
+  S(1, 5) = 1.0;             // theta = rz
+  S(2, 6 + 4) = 1.0;         // M = R_My
+  S(3, 6 + 0) = -direction;  // V = -d R_Fx
+  return S;
+}
+
+double PlanarPointDirection(const Model<double>& model, const PlanarPoint& p) {
+  return p.tail >= 0 ? model.tails[p.tail].direction : 1.0;
+}
+
+namespace {
+
 /// The planar state (w, theta, M, V) of a point's displacements u (global) and resultants R
 /// (local), d its member's (+1) or tail's direction along x.
 Vector4<double> PlanarState(const Vector6<double>& u, const Vector6<double>& R, double d) {
-  Vector4<double> z;
-  z << u(1), u(5), R(4), -d * R(0);
-  return z;
-}
-
-double PointDirection(const Model<double>& model, const PlanarPoint& p) {
-  return p.tail >= 0 ? model.tails[p.tail].direction : 1.0;
+  Vector12<double> y;
+  y << u, R;
+  return PlanarStateRows(d) * y;
 }
 
 }  // namespace
@@ -213,9 +218,9 @@ double PointDirection(const Model<double>& model, const PlanarPoint& p) {
 PlanarResponse PlanarResponseOnNetwork(const Model<double>& model, const LoadSet& loads,
                                        double omega, const std::vector<PlanarPoint>& at) {
   const Network<double> net = PlanarModelNetwork(model);
-  const NetworkLoads mapped = NetworkLoadsOf(model, loads);
+  const PlanarLoadsOnNetwork mapped = PlanarLoadsOf(model, loads);
   std::vector<NetworkMemberPoint> points;
-  for (const PlanarPoint& p : at) points.push_back(NetworkPoint(model, p));
+  for (const PlanarPoint& p : at) points.push_back(PlanarPointOnNetwork(model, p));
   const NetworkPointResponse r =
       NetworkResponseAtPoints(net, omega, {}, mapped.points, points, mapped.distributed);
   PlanarResponse out;
@@ -224,7 +229,7 @@ PlanarResponse PlanarResponseOnNetwork(const Model<double>& model, const LoadSet
   out.complex = r.complex;
   if (r.status != ComputationStatus::kSuccess) return out;
   for (size_t i = 0; i < at.size(); ++i) {
-    const double d = PointDirection(model, at[i]);
+    const double d = PlanarPointDirection(model, at[i]);
     const Vector4<double> re = PlanarState(r.point_displacements.row(i).transpose(),
                                            r.point_resultants.row(i).transpose(), d);
     const Vector4<double> im = PlanarState(r.point_displacements_imag.row(i).transpose(),
@@ -241,14 +246,14 @@ std::vector<Vector4<double>> PlanarInfluenceLineOnNetwork(const Model<double>& m
                                                           const std::vector<PlanarPoint>& positions,
                                                           double omega, const LoadSet& loads,
                                                           std::string* message) {
-  const NetworkLoads mapped = NetworkLoadsOf(model, loads);
+  const PlanarLoadsOnNetwork mapped = PlanarLoadsOf(model, loads);
   std::vector<NetworkMemberPoint> at;
-  for (const PlanarPoint& p : positions) at.push_back(NetworkPoint(model, p));
+  for (const PlanarPoint& p : positions) at.push_back(PlanarPointOnNetwork(model, p));
   const std::vector<Vector12<double>> line = NetworkInfluenceLine(
-      PlanarModelNetwork(model), NetworkPoint(model, point), at, Eigen::Vector3d::UnitY(), omega,
-      mapped.points, mapped.distributed, message);
+      PlanarModelNetwork(model), PlanarPointOnNetwork(model, point), at, Eigen::Vector3d::UnitY(),
+      omega, mapped.points, mapped.distributed, message);
   std::vector<Vector4<double>> out;
-  const double d = PointDirection(model, point);
+  const double d = PlanarPointDirection(model, point);
   for (const Vector12<double>& row : line)
     out.push_back(PlanarState(row.head<6>(), row.tail<6>(), d));
   return out;

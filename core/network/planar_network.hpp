@@ -8,6 +8,7 @@
 
 #include "core/model.hpp"
 #include "core/network/network.hpp"
+#include "core/network/network_response.hpp"
 #include "core/response.hpp"
 #include "core/semi_infinite.hpp"
 #include "core/status.hpp"
@@ -48,6 +49,27 @@ struct PlanarPoint {
   int tail = -1;
   double x = 0.0;
 };
+
+/// The network point of a planar point (checked against the model: throws
+/// std::invalid_argument for an index out of range).
+NetworkMemberPoint PlanarPointOnNetwork(const Model<double>& model, const PlanarPoint& p);
+
+/// A planar LoadSet as network loads: forces along +w = +y, moments along +theta = +z,
+/// distributed q along +y (load j and distributed load j keep their indices).
+struct PlanarLoadsOnNetwork {
+  std::vector<MemberPointLoad> points;
+  std::vector<MemberDistributedLoad> distributed;
+};
+PlanarLoadsOnNetwork PlanarLoadsOf(const Model<double>& model, const LoadSet& loads);
+
+/// The planar state (w, theta, M, V) = S y of a point's twelve network quantities y (six
+/// displacements, global, then six resultants, local: NetworkResponseAtPoints): w = uy,
+/// theta = rz, M = R_My, V = -d R_Fx with d the direction along x of the point's member (+1) or
+/// tail (PlanarResponseOnNetwork's derivation).
+Eigen::Matrix<double, 4, 12> PlanarStateRows(double direction);
+
+/// d of a planar point: +1 on a member, the tail's direction on a tail.
+double PlanarPointDirection(const Model<double>& model, const PlanarPoint& p);
 
 /// The planar state (w, theta, M, V) at points, as complex amplitudes (imaginary parts zero
 /// unless a tail radiates: complex true).
