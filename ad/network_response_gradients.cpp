@@ -7,6 +7,18 @@
 
 namespace holzer {
 
+namespace {
+
+/// The derivative columns (n x width) of a dual vector (zero where an entry carries none).
+Eigen::MatrixXd DerivativeColumns(const Eigen::Matrix<Dual, Eigen::Dynamic, 1>& v, int width) {
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(v.size(), width);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (v(i).derivatives().size() == width) d.row(i) = v(i).derivatives().transpose();
+  return d;
+}
+
+}  // namespace
+
 NetworkResponseGradients NetworkResponseDerivativesSeeded(const NetworkResponseSolver& solver,
                                                           const Network<Dual>& seeded, int np,
                                                           const std::vector<NodeLoad>& loads,
@@ -45,14 +57,16 @@ NetworkResponseGradients NetworkResponseDerivativesSeeded(const NetworkResponseS
     column[k] = n_cols++;
   }
   if (n_cols == 1) return out;
-  const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Q =
-      NetworkBilinearFormsOfColumns(SubdivideNetwork(seeded, structure.counts), structure.dofs,
-                                    MakeVariable(solver.omega(), np + 1, np), UV.leftCols(n_cols));
+  // dK/dp u in one pass over the pieces on duals (members, bodies, springs and tails), then
+  // v_k^T (dK/dp u) per output.
+  const Eigen::MatrixXd dKu = DerivativeColumns(
+      NetworkStiffnessTimes(SubdivideNetwork(seeded, structure.counts), structure.dofs,
+                            MakeVariable(solver.omega(), np + 1, np), u),
+      np + 1);
   for (int k = 0; k < n_out; ++k) {
     if (column[k] < 0) continue;
-    const DualVector& d = Q(0, column[k]).derivatives();
-    if (d.size() == 0) continue;
-    out.d_values.row(k) = -d.head(np).transpose();
+    const Eigen::RowVectorXd d = UV.col(column[k]).transpose() * dKu;
+    out.d_values.row(k) = -d.head(np);
     out.d_omega(k) = -d(np);
   }
   return out;
@@ -124,14 +138,6 @@ LoadName ParseLoadName(const std::string& name, int n_loads, int n_distributed) 
     return parsed;
   }
   return {};
-}
-
-/// The derivative columns (n x width) of a dual vector (zero where an entry carries none).
-Eigen::MatrixXd DerivativeColumns(const Eigen::Matrix<Dual, Eigen::Dynamic, 1>& v, int width) {
-  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(v.size(), width);
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (v(i).derivatives().size() == width) d.row(i) = v(i).derivatives().transpose();
-  return d;
 }
 
 /// A dual vector of values x and derivative columns dx.

@@ -1,10 +1,9 @@
 // Exact derivatives of a network's static and harmonic response at nodes (seed 000's
 // sensitivity functions, for K(omega) u = f): an output y = e^T u has
 //   dy/dp = -v^T (dK/dp) u,  dy/domega = -v^T (dK/domega) u,  K v = e,
-// one adjoint solve per output on the factorisation of the response, and every v_k^T K u
-// contracted in one pass over the members on dual numbers (NetworkBilinearFormsOfColumns),
-// never a dual number through a solve. Measured (tests/bench/bench_network): 3 outputs in 10
-// parameters and omega cost 4.0 x (5 bays) and 6.9 x (25 bays) the response alone.
+// one adjoint solve per output on the factorisation of the response, and dK/dp u from one
+// pass over the pieces on dual numbers (NetworkStiffnessTimes: members, bodies, springs and
+// tails), never a dual number through a solve.
 #pragma once
 
 #include <Eigen/Core>

@@ -115,6 +115,54 @@ TEST(NetworkResponseGradients, SpaceTrussAgainstCentralDifferences) {
   }
 }
 
+TEST(NetworkResponseGradients, NodeOutputsOfANetworkWithTailsInTailProperties) {
+  // Below the cut-offs the tails' end stiffness is real and depends on their properties and
+  // omega: the node derivatives must carry it (against central differences).
+  Section<double> s{2e8, 4e5, 1e6, 3e6, 50.0, 1.5};
+  s.kx = 2e6;
+  s.ky = 9e8;
+  s.kz = 1e6;
+  s.krz = 1e9;
+  const Eigen::Vector3d axis(0.6, 0.0, 0.8), o = Eigen::Vector3d::Zero(), ref(0.0, 1.0, 0.2);
+  Network<double> net;
+  net.name = "rail on tails";
+  net.nodes = {{"a", Eigen::Vector3d::Zero()}, {"b", 2.5 * axis}};
+  net.members.push_back({"rail", 0, 1, s, ref, o, o});
+  net.tails.push_back({"west", 0, -axis, s, ref, o});
+  net.tails.push_back({"east", 1, axis, s, ref, o});
+  NodeLoad load;
+  load.node = 1;
+  load.load << 0.5, 0.2, -0.3, 0.0, 0.1, 0.0;
+  const std::vector<NodeDof> outputs = {{0, 0}, {1, 1}, {1, 2}};
+  const std::vector<std::string> names = {"west.kx", "east.EIy", "east.kz", "rail.m"};
+  const double omega = 0.5 * std::sqrt(s.kx / s.m);
+  const NetworkResponseGradients g = NetworkResponseDerivatives(net, omega, {load}, outputs, names);
+  ASSERT_EQ(g.status, ComputationStatus::kSuccess) << g.message;
+  auto respond = [&](const Network<double>& n, double w) {
+    const NetworkResponse r = NetworkHarmonicResponse(n, w, {load});
+    Eigen::VectorXd y(outputs.size());
+    for (size_t k = 0; k < outputs.size(); ++k)
+      y(k) = r.node_displacements(outputs[k].node, outputs[k].dof);
+    return y;
+  };
+  const double scale = respond(net, omega).cwiseAbs().maxCoeff();
+  for (size_t j = 0; j <= names.size(); ++j) {
+    const bool by_omega = j == names.size();
+    const double p = by_omega ? omega : net.Parameter(names[j]);
+    const double h = kResponseStep * std::max(std::abs(p), 1.0);
+    Network<double> hi = net, lo = net;
+    if (!by_omega) hi.Parameter(names[j]) += h, lo.Parameter(names[j]) -= h;
+    const Eigen::VectorXd fd =
+        (respond(hi, by_omega ? omega + h : omega) - respond(lo, by_omega ? omega - h : omega)) /
+        (2.0 * h);
+    for (size_t k = 0; k < outputs.size(); ++k) {
+      const double exact = by_omega ? g.d_omega(k) : g.d_values(k, j);
+      EXPECT_NEAR(exact, fd(k), kResponseDifference * (std::abs(fd(k)) + scale / std::max(p, 1.0)))
+          << (by_omega ? "omega" : names[j]) << " output " << k;
+    }
+  }
+}
+
 TEST(NetworkPointGradients, CantileverLoadAlongTheSpanIsTheClosedForm) {
   // A tip-free cantilever (EIx, along z) with a force P along x at s = a: at the tip
   // w(L) = P a^2 (3 L - a) / (6 EI), so dw/da = P a (2 L - a) / (2 EI) and dw/dP = w / P; under
