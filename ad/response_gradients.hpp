@@ -45,7 +45,7 @@ StateGradient ResponseStateGradient(const Model<double>& model, const LoadSet& l
                                     int member, double x, const std::vector<std::string>& names,
                                     int at_load = -1);
 
-/// The same for the state at distance s >= 0 along tail `tail` from its node (core/tails.hpp;
+/// The same for the state at distance s >= 0 along tail `tail` from its node (core/model.hpp;
 /// parameters TAIL.EI, TAIL.m, TAIL.k included), real or, above a tail's cut-off, complex.
 StateGradient TailStateGradient(const Model<double>& model, const LoadSet& loads, double omega,
                                 int tail, double s, const std::vector<std::string>& names);

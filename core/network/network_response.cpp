@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <tuple>
 
 #include "core/network/network_assembly.hpp"
 #include "core/network/network_tails.hpp"
+#include "core/semi_infinite.hpp"
 
 namespace holzer {
 
@@ -568,7 +570,7 @@ NetworkWithPoints<double> InsertMemberPoints(const Network<double>& net,
 template <class T>
 NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>& net,
                                       const std::vector<NetworkMemberPoint>& points) {
-  NetworkTailsExpanded<T> out{net, points};
+  NetworkTailsExpanded<T> out{net, points, {}, {}};
   std::vector<double> farthest(net.tails.size(), -1.0);
   for (const NetworkMemberPoint& p : points) {
     if (p.member >= 0 || p.tail < 0) continue;
@@ -594,7 +596,9 @@ NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>& net,
                  k = std::max(Value(tail.section.kx), Value(tail.section.ky));
     return EI > 0.0 && k > 0.0 ? std::pow(4.0 * EI / k, 0.25) : 1.0;
   };
-  std::vector<int> member_of(net.tails.size(), -1);
+  std::vector<int>& member_of = out.near_member;
+  member_of.assign(net.tails.size(), -1);
+  out.near_length.assign(net.tails.size(), 0.0);
   for (size_t t = 0; t < net.tails.size(); ++t) {
     if (farthest[t] < 0.0) continue;
     NetworkTail<T>& tail = out.net.tails[t];
@@ -606,6 +610,7 @@ NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>& net,
     out.net.members.push_back({tail.name + "#near", tail.node, far, tail.section, tail.ref,
                                tail.offset, Vector3<T>(tail.offset * 0.0)});
     member_of[t] = static_cast<int>(out.net.members.size()) - 1;
+    out.near_length[t] = length;
     tail.node = far;
     tail.offset = tail.offset * 0.0;
   }
@@ -649,23 +654,70 @@ NetworkPointProblem::NetworkPointProblem(const Network<double>& net, double omeg
       if (l.member == split_.origin[m]) pieces_.push_back({static_cast<int>(m), l.q});
   solver_ = std::make_unique<NetworkResponseSolver>(split_.net, omega);
   // The split members of each member, in order along it.
-  std::vector<std::vector<int>> parts_of(expanded_.net.members.size());
+  parts_of_.resize(expanded_.net.members.size());
   for (size_t m = 0; m < split_.net.members.size(); ++m)
-    parts_of[split_.origin[m]].push_back(static_cast<int>(m));
-  for (size_t p = 0; p < at.size(); ++p) {
-    // The last split member (of the point's member) that starts at or before s (the one
-    // beyond a load at s exactly, by the loads' own s), then its solver piece.
-    const NetworkMemberPoint& q = expanded_.points[p];
-    int member = parts_of[q.member].front();
-    for (const int m : parts_of[q.member])
-      if (split_.start[m] <= q.s) member = m;
-    const double length = Geometry(split_.net, member).L;
-    const double local = std::clamp(q.s - split_.start[member], 0.0, length);
-    const int n = solver_->PieceCount(member);
-    const double h = length / n;
-    const int k = std::min(n - 1, static_cast<int>(std::floor(local / h)));
-    located_.push_back({solver_->FirstPiece(member) + k, std::clamp(local - k * h, 0.0, h)});
+    parts_of_[split_.origin[m]].push_back(static_cast<int>(m));
+  for (size_t p = 0; p < at.size(); ++p) located_.push_back(Locate(expanded_.points[p]));
+}
+
+NetworkPointProblem::Location NetworkPointProblem::Locate(const NetworkMemberPoint& q) const {
+  CheckMemberPoint(expanded_.net, q);
+  // The last split member (of the point's member) that starts at or before s (the one beyond
+  // a load at s exactly, by the loads' own s), then its solver piece.
+  int member = parts_of_[q.member].front();
+  for (const int m : parts_of_[q.member])
+    if (split_.start[m] <= q.s) member = m;
+  const double length = Geometry(split_.net, member).L;
+  const double local = std::clamp(q.s - split_.start[member], 0.0, length);
+  const int n = solver_->PieceCount(member);
+  const double h = length / n;
+  const int k = std::min(n - 1, static_cast<int>(std::floor(local / h)));
+  return {solver_->FirstPiece(member) + k, std::clamp(local - k * h, 0.0, h)};
+}
+
+void TailPointState(const Network<double>& structure, const NetworkDofMap& dofs, int tail,
+                    double omega, const Eigen::VectorXd& u, const Eigen::VectorXd& ui, double s,
+                    Vector6C* displacement, Vector6C* resultant) {
+  const NetworkTail<double>& t = structure.tails[tail];
+  const TailGeometry<double> g = TailFrame(structure, tail);
+  const Matrix6<double> Tt = TailTransformation(structure, tail, g);
+  const Vector6C d0 = (Tt * NodeDisplacements(dofs, t.node, u)).cast<std::complex<double>>() +
+                      std::complex<double>(0.0, 1.0) *
+                          (Tt * NodeDisplacements(dofs, t.node, ui)).cast<std::complex<double>>();
+  const MotionSet motions = TailSolvedMotions(structure, tail);
+  Vector6C local = Vector6C::Zero();
+  resultant->setZero();
+  for (const MemberMotion p : {MemberMotion::kBendingX, MemberMotion::kBendingY}) {
+    if (!motions[static_cast<int>(p)]) continue;
+    const BendingPlane<double> plane = PlaneOf(t.section, p);
+    const MotionDofs sel = MotionSelection(p);
+    const Tail<double> planar{t.name, -1, 1, plane.EI, plane.m, plane.k};
+    const Vector4C z = TailStateComplex(planar, omega, sel.sign[0] * d0(sel.index[0]),
+                                        sel.sign[1] * d0(sel.index[1]), s);
+    // As PieceStateAt: the part beyond s acting on the part before.
+    if (p == MemberMotion::kBendingX) {
+      local(0) = z(0), local(4) = z(1);
+      (*resultant)(0) = -z(3), (*resultant)(4) = z(2);
+    } else {
+      local(1) = z(0), local(3) = -z(1);
+      (*resultant)(1) = -z(3), (*resultant)(3) = -z(2);
+    }
   }
+  // Rods: u0 e^(-gamma s) below the cut-off, u0 e^(-i kappa s) above; the resultant S u'.
+  const std::tuple<MemberMotion, int, double, double, double> rods[] = {
+      {MemberMotion::kAxial, 2, t.section.EA, t.section.m, t.section.kz},
+      {MemberMotion::kTorsion, 5, t.section.GJ, t.section.Ip, t.section.krz}};
+  for (const auto& [p, i, S, mu, k] : rods) {
+    if (!motions[static_cast<int>(p)]) continue;
+    const double a = (k - mu * omega * omega) / S;
+    const std::complex<double> rate = a >= 0.0 ? std::complex<double>(-std::sqrt(a), 0.0)
+                                               : std::complex<double>(0.0, -std::sqrt(-a));
+    local(i) = d0(i) * std::exp(rate * s);
+    (*resultant)(i) = S * rate * local(i);
+  }
+  const Eigen::Matrix3cd Rt = g.R.transpose().cast<std::complex<double>>();
+  displacement->head<3>() = Rt * local.head<3>();
+  displacement->tail<3>() = Rt * local.tail<3>();
 }
 
 Eigen::Vector3d NetworkPointProblem::DistributedOn(int member) const {

@@ -191,6 +191,8 @@ template <class T>
 struct NetworkTailsExpanded {
   Network<T> net;
   std::vector<NetworkMemberPoint> points;
+  std::vector<int> near_member;     ///< per tail: its member "TAIL#near", or -1
+  std::vector<double> near_length;  ///< per tail: that member's length (0 without one)
 };
 template <class T>
 NetworkTailsExpanded<T> ExpandTailsAt(const Network<T>& net,
@@ -240,6 +242,8 @@ class NetworkPointProblem {
   const NetworkWithPoints<double>& split() const { return split_; }
   const NetworkResponseSolver& solver() const { return *solver_; }
   const std::vector<Location>& located() const { return located_; }
+  /// The location of any point on a member of expanded().net (checked as CheckMemberPoint).
+  Location Locate(const NetworkMemberPoint& point) const;
   const std::vector<MemberDistributedLoad>& distributed() const { return distributed_; }
   /// The load vector on the solver's DOFs.
   Eigen::VectorXd LoadVector() const { return solver_->LoadVector(loads_, pieces_); }
@@ -256,7 +260,21 @@ class NetworkPointProblem {
   std::vector<MemberDistributedLoad> pieces_;
   std::unique_ptr<NetworkResponseSolver> solver_;
   std::vector<Location> located_;
+  std::vector<std::vector<int>> parts_of_;  ///< per member of expanded: its split members
 };
+
+using Vector6C = Eigen::Matrix<std::complex<double>, 6, 1>;
+
+/// The state at s >= 0 along tail `tail` of a structure (NetworkResponseSolver::structure())
+/// from the complex response u + i ui of its DOFs: the six displacements (global axes) and
+/// the six resultants (the tail's axes; the part beyond s acting on the part before, as
+/// PieceStateAt), complex, by each solved motion's exact field: bending seed 002's tail
+/// (TailStateComplex, decaying below the cut-off, outgoing above), the rods u0 e^(-gamma s)
+/// with gamma = sqrt((k - mu omega^2) / S) below their cut-off and u0 e^(-i kappa s),
+/// kappa = sqrt((mu omega^2 - k) / S), above (core/network/network_tails.hpp).
+void TailPointState(const Network<double>& structure, const NetworkDofMap& dofs, int tail,
+                    double omega, const Eigen::VectorXd& u, const Eigen::VectorXd& ui, double s,
+                    Vector6C* displacement, Vector6C* resultant);
 
 struct NetworkPointResponse {
   ComputationStatus status = ComputationStatus::kSuccess;

@@ -78,11 +78,13 @@ TEST(ResponseGradients, MatchCentralDifferencesForEveryKindOfParameter) {
           return SolveResponse(m, l, omega).StateAt(member, x)(component);
         };
         // M = EI w'' comes from nodal displacements whose own scale EI w / l^2 is ~1e3 x |M|
-        // here: its rounding (~1e-12 relative to that) over the default step 6e-6 would
-        // swamp the difference, so M is differenced with a relative step of 1e-4
-        // (truncation ~1e-8). Exactness itself is checked against closed forms above.
+        // here: its rounding over the default step 6e-6 would swamp the difference. Measured
+        // on the one engine, M rounds to ~2e-13 |M|, which a step of 1e-4 (h = 4e-5 on
+        // bay10.rL = 0.4) still turns into 5e-6 of dM/drL; the differences with relative steps
+        // 1e-2 .. 3e-4 agree with the exact value to 6 digits, so M is differenced with 1e-3.
+        // Exactness itself is checked against closed forms above.
         const double scale = std::abs(g.state(component));
-        const double step = component == 2 ? 1e-4 : kDefaultRelativeStep;
+        const double step = component == 2 ? 1e-3 : kDefaultRelativeStep;
         const GradientCheck check = CheckGradient(state, p0, g.d_state.row(component).transpose(),
                                                   1e-6, 1e-9 * scale, step);
         EXPECT_TRUE(check.ok) << "omega " << omega << " at " << at << " component " << component

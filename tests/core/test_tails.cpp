@@ -190,7 +190,7 @@ TEST(Tails, AboveTheCutoffTheInfiniteRailRadiatesAsTheComplexClosedForm) {
 double PowerOut(const Response& r, int t, double s) {
   const Vector4C z = r.ComplexTailStateAt(t, s);
   const std::complex<double> iw(0.0, r.omega);
-  const double d = r.pieces.tails[t].direction;
+  const double d = r.model.tails[t].direction;
   // Outer part to +x starts at the section: forces (V, -M); to -x it ends there: (-V, M).
   return 0.5 * d * std::real(z(3) * std::conj(iw * z(0)) - z(2) * std::conj(iw * z(1)));
 }
