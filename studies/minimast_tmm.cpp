@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "ad/mode_gradients.hpp"
-#include "core/frequencies.hpp"
 #include "core/io/model_file.hpp"
+#include "core/network/network_modes.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
 #include "core/transient.hpp"
 #include "optim/ipopt_solver.hpp"
@@ -84,17 +84,29 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
     err << "minimast_tmm: expected a chain of at least two members ending at a body (the tip)\n";
     return 2;
   }
-  // 1. Natural frequencies (Wittrick-Williams) beside the paper's table.
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult freq = NaturalFrequencies(op, {n_modes});
-  if (freq.status != ComputationStatus::kSuccess) {
-    err << "minimast_tmm: natural frequencies: " << freq.message << '\n';
+  // 1. Natural frequencies (Wittrick-Williams) beside the paper's table, and 2. the modal data
+  // at the tip sensor (bay 18: the far end of the last member), on the one engine: the model's
+  // plane network, modes of unit generalised mass signed as the planar modes are (the largest
+  // node deflection w positive).
+  const Network<double> net = PlanarModelNetwork(model);
+  FrequencyRequest request;
+  request.count = n_modes;
+  const NetworkModes computed = ComputeNetworkModes(net, request);
+  if (computed.status != ComputationStatus::kSuccess) {
+    err << "minimast_tmm: natural frequencies: " << computed.message << '\n';
     return 1;
   }
-  // 2. Modal data at the tip sensor (bay 18: the far end of the last member).
+  const FrequencyResult& freq = computed.frequencies;
   const int last = static_cast<int>(model.members.size()) - 1;
-  const SensorLocation sensor{last, model.members[last].beam.L};
-  const SensorModes<double> modes = SensorModeValues(op, freq.omega, sensor);
+  const NetworkMemberPoint sensor{last, model.members[last].beam.L, -1};
+  SensorModes<double> modes;
+  for (const NetworkMode& mode : computed.modes) {
+    Eigen::Index largest = 0;
+    mode.node_displacements.col(1).cwiseAbs().maxCoeff(&largest);
+    const double sign = mode.node_displacements(largest, 1) < 0.0 ? -1.0 : 1.0;
+    modes.omega.push_back(mode.omega);
+    modes.shape.push_back(sign * NetworkModeAtPoints(net, mode, {sensor})(0, 1));  // w = uy
+  }
   const double a0 = std::sqrt(model.members[0].beam.EI / model.members[0].beam.m);
   std::vector<double> kappa;
   for (double w : freq.omega) kappa.push_back(w / a0);  // beta_i^2, eq. (4.6)

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace holzer {
 
@@ -198,6 +199,33 @@ NetworkModes ComputeNetworkModes(NetworkOperator& op, const FrequencyRequest& re
 NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequest& request) {
   NetworkOperator op(net);
   return ComputeNetworkModes(op, request);
+}
+
+Eigen::MatrixXd NetworkModeAtPoints(const Network<double>& net, const NetworkMode& mode,
+                                    const std::vector<NetworkMemberPoint>& points) {
+  const Network<double> structure = SubdivideNetwork(net, mode.counts);
+  const NetworkDofMap dofs = NumberNetworkDofs(structure);
+  Eigen::MatrixXd out(points.size(), 12);
+  for (size_t p = 0; p < points.size(); ++p) {
+    if (points[p].member < 0)
+      throw std::invalid_argument("network '" + net.name +
+                                  "': a mode at a point on a tail (a network with tails has no "
+                                  "modes)");
+    CheckMemberPoint(net, points[p]);
+    // The member's pieces are consecutive and equal (SubdivideNetwork).
+    int first = 0;
+    for (int i = 0; i < points[p].member; ++i) first += std::max(1, mode.counts[i]);
+    const int n = std::max(1, mode.counts[points[p].member]);
+    const double h = Geometry(net, points[p].member).L / n;
+    const double s = std::max(0.0, points[p].s);
+    const int k = std::min(n - 1, static_cast<int>(std::floor(s / h)));
+    Vector6<double> u, R;
+    StructurePointState(structure, dofs, first + k, mode.omega, mode.u,
+                        Vector3<double>(Vector3<double>::Zero()), std::clamp(s - k * h, 0.0, h), &u,
+                        &R);
+    out.row(p) << u.transpose(), R.transpose();
+  }
+  return out;
 }
 
 }  // namespace holzer

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/network/network_operator.hpp"
+#include "core/network/network_response.hpp"
 #include "core/status.hpp"
 
 namespace holzer {
@@ -50,6 +51,14 @@ struct NetworkModes {
 /// Frequencies and modes of a network (see FrequencyRequest).
 NetworkModes ComputeNetworkModes(NetworkOperator& op, const FrequencyRequest& request);
 NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequest& request);
+
+/// The mode's twelve quantities at points on members of `net` (the network the mode was
+/// computed on), rows in the order given: the six displacements (global axes) and the six
+/// stress resultants (the member's axes), from the exact field of the piece each point lies
+/// on (StructurePointState on the mode's discretisation). Throws std::invalid_argument for a
+/// point off the network (CheckMemberPoint) or a point on a tail.
+Eigen::MatrixXd NetworkModeAtPoints(const Network<double>& net, const NetworkMode& mode,
+                                    const std::vector<NetworkMemberPoint>& points);
 
 /// Strain energy of each motion for the vectors U (columns) on a structure at omega, as r x r
 /// bilinear matrices: U_i^T S_p U_j with, member by member, S_p = K_p / 2 - omega K_p' / 4

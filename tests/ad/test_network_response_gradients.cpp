@@ -13,6 +13,7 @@
 
 #include "ad/network_response_gradients.hpp"
 #include "core/network/reference_networks.hpp"
+#include "tests/core/network/line_networks.hpp"
 
 namespace holzer {
 namespace {
@@ -23,26 +24,13 @@ constexpr double kResponseStep = 1e-6;         // relative step of the central d
 // 1e-6 turns into ~1e-8 of the derivative's scale: the comparison's floor.
 constexpr double kResponseDifference = 1e-7;
 
-/// A cantilever "beam" from the clamped node "root" at the origin to the free node "tip" at
-/// (0, 0, L), e_x = global x.
-Network<double> Cantilever(const Section<double>& s, double L) {
-  Network<double> net;
-  net.nodes = {{"root", Eigen::Vector3d::Zero()}, {"tip", Eigen::Vector3d(0.0, 0.0, L)}};
-  net.members.push_back({"beam", 0, 1, s, Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero(),
-                         Eigen::Vector3d::Zero()});
-  NetworkSupport clamp;
-  clamp.node = 0;
-  clamp.fixed.fill(true);
-  net.supports.push_back(clamp);
-  return net;
-}
-
 TEST(NetworkResponseGradients, CantileverTipDeflectionIsTheClosedForm) {
   // w = P L^3 / (3 EIx): dw/dEIx = -w / EIx, dw/dm = 0 statically, and along the axis
   // dw/dz_tip = 3 w / L for a tip moved along the member (L grows).
   const Section<double> s{2.0e3, 50.0, 1.5, 2.3, 1.0, 0.05};
   const double L = 1.7, P = 0.9;
-  const Network<double> net = Cantilever(s, L);
+  const Network<double> net = test::Cantilever(
+      Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, L), Eigen::Vector3d::UnitX(), s);
   NodeLoad load;
   load.node = 1;
   load.load(0) = P;  // along e_x = global x: the EIx plane
@@ -171,7 +159,8 @@ TEST(NetworkPointGradients, CantileverLoadAlongTheSpanIsTheClosedForm) {
   // turns x into z) is independent of EI.
   const Section<double> s{2.0e3, 50.0, 1.5, 2.3, 1.0, 0.05};
   const double L = 1.7, P = 0.9, a = 0.6;
-  const Network<double> net = Cantilever(s, L);
+  const Network<double> net = test::Cantilever(
+      Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, L), Eigen::Vector3d::UnitX(), s);
   MemberPointLoad load;
   load.at = {0, a, -1};
   load.load(0) = P;

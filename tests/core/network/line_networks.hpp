@@ -1,5 +1,5 @@
-// Straight networks of the network tests: a skew axis and a pinned line of members along it,
-// and the comparison of computed roots with a closed-form list.
+// Straight networks of the network tests: a skew axis, a pinned line of members along it, a
+// cantilever, and the comparison of computed roots with a closed-form list.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -47,6 +47,20 @@ inline Network<double> PinnedLine(const Eigen::Vector3d& from, const Eigen::Vect
   net.supports.push_back(pin);
   pin.node = static_cast<int>(t.size()) - 1;
   net.supports.push_back(pin);
+  return net;
+}
+
+/// A cantilever "beam" of section s from the clamped node "root" at `from` to the free node
+/// "tip" at `to`, reference vector ref.
+inline Network<double> Cantilever(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                  const Eigen::Vector3d& ref, const Section<double>& s) {
+  Network<double> net;
+  net.nodes = {{"root", from}, {"tip", to}};
+  net.members.push_back({"beam", 0, 1, s, ref, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
   return net;
 }
 

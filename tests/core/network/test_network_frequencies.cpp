@@ -22,22 +22,11 @@ namespace holzer {
 namespace {
 
 using test::CantileverRoot;
+using test::Cantilever;
 using test::ClampedClampedRoot;
 using test::PinnedLine;
 using test::SkewAxis;
 using test::WorstRelativeError;
-
-Network<double> Cantilever(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                           const Eigen::Vector3d& ref, const Section<double>& s) {
-  Network<double> net;
-  net.nodes = {{"root", from}, {"tip", to}};
-  net.members.push_back({"beam", 0, 1, s, ref, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
-  NetworkSupport clamp;
-  clamp.node = 0;
-  clamp.fixed.fill(true);
-  net.supports.push_back(clamp);
-  return net;
-}
 
 std::vector<double> CantileverSpectrum(const Section<double>& s, double L, double max_omega) {
   std::vector<double> w;

@@ -10,7 +10,9 @@
 
 #include "core/network/network_modes.hpp"
 #include "core/network/reference_networks.hpp"
+#include "tests/core/network/line_networks.hpp"
 #include "tests/core/network/network_fe.hpp"
+#include "tests/support/beam_roots.hpp"
 
 namespace holzer {
 namespace {
@@ -252,6 +254,53 @@ TEST(NetworkModes, SpaceTrussTowerAgreesWithConvergedFiniteElements) {
       "space truss, 2 bays: 12 modes (%d double roots), worst relative difference to "
       "the extrapolated FE %.2e\n",
       doubles, worst);
+}
+
+TEST(NetworkModes, ModeAtPointsIsTheCantileverModeShape) {
+  // A clamped-free Euler beam along an oblique axis, bending in e_x: mode n at s is
+  // phi(s) / sqrt(m L) with phi = cosh - cos - sigma (sinh - sin) of beta s, sigma =
+  // (cosh + cos) / (sinh + sin) of beta L (int_0^L phi^2 = L: unit generalised mass), and the
+  // moment the part beyond s exerts is EI w'' about e_y; up to the mode's sign.
+  const Section<double> s{3e6, 4e3, 2.0e3, 7.0e3, 1.3, 0.02};
+  const double L = 2.4;
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.4, 0.866).normalized();
+  const Network<double> net =
+      test::Cantilever(Eigen::Vector3d::Zero(), L * axis, Eigen::Vector3d(1.0, 0.2, 0.0), s);
+  FrequencyRequest request;
+  request.count = 12;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  const Eigen::Matrix3d R = Geometry(net, 0).R;
+  int checked = 0;
+  for (const NetworkMode& mode : modes.modes) {
+    if (mode.kind != ModeKind::kBendingX) continue;
+    ++checked;
+    const long double bL = CantileverRoot(checked);
+    ASSERT_NEAR(mode.omega, static_cast<double>(bL * bL) * std::sqrt(s.EIx / (s.m * L * L * L * L)),
+                1e-10 * mode.omega);
+    const double b = static_cast<double>(bL) / L;
+    const double sigma =
+        static_cast<double>((std::cosh(bL) + std::cos(bL)) / (std::sinh(bL) + std::sin(bL)));
+    std::vector<NetworkMemberPoint> points;
+    for (double f : {0.0, 0.17, 0.5, 0.83, 1.0}) points.push_back({0, f * L, -1});
+    const Eigen::MatrixXd at = NetworkModeAtPoints(net, mode, points);
+    // The sign: that of the tip deflection against phi(L) = 2 (-1)^(n+1).
+    const double tip = (R.row(0) * at.row(4).head<3>().transpose())(0);
+    const double sign = tip * (checked % 2 == 1 ? 1.0 : -1.0) > 0.0 ? 1.0 : -1.0;
+    const double scale = 1.0 / std::sqrt(s.m * L);
+    for (size_t p = 0; p < points.size(); ++p) {
+      const double x = b * points[p].s;
+      const double phi = std::cosh(x) - std::cos(x) - sigma * (std::sinh(x) - std::sin(x));
+      const double phi2 =
+          b * b * (std::cosh(x) + std::cos(x) - sigma * (std::sinh(x) + std::sin(x)));
+      const double w = (R.row(0) * at.row(p).head<3>().transpose())(0);
+      EXPECT_NEAR(sign * w, scale * phi, 1e-9 * scale)
+          << "mode " << checked << " s " << points[p].s;
+      EXPECT_NEAR(sign * at(p, 6 + 4), s.EIx * scale * phi2, 1e-8 * s.EIx * scale * b * b)
+          << "moment, mode " << checked << " s " << points[p].s;
+    }
+  }
+  EXPECT_GE(checked, 4);
 }
 
 }  // namespace
