@@ -1,6 +1,8 @@
-// Natural frequencies of planar models: the Wittrick-Williams root finder of
-// core/root_finder.hpp on the planar DynamicStiffnessOperator, and the geometric count of
-// rigid-body modes.
+// Natural frequencies of planar models: NaturalFrequencies(model) answers on the one engine
+// (the model's plane network, NetworkNaturalFrequencies); the overload on the planar
+// DynamicStiffnessOperator (the Wittrick-Williams root finder of core/root_finder.hpp on the
+// planar assembly) remains for the operator's own tests until it is deleted; the geometric
+// count of rigid-body modes.
 #include "core/frequencies.hpp"
 
 #include <Eigen/LU>
@@ -10,6 +12,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/network/network_operator.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/root_finder.hpp"
 
 namespace holzer {
@@ -119,8 +123,8 @@ FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const Frequency
 }
 
 FrequencyResult NaturalFrequencies(const Model<double>& model, const FrequencyRequest& request) {
-  DynamicStiffnessOperator op(model);
-  return NaturalFrequencies(op, request);
+  model.Validate();
+  return NetworkNaturalFrequencies(PlanarModelNetwork(model), request);
 }
 
 }  // namespace holzer

@@ -249,6 +249,12 @@ Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* 
     if (lu.info() == Eigen::Success) break;
     shift = omega * (1.0 + 1e-13 * std::pow(10.0, attempt));
   }
+  if (lu.info() != Eigen::Success) {
+    // K exactly singular at and beside the root to rounding (e.g. a root at omega -> 0, where
+    // the shifts vanish): no inverse iteration; reported, never a solve on a failed LU.
+    if (relative_residual) *relative_residual = std::numeric_limits<double>::infinity();
+    return Eigen::MatrixXd::Constant(n, dimension, std::numeric_limits<double>::quiet_NaN());
+  }
   for (int it = 0; it < 4; ++it) {
     X = lu.solve(X);
     if (!X.allFinite()) {
