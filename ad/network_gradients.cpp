@@ -1,10 +1,16 @@
 #include "ad/network_gradients.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SparseLU>
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <tuple>
 
 #include "core/network/network_assembly.hpp"
+#include "core/network/network_response.hpp"
+#include "core/quadrature.hpp"
 
 namespace holzer {
 
@@ -72,8 +78,7 @@ NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net
                                                       const NetworkModes& modes,
                                                       const std::vector<std::string>& names,
                                                       const NetworkSeeder& seed) {
-  const NetworkSeeder seeder = seed ? seed : OwnParameters(net);
-  seeder(names, static_cast<int>(names.size()), 0);  // throws on an unknown name
+  const NetworkSeeder seeder = CheckedSeeder(net, seed, names);
   NetworkFrequencyGradients out;
   out.names = names;
   const int n_modes = static_cast<int>(modes.modes.size());
@@ -89,6 +94,158 @@ NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net
     const int np = static_cast<int>(part.size());
     out.d_omega.middleCols(c0, np) = NetworkFrequencyDerivativesSeeded(net, seeder(part, np + 1, 0),
                                                                        np, modes, &out.directional);
+  }
+  return out;
+}
+
+template <class T, class Vector>
+T NetworkKineticMass(const Network<T>& structure, const NetworkDofMap& dofs, const T& omega,
+                     const Vector& u) {
+  using std::sqrt;
+  const T zero = omega * 0.0;
+  T mass = zero;
+  for (size_t m = 0; m < structure.members.size(); ++m) {
+    const int piece = static_cast<int>(m);
+    const Section<T>& s = structure.members[m].section;
+    if (Value(s.omega_a) != 0.0 || Value(s.omega_t) != 0.0)
+      throw std::invalid_argument("network '" + structure.name + "': member '" +
+                                  structure.members[m].name +
+                                  "' carries an appendage, whose mass depends on omega: mode "
+                                  "shape derivatives are not provided for it");
+    const MemberGeometry<T> g = Geometry(structure, piece);
+    const Matrix12<T> Tm = MemberTransformation(structure, piece, g);
+    const MotionSet motions = SolvedMotions(structure, Tm);
+    Vector12<T> nodal;
+    nodal << NodeDisplacements(dofs, structure.members[m].node_a, u),
+        NodeDisplacements(dofs, structure.members[m].node_b, u);
+    MakeCoherent(nodal, zero);
+    const Vector12<T> d = Tm * nodal;
+    // The rods are not subdivided: split the integral where their wave is long.
+    double x_rod = 0.0;
+    for (const auto& [S, mu, k] :
+         {std::make_tuple(s.EA, s.m, s.kz), std::make_tuple(s.GJ, s.Ip, s.krz)})
+      if (Value(S) > 0.0)
+        x_rod = std::max(x_rod,
+                         std::sqrt(std::abs(Value(RodFrequencyParameter(S, mu, k, g.L, omega)))));
+    const int n = std::max(1, static_cast<int>(std::ceil(x_rod / 2.5)));
+    const Vector3<T> no_load(zero, zero, zero);
+    for (int j = 0; j < n; ++j)
+      for (int q = 0; q < kGaussPoints; ++q) {
+        const T z = g.L * ((j + 0.5 * (1.0 + kGaussX[q])) / n);
+        Vector6<T> w, R;
+        PieceStateAt(s, g.L, omega, motions, d, no_load, z, &w, &R);
+        const T density = s.m * (w(0) * w(0) + w(1) * w(1) + w(2) * w(2)) + s.Ip * w(5) * w(5) +
+                          s.rIx * w(4) * w(4) + s.rIy * w(3) * w(3);
+        mass += (0.5 * kGaussW[q] / n) * g.L * density;
+      }
+  }
+  for (const NetworkBody<T>& b : structure.bodies) {
+    Vector6<T> x = NodeDisplacements(dofs, b.node, u);
+    MakeCoherent(x, zero);
+    mass += x.dot(BodyMassMatrix(b) * x);
+  }
+  return mass;
+}
+
+template double NetworkKineticMass(const Network<double>&, const NetworkDofMap&, const double&,
+                                   const Eigen::VectorXd&);
+template Dual NetworkKineticMass(const Network<Dual>&, const NetworkDofMap&, const Dual&,
+                                 const Eigen::Matrix<Dual, Eigen::Dynamic, 1>&);
+
+NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net,
+                                                      const NetworkMode& mode,
+                                                      const std::vector<NetworkMemberPoint>& points,
+                                                      const std::vector<std::string>& names,
+                                                      const NetworkSeeder& seed) {
+  const NetworkSeeder seeder = CheckedSeeder(net, seed, names);
+  NetworkModePointGradients out;
+  out.names = names;
+  out.omega = mode.omega;
+  const int n_names = static_cast<int>(names.size()), n_points = static_cast<int>(points.size());
+  out.d_omega = Eigen::RowVectorXd::Zero(n_names);
+  out.values = NetworkModeAtPoints(net, mode, points);
+  out.d_values.assign(n_points, Eigen::MatrixXd::Zero(12, n_names));
+  if (mode.kind == ModeKind::kRigid || !(mode.omega > 0.0) || mode.multiplicity != 1) {
+    out.status = ComputationStatus::kNumericalIssue;
+    out.message = "network '" + net.name + "': the mode at " + std::to_string(mode.omega) +
+                  " rad/s is " + (mode.multiplicity != 1 ? "repeated" : "a rigid-body mode") +
+                  ": its shape has no unique derivative (only the subspace does)";
+    return out;
+  }
+  const Network<double> structure = SubdivideNetwork(net, mode.counts);
+  const NetworkDofMap dofs = NumberNetworkDofs(structure);
+  const int n = dofs.n_dofs;
+  const Eigen::VectorXd& u = mode.u;
+  out.generalised_mass = NetworkKineticMass(structure, dofs, mode.omega, u);
+  NetworkOperator op(net);
+  const Eigen::SparseMatrix<double>& K = op.AssembleAt(mode.omega, mode.counts);
+  const int chunk = kMaxDerivatives - 1;  // the last direction is omega
+  for (int c0 = 0; c0 == 0 || c0 < n_names; c0 += chunk) {
+    const int np = std::min(n_names, c0 + chunk) - c0, width = np + 1;
+    const std::vector<std::string> part(names.begin() + c0, names.begin() + c0 + np);
+    const Network<Dual> pieces = SubdivideNetwork(seeder(part, width, 0), mode.counts);
+    const Dual omega_d = MakeVariable(mode.omega, width, np);
+    // K_p u (columns 0..np-1) and K_omega u (column np).
+    const Eigen::MatrixXd dKu =
+        DerivativeColumns(NetworkStiffnessTimes(pieces, dofs, omega_d, u), width);
+    const Eigen::VectorXd Ku_omega = dKu.col(np), Mu = -Ku_omega / (2.0 * mode.omega);
+    const Eigen::RowVectorXd d_omega = -(u.transpose() * dKu.leftCols(np)) / u.dot(Ku_omega);
+    out.d_omega.segment(c0, np) = d_omega;
+    // Nelson: the bordered matrix [K, M u; (M u)^T, 0] is regular at a simple root.
+    std::vector<Eigen::Triplet<double>> t;
+    for (int k = 0; k < K.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K, k); it; ++it)
+        t.emplace_back(it.row(), it.col(), it.value());
+    for (int i = 0; i < n; ++i)
+      if (Mu(i) != 0.0) t.emplace_back(i, n, Mu(i)), t.emplace_back(n, i, Mu(i));
+    Eigen::SparseMatrix<double> B(n + 1, n + 1);
+    B.setFromTriplets(t.begin(), t.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu(B);
+    if (lu.info() != Eigen::Success) {
+      out.status = ComputationStatus::kNumericalIssue;
+      out.message = "network '" + net.name + "': the bordered matrix of the mode at " +
+                    std::to_string(mode.omega) + " rad/s is singular (a repeated root?)";
+      return out;
+    }
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + 1, width);
+    for (int k = 0; k < np; ++k) rhs.col(k).head(n) = -(dKu.col(k) + Ku_omega * d_omega(k));
+    const Eigen::MatrixXd du = lu.solve(rhs).topRows(n);  // column np (omega) stays 0
+    if (!du.allFinite()) {
+      out.status = ComputationStatus::kNumericalIssue;
+      out.message = "network '" + net.name + "': the shape derivative at " +
+                    std::to_string(mode.omega) + " rad/s is not finite";
+      return out;
+    }
+    // omega moves with p: a dual omega carrying omega' (and none of its own direction).
+    DualVector w_dir = DualVector::Zero(width);
+    w_dir.head(np) = d_omega.transpose();
+    const Dual omega_p(mode.omega, w_dir);
+    const Eigen::Matrix<Dual, Eigen::Dynamic, 1> u_d = [&] {
+      Eigen::Matrix<Dual, Eigen::Dynamic, 1> v(n);
+      for (int i = 0; i < n; ++i) v(i) = Dual(u(i), DualVector(du.row(i).transpose()));
+      return v;
+    }();
+    const Dual mass = NetworkKineticMass(pieces, dofs, omega_p, u_d);
+    using std::sqrt;
+    const Dual scale = 1.0 / sqrt(mass);
+    for (int p = 0; p < n_points; ++p) {
+      // The point's piece and z as NetworkModeAtPoints, on duals.
+      int first = 0;
+      for (int i = 0; i < points[p].member; ++i) first += std::max(1, mode.counts[i]);
+      const int cnt = std::max(1, mode.counts[points[p].member]);
+      const double h = Geometry(net, points[p].member).L / cnt;
+      const int k = std::min(cnt - 1, static_cast<int>(std::floor(std::max(0.0, points[p].s) / h)));
+      const MemberGeometry<Dual> gm = Geometry(pieces, first + k);
+      const Dual z = gm.L * (std::clamp(points[p].s - k * h, 0.0, h) / h);
+      Vector6<Dual> w, R;
+      StructurePointState(pieces, dofs, first + k, omega_p, u_d,
+                          Vector3<Dual>(omega_p * 0.0, omega_p * 0.0, omega_p * 0.0), z, &w, &R);
+      for (int i = 0; i < 12; ++i) {
+        const Dual y = (i < 6 ? w(i) : R(i - 6)) * scale;
+        if (y.derivatives().size() == width)
+          out.d_values[p].block(i, c0, 1, np) = y.derivatives().head(np).transpose();
+      }
+    }
   }
   return out;
 }

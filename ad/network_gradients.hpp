@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/network/network_modes.hpp"
+#include "core/status.hpp"
 
 namespace holzer {
 
@@ -39,5 +40,41 @@ Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
                                                   const Network<Dual>& seeded, int np,
                                                   const NetworkModes& modes,
                                                   std::vector<bool>* directional = nullptr);
+
+/// A mode's twelve quantities at points (NetworkModeAtPoints) and their exact derivatives.
+struct NetworkModePointGradients {
+  ComputationStatus status = ComputationStatus::kSuccess;
+  std::string message;
+  std::vector<std::string> names;
+  double omega = 0.0;
+  Eigen::RowVectorXd d_omega;             ///< d omega / d names
+  Eigen::MatrixXd values;                 ///< points x 12, unit generalised mass
+  std::vector<Eigen::MatrixXd> d_values;  ///< per point, 12 x names
+  double generalised_mass = 1.0;          ///< of the shape, by the kinetic energy (check: 1)
+};
+
+/// The kinetic-energy mass of a shape u (on the DOFs of dofs) of a structure at omega: the sum
+/// over its pieces of int (m |u|^2 + Ip rz^2 + rIx ry^2 + rIy rx^2) dz (local axes; 8-point
+/// Gauss-Legendre on the exact field of each piece, PieceStateAt: pieces of bending wavenumber
+/// x length <= 2.5 make it exact to rounding) plus u^T M u of the bodies. For a network
+/// without appendages it equals the generalised mass -u^T K_omega u / (2 omega) at a root.
+/// Throws std::invalid_argument for a member with an appendage (its mass depends on omega).
+template <class T, class Vector>
+T NetworkKineticMass(const Network<T>& structure, const NetworkDofMap& dofs, const T& omega,
+                     const Vector& u);
+
+/// The derivatives of the simple mode `mode` of `net` (ComputeNetworkModes) at `points` with
+/// respect to `names` (network parameters, or those `seed` seeds), the shape kept at unit
+/// generalised mass and its sign: implicit differentiation of K(omega; p) u = 0 (Nelson's
+/// method with a bordered matrix: [K, M u; (M u)^T, 0] [u'; c] = [-(K_p + K_omega omega') u; 0]
+/// with omega' = -(u^T K_p u) / (u^T K_omega u) and M u = -K_omega u / (2 omega)), the
+/// normalisation differentiated through NetworkKineticMass on dual numbers, then the points'
+/// states on dual numbers from the exact fields. A rigid or repeated mode (no unique shape
+/// derivative), or a network with appendages, gives a status and a message.
+NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net,
+                                                      const NetworkMode& mode,
+                                                      const std::vector<NetworkMemberPoint>& points,
+                                                      const std::vector<std::string>& names,
+                                                      const NetworkSeeder& seed = nullptr);
 
 }  // namespace holzer

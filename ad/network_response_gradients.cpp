@@ -7,18 +7,6 @@
 
 namespace holzer {
 
-namespace {
-
-/// The derivative columns (n x width) of a dual vector (zero where an entry carries none).
-Eigen::MatrixXd DerivativeColumns(const Eigen::Matrix<Dual, Eigen::Dynamic, 1>& v, int width) {
-  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(v.size(), width);
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (v(i).derivatives().size() == width) d.row(i) = v(i).derivatives().transpose();
-  return d;
-}
-
-}  // namespace
-
 NetworkResponseGradients NetworkResponseDerivativesSeeded(const NetworkResponseSolver& solver,
                                                           const Network<Dual>& seeded, int np,
                                                           const std::vector<NodeLoad>& loads,
@@ -77,8 +65,7 @@ NetworkResponseGradients NetworkResponseDerivatives(const Network<double>& net, 
                                                     const std::vector<NodeDof>& outputs,
                                                     const std::vector<std::string>& names,
                                                     const NetworkSeeder& seed) {
-  const NetworkSeeder seeder = seed ? seed : OwnParameters(net);
-  seeder(names, static_cast<int>(names.size()), 0);  // throws on an unknown name
+  const NetworkSeeder seeder = CheckedSeeder(net, seed, names);
   const NetworkResponseSolver solver(net, omega);
   NetworkResponseGradients out;
   const int chunk = kMaxDerivatives - 1;
@@ -169,8 +156,7 @@ NetworkPointGradients NetworkPointResponseDerivatives(
         ParseLoadName(name, static_cast<int>(loads.size()), static_cast<int>(distributed.size())));
     if (parsed.back().kind < 0) network_names.push_back(name);
   }
-  const NetworkSeeder seeder = seed ? seed : OwnParameters(net);
-  seeder(network_names, static_cast<int>(network_names.size()), 0);  // throws on an unknown name
+  const NetworkSeeder seeder = CheckedSeeder(net, seed, network_names);
   const NetworkPointProblem problem(net, omega, node_loads, loads, points, distributed);
   const NetworkResponseSolver& solver = problem.solver();
   const NetworkOperator::Structure& structure = solver.structure();

@@ -50,6 +50,15 @@ inline Dual MakeConstant(double v, int n) { return Dual(v, DualVector::Zero(n));
 /// A Dual with value v seeded in direction k of n.
 inline Dual MakeVariable(double v, int n, int k) { return Dual(v, n, k); }
 
+/// The derivative columns (n x width) of a vector of Duals (zero where an entry carries none).
+inline Eigen::MatrixXd DerivativeColumns(const Eigen::Matrix<Dual, Eigen::Dynamic, 1>& v,
+                                         int width) {
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(v.size(), width);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (v(i).derivatives().size() == width) d.row(i) = v(i).derivatives().transpose();
+  return d;
+}
+
 /// Casts a scalar to another supported scalar (values only; derivatives are dropped when the
 /// target is double and set to empty when the source is double).
 template <class To>

@@ -388,6 +388,13 @@ NetworkSeeder OwnParameters(const Network<double>& net) {
   };
 }
 
+NetworkSeeder CheckedSeeder(const Network<double>& net, const NetworkSeeder& seed,
+                            const std::vector<std::string>& names) {
+  NetworkSeeder seeder = seed ? seed : OwnParameters(net);
+  seeder(names, static_cast<int>(names.size()), 0);  // throws on an unknown name
+  return seeder;
+}
+
 template struct Network<double>;
 template struct Network<Dual>;
 HOLZER_INSTANTIATE(HOLZER_NETWORK_INSTANCES, double)

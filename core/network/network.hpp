@@ -345,6 +345,11 @@ Network<T> WithoutMembers(const Network<T>& net) {
 /// SeedParameters on net as a NetworkSeeder.
 NetworkSeeder OwnParameters(const Network<double>& net);
 
+/// `seed`, or without one OwnParameters(net), after checking that it knows `names` (throws
+/// std::invalid_argument naming the known ones for an unknown name).
+NetworkSeeder CheckedSeeder(const Network<double>& net, const NetworkSeeder& seed,
+                            const std::vector<std::string>& names);
+
 template <class T>
 template <class U>
 Network<U> Network<T>::Cast() const {

@@ -10,6 +10,7 @@
 
 #include "ad/network_gradients.hpp"
 #include "core/network/reference_networks.hpp"
+#include "tests/core/network/line_networks.hpp"
 
 namespace holzer {
 namespace {
@@ -64,6 +65,87 @@ TEST(NetworkGradients, MiniMastSimpleAndRepeatedRootsAgainstResolvedDifferences)
     if (!g.directional[i]) {
       EXPECT_LT(g.d_omega(i, 2), 0.0);
     }
+  }
+}
+
+TEST(NetworkModeGradients, ShapesAtPointsAgainstCentralDifferences) {
+  // A space truss tower made unsymmetric (no repeated roots): the first four modes' twelve
+  // quantities at two points of oblique members, unit generalised mass, in member properties,
+  // a foundation and a node coordinate, against central differences of re-solved modes.
+  Network<double> tower = SpaceTrussTower(2, 1.0);
+  tower.Parameter("m3.EIx") *= 1.3;
+  tower.Parameter("m7.m") *= 1.2;
+  tower.Parameter("m17.ky") = 2.0e3;
+  const std::vector<std::string> names = {"m3.EIx", "m5.EA",  "m2.m",  "m17.ky",
+                                          "m9.Ip",  "n1_2.x", "m17.GJ"};
+  const std::vector<NetworkMemberPoint> points = {{tower.FindMember("m17"), 0.3, -1},
+                                                  {tower.FindMember("m2"), 0.7, -1}};
+  FrequencyRequest request;
+  request.count = 4;
+  auto modes_of = [&](const Network<double>& net) {
+    const NetworkModes m = ComputeNetworkModes(net, request);
+    EXPECT_EQ(m.status, ComputationStatus::kSuccess) << m.message;
+    return m;
+  };
+  const NetworkModes base = modes_of(tower);
+  for (int i = 0; i < 4; ++i) {
+    const NetworkMode& mode = base.modes[i];
+    ASSERT_EQ(mode.multiplicity, 1) << i;
+    const NetworkModePointGradients g = NetworkModePointDerivatives(tower, mode, points, names);
+    ASSERT_EQ(g.status, ComputationStatus::kSuccess) << g.message;
+    EXPECT_NEAR(g.generalised_mass, 1.0, 1e-10) << "mode " << i;
+    const double scale = g.values.cwiseAbs().maxCoeff();
+    // A re-solved mode with the base mode's sign (node displacements in phase).
+    auto shape = [&](const Network<double>& net) {
+      const NetworkModes m = modes_of(net);
+      const NetworkMode& mi = m.modes[i];
+      const double sign =
+          (mi.node_displacements.array() * mode.node_displacements.array()).sum() < 0 ? -1.0 : 1.0;
+      return Eigen::MatrixXd(sign * NetworkModeAtPoints(net, mi, points));
+    };
+    for (size_t j = 0; j < names.size(); ++j) {
+      const double p = tower.Parameter(names[j]);
+      // A node coordinate moves the members' axial forces with a large second derivative:
+      // at a relative step of 1e-5 its truncation is still 2e-6 of d Fz / dx (h^2 shrinks it
+      // to the exact value as the step falls); the re-solved modes round to ~1e-13, so 1e-6.
+      const double h = 1e-6 * std::max(std::abs(p), 1.0);
+      Network<double> hi = tower, lo = tower;
+      hi.Parameter(names[j]) += h;
+      lo.Parameter(names[j]) -= h;
+      const Eigen::MatrixXd fd = (shape(hi) - shape(lo)) / (2.0 * h);
+      for (size_t pt = 0; pt < points.size(); ++pt)
+        for (int q = 0; q < 12; ++q)
+          EXPECT_NEAR(g.d_values[pt](q, j), fd(pt, q),
+                      1e-6 * (std::abs(fd(pt, q)) + scale / std::max(std::abs(p), 1.0)))
+              << "mode " << i << " " << names[j] << " point " << pt << " quantity " << q;
+    }
+  }
+}
+
+TEST(NetworkModeGradients, CantileverShapeScalesAsTheClosedForm) {
+  // The unit-mass cantilever shape phi(beta s) / sqrt(m L) does not depend on EI, and scales as
+  // m^(-1/2): d w / d EIx = 0, d w / d m = -w / (2 m), d omega / d m = -omega / (2 m).
+  const Section<double> s{3e6, 4e3, 2.0e3, 7.0e3, 1.3, 0.02};
+  const Network<double> net = test::Cantilever(Eigen::Vector3d::Zero(),
+                                               2.4 * Eigen::Vector3d(0.3, -0.4, 0.866).normalized(),
+                                               Eigen::Vector3d(1.0, 0.2, 0.0), s);
+  FrequencyRequest request;
+  request.count = 6;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  const std::vector<NetworkMemberPoint> points = {{0, 0.9, -1}, {0, 2.4, -1}};
+  for (const NetworkMode& mode : modes.modes) {
+    if (mode.kind != ModeKind::kBendingX) continue;
+    const NetworkModePointGradients g =
+        NetworkModePointDerivatives(net, mode, points, {"beam.EIx", "beam.m"});
+    ASSERT_EQ(g.status, ComputationStatus::kSuccess) << g.message;
+    EXPECT_NEAR(g.d_omega(1), -mode.omega / (2.0 * s.m), 1e-10 * mode.omega / s.m);
+    for (int p = 0; p < 2; ++p)
+      for (int q = 0; q < 3; ++q) {  // the displacements
+        const double w = g.values(p, q), scale = g.values.leftCols(3).cwiseAbs().maxCoeff();
+        EXPECT_NEAR(g.d_values[p](q, 0), 0.0, 1e-10 * scale / s.EIx);
+        EXPECT_NEAR(g.d_values[p](q, 1), -w / (2.0 * s.m), 1e-10 * scale / s.m);
+      }
   }
 }
 
