@@ -236,7 +236,9 @@ NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net
       const double h = Geometry(net, points[p].member).L / cnt;
       const int k = std::min(cnt - 1, static_cast<int>(std::floor(std::max(0.0, points[p].s) / h)));
       const MemberGeometry<Dual> gm = Geometry(pieces, first + k);
-      const Dual z = gm.L * (std::clamp(points[p].s - k * h, 0.0, h) / h);
+      // The point stays at s from the member's end a while the pieces' length L / n moves.
+      const Dual z = MakeConstant(std::clamp(points[p].s - k * h, 0.0, h), width) +
+                     double(k) * (h - gm.L);
       Vector6<Dual> w, R;
       StructurePointState(pieces, dofs, first + k, omega_p, u_d,
                           Vector3<Dual>(omega_p * 0.0, omega_p * 0.0, omega_p * 0.0), z, &w, &R);

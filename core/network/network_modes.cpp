@@ -196,6 +196,16 @@ NetworkModes ComputeNetworkModes(NetworkOperator& op, const FrequencyRequest& re
   return out;
 }
 
+NetworkMode NetworkModeAt(NetworkOperator& op, double omega, double* relative_residual) {
+  if (!(omega > 0.0) || !std::isfinite(omega))
+    throw std::invalid_argument("network '" + op.network().name + "': a mode at omega = " +
+                                std::to_string(omega) + ", expected a root omega > 0 (rad/s)");
+  double residual = 0.0;
+  const NetworkMode mode = RootModes(op, omega, omega, 1, false, &residual).front();
+  if (relative_residual != nullptr) *relative_residual = residual;
+  return mode;
+}
+
 NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequest& request) {
   NetworkOperator op(net);
   return ComputeNetworkModes(op, request);

@@ -52,6 +52,12 @@ struct NetworkModes {
 NetworkModes ComputeNetworkModes(NetworkOperator& op, const FrequencyRequest& request);
 NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequest& request);
 
+/// The simple mode of op's network at a root omega > 0 (given, e.g. from
+/// NetworkNaturalFrequencies), unit generalised mass, with its kind; *relative_residual (if
+/// given) receives |K u| / max|K| (about 1e-16 at a converged root; above 1e-8 omega is not
+/// one). Throws std::invalid_argument for omega <= 0 or not finite.
+NetworkMode NetworkModeAt(NetworkOperator& op, double omega, double* relative_residual = nullptr);
+
 /// The mode's twelve quantities at points on members of `net` (the network the mode was
 /// computed on), rows in the order given: the six displacements (global axes) and the six
 /// stress resultants (the member's axes), from the exact field of the piece each point lies

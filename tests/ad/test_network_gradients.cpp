@@ -71,13 +71,14 @@ TEST(NetworkGradients, MiniMastSimpleAndRepeatedRootsAgainstResolvedDifferences)
 TEST(NetworkModeGradients, ShapesAtPointsAgainstCentralDifferences) {
   // A space truss tower made unsymmetric (no repeated roots): the first four modes' twelve
   // quantities at two points of oblique members, unit generalised mass, in member properties,
-  // a foundation and a node coordinate, against central differences of re-solved modes.
+  // a foundation and node coordinates, against central differences of re-solved modes.
   Network<double> tower = SpaceTrussTower(2, 1.0);
   tower.Parameter("m3.EIx") *= 1.3;
   tower.Parameter("m7.m") *= 1.2;
   tower.Parameter("m17.ky") = 2.0e3;
-  const std::vector<std::string> names = {"m3.EIx", "m5.EA",  "m2.m",  "m17.ky",
-                                          "m9.Ip",  "n1_2.x", "m17.GJ"};
+  // n1_1.z lengthens m2, on which a point stays at its s.
+  const std::vector<std::string> names = {"m3.EIx", "m5.EA",  "m2.m",   "m17.ky",
+                                          "m9.Ip",  "n1_2.x", "m17.GJ", "n1_1.z"};
   const std::vector<NetworkMemberPoint> points = {{tower.FindMember("m17"), 0.3, -1},
                                                   {tower.FindMember("m2"), 0.7, -1}};
   FrequencyRequest request;
