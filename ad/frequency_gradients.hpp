@@ -10,9 +10,9 @@
 
 namespace holzer {
 
-/// d omega / d p_k (rad/s per unit of p_k) of the simple natural frequency omega for the named
-/// parameters (NAME.PROPERTY). One Dual evaluation of u^T K u per chunk of
-/// kMaxDerivatives - 1 parameters. Throws std::invalid_argument for an unknown name.
+/// d omega / d p_k (rad/s per unit of p_k) of the simple natural frequency omega of op's model
+/// for the named parameters (NAME.PROPERTY), on the one engine (frequency_gradients.cpp).
+/// Throws std::invalid_argument for an unknown name.
 Eigen::VectorXd FrequencyGradient(DynamicStiffnessOperator& op, double omega,
                                   const std::vector<std::string>& names);
 
@@ -21,10 +21,5 @@ Eigen::VectorXd FrequencyGradient(DynamicStiffnessOperator& op, double omega,
 /// not defined by a single vector.
 Eigen::MatrixXd FrequencyGradients(DynamicStiffnessOperator& op, const FrequencyResult& result,
                                    const std::vector<std::string>& names);
-
-/// Generalised mass of the mode at omega for the unit null vector u of the subdivided
-/// structure: m = -u^T (dK/domega) u / (2 omega) (= the integral of m w^2 plus the bodies).
-double GeneralizedMassFromStiffness(DynamicStiffnessOperator& op, double omega,
-                                    const Eigen::VectorXd& u_structure);
 
 }  // namespace holzer

@@ -183,6 +183,10 @@ void Model<T>::Validate() const {
 
 Model<Dual> SeedParameters(const Model<double>& model, const std::vector<std::string>& names,
                            int n_directions, int first_direction) {
+  if (n_directions > kMaxDerivatives)
+    throw std::invalid_argument("SeedParameters: " + std::to_string(n_directions) +
+                                " directions, a Dual holds at most " +
+                                std::to_string(kMaxDerivatives) + " (seed in chunks)");
   Model<Dual> out = model.Cast<Dual>();
   // Every parameter starts with a zero derivative vector of the common length.
   for (Member<Dual>& m : out.members)

@@ -362,6 +362,10 @@ void Network<T>::Validate() const {
 
 Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::string>& names,
                              int n_directions, int first_direction) {
+  if (n_directions > kMaxDerivatives)
+    throw std::invalid_argument("SeedParameters: " + std::to_string(n_directions) +
+                                " directions, a Dual holds at most " +
+                                std::to_string(kMaxDerivatives) + " (seed in chunks)");
   if (first_direction < 0 || first_direction + static_cast<int>(names.size()) > n_directions)
     throw std::invalid_argument("SeedParameters: " + std::to_string(names.size()) +
                                 " parameters do not fit in " + std::to_string(n_directions) +
@@ -391,7 +395,12 @@ NetworkSeeder OwnParameters(const Network<double>& net) {
 NetworkSeeder CheckedSeeder(const Network<double>& net, const NetworkSeeder& seed,
                             const std::vector<std::string>& names) {
   NetworkSeeder seeder = seed ? seed : OwnParameters(net);
-  seeder(names, static_cast<int>(names.size()), 0);  // throws on an unknown name
+  // Seeding throws on an unknown name; in chunks, as a Dual holds kMaxDerivatives directions.
+  for (size_t c0 = 0; c0 < names.size(); c0 += kMaxDerivatives) {
+    const std::vector<std::string> part(
+        names.begin() + c0, names.begin() + std::min(names.size(), c0 + kMaxDerivatives));
+    seeder(part, static_cast<int>(part.size()), 0);
+  }
   return seeder;
 }
 

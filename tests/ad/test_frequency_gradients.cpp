@@ -6,6 +6,9 @@
 
 #include "ad/finite_difference.hpp"
 #include "ad/frequency_gradients.hpp"
+#include "ad/network_gradients.hpp"
+#include "core/network/network_assembly.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
 
 namespace holzer {
@@ -104,18 +107,26 @@ TEST(FrequencyGradients, UnknownNameThrows) {
 }
 
 TEST(GeneralizedMass, FromStiffnessDerivativeOfUniformCantilever) {
-  // Unit-normalised u of the tip DOFs; the mass-normalised cantilever mode has
-  // int m phi^2 = 1 with phi(L) = 2 (-1)^(n+1) for every mode of the uniform cantilever
-  // (|phi(L)| = 2 in the textbook normalisation int phi^2 = L): so m_gen / w_tip^2 = m L / 4.
+  // The mass-normalised cantilever mode has int m phi^2 = 1 with phi(L) = 2 (-1)^(n+1) for
+  // every mode of the uniform cantilever (|phi(L)| = 2 in the textbook normalisation
+  // int phi^2 = L): so m_gen / w_tip^2 = m L / 4. The one engine normalises by
+  // -u^T K_omega u / (2 omega) (eq. (3) of frequency_gradients.cpp); the kinetic mass of the
+  // same shape, integrated over the exact fields, is 1 as well.
   const Model<double> model = UniformCantilever(1, 1.0, 1.0, 1.0);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {20});
-  for (int mode : {0, 1, 5, 19}) {
-    const double w = r.omega[mode];
-    const Eigen::VectorXd u = op.NullVector(w);
-    const Eigen::VectorXd tip = op.RestrictToModelDofs(w, u);
-    const double m_gen = GeneralizedMassFromStiffness(op, w, u);
-    EXPECT_NEAR(m_gen / (tip(0) * tip(0)), 0.25, 1e-9) << mode;
+  const Network<double> net = PlanarModelNetwork(model);
+  FrequencyRequest request;
+  request.count = 20;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  const int tip = static_cast<int>(model.nodes.size()) - 1;
+  for (int i : {0, 1, 5, 19}) {
+    const NetworkMode& mode = modes.modes[i];
+    const double w_tip = mode.node_displacements(tip, 1);
+    EXPECT_NEAR(1.0 / (w_tip * w_tip), 0.25, 1e-9) << i;
+    const Network<double> structure = SubdivideNetwork(net, mode.counts);
+    EXPECT_NEAR(NetworkKineticMass(structure, NumberNetworkDofs(structure), mode.omega, mode.u),
+                1.0, 1e-9)
+        << i;
   }
 }
 
