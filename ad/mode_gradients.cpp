@@ -50,13 +50,9 @@ SensorModes<double> SensorModeValues(DynamicStiffnessOperator& op, const std::ve
   CheckSensor(op.model(), sensor);
   const Network<double> net = PlanarModelNetwork(op.model());
   NetworkOperator network_op(net);
-  SensorModes<double> out;
-  for (double w : omega) {
-    const NetworkMode mode = PlanarSignedMode(network_op, w);
-    out.omega.push_back(w);
-    out.shape.push_back(NetworkModeAtPoints(net, mode, {{sensor.member, sensor.x, -1}})(0, 1));
-  }
-  return out;
+  std::vector<NetworkMode> modes;
+  for (double w : omega) modes.push_back(PlanarSignedMode(network_op, w));
+  return NetworkSensorModes(net, modes, {sensor.member, sensor.x, -1}, Eigen::Vector3d::UnitY());
 }
 
 SensorModes<Dual> SensorModesWithDerivatives(DynamicStiffnessOperator& op,
@@ -64,23 +60,17 @@ SensorModes<Dual> SensorModesWithDerivatives(DynamicStiffnessOperator& op,
                                              const SensorLocation& sensor,
                                              const std::vector<std::string>& names) {
   CheckSensor(op.model(), sensor);
-  const int n = static_cast<int>(names.size());
-  if (n + 1 > kMaxDerivatives)
+  if (names.size() + 1 > kMaxDerivatives)
     throw std::invalid_argument("SensorModesWithDerivatives: expected at most " +
                                 std::to_string(kMaxDerivatives - 1) + " parameters, got " +
-                                std::to_string(n));
+                                std::to_string(names.size()));
   const Network<double> net = PlanarModelNetwork(op.model());
   NetworkOperator network_op(net);
-  SensorModes<Dual> out;
-  for (double w : omega) {
-    const NetworkMode mode = PlanarSignedMode(network_op, w);
-    const NetworkModePointGradients g = NetworkModePointDerivatives(
-        net, mode, {{sensor.member, sensor.x, -1}}, names, PlanarModelSeeder(op.model()));
-    if (g.status != ComputationStatus::kSuccess) throw std::runtime_error(g.message);
-    out.omega.push_back(Dual(w, DualVector(g.d_omega.transpose())));
-    out.shape.push_back(Dual(g.values(0, 1), DualVector(g.d_values[0].row(1).transpose())));
-  }
-  return out;
+  std::vector<NetworkMode> modes;
+  for (double w : omega) modes.push_back(PlanarSignedMode(network_op, w));
+  return NetworkSensorModesWithDerivatives(net, modes, {sensor.member, sensor.x, -1},
+                                           Eigen::Vector3d::UnitY(), names,
+                                           PlanarModelSeeder(op.model()));
 }
 
 }  // namespace holzer

@@ -237,8 +237,8 @@ NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net
       const int k = std::min(cnt - 1, static_cast<int>(std::floor(std::max(0.0, points[p].s) / h)));
       const MemberGeometry<Dual> gm = Geometry(pieces, first + k);
       // The point stays at s from the member's end a while the pieces' length L / n moves.
-      const Dual z = MakeConstant(std::clamp(points[p].s - k * h, 0.0, h), width) +
-                     double(k) * (h - gm.L);
+      const Dual z =
+          MakeConstant(std::clamp(points[p].s - k * h, 0.0, h), width) + double(k) * (h - gm.L);
       Vector6<Dual> w, R;
       StructurePointState(pieces, dofs, first + k, omega_p, u_d,
                           Vector3<Dual>(omega_p * 0.0, omega_p * 0.0, omega_p * 0.0), z, &w, &R);
@@ -248,6 +248,31 @@ NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net
           out.d_values[p].block(i, c0, 1, np) = y.derivatives().head(np).transpose();
       }
     }
+  }
+  return out;
+}
+
+SensorModes<Dual> NetworkSensorModesWithDerivatives(const Network<double>& net,
+                                                    const std::vector<NetworkMode>& modes,
+                                                    const NetworkMemberPoint& point,
+                                                    const Eigen::Vector3d& direction,
+                                                    const std::vector<std::string>& names,
+                                                    const NetworkSeeder& seed) {
+  const int n = static_cast<int>(names.size());
+  if (n > kMaxDerivatives)
+    throw std::invalid_argument("NetworkSensorModesWithDerivatives: expected at most " +
+                                std::to_string(kMaxDerivatives) + " parameters, got " +
+                                std::to_string(n));
+  const Eigen::Vector3d e = UnitDirection(direction, "network '" + net.name + "'");
+  SensorModes<Dual> out;
+  for (const NetworkMode& mode : modes) {
+    const NetworkModePointGradients g =
+        NetworkModePointDerivatives(net, mode, {point}, names, seed);
+    if (g.status != ComputationStatus::kSuccess) throw std::runtime_error(g.message);
+    const Eigen::RowVectorXd d_shape = e.transpose() * g.d_values[0].topRows(3);
+    out.omega.push_back(Dual(mode.omega, DualVector(g.d_omega.transpose())));
+    out.shape.push_back(
+        Dual(e.dot(g.values.row(0).head<3>().transpose()), DualVector(d_shape.transpose())));
   }
   return out;
 }

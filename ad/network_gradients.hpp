@@ -77,4 +77,16 @@ NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net
                                                       const std::vector<std::string>& names,
                                                       const NetworkSeeder& seed = nullptr);
 
+/// NetworkSensorModes with the frequencies' and shapes' derivatives with respect to `names`
+/// (network parameters, or those `seed` seeds; at most kMaxDerivatives) as Duals, from
+/// NetworkModePointDerivatives: the transient response (core/transient.hpp) evaluated on them
+/// is differentiated exactly. Throws std::runtime_error with the message where a mode has no
+/// shape derivative (rigid, repeated) and std::invalid_argument on bad input.
+SensorModes<Dual> NetworkSensorModesWithDerivatives(const Network<double>& net,
+                                                    const std::vector<NetworkMode>& modes,
+                                                    const NetworkMemberPoint& point,
+                                                    const Eigen::Vector3d& direction,
+                                                    const std::vector<std::string>& names,
+                                                    const NetworkSeeder& seed = nullptr);
+
 }  // namespace holzer

@@ -238,4 +238,28 @@ Eigen::MatrixXd NetworkModeAtPoints(const Network<double>& net, const NetworkMod
   return out;
 }
 
+Eigen::Vector3d UnitDirection(const Eigen::Vector3d& direction, const std::string& where) {
+  const double norm = direction.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm))
+    throw std::invalid_argument(where + ": a sensor direction (" + std::to_string(direction(0)) +
+                                ", " + std::to_string(direction(1)) + ", " +
+                                std::to_string(direction(2)) +
+                                "), expected a nonzero finite vector");
+  return direction / norm;
+}
+
+SensorModes<double> NetworkSensorModes(const Network<double>& net,
+                                       const std::vector<NetworkMode>& modes,
+                                       const NetworkMemberPoint& point,
+                                       const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d e = UnitDirection(direction, "network '" + net.name + "'");
+  SensorModes<double> out;
+  for (const NetworkMode& mode : modes) {
+    out.omega.push_back(mode.omega);
+    out.shape.push_back(
+        e.dot(NetworkModeAtPoints(net, mode, {point}).row(0).head<3>().transpose()));
+  }
+  return out;
+}
+
 }  // namespace holzer

@@ -12,6 +12,7 @@
 #include "core/network/network_operator.hpp"
 #include "core/network/network_response.hpp"
 #include "core/status.hpp"
+#include "core/transient.hpp"
 
 namespace holzer {
 
@@ -65,6 +66,19 @@ NetworkMode NetworkModeAt(NetworkOperator& op, double omega, double* relative_re
 /// point off the network (CheckMemberPoint) or a point on a tail.
 Eigen::MatrixXd NetworkModeAtPoints(const Network<double>& net, const NetworkMode& mode,
                                     const std::vector<NetworkMemberPoint>& points);
+
+/// direction / |direction|; throws std::invalid_argument (prefixed by `where`) for a zero or
+/// non-finite direction.
+Eigen::Vector3d UnitDirection(const Eigen::Vector3d& direction, const std::string& where);
+
+/// The modal data of a translation sensor for the transient response by modal superposition
+/// (core/transient.hpp, seed 000 eqs. 4.1-4.8): each mode's frequency and its displacement at
+/// `point` along `direction` (global, normalised here) at unit generalised mass. Throws
+/// std::invalid_argument for a zero or non-finite direction and as NetworkModeAtPoints.
+SensorModes<double> NetworkSensorModes(const Network<double>& net,
+                                       const std::vector<NetworkMode>& modes,
+                                       const NetworkMemberPoint& point,
+                                       const Eigen::Vector3d& direction);
 
 /// Strain energy of each motion for the vectors U (columns) on a structure at omega, as r x r
 /// bilinear matrices: U_i^T S_p U_j with, member by member, S_p = K_p / 2 - omega K_p' / 4

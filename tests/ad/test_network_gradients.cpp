@@ -150,5 +150,65 @@ TEST(NetworkModeGradients, CantileverShapeScalesAsTheClosedForm) {
   }
 }
 
+TEST(NetworkSensorModes, CantileverTransientAndItsDerivatives) {
+  // An oblique cantilever with a sensor at its tip along the section axis e_x: bending-x modes
+  // read phi(L) / sqrt(m L) = +-2 / sqrt(m L), every other mode 0 (its tip moves across e_x);
+  // the transient response (seed 000 eq. 4.5) at 0.9 L on the dual sensor modes against
+  // central differences of re-solved modes in EIx, m and the tip's coordinate.
+  const Section<double> s{3e6, 4e3, 2.0e3, 7.0e3, 1.3, 0.02};
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.4, 0.866).normalized(), ref(1.0, 0.2, 0.0);
+  const double L = 2.4;
+  const Network<double> net = test::Cantilever(Eigen::Vector3d::Zero(), L * axis, ref, s);
+  const Eigen::Vector3d ex = Geometry(net, 0).R.row(0).transpose();
+  const NetworkMemberPoint tip{0, L, -1};
+  FrequencyRequest request;
+  request.count = 5;
+  auto modes_of = [&](const Network<double>& n) {
+    const NetworkModes m = ComputeNetworkModes(n, request);
+    EXPECT_EQ(m.status, ComputationStatus::kSuccess) << m.message;
+    return m.modes;
+  };
+  const std::vector<NetworkMode> modes = modes_of(net);
+  const SensorModes<double> values = NetworkSensorModes(net, modes, tip, ex);
+  for (size_t i = 0; i < modes.size(); ++i) {
+    const double expected = modes[i].kind == ModeKind::kBendingX ? 2.0 / std::sqrt(s.m * L) : 0.0;
+    EXPECT_NEAR(std::abs(values.shape[i]), expected, 1e-9 / std::sqrt(s.m * L)) << i;
+  }
+  const std::vector<std::string> names = {"beam.EIx", "beam.m", "tip.z"};
+  // The sensor of the transient inside the span: a point stays at its s while tip.z changes L.
+  const NetworkMemberPoint sensor{0, 0.9 * L, -1};
+  const SensorModes<Dual> dual = NetworkSensorModesWithDerivatives(net, modes, sensor, ex, names);
+  const std::vector<double> A = {0.02, -0.004, 0.003, 0.001, -0.0005},
+                            B = {0.0, 0.002, -0.001, 0.0005, 0.0002};
+  const double b = 0.3, t = 0.7;
+  auto transient = [&](const SensorModes<double>& m) {
+    return TransientResponse(m, b, A, B, {t})[0];
+  };
+  std::vector<Dual> Ad, Bd;
+  for (size_t i = 0; i < A.size(); ++i) {
+    Ad.push_back(MakeConstant(A[i], 3));
+    Bd.push_back(MakeConstant(B[i], 3));
+  }
+  const Dual y = TransientResponse(dual, MakeConstant(b, 3), Ad, Bd, {t})[0];
+  EXPECT_NEAR(y.value(), transient(NetworkSensorModes(net, modes, sensor, ex)),
+              1e-15 * std::abs(y.value()));
+  for (int j = 0; j < 3; ++j) {
+    const double p = net.Parameter(names[j]), h = 1e-6 * std::max(std::abs(p), 1.0);
+    auto y_at = [&](double dp) {
+      Network<double> n = net;
+      n.Parameter(names[j]) += dp;
+      std::vector<NetworkMode> m = modes_of(n);
+      for (size_t i = 0; i < m.size(); ++i)  // the base modes' signs
+        if ((m[i].node_displacements.array() * modes[i].node_displacements.array()).sum() < 0)
+          m[i].node_displacements = -m[i].node_displacements, m[i].u = -m[i].u;
+      return transient(NetworkSensorModes(n, m, sensor, ex));
+    };
+    const double fd = (y_at(h) - y_at(-h)) / (2.0 * h);
+    EXPECT_NEAR(y.derivatives()(j), fd,
+                1e-6 * (std::abs(fd) + std::abs(y.value()) / std::max(std::abs(p), 1.0)))
+        << names[j];
+  }
+}
+
 }  // namespace
 }  // namespace holzer
