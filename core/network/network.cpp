@@ -109,15 +109,18 @@ MotionSet SolvedMotions(const Network<double>& net, int member) {
   return SolvedMotions(net.solved, MemberTransformation(net, member, Geometry(net, member)));
 }
 
-MotionSet TailSolvedMotions(const Network<double>& net, int tail, bool* coupled) {
+template <class T>
+MotionSet TailSolvedMotions(const Network<T>& net, int tail, bool* coupled) {
   if (coupled != nullptr) *coupled = false;
   if (net.solved == kAllNodeDofs) return kAllMotions;
-  const Matrix6<double> Tt = TailTransformation(net, tail, TailFrame(net, tail));
+  const Matrix6<T> Tt = TailTransformation(net, tail, TailFrame(net, tail));
   Matrix12<double> T2 = Matrix12<double>::Zero();  // both "ends" at the start
-  T2.topLeftCorner<6, 6>() = Tt;
-  T2.bottomRightCorner<6, 6>() = Tt;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) T2(r, c) = T2(r + 6, c + 6) = Value(Tt(r, c));
   return SolvedMotions(net.solved, T2, coupled);
 }
+template MotionSet TailSolvedMotions(const Network<double>&, int, bool*);
+template MotionSet TailSolvedMotions(const Network<Dual>&, int, bool*);
 
 template <class T>
 int Network<T>::FindNode(const std::string& node_name) const {
@@ -308,13 +311,7 @@ void Network<T>::Validate() const {
     if (!(ref > 0.0) || std::sqrt(Value(normal.dot(normal))) < 1e-6 * ref)
       fail(where + ": expected a reference vector not along the tail's direction");
     bool coupled = false;
-    MotionSet motions = kAllMotions;
-    if (solved != kAllNodeDofs) {
-      if constexpr (std::is_same_v<T, double>)
-        motions = TailSolvedMotions(*this, static_cast<int>(i), &coupled);
-      else
-        motions = TailSolvedMotions(Cast<double>(), static_cast<int>(i), &coupled);
-    }
+    const MotionSet motions = TailSolvedMotions(*this, static_cast<int>(i), &coupled);
     if (coupled)
       fail(where + ": lies out of the plane of the DOFs the network solves (" +
            SolvedDofNames(solved) + ")");

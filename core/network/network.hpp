@@ -274,7 +274,8 @@ MotionSet SolvedMotions(const Network<T>& net, const Matrix12<T>& Tm) {
 /// The same for member `member` of net (its transformation computed here).
 MotionSet SolvedMotions(const Network<double>& net, int member);
 /// The motions of tail `tail` that net solves; *coupled as for a member.
-MotionSet TailSolvedMotions(const Network<double>& net, int tail, bool* coupled = nullptr);
+template <class T>
+MotionSet TailSolvedMotions(const Network<T>& net, int tail, bool* coupled = nullptr);
 
 /// The member's 12x12 dynamic stiffness on its nodes' global DOFs, T^T K_local T (of its
 /// solved motions).

@@ -272,16 +272,7 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
     const int tail = static_cast<int>(t);
     const Eigen::Matrix<double, 6, 1> xn = NodeDisplacements(dofs, net.tails[t].node, x);
     if (xn.isZero(0.0)) continue;
-    // The solved motions from the values (as TailSolvedMotions).
-    MotionSet motions = kAllMotions;
-    if (net.solved != kAllNodeDofs) {
-      const Matrix6<T> Tt = TailTransformation(net, tail, TailFrame(net, tail));
-      Matrix12<double> T2 = Matrix12<double>::Zero();
-      for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) T2(r, c) = T2(r + 6, c + 6) = Value(Tt(r, c));
-      motions = SolvedMotions(net.solved, T2);
-    }
-    auto [kr, ki] = TailGlobalStiffness(net, tail, omega, motions);
+    auto [kr, ki] = TailGlobalStiffness(net, tail, omega, TailSolvedMotions(net, tail));
     MakeCoherent(kr, zero);
     MakeCoherent(ki, zero);
     Vector6<T> fr, fi;

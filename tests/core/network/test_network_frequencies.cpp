@@ -21,8 +21,8 @@
 namespace holzer {
 namespace {
 
-using test::CantileverRoot;
 using test::Cantilever;
+using test::CantileverRoot;
 using test::ClampedClampedRoot;
 using test::PinnedLine;
 using test::SkewAxis;
