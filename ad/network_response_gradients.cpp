@@ -245,18 +245,8 @@ NetworkPointGradients NetworkPointResponseDerivatives(
       if (std::all_of(q.begin(), q.end(), [](const Dual& x) { return IsStructuralZero(x); }))
         continue;
       for (int j = solver.FirstPiece(static_cast<int>(m));
-           j < solver.FirstPiece(static_cast<int>(m)) + solver.PieceCount(static_cast<int>(m));
-           ++j) {
-        const MemberGeometry<Dual> g = Geometry(pieces, j);
-        const Matrix12<Dual> Tm = MemberTransformation(pieces, j, g);
-        const Vector12<Dual> fe =
-            Tm.transpose() * DistributedLoadEndForces(pieces.members[j].section, g.L, omega_d,
-                                                      Vector3<Dual>(g.R * q),
-                                                      SolvedMotions(pieces, Tm));
-        const std::array<int, 12> index = MemberDofIndices(structure.net, structure.dofs, j);
-        for (int k = 0; k < 12; ++k)
-          if (index[k] >= 0) f(index[k]) += fe(k);
-      }
+           j < solver.FirstPiece(static_cast<int>(m)) + solver.PieceCount(static_cast<int>(m)); ++j)
+        AddPieceDistributedLoad(pieces, structure.dofs, j, omega_d, q, &f);
     }
     // r = f - K u (complex: f - (Kr + i Ki)(u + i ui)); du = K^-1 dr per direction.
     Eigen::Matrix<Dual, Eigen::Dynamic, 1> ki_u, ki_ui;

@@ -102,16 +102,6 @@ std::pair<int, double> NetworkRodDeterminant(const Network<double>& net,
   return {sign, log_abs};
 }
 
-std::array<int, 12> MemberDofIndices(const Network<double>& net, const NetworkDofMap& dofs,
-                                     int member) {
-  std::array<int, 12> g;
-  for (int k = 0; k < 6; ++k) {
-    g[k] = dofs.node_dof[net.members[member].node_a][k];
-    g[6 + k] = dofs.node_dof[net.members[member].node_b][k];
-  }
-  return g;
-}
-
 namespace {
 
 /// The parts' nodes by union-find over the members (ordered by first node) and, per node,

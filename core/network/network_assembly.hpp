@@ -108,9 +108,16 @@ Network<T> SubdivideNetwork(const Network<T>& net, const std::vector<int>& count
   return out;
 }
 
-/// The 12 global DOF indices of member i's nodes (-1 where held).
-std::array<int, 12> MemberDofIndices(const Network<double>& net, const NetworkDofMap& dofs,
-                                     int member);
+/// The 12 global DOF indices of member i's nodes (-1 where held), on any scalar.
+template <class T>
+std::array<int, 12> MemberDofIndices(const Network<T>& net, const NetworkDofMap& dofs, int member) {
+  std::array<int, 12> g;
+  for (int k = 0; k < 6; ++k) {
+    g[k] = dofs.node_dof[net.members[member].node_a][k];
+    g[6 + k] = dofs.node_dof[net.members[member].node_b][k];
+  }
+  return g;
+}
 
 /// The 6 DOF values of node i from a global vector, or a column of a matrix (0 where held).
 template <class Vector>

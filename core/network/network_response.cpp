@@ -287,6 +287,21 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
   return y;
 }
 
+template <class T>
+void AddPieceDistributedLoad(const Network<T>& structure, const NetworkDofMap& dofs, int piece,
+                             const T& omega, const Vector3<T>& q_global,
+                             Eigen::Matrix<T, Eigen::Dynamic, 1>* f) {
+  const MemberGeometry<T> g = Geometry(structure, piece);
+  const Matrix12<T> Tm = MemberTransformation(structure, piece, g);
+  const Vector12<T> fe =
+      Tm.transpose() * DistributedLoadEndForces(structure.members[piece].section, g.L, omega,
+                                                Vector3<T>(g.R * q_global),
+                                                SolvedMotions(structure, Tm));
+  const std::array<int, 12> index = MemberDofIndices(structure, dofs, piece);
+  for (int k = 0; k < 12; ++k)
+    if (index[k] >= 0) (*f)(index[k]) += fe(k);
+}
+
 NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double omega)
     : name_(net.name), omega_(omega), op_(net) {
   if (!(omega >= 0.0) || !std::isfinite(omega))
@@ -418,15 +433,9 @@ Eigen::VectorXd NetworkResponseSolver::LoadVector(
             "network '" + name_ + "': a distributed load on member '" +
             structure_.net.members[FirstPiece(load.member)].name +
             "' along a motion the network does not solve (it is a plane network)");
-    for (int j = FirstPiece(load.member); j < first_piece_[load.member + 1]; ++j) {
-      const MemberGeometry<double> g = Geometry(structure_.net, j);
-      const Eigen::Matrix<double, 12, 1> fe =
-          MemberTransformation(structure_.net, j, g).transpose() *
-          DistributedLoadEndForces(structure_.net.members[j].section, g.L, omega_, q_local, solved);
-      const std::array<int, 12> index = MemberDofIndices(structure_.net, structure_.dofs, j);
-      for (int k = 0; k < 12; ++k)
-        if (index[k] >= 0) f(index[k]) += fe(k);
-    }
+    for (int j = FirstPiece(load.member); j < first_piece_[load.member + 1]; ++j)
+      AddPieceDistributedLoad(structure_.net, structure_.dofs, j, omega_, Vector3<double>(load.q),
+                              &f);
   }
   return f;
 }
@@ -819,7 +828,10 @@ std::vector<Vector12<double>> NetworkInfluenceLine(
                                            const Vector3<T>&, const T&, Vector6<T>*, Vector6<T>*); \
   EXTERN template Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(                       \
       const Network<T>&, const NetworkDofMap&, const T&, const Eigen::VectorXd&,                   \
-      Eigen::Matrix<T, Eigen::Dynamic, 1>*);
+      Eigen::Matrix<T, Eigen::Dynamic, 1>*);                                                       \
+  EXTERN template void AddPieceDistributedLoad(const Network<T>&, const NetworkDofMap&, int,       \
+                                               const T&, const Vector3<T>&,                        \
+                                               Eigen::Matrix<T, Eigen::Dynamic, 1>*);
 HOLZER_INSTANTIATE(HOLZER_NETWORK_RESPONSE_INSTANCES, double)
 HOLZER_INSTANTIATE(HOLZER_NETWORK_RESPONSE_INSTANCES, Dual)
 

@@ -217,6 +217,15 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
     const Network<T>& net, const NetworkDofMap& dofs, const T& omega, const Eigen::VectorXd& x,
     Eigen::Matrix<T, Eigen::Dynamic, 1>* imaginary = nullptr);
 
+/// Adds to f (on the DOFs of dofs) the nodal loads of a uniform load q_global per length
+/// (global axes) on piece `piece` of a structure at omega: T^T of DistributedLoadEndForces on
+/// the piece's solved motions; on any scalar (NetworkResponseSolver::LoadVector, and the
+/// response derivatives on duals).
+template <class T>
+void AddPieceDistributedLoad(const Network<T>& structure, const NetworkDofMap& dofs, int piece,
+                             const T& omega, const Vector3<T>& q_global,
+                             Eigen::Matrix<T, Eigen::Dynamic, 1>* f);
+
 /// A response problem at points (NetworkResponseAtPoints' steps, kept for its derivatives):
 /// the tails with points expanded (ExpandTailsAt), the members split at the member loads
 /// (InsertMemberPoints), the loads as node loads and per-piece distributed loads, K(omega) of
