@@ -34,12 +34,7 @@ NetworkMode PlanarSignedMode(NetworkOperator& op, double omega) {
     throw std::runtime_error("null vector of K(omega) not found at omega = " +
                              std::to_string(omega) + " rad/s (relative residual " +
                              std::to_string(residual) + "): is omega a converged simple root?");
-  Eigen::Index largest = 0;
-  mode.node_displacements.col(1).cwiseAbs().maxCoeff(&largest);
-  if (mode.node_displacements(largest, 1) < 0.0) {
-    mode.u = -mode.u;
-    mode.node_displacements = -mode.node_displacements;
-  }
+  SignAsPlanarMode(&mode);
   return mode;
 }
 

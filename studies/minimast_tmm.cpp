@@ -99,14 +99,11 @@ int RunMinimastTmm(int argc, const char* const* argv, std::ostream& out, std::os
   const FrequencyResult& freq = computed.frequencies;
   const int last = static_cast<int>(model.members.size()) - 1;
   const NetworkMemberPoint sensor{last, model.members[last].beam.L, -1};
-  SensorModes<double> modes;
-  for (const NetworkMode& mode : computed.modes) {
-    Eigen::Index largest = 0;
-    mode.node_displacements.col(1).cwiseAbs().maxCoeff(&largest);
-    const double sign = mode.node_displacements(largest, 1) < 0.0 ? -1.0 : 1.0;
-    modes.omega.push_back(mode.omega);
-    modes.shape.push_back(sign * NetworkModeAtPoints(net, mode, {sensor})(0, 1));  // w = uy
-  }
+  std::vector<NetworkMode> signed_modes = computed.modes;
+  for (NetworkMode& mode : signed_modes) SignAsPlanarMode(&mode);
+  const SensorModes<double> modes =
+      NetworkSensorModes(net, signed_modes, sensor, Eigen::Vector3d::UnitY());  // w = uy
+
   const double a0 = std::sqrt(model.members[0].beam.EI / model.members[0].beam.m);
   std::vector<double> kappa;
   for (double w : freq.omega) kappa.push_back(w / a0);  // beta_i^2, eq. (4.6)

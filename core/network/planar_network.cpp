@@ -161,6 +161,15 @@ NetworkSeeder PlanarModelSeeder(const Model<double>& model) {
   };
 }
 
+void SignAsPlanarMode(NetworkMode* mode) {
+  Eigen::Index largest = 0;
+  mode->node_displacements.col(1).cwiseAbs().maxCoeff(&largest);
+  if (mode->node_displacements(largest, 1) < 0.0) {
+    mode->u = -mode->u;
+    mode->node_displacements = -mode->node_displacements;
+  }
+}
+
 NetworkMemberPoint PlanarPointOnNetwork(const Model<double>& model, const PlanarPoint& p) {
   if (p.tail >= 0) {
     if (p.tail >= static_cast<int>(model.tails.size()))

@@ -8,6 +8,7 @@
 
 #include "core/model.hpp"
 #include "core/network/network.hpp"
+#include "core/network/network_modes.hpp"
 #include "core/network/network_response.hpp"
 #include "core/response.hpp"
 #include "core/semi_infinite.hpp"
@@ -41,6 +42,10 @@ Network<T> PlanarModelNetwork(const Model<T>& model);
 /// The NetworkSeeder of a planar model: PlanarModelNetwork of the model with its own parameters
 /// (member.L, body.kw, ...) seeded, so that the one engine differentiates in the model's names.
 NetworkSeeder PlanarModelSeeder(const Model<double>& model);
+
+/// Gives a mode of a planar model's network the planar modes' sign: the largest node
+/// deflection w = uy positive (u and node_displacements flipped together).
+void SignAsPlanarMode(NetworkMode* mode);
 
 /// A point of a planar model: on member `member` at x (0 <= x <= L) from its first end, or, with
 /// tail >= 0, on tail `tail` at s = x >= 0 from its start.
