@@ -229,18 +229,12 @@ NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net
     using std::sqrt;
     const Dual scale = 1.0 / sqrt(mass);
     for (int p = 0; p < n_points; ++p) {
-      // The point's piece and z as NetworkModeAtPoints, on duals.
-      int first = 0;
-      for (int i = 0; i < points[p].member; ++i) first += std::max(1, mode.counts[i]);
-      const int cnt = std::max(1, mode.counts[points[p].member]);
-      const double h = Geometry(net, points[p].member).L / cnt;
-      const int k = std::min(cnt - 1, static_cast<int>(std::floor(std::max(0.0, points[p].s) / h)));
-      const MemberGeometry<Dual> gm = Geometry(pieces, first + k);
+      const ModePointPiece at = LocateModePoint(net, mode.counts, points[p]);
       // The point stays at s from the member's end a while the pieces' length L / n moves.
       const Dual z =
-          MakeConstant(std::clamp(points[p].s - k * h, 0.0, h), width) + double(k) * (h - gm.L);
+          MakeConstant(at.z, width) + double(at.k) * (at.h - Geometry(pieces, at.piece).L);
       Vector6<Dual> w, R;
-      StructurePointState(pieces, dofs, first + k, omega_p, u_d,
+      StructurePointState(pieces, dofs, at.piece, omega_p, u_d,
                           Vector3<Dual>(omega_p * 0.0, omega_p * 0.0, omega_p * 0.0), z, &w, &R);
       for (int i = 0; i < 12; ++i) {
         const Dual y = (i < 6 ? w(i) : R(i - 6)) * scale;

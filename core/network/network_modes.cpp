@@ -211,28 +211,36 @@ NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequ
   return ComputeNetworkModes(op, request);
 }
 
+ModePointPiece LocateModePoint(const Network<double>& net, const std::vector<int>& counts,
+                               const NetworkMemberPoint& point) {
+  if (point.member < 0)
+    throw std::invalid_argument("network '" + net.name +
+                                "': a mode at a point on a tail (a network with tails has no "
+                                "modes)");
+  CheckMemberPoint(net, point);
+  // The member's pieces are consecutive and equal (SubdivideNetwork).
+  ModePointPiece out;
+  out.piece = 0;
+  for (int i = 0; i < point.member; ++i) out.piece += std::max(1, counts[i]);
+  const int n = std::max(1, counts[point.member]);
+  out.h = Geometry(net, point.member).L / n;
+  const double s = std::max(0.0, point.s);
+  out.k = std::min(n - 1, static_cast<int>(std::floor(s / out.h)));
+  out.piece += out.k;
+  out.z = std::clamp(s - out.k * out.h, 0.0, out.h);
+  return out;
+}
+
 Eigen::MatrixXd NetworkModeAtPoints(const Network<double>& net, const NetworkMode& mode,
                                     const std::vector<NetworkMemberPoint>& points) {
   const Network<double> structure = SubdivideNetwork(net, mode.counts);
   const NetworkDofMap dofs = NumberNetworkDofs(structure);
   Eigen::MatrixXd out(points.size(), 12);
   for (size_t p = 0; p < points.size(); ++p) {
-    if (points[p].member < 0)
-      throw std::invalid_argument("network '" + net.name +
-                                  "': a mode at a point on a tail (a network with tails has no "
-                                  "modes)");
-    CheckMemberPoint(net, points[p]);
-    // The member's pieces are consecutive and equal (SubdivideNetwork).
-    int first = 0;
-    for (int i = 0; i < points[p].member; ++i) first += std::max(1, mode.counts[i]);
-    const int n = std::max(1, mode.counts[points[p].member]);
-    const double h = Geometry(net, points[p].member).L / n;
-    const double s = std::max(0.0, points[p].s);
-    const int k = std::min(n - 1, static_cast<int>(std::floor(s / h)));
+    const ModePointPiece at = LocateModePoint(net, mode.counts, points[p]);
     Vector6<double> u, R;
-    StructurePointState(structure, dofs, first + k, mode.omega, mode.u,
-                        Vector3<double>(Vector3<double>::Zero()), std::clamp(s - k * h, 0.0, h), &u,
-                        &R);
+    StructurePointState(structure, dofs, at.piece, mode.omega, mode.u,
+                        Vector3<double>(Vector3<double>::Zero()), at.z, &u, &R);
     out.row(p) << u.transpose(), R.transpose();
   }
   return out;

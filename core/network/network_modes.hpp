@@ -59,6 +59,19 @@ NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequ
 /// one). Throws std::invalid_argument for omega <= 0 or not finite.
 NetworkMode NetworkModeAt(NetworkOperator& op, double omega, double* relative_residual = nullptr);
 
+/// Where a point on a member of `net` lies on the discretisation `counts` (SubdivideNetwork: a
+/// member's pieces are consecutive and equal): the piece, its index k along the member, the
+/// pieces' length h and the distance z from the piece's end a. Throws std::invalid_argument for
+/// a point off the network (CheckMemberPoint) or on a tail.
+struct ModePointPiece {
+  int piece = 0;
+  int k = 0;
+  double h = 0.0;
+  double z = 0.0;
+};
+ModePointPiece LocateModePoint(const Network<double>& net, const std::vector<int>& counts,
+                               const NetworkMemberPoint& point);
+
 /// The mode's twelve quantities at points on members of `net` (the network the mode was
 /// computed on), rows in the order given: the six displacements (global axes) and the six
 /// stress resultants (the member's axes), from the exact field of the piece each point lies
