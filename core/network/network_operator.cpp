@@ -8,22 +8,114 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/network/network_response.hpp"
 #include "core/root_finder.hpp"
 
 namespace holzer {
 
+namespace {
+
+/// True when members a and b have equal sections (every property) without appendages.
+bool SameUniformSection(const Section<double>& a, const Section<double>& b) {
+  const auto fields = [](const Section<double>& s) {
+    return std::array<double, 21>{s.EA,   s.GJ,   s.EIx, s.EIy, s.m,     s.Ip, s.F0,
+                                  s.kGAx, s.kGAy, s.rIx, s.rIy, s.phi_a, 0.0,  s.phi_t,
+                                  0.0,    s.kx,   s.ky,  s.kz,  s.krz,   s.Gx, s.Gy};
+  };
+  return a.omega_a == 0.0 && a.omega_t == 0.0 && b.omega_a == 0.0 && b.omega_t == 0.0 &&
+         fields(a) == fields(b);
+}
+
+}  // namespace
+
+MergedRuns MergeUniformRuns(const Network<double>& net) {
+  constexpr double kFrameRounding = 256.0;
+  const int n_nodes = static_cast<int>(net.nodes.size());
+  const int n_members = static_cast<int>(net.members.size());
+  // Per node: the member ends there, the member starting there and whether it is plain.
+  std::vector<int> ends(n_nodes, 0), starting(n_nodes, -1), ending(n_nodes, -1);
+  for (int i = 0; i < n_members; ++i) {
+    const NetworkMember<double>& m = net.members[i];
+    ++ends[m.node_a];
+    ++ends[m.node_b];
+    if (m.offset_a.isZero(0.0)) starting[m.node_a] = i;
+    if (m.offset_b.isZero(0.0)) ending[m.node_b] = i;
+  }
+  std::vector<bool> attached(n_nodes, false);
+  for (const NetworkBody<double>& b : net.bodies) attached[b.node] = true;
+  for (const NetworkSpring<double>& s : net.springs) attached[s.node] = true;
+  for (const NetworkSupport& s : net.supports) attached[s.node] = true;
+  for (const NetworkTail<double>& t : net.tails) attached[t.node] = true;
+  std::vector<MemberGeometry<double>> geometry;
+  geometry.reserve(n_members);
+  for (int i = 0; i < n_members; ++i) geometry.push_back(Geometry(net, i));
+  // A node joins the member ending there to the one starting there.
+  std::vector<bool> joins(n_nodes, false);
+  for (int n = 0; n < n_nodes; ++n) {
+    const int a = ending[n], b = starting[n];
+    if (ends[n] != 2 || attached[n] || a < 0 || b < 0 || a == b) continue;
+    // The frames' difference against what the rounding of the coordinates leaves in them.
+    const double scale = std::max({geometry[a].end_a.cwiseAbs().maxCoeff(),
+                                   geometry[a].end_b.cwiseAbs().maxCoeff(),
+                                   geometry[b].end_b.cwiseAbs().maxCoeff()});
+    const double tolerance = kFrameRounding * std::numeric_limits<double>::epsilon() * scale /
+                             std::min(geometry[a].L, geometry[b].L);
+    joins[n] = SameUniformSection(net.members[a].section, net.members[b].section) &&
+               (geometry[a].R - geometry[b].R).cwiseAbs().maxCoeff() <= tolerance;
+  }
+  MergedRuns out;
+  out.net = WithoutMembers(net);
+  out.net.nodes.clear();
+  out.node.assign(n_nodes, -1);
+  for (int n = 0; n < n_nodes; ++n)
+    if (!joins[n]) {
+      out.node[n] = static_cast<int>(out.net.nodes.size());
+      out.net.nodes.push_back(net.nodes[n]);
+    }
+  for (NetworkBody<double>& b : out.net.bodies) b.node = out.node[b.node];
+  for (NetworkSpring<double>& s : out.net.springs) s.node = out.node[s.node];
+  for (NetworkSupport& s : out.net.supports) s.node = out.node[s.node];
+  for (NetworkTail<double>& t : out.net.tails) t.node = out.node[t.node];
+  out.group.assign(n_members, -1);
+  out.start.assign(n_members, 0.0);
+  // Every run starts at a member whose node a does not join (a closed loop of joins is
+  // impossible for members along one direction).
+  for (int first = 0; first < n_members; ++first) {
+    if (joins[net.members[first].node_a]) continue;
+    NetworkMember<double> merged = net.members[first];
+    const int g = static_cast<int>(out.net.members.size());
+    double s = 0.0;
+    int i = first;
+    for (;;) {
+      out.group[i] = g;
+      out.start[i] = s;
+      s += geometry[i].L;
+      const int next_node = net.members[i].node_b;
+      if (!joins[next_node]) break;
+      i = starting[next_node];
+      out.any = true;
+    }
+    merged.node_a = out.node[merged.node_a];
+    merged.node_b = out.node[net.members[i].node_b];
+    merged.offset_b = net.members[i].offset_b;
+    out.net.members.push_back(merged);
+  }
+  return out;
+}
+
 NetworkOperator::NetworkOperator(const Network<double>& net) : net_(net) {
   net_.Validate();
   frames_ = MemberFrames(net_);
+  runs_ = MergeUniformRuns(net_);
+  solver_frames_ = MemberFrames(runs_.net);
 }
 
 std::vector<int> NetworkOperator::SolverCounts(double omega) const {
-  return NetworkSubdivisionCounts(net_, frames_, omega);
+  return NetworkSubdivisionCounts(runs_.net, solver_frames_, omega);
 }
 
 const NetworkOperator::Structure& NetworkOperator::StructureAt(double omega) {
-  Rebuild(SolverCounts(omega));
-  return plan_.structure;
+  return UserPlan(NetworkSubdivisionCounts(net_, frames_, omega)).structure;
 }
 
 void NetworkOperator::Rebuild(const std::vector<int>& counts) {
@@ -35,15 +127,37 @@ void NetworkOperator::Rebuild(const std::vector<int>& counts) {
         std::swap(plan_, cached);
         return;
       }
+    size_t updates = plan_.ground.size();
+    for (const std::vector<MemberUpdate>& u : plan_.updates) updates += u.size();
+    const size_t limit =
+        std::clamp(kPlanCacheUpdates / std::max<size_t>(updates, 1), size_t(2), kCachedPlans);
     cache_.push_back(std::move(plan_));
-    if (cache_.size() > kCachedPlans) cache_.erase(cache_.begin());
+    while (cache_.size() > limit) cache_.erase(cache_.begin());
     plan_ = Plan();
   }
-  plan_.structure.counts = counts;
-  plan_.structure.net = SubdivideNetwork(net_, counts);
-  plan_.structure.dofs = NumberNetworkDofs(plan_.structure.net);
-  PlanAssembly();
+  BuildPlan(runs_.net, counts, &plan_);
   built_ = true;
+}
+
+NetworkOperator::Plan& NetworkOperator::UserPlan(const std::vector<int>& counts) {
+  if (!runs_.any) {
+    Rebuild(counts);
+    return plan_;
+  }
+  if (!user_built_ || counts != user_plan_.structure.counts) {
+    user_plan_ = Plan();
+    BuildPlan(net_, counts, &user_plan_);
+    user_built_ = true;
+  }
+  return user_plan_;
+}
+
+void NetworkOperator::BuildPlan(const Network<double>& base, const std::vector<int>& counts,
+                                Plan* plan) {
+  plan->structure.counts = counts;
+  plan->structure.net = SubdivideNetwork(base, counts);
+  plan->structure.dofs = NumberNetworkDofs(plan->structure.net);
+  PlanAssembly(plan);
 }
 
 namespace {
@@ -57,9 +171,9 @@ int SlotOf(const Eigen::SparseMatrix<double>& K, int row, int col) {
 
 }  // namespace
 
-void NetworkOperator::PlanAssembly() {
-  const Network<double>& s = plan_.structure.net;
-  const NetworkDofMap& dofs = plan_.structure.dofs;
+void NetworkOperator::PlanAssembly(Plan* plan) {
+  const Network<double>& s = plan->structure.net;
+  const NetworkDofMap& dofs = plan->structure.dofs;
   // Per piece the (global DOF, T entry) terms of each local end displacement of its solved
   // motions, then every product pair within a motion's block.
   struct Pending {
@@ -68,16 +182,16 @@ void NetworkOperator::PlanAssembly() {
   };
   std::vector<std::vector<Pending>> pending(s.members.size());
   std::vector<Eigen::Triplet<double>> pattern;
-  plan_.frames.resize(s.members.size());
+  plan->frames.resize(s.members.size());
   for (size_t m = 0; m < s.members.size(); ++m) {
     const int i = static_cast<int>(m);
     const MemberGeometry<double> geometry = Geometry(s, i);
     const Matrix12<double> Tm = MemberTransformation(s, i, geometry);
-    plan_.frames[m] = {geometry.L, SolvedMotions(s, Tm)};
+    plan->frames[m] = {geometry.L, SolvedMotions(s, Tm)};
     const std::array<int, 12> g = MemberDofIndices(s, dofs, i);
     std::array<std::vector<std::pair<int, double>>, 12> terms;
     for (int p = 0; p < kMemberMotions; ++p) {
-      if (!plan_.frames[m].motions[p]) continue;
+      if (!plan->frames[m].motions[p]) continue;
       const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
       for (int a = 0; a < sel.size; ++a)
         for (int c = 0; c < 12; ++c)
@@ -112,47 +226,47 @@ void NetworkOperator::PlanAssembly() {
         ground.push_back({gr, gc, springs[n](r, c), masses[n](r, c)});
         pattern.emplace_back(gr, gc, 0.0);
       }
-  plan_.matrix = Eigen::SparseMatrix<double>(dofs.n_dofs, dofs.n_dofs);
-  plan_.matrix.setFromTriplets(pattern.begin(), pattern.end());
-  plan_.matrix.makeCompressed();
-  plan_.updates.assign(s.members.size(), {});
+  plan->matrix = Eigen::SparseMatrix<double>(dofs.n_dofs, dofs.n_dofs);
+  plan->matrix.setFromTriplets(pattern.begin(), pattern.end());
+  plan->matrix.makeCompressed();
+  plan->updates.assign(s.members.size(), {});
   for (size_t m = 0; m < s.members.size(); ++m) {
-    plan_.updates[m].reserve(pending[m].size());
+    plan->updates[m].reserve(pending[m].size());
     for (const Pending& p : pending[m])
-      plan_.updates[m].push_back({SlotOf(plan_.matrix, p.row, p.col), p.local, p.c, p.row, p.col});
+      plan->updates[m].push_back({SlotOf(plan->matrix, p.row, p.col), p.local, p.c, p.row, p.col});
   }
-  plan_.ground.clear();
+  plan->ground.clear();
   for (const PendingGround& p : ground)
-    plan_.ground.push_back({SlotOf(plan_.matrix, p.row, p.col), p.k, p.m, p.row, p.col});
+    plan->ground.push_back({SlotOf(plan->matrix, p.row, p.col), p.k, p.m, p.row, p.col});
 }
 
-void NetworkOperator::Assemble(double omega) {
-  double* values = plan_.matrix.valuePtr();
-  std::fill(values, values + plan_.matrix.nonZeros(), 0.0);
-  const Network<double>& s = plan_.structure.net;
+void NetworkOperator::Assemble(Plan& plan, double omega) {
+  double* values = plan.matrix.valuePtr();
+  std::fill(values, values + plan.matrix.nonZeros(), 0.0);
+  const Network<double>& s = plan.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
-    if (plan_.updates[m].empty()) continue;
-    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, plan_.frames[m].L, omega,
-                                                     plan_.frames[m].motions);
+    if (plan.updates[m].empty()) continue;
+    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, plan.frames[m].L, omega,
+                                                     plan.frames[m].motions);
     const double* k = K.data();
-    for (const MemberUpdate& u : plan_.updates[m]) values[u.slot] += u.c * k[u.local];
+    for (const MemberUpdate& u : plan.updates[m]) values[u.slot] += u.c * k[u.local];
   }
   const double w2 = omega * omega;
-  for (const GroundUpdate& u : plan_.ground) values[u.slot] += u.k - w2 * u.m;
+  for (const GroundUpdate& u : plan.ground) values[u.slot] += u.k - w2 * u.m;
 }
 
 const Eigen::SparseMatrix<double>& NetworkOperator::AssembleAt(double omega,
                                                                const std::vector<int>& counts) {
-  Rebuild(counts);
-  Assemble(omega);
-  return plan_.matrix;
+  Plan& plan = UserPlan(counts);
+  Assemble(plan, omega);
+  return plan.matrix;
 }
 
 Inertia NetworkOperator::Factor(double omega) { return Factor(omega, SolverCounts(omega)); }
 
 Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   Rebuild(counts);
-  Assemble(omega);
+  Assemble(plan_, omega);
   Inertia inertia;
   for (size_t m = 0; m < plan_.structure.net.members.size(); ++m)
     inertia.clamped_count += LocalClampedEndCount(
@@ -202,14 +316,14 @@ std::pair<int, double> NetworkOperator::StableDeterminant(double omega,
 std::pair<int, double> NetworkOperator::StableDeterminantOfK(double omega,
                                                              const std::vector<int>& counts) {
   Rebuild(counts);
-  Assemble(omega);
+  Assemble(plan_, omega);
   const int n = plan_.structure.dofs.n_dofs;
   if (n == 0) return {1, 0.0};
   if (n <= kDenseLuLimit) {
-    const Eigen::MatrixXd dense = Eigen::MatrixXd(plan_.matrix);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense);
-    const Eigen::MatrixXd& LU = lu.matrixLU();
-    int sign = static_cast<int>(lu.permutationP().determinant());
+    dense_ = plan_.matrix;
+    dense_lu_.compute(dense_);
+    const Eigen::MatrixXd& LU = dense_lu_.matrixLU();
+    int sign = static_cast<int>(dense_lu_.permutationP().determinant());
     double log_abs = 0.0;
     for (int i = 0; i < n; ++i) {
       const double d = LU(i, i);
@@ -230,7 +344,19 @@ std::pair<int, double> NetworkOperator::StableDeterminantOfK(double omega,
 
 Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* relative_residual) {
   Rebuild(SolverCounts(omega));
-  const int n = plan_.structure.dofs.n_dofs;
+  const Eigen::MatrixXd U = PlanNullSpace(plan_, omega, dimension, relative_residual);
+  if (!runs_.any) return U;
+  Plan& user = UserPlan(NetworkSubdivisionCounts(net_, frames_, omega));
+  Eigen::MatrixXd read = ReadBack(omega, user, U);
+  if (read.allFinite() || !U.allFinite()) return read;
+  // A merged rod at its clamped-clamped frequency has no field from its end displacements:
+  // the user-facing structure's own null space instead.
+  return PlanNullSpace(user, omega, dimension, relative_residual);
+}
+
+Eigen::MatrixXd NetworkOperator::PlanNullSpace(Plan& plan, double omega, int dimension,
+                                               double* relative_residual) {
+  const int n = plan.structure.dofs.n_dofs;
   Eigen::MatrixXd X(n, dimension);
   if (n == 0 || dimension <= 0) return X;
   // Deterministic start vectors (a fixed linear congruential sequence).
@@ -241,22 +367,32 @@ Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* 
       X(i, j) = double(state >> 8) / double(1u << 24) - 0.5;
     }
   // K(omega) is singular at the root up to rounding; factorise just beside it if needed.
+  // Small structures take the dense LU (no ordering and symbolic analysis per call).
+  const bool dense = n <= kDenseLuLimit;
   double shift = omega;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    Assemble(shift);
-    lu.compute(plan_.matrix);
-    if (lu.info() == Eigen::Success) break;
+  Eigen::PartialPivLU<Eigen::MatrixXd> dense_lu;
+  bool factored = false;
+  for (int attempt = 0; attempt < 4 && !factored; ++attempt) {
+    Assemble(plan, shift);
+    if (dense) {
+      dense_lu.compute(Eigen::MatrixXd(plan.matrix));
+      const auto pivots = dense_lu.matrixLU().diagonal();
+      factored = pivots.allFinite() && pivots.cwiseAbs().minCoeff() > 0.0;
+    } else {
+      lu.compute(plan.matrix);
+      factored = lu.info() == Eigen::Success;
+    }
     shift = omega * (1.0 + 1e-13 * std::pow(10.0, attempt));
   }
-  if (lu.info() != Eigen::Success) {
+  if (!factored) {
     // K exactly singular at and beside the root to rounding (e.g. a root at omega -> 0, where
     // the shifts vanish): no inverse iteration; reported, never a solve on a failed LU.
     if (relative_residual) *relative_residual = std::numeric_limits<double>::infinity();
     return Eigen::MatrixXd::Constant(n, dimension, std::numeric_limits<double>::quiet_NaN());
   }
   for (int it = 0; it < 4; ++it) {
-    X = lu.solve(X);
+    X = dense ? Eigen::MatrixXd(dense_lu.solve(X)) : Eigen::MatrixXd(lu.solve(X));
     if (!X.allFinite()) {
       // No usable factorisation beside the root: report, do not iterate on NaNs.
       if (relative_residual) *relative_residual = std::numeric_limits<double>::infinity();
@@ -265,25 +401,77 @@ Eigen::MatrixXd NetworkOperator::NullSpace(double omega, int dimension, double* 
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(X);
     X = qr.householderQ() * Eigen::MatrixXd::Identity(n, dimension);
   }
-  Assemble(omega);
+  Assemble(plan, omega);
   // Rayleigh-Ritz in the subspace.
-  const Eigen::MatrixXd H = X.transpose() * (plan_.matrix * X);
+  const Eigen::MatrixXd H = X.transpose() * (plan.matrix * X);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (H + H.transpose()));
   X = X * eig.eigenvectors();
   if (relative_residual) {
-    const double scale = plan_.matrix.coeffs().cwiseAbs().maxCoeff();
-    const Eigen::MatrixXd R = plan_.matrix * X;
+    const double scale = plan.matrix.coeffs().cwiseAbs().maxCoeff();
+    const Eigen::MatrixXd R = plan.matrix * X;
     *relative_residual = R.cwiseAbs().maxCoeff() / scale;
   }
   return X;
 }
 
+Eigen::MatrixXd NetworkOperator::ReadBack(double omega, const Plan& user,
+                                          const Eigen::MatrixXd& U) const {
+  const Network<double>& solver = plan_.structure.net;
+  const NetworkDofMap& solver_dofs = plan_.structure.dofs;
+  const std::vector<int>& solver_counts = plan_.structure.counts;
+  // The first piece of each merged member in the solver's structure.
+  std::vector<int> first_piece(runs_.net.members.size());
+  for (size_t g = 0, k = 0; g < runs_.net.members.size(); ++g) {
+    first_piece[g] = static_cast<int>(k);
+    k += std::max(1, solver_counts[g]);
+  }
+  const int n_nodes = static_cast<int>(net_.nodes.size());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(user.structure.dofs.n_dofs, U.cols());
+  const auto copy_node = [&](int user_node, int solver_node) {
+    for (int c = 0; c < 6; ++c) {
+      const int to = user.structure.dofs.node_dof[user_node][c];
+      const int from = solver_dofs.node_dof[solver_node][c];
+      if (to >= 0 && from >= 0) out.row(to) = U.row(from);
+    }
+  };
+  const auto field_at = [&](int user_node, int group, double s) {
+    const int n = std::max(1, solver_counts[group]);
+    const double piece_length = plan_.frames[first_piece[group]].L;
+    const int k = std::min(n - 1, static_cast<int>(s / piece_length));
+    const int piece = first_piece[group] + k;
+    const double z = std::clamp(s - k * piece_length, 0.0, piece_length);
+    for (Eigen::Index j = 0; j < U.cols(); ++j) {
+      const Eigen::VectorXd u = U.col(j);
+      Vector6<double> displacement, resultant;
+      StructurePointState(solver, solver_dofs, piece, omega, u,
+                          Vector3<double>(Vector3<double>::Zero()), z, &displacement, &resultant);
+      for (int c = 0; c < 6; ++c) {
+        const int to = user.structure.dofs.node_dof[user_node][c];
+        if (to >= 0) out(to, j) = displacement(c);
+      }
+    }
+  };
+  for (int n = 0; n < n_nodes; ++n)
+    if (runs_.node[n] >= 0) copy_node(n, runs_.node[n]);
+  // The members' interior nodes "name#k", appended in member order by SubdivideNetwork.
+  int appended = n_nodes;
+  for (size_t i = 0; i < net_.members.size(); ++i) {
+    const int g = runs_.group[i];
+    const int n = std::max(1, user.structure.counts[i]);
+    const double L = frames_[i].L;
+    if (runs_.node[net_.members[i].node_a] < 0) field_at(net_.members[i].node_a, g, runs_.start[i]);
+    for (int k = 1; k < n; ++k) field_at(appended++, g, runs_.start[i] + L * double(k) / n);
+  }
+  return out;
+}
+
 double NetworkOperator::RootConditioning(double omega) {
   constexpr double kRoundingFactor = 2.0;
-  const Eigen::MatrixXd u = NullSpace(omega, 1);
+  Rebuild(SolverCounts(omega));
+  const Eigen::MatrixXd u = PlanNullSpace(plan_, omega, 1, nullptr);
   if (u.size() == 0) return 0.0;
-  const double derivative = std::abs(FrequencySlopes(omega, u)(0, 0));
-  Assemble(omega);
+  const double derivative = std::abs(Slopes(plan_, omega, u)(0, 0));
+  Assemble(plan_, omega);
   const Eigen::VectorXd abs_u = u.col(0).cwiseAbs();
   const double scale = abs_u.dot(plan_.matrix.cwiseAbs() * abs_u);
   const double bound =
@@ -292,24 +480,27 @@ double NetworkOperator::RootConditioning(double omega) {
 }
 
 Eigen::MatrixXd NetworkOperator::FrequencySlopes(double omega, const Eigen::MatrixXd& U) {
-  Rebuild(SolverCounts(omega));
+  return Slopes(UserPlan(NetworkSubdivisionCounts(net_, frames_, omega)), omega, U);
+}
+
+Eigen::MatrixXd NetworkOperator::Slopes(const Plan& plan, double omega, const Eigen::MatrixXd& U) {
   const int r = static_cast<int>(U.cols());
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(r, r);
   const Dual w = MakeVariable(omega, 1, 0);
   auto constant = [](double v) { return MakeConstant(v, 1); };
-  const Network<double>& s = plan_.structure.net;
+  const Network<double>& s = plan.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
-    if (plan_.updates[m].empty()) continue;
+    if (plan.updates[m].empty()) continue;
     const Matrix12<Dual> K =
         LocalDynamicStiffness(MapSection<Dual>(s.members[m].section, constant),
-                              constant(plan_.frames[m].L), w, plan_.frames[m].motions);
-    for (const MemberUpdate& u : plan_.updates[m]) {
+                              constant(plan.frames[m].L), w, plan.frames[m].motions);
+    for (const MemberUpdate& u : plan.updates[m]) {
       const auto& d = K.data()[u.local].derivatives();
       if (d.size() == 0 || d(0) == 0.0) continue;
       S.noalias() += (u.c * d(0)) * U.row(u.row).transpose() * U.row(u.col);
     }
   }
-  for (const GroundUpdate& u : plan_.ground)
+  for (const GroundUpdate& u : plan.ground)
     if (u.m != 0.0) S.noalias() += (-2.0 * omega * u.m) * U.row(u.row).transpose() * U.row(u.col);
   return S;
 }

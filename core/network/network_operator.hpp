@@ -16,13 +16,37 @@
 
 namespace holzer {
 
-/// The solver works on the network with every member split at omega into pieces with
-/// NetworkBendingWaveLength <= kNetworkSubdivisionLambda (no clamped-end bending pole of a
-/// piece near the working range, as for planar models; rods whole, see network_assembly.hpp);
+/// A network with its runs of identical members merged (MergeUniformRuns).
+struct MergedRuns {
+  Network<double> net;
+  std::vector<int> group;     ///< member of the network -> its merged member
+  std::vector<double> start;  ///< the member's end a along its merged member, from its end a
+  std::vector<int> node;      ///< node of the network -> merged node, -1 inside a run
+  bool any = false;           ///< some run had more than one member
+};
+
+/// Merges every run of members joined head to tail (node_b of one is node_a of the next) at
+/// plain nodes: exactly two member ends there, no end offset, body, spring, support or tail;
+/// equal sections without appendages; the same section frame up to the rounding of the
+/// coordinates (256 eps max|x| / L in each entry of the frames, L the shorter member's
+/// length). Exact: such a run is one uniform member of the run's length.
+MergedRuns MergeUniformRuns(const Network<double>& net);
+
+/// The solver works on its own exact discretisation of the network at omega:
+/// - runs of identical collinear members joined head to tail at plain nodes (two member ends,
+///   no offset, body, spring, support or tail) are merged into one member (MergeUniformRuns):
+///   a uniform beam cut into many short members is the same beam, and the short pieces' large
+///   stiffness would only add rounding and work;
+/// - then every (merged) member is split into pieces with NetworkBendingWaveLength <=
+///   kNetworkSubdivisionLambda (no clamped-end bending pole of a piece near the working range;
+///   rods whole, see network_assembly.hpp).
 /// J0 of the pieces plus the negative pivots of an unpivoted LDL^T (any symmetric ordering:
 /// Sylvester's law of inertia) is the count. The determinants it reports (Factor's det_sign
 /// and log_abs_det, StableDeterminant) are det K times NetworkRodDeterminant: continuous
 /// through the rods' poles, so regula falsi sees one smooth function next to them.
+/// Vectors are handed out on the user-facing structure of StructureAt (the network's members
+/// split, never merged), so that every member's parameters keep their own pieces for
+/// derivatives; SolverCounts, Factor, StableDeterminant and RootConditioning are the solver's.
 class NetworkOperator {
  public:
   explicit NetworkOperator(const Network<double>& net);
@@ -34,11 +58,15 @@ class NetworkOperator {
     Network<double> net;
     NetworkDofMap dofs;
   };
-  /// The subdivided network the solver uses at omega (vectors below live on its DOFs).
+  /// The user-facing structure at omega: each member of the network split into
+  /// NetworkSubdivisionCounts pieces (vectors below live on its DOFs).
   const Structure& StructureAt(double omega);
 
+  /// The solver's discretisation at omega (pieces per merged member); pass it to Factor and
+  /// StableDeterminant to keep det K one continuous function across a bracket.
   std::vector<int> SolverCounts(double omega) const;
-  /// K(omega) assembled on the structure of `counts` (no factorisation, no count).
+  /// K(omega) assembled on the user-facing structure of `counts` (StructureAt(omega).counts;
+  /// no factorisation, no count).
   const Eigen::SparseMatrix<double>& AssembleAt(double omega, const std::vector<int>& counts);
   Inertia Factor(double omega);
   Inertia Factor(double omega, const std::vector<int>& counts);
@@ -51,22 +79,12 @@ class NetworkOperator {
   /// mass matrix is -U^T K' U / (2 omega).
   Eigen::MatrixXd FrequencySlopes(double omega, const Eigen::MatrixXd& U);
 
-  /// An orthonormal basis (columns) of the null space of K(omega) of the given dimension, on
-  /// StructureAt(omega), by block inverse iteration and a Rayleigh-Ritz step;
-  /// relative_residual receives max_j |K u_j| / max|K_ij|.
+  /// A basis (columns) of the null space of K(omega) of the given dimension, on
+  /// StructureAt(omega): block inverse iteration and a Rayleigh-Ritz step on the solver's K,
+  /// read back onto the user-facing structure from the exact fields of the solver's pieces
+  /// (orthonormal on the solver's DOFs); relative_residual receives max_j |K u_j| / max|K_ij|
+  /// of the solver's K.
   Eigen::MatrixXd NullSpace(double omega, int dimension, double* relative_residual = nullptr);
-
-  /// K(omega) of the current structure (assembled in double).
-  const Eigen::SparseMatrix<double>& Matrix() const { return plan_.matrix; }
-
- private:
-  /// The structure for counts: subdivided, numbered, and the assembly's plan (below).
-  void Rebuild(const std::vector<int>& counts);
-  /// The sparsity pattern of K on the structure and the updates that fill its values.
-  void PlanAssembly();
-  std::pair<int, double> StableDeterminantOfK(double omega, const std::vector<int>& counts);
-  /// K(omega) of the current structure into matrix_'s values (pattern fixed by PlanAssembly).
-  void Assemble(double omega);
 
   /// values[slot] += c K_local(local) of a piece: K_local's entry local (column-major 12x12)
   /// between two of its solved motions' end displacements, c the product of their
@@ -93,19 +111,47 @@ class NetworkOperator {
     Eigen::SparseMatrix<double> matrix;  // full symmetric pattern of the structure
   };
 
+  /// The solver's plan for counts (pieces per merged member), from the cache when it has it.
+  void Rebuild(const std::vector<int>& counts);
+  /// The user-facing structure's plan for counts (pieces per member of the network); the
+  /// solver's plan itself when no run was merged.
+  Plan& UserPlan(const std::vector<int>& counts);
+  /// `base` subdivided by counts, numbered, and the assembly's plan (below) into *plan.
+  static void BuildPlan(const Network<double>& base, const std::vector<int>& counts, Plan* plan);
+  /// The sparsity pattern of K on the plan's structure and the updates that fill its values.
+  static void PlanAssembly(Plan* plan);
+  /// K(omega) of the plan's structure into its matrix's values (pattern fixed by PlanAssembly).
+  static void Assemble(Plan& plan, double omega);
+  static Eigen::MatrixXd Slopes(const Plan& plan, double omega, const Eigen::MatrixXd& U);
+  /// Null space of the plan's K(omega) on its own DOFs (NullSpace's iteration).
+  static Eigen::MatrixXd PlanNullSpace(Plan& plan, double omega, int dimension,
+                                       double* relative_residual);
+  /// A vector of the solver's structure read back onto the user-facing structure `user`.
+  Eigen::MatrixXd ReadBack(double omega, const Plan& user, const Eigen::MatrixXd& U) const;
+  std::pair<int, double> StableDeterminantOfK(double omega, const std::vector<int>& counts);
+
   static constexpr int kDenseLuLimit = 60;
-  /// Plans kept besides the current one: a root's bracket alternates between the
-  /// discretisations of its two ends.
-  static constexpr size_t kCachedPlans = 3;
+  /// Plans kept besides the current one (a root's bracket alternates between the
+  /// discretisations of its two ends, and the isolation of the roots revisits those of the
+  /// spectrum below): at most kCachedPlans, and at least 2 within kPlanCacheUpdates updates
+  /// (~32 bytes each) in all.
+  static constexpr size_t kCachedPlans = 16;
+  static constexpr size_t kPlanCacheUpdates = size_t(1) << 22;
   Network<double> net_;
-  std::vector<MemberFrame> frames_;  // of net_'s members
-  Plan plan_;
+  std::vector<MemberFrame> frames_;         // of net_'s members
+  MergedRuns runs_;                         // the solver's network
+  std::vector<MemberFrame> solver_frames_;  // of runs_.net's members
+  Plan plan_;                               // the solver's current plan
   std::vector<Plan> cache_;
   bool built_ = false;
+  Plan user_plan_;
+  bool user_built_ = false;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
   bool ldlt_analyzed_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_lu_;
   bool lu_analyzed_ = false;
+  Eigen::MatrixXd dense_;  // K of a small structure, for dense_lu_
+  Eigen::PartialPivLU<Eigen::MatrixXd> dense_lu_;
 };
 
 /// The distinct appendage frequencies omega_a, omega_t of the network's members, ascending.

@@ -11,6 +11,7 @@
 #include "ad/network_gradients.hpp"
 #include "core/network/reference_networks.hpp"
 #include "tests/core/network/line_networks.hpp"
+#include "tests/support/beam_roots.hpp"
 
 namespace holzer {
 namespace {
@@ -207,6 +208,60 @@ TEST(NetworkSensorModes, CantileverTransientAndItsDerivatives) {
     EXPECT_NEAR(y.derivatives()(j), fd,
                 1e-6 * (std::abs(fd) + std::abs(y.value()) / std::max(std::abs(p), 1.0)))
         << names[j];
+  }
+}
+
+TEST(NetworkMergedRuns, ThousandEqualMembersKeepEveryRootAndEveryMembersDerivative) {
+  // A uniform cantilever cut into 1000 members is one beam to the solver: the first 40 roots
+  // (x and y bending, torsion, axial) keep full accuracy (unmerged, the pieces' stiffness
+  // 12 EI / l^3 = 1.2e10 would round them away at 1e-4).
+  const double L = 1.0;
+  const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
+  const int members = 1000;
+  const Network<double> net = test::CutCantilever(members, L, s);
+  // (omega, family): 0 x bending, 1 y bending, 2 torsion, 3 axial.
+  std::vector<std::pair<double, int>> closed;
+  for (int n = 1; n <= 40; ++n) {
+    const double x = static_cast<double>(test::CantileverRoot(n));
+    closed.push_back({x * x * std::sqrt(s.EIx / s.m) / (L * L), 0});
+    closed.push_back({x * x * std::sqrt(s.EIy / s.m) / (L * L), 1});
+    const double q = (2 * n - 1) * M_PI / 2 / L;
+    closed.push_back({q * std::sqrt(s.GJ / s.Ip), 2});
+    closed.push_back({q * std::sqrt(s.EA / s.m), 3});
+  }
+  std::sort(closed.begin(), closed.end());
+  closed.resize(40);
+  std::vector<double> expected;
+  for (const auto& [w, family] : closed) expected.push_back(w);
+  FrequencyRequest request;
+  request.count = 40;
+  NetworkOperator op(net);
+  const NetworkModes modes = ComputeNetworkModes(op, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  const double worst = test::WorstRelativeError(modes.frequencies, expected, 1e-10);
+  RecordProperty("worst_relative_error", std::to_string(worst));
+  // The modes live on the members (read back from the merged beam's exact field): every
+  // member's stiffness and mass derivatives, summed, are those of the whole beam, omega / (2 EI)
+  // for its bending plane and -omega / (2 m) (omega ~ sqrt(EI / m), sqrt(EA / m)). On 100
+  // members (the sums of 1000 take half a minute). Each member's u^T K_p u is a quadratic
+  // form of its end displacements with entries up to 12 EI / l^3 = 1.2e7 against a strain
+  // energy of order EI w''^2 l: about eps 1e8 of it is rounding, 1e-7 of the sums.
+  const int few = 100;
+  const Network<double> short_net = test::CutCantilever(few, L, s);
+  const NetworkModes short_modes = ComputeNetworkModes(short_net, request);
+  ASSERT_EQ(short_modes.status, ComputationStatus::kSuccess) << short_modes.message;
+  std::vector<std::string> names;
+  for (int i = 0; i < few; ++i) names.push_back("m" + std::to_string(i) + ".EIx");
+  for (int i = 0; i < few; ++i) names.push_back("m" + std::to_string(i) + ".m");
+  const NetworkFrequencyGradients g = NetworkFrequencyDerivatives(short_net, short_modes, names);
+  for (int i = 0; i < 40; ++i) {
+    const double w = short_modes.frequencies.omega[i];
+    const int family = closed[i].second;
+    ASSERT_FALSE(g.directional[i]) << i;
+    const double d_EIx = g.d_omega.row(i).head(few).sum();
+    const double d_m = g.d_omega.row(i).tail(few).sum();
+    EXPECT_NEAR(d_EIx, family == 0 ? w / (2.0 * s.EIx) : 0.0, 1e-7 * w / s.EIx) << i;
+    EXPECT_NEAR(d_m, family == 2 ? 0.0 : -w / (2.0 * s.m), 1e-7 * w / s.m) << i;
   }
 }
 

@@ -193,6 +193,16 @@ void BM_OnNetwork(benchmark::State& state, Case c) {
   state.counters["evals"] = evaluations;
 }
 
+void BM_OnNetworkBuildOperator(benchmark::State& state, Case c) {
+  const Network<double> net = PlanarModelNetwork(CaseModel(c));
+  if (!CheckSolve(state, NetworkNaturalFrequencies(net, kRequest))) return;
+  for (auto _ : state) {
+    NetworkOperator op(net);
+    FrequencyResult r = NetworkNaturalFrequencies(op, kRequest);
+    benchmark::DoNotOptimize(r.omega.data());
+  }
+}
+
 void BM_OnNetworkAndGradients(benchmark::State& state, Case c) {
   const Network<double> net = PlanarModelNetwork(CaseModel(c));
   const NetworkSeeder seed = PlanarSeeder(CaseModel(c));
@@ -260,6 +270,7 @@ HOLZER_BENCH_CASES(BM_FrequenciesBuildOperator, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_FrequenciesAndGradients, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_Gradients, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_OnNetwork, benchmark::kMillisecond);
+HOLZER_BENCH_CASES(BM_OnNetworkBuildOperator, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_OnNetworkAndGradients, benchmark::kMillisecond);
 
 // ---------------------------------------------------------------------------------------------

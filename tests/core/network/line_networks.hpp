@@ -64,6 +64,23 @@ inline Network<double> Cantilever(const Eigen::Vector3d& from, const Eigen::Vect
   return net;
 }
 
+/// A cantilever along the skew axis, clamped at "n0", cut into `members` equal members
+/// "m0".."m<members-1>" of section s.
+inline Network<double> CutCantilever(int members, double L, const Section<double>& s) {
+  const SkewAxis skew;
+  Network<double> net;
+  for (int i = 0; i <= members; ++i)
+    net.nodes.push_back({"n" + std::to_string(i), skew.To(L * i / members)});
+  for (int i = 0; i < members; ++i)
+    net.members.push_back({"m" + std::to_string(i), i, i + 1, s, skew.ref, Eigen::Vector3d::Zero(),
+                           Eigen::Vector3d::Zero()});
+  NetworkSupport clamp;
+  clamp.node = 0;
+  clamp.fixed.fill(true);
+  net.supports.push_back(clamp);
+  return net;
+}
+
 /// Compares a result with the sorted closed-form list: the count, then each root to tol
 /// relative (zeros exactly); returns the worst relative error.
 inline double WorstRelativeError(const FrequencyResult& r, std::vector<double> expected,

@@ -222,33 +222,44 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
     Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
     s.F0 = -f * euler_x;
     const Network<double> net = PinnedLine(skew.from, skew.To(L), {0.37}, skew.ref, s);
+    // The same beam with a spring of zero stiffness at the interior node: the solver can no
+    // longer merge the two members into one (MergeUniformRuns), and the node's DOFs carry the
+    // cancellation of the stiffness against the preload.
+    Network<double> split = net;
+    split.springs.push_back({"zero", 1, Vector6<double>::Zero()});
     FrequencyRequest request;
     request.count = 3;  // the rigid rotation, the first x and the first y mode
-    const FrequencyResult r = NetworkNaturalFrequencies(net, request);
-    ASSERT_EQ(r.omega.size(), 3u);
-    EXPECT_EQ(r.omega[0], 0.0);
     const double expected = omega_free * std::sqrt(1.0 - f);
-    const double error = std::abs(r.omega[1] / expected - 1.0);
-    if (f < 0.9995) {
-      ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
-      EXPECT_LT(error, 1e-10) << "P / P_E = " << f;
-    } else {
-      // So close to buckling the stiffness cancels to 1e-4 of its terms: the rounding bound
-      // (RootConditioning, ~ eps / (1 - P / P_E)) exceeds the 1e-10 tolerance and the result
-      // says so, with a precision that still holds.
-      EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
-      EXPECT_NE(r.message.find("root 2 is located only to"), std::string::npos) << r.message;
-      EXPECT_GT(r.relative_precision[1], 1e-10);
-      EXPECT_LT(r.relative_precision[1], 1e-8);
-      EXPECT_LT(error, r.relative_precision[1]);
+    for (const Network<double>* model : {&net, static_cast<const Network<double>*>(&split)}) {
+      const FrequencyResult r = NetworkNaturalFrequencies(*model, request);
+      ASSERT_EQ(r.omega.size(), 3u);
+      EXPECT_EQ(r.omega[0], 0.0);
+      const double error = std::abs(r.omega[1] / expected - 1.0);
+      if (f < 0.9995 || model == &net) {
+        // One member to the solver: no assembled entry cancels, at any preload.
+        ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+        EXPECT_LT(error, 1e-10) << "P / P_E = " << f;
+      } else {
+        // So close to buckling the stiffness at the interior node cancels to 1e-4 of its terms:
+        // the rounding bound (RootConditioning, ~ eps / (1 - P / P_E)) exceeds the 1e-10
+        // tolerance and the result says so, with a precision that still holds.
+        EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
+        EXPECT_NE(r.message.find("root 2 is located only to"), std::string::npos) << r.message;
+        EXPECT_GT(r.relative_precision[1], 1e-10);
+        EXPECT_LT(r.relative_precision[1], 1e-8);
+        EXPECT_LT(error, r.relative_precision[1]);
+      }
+      EXPECT_LT(r.omega[1], previous);
+      // The stiffer plane is still far from buckling: its first root stays finite.
+      const double expected_y = std::sqrt((EIy * std::pow(k, 4) + s.F0 * k * k) / m);
+      EXPECT_NEAR(r.omega[2] / expected_y, 1.0, 1e-10);
+      std::printf(
+          "P / P_E = %g (%s): omega_1 = %.10g (closed form %.10g, rel. error %.2e, "
+          "stated %.1e)\n",
+          f, model == &net ? "merged" : "split", r.omega[1], expected, error,
+          r.relative_precision[1]);
     }
-    EXPECT_LT(r.omega[1], previous);
-    // The stiffer plane is still far from buckling: its first root stays finite.
-    const double expected_y = std::sqrt((EIy * std::pow(k, 4) + s.F0 * k * k) / m);
-    EXPECT_NEAR(r.omega[2] / expected_y, 1.0, 1e-10);
-    std::printf("P / P_E = %g: omega_1 = %.10g (closed form %.10g, rel. error %.2e, stated %.1e)\n",
-                f, r.omega[1], expected, error, r.relative_precision[1]);
-    previous = r.omega[1];
+    previous = expected;
   }
   EXPECT_LT(previous, 0.011 * omega_free);
 }
@@ -471,6 +482,48 @@ TEST(NetworkFrequencies, PinnedNetworksNameTheirRigidModes) {
   EXPECT_EQ(NetworkTopologyNote(net), "");
   EXPECT_EQ(NetworkParts(net)[0].rigid_body_modes, 0);
   EXPECT_EQ(ComputeNetworkModes(net, request).note, "");
+}
+
+TEST(NetworkMergedRuns, OnlyPlainCollinearJointsOfEqualMembersAreMerged) {
+  const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
+  const Network<double> cut = test::CutCantilever(5, 1.0, s);
+  MergedRuns runs = MergeUniformRuns(cut);
+  ASSERT_EQ(runs.net.members.size(), 1u);
+  EXPECT_TRUE(runs.any);
+  EXPECT_EQ(runs.net.nodes.size(), 2u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(runs.group[i], 0);
+    EXPECT_NEAR(runs.start[i], 0.2 * i, 1e-15);
+  }
+  EXPECT_NEAR(Geometry(runs.net, 0).L, 1.0, 1e-15);
+  // Each of these keeps node n2 (members m0, m1 | m2, m3, m4).
+  std::vector<Network<double>> kept(6, cut);
+  NetworkBody<double> body;
+  body.name = "body";
+  body.node = 2;
+  body.m = 0.1;
+  kept[0].bodies.push_back(body);
+  kept[1].springs.push_back({"spring", 2, Vector6<double>::Zero()});
+  for (int i = 2; i < 5; ++i) {
+    kept[2].members[i].section.EIx *= 1.0 + 1e-15;
+    kept[4].members[i].ref = Eigen::Vector3d(1.0, 0.0, 0.0);  // another section frame
+  }
+  for (int i = 3; i <= 5; ++i)  // a kink of 1e-6 at n2
+    kept[3].nodes[i].x += Eigen::Vector3d(0.0, 0.0, 2e-7 * (i - 2));
+  kept[5].members[1].offset_b = -1e-3 * test::SkewAxis().dir;  // along the axis
+  for (size_t k = 0; k < kept.size(); ++k) {
+    runs = MergeUniformRuns(kept[k]);
+    ASSERT_EQ(runs.net.members.size(), 2u) << k;
+    EXPECT_EQ(runs.node[2], 1) << k;
+    EXPECT_EQ(runs.group[1], 0) << k;
+    EXPECT_EQ(runs.group[2], 1) << k;
+    EXPECT_EQ(runs.start[2], 0.0) << k;
+  }
+  // Members with appendages are never merged (their accumulated roots are per member).
+  Network<double> absorbers = cut;
+  for (NetworkMember<double>& m : absorbers.members) m.section.phi_a = 0.1, m.section.omega_a = 9;
+  EXPECT_EQ(MergeUniformRuns(absorbers).net.members.size(), 5u);
+  EXPECT_FALSE(MergeUniformRuns(absorbers).any);
 }
 
 }  // namespace
