@@ -1,4 +1,4 @@
-add_library(holzer_ad STATIC frequency_gradients.cpp mode_gradients.cpp response_gradients.cpp
+add_library(holzer_ad STATIC response_gradients.cpp
                               network_gradients.cpp network_response_gradients.cpp)
 add_library(holzer::ad ALIAS holzer_ad)
 set_target_properties(holzer_ad PROPERTIES EXPORT_NAME ad)

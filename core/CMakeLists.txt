@@ -1,6 +1,6 @@
 add_library(holzer_core STATIC
   euler_beam.cpp euler_beam_dual.cpp axial_beam.cpp timoshenko_beam.cpp timoshenko_beam_dual.cpp
-  model.cpp reference_models.cpp assembly.cpp frequencies.cpp modes.cpp response.cpp
+  model.cpp reference_models.cpp frequencies.cpp response.cpp
   foundation/dynamic_closed_forms.cpp)
 add_library(holzer::core ALIAS holzer_core)
 set_target_properties(holzer_core PROPERTIES EXPORT_NAME core)

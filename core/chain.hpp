@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/assembly.hpp"
+#include "core/model.hpp"
 
 namespace holzer {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/assembly.hpp"
+#include "core/model.hpp"
 #include "core/status.hpp"
 
 namespace holzer {
@@ -19,6 +19,19 @@ struct FrequencyRequest {
   double min_omega = 0.0;
   /// Roots closer than this relative distance are reported as one repeated root.
   double cluster_tolerance = 1e-11;
+};
+
+/// Sign count and determinant of K(omega) from an LDL^T factorisation without pivoting
+/// (Sylvester's law of inertia: the signs of D are the signs of K's eigenvalues).
+struct Inertia {
+  int negative_pivots = 0;  ///< s{K}: eigenvalues of K(omega) below zero
+  int clamped_count = 0;    ///< sum of the members' J0(omega)
+  int det_sign = 1;         ///< sign of det K(omega)
+  double log_abs_det = 0;   ///< log |det K(omega)|
+  bool singular = false;    ///< a pivot was exactly zero or not finite
+
+  /// Wittrick-Williams count J(omega): natural frequencies strictly below omega.
+  int Count() const { return negative_pivots + clamped_count; }
 };
 
 /// Relative precision every simple root is verified to (status kNumericalIssue beyond).
@@ -37,21 +50,9 @@ struct FrequencyResult {
   int evaluations = 0;       ///< factorisations of K(omega)
 };
 
-/// Wittrick-Williams count: the number of natural frequencies strictly below omega.
-int CountBelow(DynamicStiffnessOperator& op, double omega);
-
-/// Natural frequencies of the model (see FrequencyRequest). Throws std::invalid_argument on a
-/// bad request; numerical trouble is reported in the result's status.
-FrequencyResult NaturalFrequencies(DynamicStiffnessOperator& op, const FrequencyRequest& request);
+/// Natural frequencies of a planar model, answered by the one engine (its plane network,
+/// NetworkNaturalFrequencies). Throws std::invalid_argument on a bad model or request;
+/// numerical trouble is reported in the result's status.
 FrequencyResult NaturalFrequencies(const Model<double>& model, const FrequencyRequest& request);
-
-/// Number of rigid-body modes: the dimension of the rigid motions w = a + b x (per connected
-/// part of the model) that the supports leave free (none in a part resting on a foundation).
-/// Counted from geometry, because at omega -> 0 their eigenvalues -omega^2 m of K sink below the
-/// rounding of the stiffness.
-int RigidBodyModeCount(const Model<double>& model);
-
-/// A frequency scale of the model: the smallest sqrt(EI / (m L^4)) of its members (rad/s).
-double CharacteristicFrequency(const Model<double>& model);
 
 }  // namespace holzer

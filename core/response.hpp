@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/assembly.hpp"
+#include "core/model.hpp"
 #include "core/semi_infinite.hpp"
 #include "core/status.hpp"
 

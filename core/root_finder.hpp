@@ -1,4 +1,5 @@
-// The Wittrick-Williams root finder, written once for any dynamic-stiffness operator.
+// The Wittrick-Williams root finder of the one engine (NetworkOperator, written against the
+// operator's interface below).
 //
 // Root isolation and refinement (Wittrick & Williams, Q. J. Mech. Appl. Math. 24, 1971):
 //   J(omega) = sum_members J0(omega) + s{K(omega)}                                  (1)
@@ -16,7 +17,7 @@
 //   Inertia Factor(double omega, const std::vector<int>& counts);
 //   std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
 //   double RootConditioning(double omega);               // rounding estimate at a root
-// (DynamicStiffnessOperator for planar models, NetworkOperator for 3-D networks).
+// (NetworkOperator, core/network/network_operator.hpp).
 #pragma once
 
 #include <algorithm>
@@ -197,7 +198,7 @@ class RootFinder {
   /// What is really known about the root's position: the larger of (i) the smallest tested
   /// relative distance tau (kRootTolerance x 1, 10, 100, ...) at which det K changes sign across
   /// [omega (1 - tau), omega (1 + tau)] as it must, and (ii) the rounding bound of K itself
-  /// (DynamicStiffnessOperator::RootConditioning), which a sign test cannot see.
+  /// (NetworkOperator::RootConditioning), which a sign test cannot see.
   double Precision(double omega, const std::vector<int>& counts, int sign_below) {
     double tau = kRootTolerance;
     for (; tau < 1e-2; tau *= 10.0) {

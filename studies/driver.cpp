@@ -14,7 +14,6 @@
 #include <tuple>
 #include <vector>
 
-#include "ad/frequency_gradients.hpp"
 #include "ad/network_gradients.hpp"
 #include "core/frequencies.hpp"
 #include "core/io/loaded_model.hpp"

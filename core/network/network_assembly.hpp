@@ -23,7 +23,7 @@ struct NetworkDofMap {
 NetworkDofMap NumberNetworkDofs(const Network<double>& net);
 
 /// beta L above which a member is split into equal pieces for the factorisation, and the most
-/// pieces per member (as for planar models, core/assembly.hpp).
+/// pieces per member.
 ///
 /// Only bending decides the pieces. The split keeps every piece below its first clamped-clamped
 /// bending frequency (beta L = 4.73), where cantilever-like roots come within e^-(beta L) of a

@@ -55,9 +55,9 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
     const int a = ending[n], b = starting[n];
     if (ends[n] != 2 || attached[n] || a < 0 || b < 0 || a == b) continue;
     // The frames' difference against what the rounding of the coordinates leaves in them.
-    const double scale = std::max({geometry[a].end_a.cwiseAbs().maxCoeff(),
-                                   geometry[a].end_b.cwiseAbs().maxCoeff(),
-                                   geometry[b].end_b.cwiseAbs().maxCoeff()});
+    const double scale =
+        std::max({geometry[a].end_a.cwiseAbs().maxCoeff(), geometry[a].end_b.cwiseAbs().maxCoeff(),
+                  geometry[b].end_b.cwiseAbs().maxCoeff()});
     const double tolerance = kFrameRounding * std::numeric_limits<double>::epsilon() * scale /
                              std::min(geometry[a].L, geometry[b].L);
     joins[n] = SameUniformSection(net.members[a].section, net.members[b].section) &&
@@ -552,6 +552,12 @@ void CheckAppendageWindow(const Network<double>& net, const FrequencyRequest& re
                     kAppendageWindowMargin);
       throw std::invalid_argument(text);
     }
+}
+
+int CountBelow(NetworkOperator& op, double omega) {
+  FrequencyResult scratch;
+  detail::RootFinder<NetworkOperator> finder(op, scratch);
+  return finder.Evaluate(omega).inertia.Count();
 }
 
 FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRequest& request) {

@@ -10,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/assembly.hpp"
 #include "core/frequencies.hpp"
 #include "core/network/network_assembly.hpp"
 
@@ -174,6 +173,10 @@ inline constexpr double kAppendageWindowMargin = 1e-4;
 /// appendages: a window [min_omega, max_omega] that stays on one side of every omega_a (roots
 /// accumulate there, EffectiveSection). Nothing is required without appendages.
 void CheckAppendageWindow(const Network<double>& net, const FrequencyRequest& request);
+
+/// Wittrick-Williams count: the number of natural frequencies of op's network strictly below
+/// omega.
+int CountBelow(NetworkOperator& op, double omega);
 
 /// Natural frequencies of a network (Wittrick-Williams, core/root_finder.hpp); with appendages
 /// only in windows that pass CheckAppendageWindow.

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "ad/finite_difference.hpp"
-#include "ad/frequency_gradients.hpp"
 #include "ad/network_gradients.hpp"
 #include "core/network/network_assembly.hpp"
 #include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
+#include "tests/support/finite_difference.hpp"
+#include "tests/support/planar_gradients.hpp"
 
 namespace holzer {
 namespace {
@@ -44,8 +44,7 @@ TEST(FrequencyGradients, MatchCentralDifferencesOfResolvedRoots) {
   // branches (beta L from ~1e-2 to ~40 over the first 8 modes).
   for (double scale : {0.05, 1.0, 20.0}) {
     const Model<double> model = TwoBeamsWithBodies(scale);
-    DynamicStiffnessOperator op(model);
-    const FrequencyResult r = NaturalFrequencies(op, {8});
+    const FrequencyResult r = NaturalFrequencies(model, {8});
     ASSERT_EQ(r.status, ComputationStatus::kSuccess);
     Eigen::VectorXd p0(kTwoSpanParameters.size());
     for (size_t k = 0; k < kTwoSpanParameters.size(); ++k)
@@ -55,7 +54,7 @@ TEST(FrequencyGradients, MatchCentralDifferencesOfResolvedRoots) {
       // p = p0 (1 + y): the root noise (~1e-16 omega) then enters as 1e-16 / 6e-6 ~ 2e-11.
       const double w0 = r.omega[mode];
       const Eigen::VectorXd exact =
-          p0.cwiseProduct(FrequencyGradient(op, w0, kTwoSpanParameters)) / w0;
+          p0.cwiseProduct(FrequencyGradient(model, w0, kTwoSpanParameters)) / w0;
       auto relative_omega = [&](const Eigen::VectorXd& y) {
         Model<double> m = model;
         for (size_t k = 0; k < kTwoSpanParameters.size(); ++k)
@@ -73,11 +72,10 @@ TEST(FrequencyGradients, ExactScalingLaws) {
   // omega ~ sqrt(EI/m) / L^2 for a uniform cantilever of any subdivision:
   // EI domega/dEI = omega / 2, m domega/dm = -omega / 2, L domega/dL = -2 omega.
   const Model<double> model = UniformCantilever(1, 1.7, 2.3, 0.4);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {40});
+  const FrequencyResult r = NaturalFrequencies(model, {40});
   for (int mode : {0, 1, 9, 39}) {
     const double w = r.omega[mode];
-    const Eigen::VectorXd g = FrequencyGradient(op, w, {"m0.EI", "m0.m", "m0.L"});
+    const Eigen::VectorXd g = FrequencyGradient(model, w, {"m0.EI", "m0.m", "m0.L"});
     EXPECT_NEAR(2.3 * g(0), 0.5 * w, kScalingLaw * w) << mode;
     EXPECT_NEAR(0.4 * g(1), -0.5 * w, kScalingLaw * w) << mode;
     EXPECT_NEAR(1.7 * g(2), -2.0 * w, kScalingLaw * w) << mode;
@@ -87,14 +85,14 @@ TEST(FrequencyGradients, ExactScalingLaws) {
 TEST(FrequencyGradients, ChunksBeyondTheDualWidth) {
   // 40 names (> kMaxDerivatives) in one call equal the same names one at a time.
   const Model<double> model = UniformCantilever(14, 1.0, 1.0, 1.0);
-  DynamicStiffnessOperator op(model);
-  const double w = NaturalFrequencies(op, {3}).omega[2];
+  const double w = NaturalFrequencies(model, {3}).omega[2];
   std::vector<std::string> names;
   for (int i = 0; i < 14; ++i)
     for (const char* p : {".L", ".EI", ".m"}) names.push_back("m" + std::to_string(i) + p);
-  const Eigen::VectorXd all = FrequencyGradient(op, w, names);
+  const Eigen::VectorXd all = FrequencyGradient(model, w, names);
   for (size_t k = 0; k < names.size(); k += 7)
-    EXPECT_NEAR(all(k), FrequencyGradient(op, w, {names[k]})(0), 1e-12 * std::abs(all(k)) + 1e-15);
+    EXPECT_NEAR(all(k), FrequencyGradient(model, w, {names[k]})(0),
+                1e-12 * std::abs(all(k)) + 1e-15);
   // Sum over members of EI domega/dEI = omega / 2 (Euler homogeneity).
   double sum = 0;
   for (int i = 0; i < 14; ++i) sum += all(3 * i + 1);
@@ -102,8 +100,8 @@ TEST(FrequencyGradients, ChunksBeyondTheDualWidth) {
 }
 
 TEST(FrequencyGradients, UnknownNameThrows) {
-  DynamicStiffnessOperator op(UniformCantilever(1, 1.0, 1.0, 1.0));
-  EXPECT_THROW(FrequencyGradient(op, 3.5, {"m0.GJ"}), std::invalid_argument);
+  const Model<double> model = UniformCantilever(1, 1.0, 1.0, 1.0);
+  EXPECT_THROW(FrequencyGradient(model, 3.5, {"m0.GJ"}), std::invalid_argument);
 }
 
 TEST(GeneralizedMass, FromStiffnessDerivativeOfUniformCantilever) {

@@ -3,10 +3,9 @@
 
 #include <cmath>
 
-#include "ad/finite_difference.hpp"
-#include "ad/frequency_gradients.hpp"
-#include "ad/mode_gradients.hpp"
 #include "core/reference_models.hpp"
+#include "tests/support/finite_difference.hpp"
+#include "tests/support/planar_gradients.hpp"
 
 namespace holzer {
 namespace {
@@ -22,12 +21,11 @@ const std::vector<std::string> kMiniMastParameters = {"beam1.EI", "beam1.m", "be
 
 TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
   const Model<double> model = MiniMastPlanarWithOffsets();
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {5});
+  const FrequencyResult r = NaturalFrequencies(model, {5});
   const SensorModes<Dual> modes =
-      SensorModesWithDerivatives(op, r.omega, {1, 20.0}, kMiniMastParameters);
+      SensorModesWithDerivatives(model, r.omega, {1, 20.0}, kMiniMastParameters);
   for (size_t i = 0; i < r.omega.size(); ++i) {
-    const Eigen::VectorXd g = FrequencyGradient(op, r.omega[i], kMiniMastParameters);
+    const Eigen::VectorXd g = FrequencyGradient(model, r.omega[i], kMiniMastParameters);
     for (size_t k = 0; k < kMiniMastParameters.size(); ++k)
       EXPECT_NEAR(modes.omega[i].derivatives()(k), g(k), 1e-9 * g.cwiseAbs().maxCoeff())
           << i << " " << kMiniMastParameters[k];
@@ -36,11 +34,10 @@ TEST(ModeGradients, FrequencyPartEqualsFrequencyGradient) {
 
 TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
   const Model<double> model = MiniMastPlanarWithOffsets();
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {4});
+  const FrequencyResult r = NaturalFrequencies(model, {4});
   const SensorLocation sensor{1, 29.0};  // near the tip on beam2
   const SensorModes<Dual> modes =
-      SensorModesWithDerivatives(op, r.omega, sensor, kMiniMastParameters);
+      SensorModesWithDerivatives(model, r.omega, sensor, kMiniMastParameters);
   Eigen::VectorXd p0(kMiniMastParameters.size());
   for (size_t k = 0; k < kMiniMastParameters.size(); ++k)
     p0(k) = model.Parameter(kMiniMastParameters[k]);
@@ -50,9 +47,8 @@ TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
       Model<double> m = model;
       for (size_t k = 0; k < kMiniMastParameters.size(); ++k)
         m.Parameter(kMiniMastParameters[k]) = p0(k) * (1.0 + y(k));
-      DynamicStiffnessOperator o(m);
-      const double w = NaturalFrequencies(o, {i + 1}).omega[i];
-      return SensorModeValues(o, {w}, sensor).shape[0] / y0;
+      const double w = NaturalFrequencies(m, {i + 1}).omega[i];
+      return SensorModeValues(m, {w}, sensor).shape[0] / y0;
     };
     const Eigen::VectorXd exact =
         p0.cwiseProduct(modes.shape[i].derivatives().head(kMiniMastParameters.size())) / y0;
@@ -64,11 +60,10 @@ TEST(ModeGradients, ShapeAtSensorMatchesDifferencesOfResolvedModes) {
 
 TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
   const Model<double> model = MiniMastPlanarWithOffsets();
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {3});
+  const FrequencyResult r = NaturalFrequencies(model, {3});
   const SensorLocation sensor{1, 29.0};
   const std::vector<std::string> names = {"beam1.EI", "tip.m", "beam2.L"};
-  const SensorModes<Dual> modes = SensorModesWithDerivatives(op, r.omega, sensor, names);
+  const SensorModes<Dual> modes = SensorModesWithDerivatives(model, r.omega, sensor, names);
   const std::vector<Dual> A = {MakeConstant(0.1, 3), MakeConstant(0.01, 3),
                                MakeConstant(-0.002, 3)};
   const std::vector<Dual> B = {MakeConstant(0.0, 3), MakeConstant(0.005, 3),
@@ -80,8 +75,7 @@ TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
   auto y_of = [&](const Eigen::VectorXd& s) {
     Model<double> m = model;
     for (int k = 0; k < 3; ++k) m.Parameter(names[k]) = p0(k) * (1.0 + s(k));
-    DynamicStiffnessOperator o(m);
-    const SensorModes<double> v = SensorModeValues(o, NaturalFrequencies(o, {3}).omega, sensor);
+    const SensorModes<double> v = SensorModeValues(m, NaturalFrequencies(m, {3}).omega, sensor);
     return TransientResponse(v, 0.05, {0.1, 0.01, -0.002}, {0.0, 0.005, 0.001}, {t})[0] / y.value();
   };
   const Eigen::VectorXd exact = p0.cwiseProduct(y.derivatives()) / y.value();
@@ -91,9 +85,9 @@ TEST(ModeGradients, TransientResponseWithRespectToPhysicalParameters) {
 }
 
 TEST(ModeGradients, BadSensorThrows) {
-  DynamicStiffnessOperator op(MiniMastPlanarWithOffsets());
-  EXPECT_THROW(SensorModeValues(op, {1.0}, {2, 0.0}), std::invalid_argument);
-  EXPECT_THROW(SensorModeValues(op, {1.0}, {0, -1.0}), std::invalid_argument);
+  const Model<double> model = MiniMastPlanarWithOffsets();
+  EXPECT_THROW(SensorModeValues(model, {1.0}, {2, 0.0}), std::invalid_argument);
+  EXPECT_THROW(SensorModeValues(model, {1.0}, {0, -1.0}), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "ad/finite_difference.hpp"
 #include "ad/response_gradients.hpp"
 #include "core/reference_models.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

@@ -2,17 +2,14 @@
 //
 //   BM_Frequencies/CASE               first 10 roots, operator built once outside the loop
 //   BM_FrequenciesBuildOperator/CASE  the same with the operator built in every iteration
-//   BM_FrequenciesAndGradients/CASE   first 10 roots + their gradients in 6 parameters
-//   BM_Gradients/CASE                 the gradients alone (roots computed outside the loop)
-//   BM_OnNetwork/CASE, BM_OnNetworkAndGradients/CASE
-//                                     BM_Frequencies and BM_FrequenciesAndGradients on the
-//                                     one engine: the planar model as its plane network
-//                                     (PlanarModelNetwork), gradients in the planar names
-//   BM_Hetenyi{Planar,OnNetwork}/OMEGA  the infinite rail of rail_tails.yaml (one member, two
+//   BM_FrequenciesAndGradients/CASE   first 10 roots, their modes and their gradients in 6
+//                                     parameters (the planar model's names)
+//   BM_Gradients/CASE                 the gradients alone (modes computed outside the loop)
+//   BM_Hetenyi{Response,AtPoints}/OMEGA  the infinite rail of rail_tails.yaml (one member, two
 //                                     tails), a force at rail@1, w, theta, M, V at 5 points on
-//                                     the member and the tails: the planar engine's
-//                                     SolveResponse against PlanarResponseOnNetwork, static
-//                                     (0) and radiating (1500 rad/s)
+//                                     the member and the tails: SolveResponse and its states
+//                                     against PlanarResponseOnNetwork (the points on the tails
+//                                     as members), static (0) and radiating (1500 rad/s)
 //   BM_TimePerRoot/members:N/distinct:D  uniform cantilever of N members, first 10 roots;
 //                                     D = 1 keeps the members distinct (EI 1 and 1 + 1e-9);
 //                                     counters per_root and per_root_per_member (CPU seconds),
@@ -24,6 +21,7 @@
 //                                     directions (1 + 2n double evaluations; n = 3 is the
 //                                     7-point equivalent of DEPENDENCIES.md); BRANCH is
 //                                     series (q = 2 < 5.06) or scaled (q = 1e4, lambda = 10).
+// Every case is a planar model solved as its plane network (PlanarModelNetwork), the one engine.
 // CASE: minimast (the planar Mini-MAST of studies/models/minimast_planar.yaml), chain1000
 // (UniformCantilever(1000, 1, 1, 1)) and chain1000_nonuniform (EI alternating 1 and 3, a body
 // every 10th node, so that no symmetry helps the root finder).
@@ -42,7 +40,6 @@
 #include <string>
 #include <vector>
 
-#include "ad/frequency_gradients.hpp"
 #include "ad/network_gradients.hpp"
 #include "core/euler_beam.hpp"
 #include "core/frequencies.hpp"
@@ -52,6 +49,7 @@
 #include "core/reference_models.hpp"
 #include "core/response.hpp"
 #include "core/scalars.hpp"
+#include "tests/support/planar_gradients.hpp"
 
 namespace holzer {
 namespace {
@@ -126,53 +124,6 @@ bool CheckSolve(benchmark::State& state, const FrequencyResult& r) {
 // ---------------------------------------------------------------------------------------------
 // (a) frequencies, (b) frequencies + gradients
 
-void BM_Frequencies(benchmark::State& state, Case c) {
-  const Model<double>& model = CaseModel(c);
-  DynamicStiffnessOperator op(model);
-  if (!CheckSolve(state, NaturalFrequencies(op, kRequest))) return;
-  int evaluations = 0;
-  for (auto _ : state) {
-    FrequencyResult r = NaturalFrequencies(op, kRequest);
-    evaluations = r.evaluations;
-    benchmark::DoNotOptimize(r.omega.data());
-  }
-  state.counters["evals"] = evaluations;  // determinant evaluations per solve
-}
-
-void BM_FrequenciesBuildOperator(benchmark::State& state, Case c) {
-  const Model<double>& model = CaseModel(c);
-  if (!CheckSolve(state, NaturalFrequencies(model, kRequest))) return;
-  for (auto _ : state) {
-    DynamicStiffnessOperator op(model);
-    FrequencyResult r = NaturalFrequencies(op, kRequest);
-    benchmark::DoNotOptimize(r.omega.data());
-  }
-}
-
-void BM_FrequenciesAndGradients(benchmark::State& state, Case c) {
-  const Model<double>& model = CaseModel(c);
-  const std::vector<std::string>& names = CaseParameters(c);
-  DynamicStiffnessOperator op(model);
-  if (!CheckSolve(state, NaturalFrequencies(op, kRequest))) return;
-  for (auto _ : state) {
-    FrequencyResult r = NaturalFrequencies(op, kRequest);
-    Eigen::MatrixXd g = FrequencyGradients(op, r, names);
-    benchmark::DoNotOptimize(g.data());
-  }
-}
-
-void BM_Gradients(benchmark::State& state, Case c) {
-  const Model<double>& model = CaseModel(c);
-  const std::vector<std::string>& names = CaseParameters(c);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, kRequest);
-  if (!CheckSolve(state, r)) return;
-  for (auto _ : state) {
-    Eigen::MatrixXd g = FrequencyGradients(op, r, names);
-    benchmark::DoNotOptimize(g.data());
-  }
-}
-
 /// The planar model's plane network and the planar names' seeder.
 NetworkSeeder PlanarSeeder(const Model<double>& model) {
   return [model](const std::vector<std::string>& names, int n, int first) {
@@ -180,7 +131,7 @@ NetworkSeeder PlanarSeeder(const Model<double>& model) {
   };
 }
 
-void BM_OnNetwork(benchmark::State& state, Case c) {
+void BM_Frequencies(benchmark::State& state, Case c) {
   const Network<double> net = PlanarModelNetwork(CaseModel(c));
   NetworkOperator op(net);
   if (!CheckSolve(state, NetworkNaturalFrequencies(op, kRequest))) return;
@@ -193,7 +144,7 @@ void BM_OnNetwork(benchmark::State& state, Case c) {
   state.counters["evals"] = evaluations;
 }
 
-void BM_OnNetworkBuildOperator(benchmark::State& state, Case c) {
+void BM_FrequenciesBuildOperator(benchmark::State& state, Case c) {
   const Network<double> net = PlanarModelNetwork(CaseModel(c));
   if (!CheckSolve(state, NetworkNaturalFrequencies(net, kRequest))) return;
   for (auto _ : state) {
@@ -203,13 +154,25 @@ void BM_OnNetworkBuildOperator(benchmark::State& state, Case c) {
   }
 }
 
-void BM_OnNetworkAndGradients(benchmark::State& state, Case c) {
+void BM_FrequenciesAndGradients(benchmark::State& state, Case c) {
   const Network<double> net = PlanarModelNetwork(CaseModel(c));
   const NetworkSeeder seed = PlanarSeeder(CaseModel(c));
   NetworkOperator op(net);
   if (!CheckSolve(state, NetworkNaturalFrequencies(op, kRequest))) return;
   for (auto _ : state) {
     const NetworkModes modes = ComputeNetworkModes(op, kRequest);
+    NetworkFrequencyGradients g = NetworkFrequencyDerivatives(net, modes, CaseParameters(c), seed);
+    benchmark::DoNotOptimize(g.d_omega.data());
+  }
+}
+
+void BM_Gradients(benchmark::State& state, Case c) {
+  const Network<double> net = PlanarModelNetwork(CaseModel(c));
+  const NetworkSeeder seed = PlanarSeeder(CaseModel(c));
+  NetworkOperator op(net);
+  const NetworkModes modes = ComputeNetworkModes(op, kRequest);
+  if (!CheckSolve(state, modes.frequencies)) return;
+  for (auto _ : state) {
     NetworkFrequencyGradients g = NetworkFrequencyDerivatives(net, modes, CaseParameters(c), seed);
     benchmark::DoNotOptimize(g.d_omega.data());
   }
@@ -234,7 +197,7 @@ LoadSet RailLoad() {
   return loads;
 }
 
-void BM_HetenyiPlanar(benchmark::State& state) {
+void BM_HetenyiResponse(benchmark::State& state) {
   const Model<double> rail = InfiniteRail();
   const LoadSet loads = RailLoad();
   const double omega = static_cast<double>(state.range(0));
@@ -247,9 +210,9 @@ void BM_HetenyiPlanar(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_HetenyiPlanar)->Arg(0)->Arg(1500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HetenyiResponse)->Arg(0)->Arg(1500)->Unit(benchmark::kMicrosecond);
 
-void BM_HetenyiOnNetwork(benchmark::State& state) {
+void BM_HetenyiAtPoints(benchmark::State& state) {
   const Model<double> rail = InfiniteRail();
   const LoadSet loads = RailLoad();
   const double omega = static_cast<double>(state.range(0));
@@ -258,7 +221,7 @@ void BM_HetenyiOnNetwork(benchmark::State& state) {
     benchmark::DoNotOptimize(r.states.data());
   }
 }
-BENCHMARK(BM_HetenyiOnNetwork)->Arg(0)->Arg(1500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HetenyiAtPoints)->Arg(0)->Arg(1500)->Unit(benchmark::kMicrosecond);
 
 #define HOLZER_BENCH_CASES(FN, UNIT)                                               \
   BENCHMARK_CAPTURE(FN, minimast, Case::kMinimast)->Unit(benchmark::kMicrosecond); \
@@ -269,9 +232,6 @@ HOLZER_BENCH_CASES(BM_Frequencies, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_FrequenciesBuildOperator, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_FrequenciesAndGradients, benchmark::kMillisecond);
 HOLZER_BENCH_CASES(BM_Gradients, benchmark::kMillisecond);
-HOLZER_BENCH_CASES(BM_OnNetwork, benchmark::kMillisecond);
-HOLZER_BENCH_CASES(BM_OnNetworkBuildOperator, benchmark::kMillisecond);
-HOLZER_BENCH_CASES(BM_OnNetworkAndGradients, benchmark::kMillisecond);
 
 // ---------------------------------------------------------------------------------------------
 // (c) time per root against the member count
@@ -301,12 +261,11 @@ void BM_TimePerRoot(benchmark::State& state) {
   Model<double> model = UniformCantilever(n, 1.0, 1.0, 1.0);
   if (state.range(1) == 1)
     for (int i = 1; i < n; i += 2) model.members[i].beam.EI = 1.0 + 1e-9;
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult check = NaturalFrequencies(op, kRequest);
+  const FrequencyResult check = NaturalFrequencies(model, kRequest);
   if (!CheckSolve(state, check)) return;
   int evaluations = 0;
   for (auto _ : state) {
-    FrequencyResult r = NaturalFrequencies(op, kRequest);
+    FrequencyResult r = NaturalFrequencies(model, kRequest);
     evaluations = r.evaluations;
     benchmark::DoNotOptimize(r.omega.data());
   }
@@ -322,8 +281,6 @@ void BM_TimePerRoot(benchmark::State& state) {
   for (int k = 0; k < kRoots; ++k)
     worst = std::max(worst, std::abs(check.omega[k] - exact[k]) / exact[k]);
   state.counters["rel_err"] = worst;
-  // DOFs factorised at the highest root (members split to beta L <= kSubdivisionLambda).
-  state.counters["dofs"] = op.StructureAt(check.omega.back()).dofs.n_dofs;
 }
 BENCHMARK(BM_TimePerRoot)
     ->ArgsProduct({{10, 100, 1000}, {0, 1}})
@@ -472,18 +429,13 @@ void PrintSummary(const RatioReporter& rep) {
     PrintRatio("1 + gradients alone / frequencies", f + g, f);
     PrintRatio("operator built inside / outside the loop",
                rep.Seconds("BM_FrequenciesBuildOperator/" + s), f);
-    PrintRatio("one engine (plane network) / planar engine, frequencies",
-               rep.Seconds("BM_OnNetwork/" + s), f);
-    PrintRatio("one engine / planar engine, frequencies + gradients",
-               rep.Seconds("BM_OnNetworkAndGradients/" + s),
-               rep.Seconds("BM_FrequenciesAndGradients/" + s));
   }
   for (const char* omega : {"0", "1500"}) {
-    const double planar = rep.Seconds(std::string("BM_HetenyiPlanar/") + omega);
-    if (!std::isfinite(planar)) continue;
+    const double response = rep.Seconds(std::string("BM_HetenyiResponse/") + omega);
+    if (!std::isfinite(response)) continue;
     std::printf(" Hetenyi's rail, omega = %s rad/s\n", omega);
-    PrintRatio("one engine (plane network) / planar engine, response",
-               rep.Seconds(std::string("BM_HetenyiOnNetwork/") + omega), planar);
+    PrintRatio("states at points / SolveResponse and its states",
+               rep.Seconds(std::string("BM_HetenyiAtPoints/") + omega), response);
   }
   for (int distinct : {0, 1}) {
     const std::string suffix = "/distinct:" + std::to_string(distinct);

@@ -13,15 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "ad/finite_difference.hpp"
-#include "ad/frequency_gradients.hpp"
 #include "core/frequencies.hpp"
 #include "core/io/model_file.hpp"
-#include "core/modes.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/quadrature.hpp"
 #include "core/reference_models.hpp"
 #include "core/response.hpp"
 #include "tests/core/field_stiffness.hpp"
+#include "tests/support/finite_difference.hpp"
+#include "tests/support/planar_gradients.hpp"
+#include "tests/support/planar_modes.hpp"
 
 namespace holzer {
 namespace {
@@ -536,17 +537,17 @@ TEST(AxialModel, ModesAreSinesWithGeneralisedStiffnessOmegaSquared) {
   // int (M^2 / EI + k w^2 + N w'^2) = omega_n^2.
   const double L = 2.0, EI = 3.0, m = 0.5;
   const Model<double> model = PinnedPinned(2, L, EI, m, 100.0, 15.0, 8.0);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {4});
-  ASSERT_EQ(r.status, ComputationStatus::kSuccess);
+  const NetworkModes modes = test::PlanarModelModes(model, 4);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
   for (int n = 1; n <= 4; ++n) {
-    const Mode mode = ComputeMode(op, r.omega[n - 1]);
-    const double w2 = r.omega[n - 1] * r.omega[n - 1];
-    EXPECT_NEAR(mode.generalized_stiffness, w2, 1e-9 * w2) << n;
-    EXPECT_NEAR(ModalMassProduct(model, mode, mode), 1.0, 1e-9);
+    const NetworkMode& mode = modes.modes[n - 1];
+    const double w2 = mode.omega * mode.omega;
+    const test::ModalProducts self = test::PlanarModalProducts(model, mode, mode);
+    EXPECT_NEAR(self.stiffness, w2, 1e-9 * w2) << n;
+    EXPECT_NEAR(self.mass, 1.0, 1e-9);
     const double x = 0.37;
     const double ref = std::sqrt(2.0 / (m * L)) * std::sin(n * M_PI * x / L);
-    const double got = ModeStateAt(mode, 0, x)(0);
+    const double got = test::PlanarModeState(model, mode, 0, x)(0);
     EXPECT_NEAR(std::abs(got), std::abs(ref), 1e-8) << n;
   }
 }
@@ -557,11 +558,10 @@ TEST(AxialModel, FrequencyGradientsInF0AndG) {
   const double L = 2.0, EI = 3.0, m = 0.5;
   for (double F0 : {0.0, 20.0}) {
     const Model<double> model = PinnedPinned(2, L, EI, m, 50.0, F0, F0 > 0 ? 4.0 : 0.0);
-    DynamicStiffnessOperator op(model);
-    const FrequencyResult r = NaturalFrequencies(op, {3});
+    const FrequencyResult r = NaturalFrequencies(model, {3});
     ASSERT_EQ(r.status, ComputationStatus::kSuccess);
     const std::vector<std::string> names = {"m0.F0", "m1.F0", "m0.G", "m1.G"};
-    const Eigen::MatrixXd g = FrequencyGradients(op, r, names);
+    const Eigen::MatrixXd g = FrequencyGradients(model, r, names);
     for (int n = 1; n <= 3; ++n) {
       const double a = n * M_PI / L, exact = a * a / (2.0 * m * r.omega[n - 1]);
       EXPECT_NEAR(g(n - 1, 0) + g(n - 1, 1), exact, 1e-8 * exact) << n;
@@ -582,15 +582,15 @@ TEST(AxialModel, RigidModesUnderAxialForceAndAPasternakLayer) {
   // Free-free: G (or F0) alone restrains the rotation, not the translation; with k none remain.
   Model<double> model = UniformCantilever(2, 1.0, 1.0, 1.0);
   model.supports.clear();
-  EXPECT_EQ(RigidBodyModeCount(model), 2);
+  EXPECT_EQ(NetworkRigidBodyModeCount(PlanarModelNetwork(model)), 2);
   for (Member<double>& mem : model.members) mem.beam.G = 5.0;
-  EXPECT_EQ(RigidBodyModeCount(model), 1);
+  EXPECT_EQ(NetworkRigidBodyModeCount(PlanarModelNetwork(model)), 1);
   const FrequencyResult r = NaturalFrequencies(model, {3});
   ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
   EXPECT_EQ(r.rigid_body_modes, 1);
   EXPECT_GT(r.omega[1], 0.0);
   for (Member<double>& mem : model.members) mem.beam.k = 3.0;
-  EXPECT_EQ(RigidBodyModeCount(model), 0);
+  EXPECT_EQ(NetworkRigidBodyModeCount(PlanarModelNetwork(model)), 0);
 }
 
 TEST(AxialModel, ParametersAndValidation) {

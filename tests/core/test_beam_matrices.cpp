@@ -4,12 +4,12 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "ad/finite_difference.hpp"
 #include "core/chain.hpp"
 #include "core/euler_beam.hpp"
 #include "core/krylov.hpp"
 #include "core/rigid_body.hpp"
 #include "tests/core/field_stiffness.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

@@ -6,6 +6,8 @@
 
 #include "core/chain.hpp"
 #include "core/frequencies.hpp"
+#include "core/network/network_operator.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
 #include "tests/support/beam_roots.hpp"
 
@@ -122,7 +124,7 @@ TEST(Frequencies, BadRequestThrows) {
 /// Sign changes of the pole-free determinant det K(omega) * prod_m delta_m(omega) / cosh on a
 /// grid uniform in sqrt(omega): an independent count of the (simple) roots in (a, b]. It uses
 /// a pivoted LU of K with the pieces of a fixed subdivision, not the Wittrick-Williams count.
-int SignChangeCount(DynamicStiffnessOperator& op, double a, double b, int points) {
+int SignChangeCount(NetworkOperator& op, double a, double b, int points) {
   const std::vector<int> counts = op.SolverCounts(b);
   auto g = [&](double omega) {
     const int sign = op.StableDeterminant(omega, counts).first;
@@ -151,7 +153,7 @@ TEST(Frequencies, ShortStiffMemberCarryingLongSoftOneSpansLambda1eMinus3To1e4) {
   model.members.push_back({"A", 0, 1, {1e-3, 1e8, 1e-8}});
   model.members.push_back({"B", 1, 2, {1.0, 1.0, 1.0}});
   model.supports.push_back({0, SupportKind::kClamped});
-  DynamicStiffnessOperator op(model);
+  NetworkOperator op(PlanarModelNetwork(model));
   const double top = 1e8;
   for (const Member<double>& m : model.members) {
     const double l = std::sqrt(std::sqrt(BeamFrequencyParameter(m.beam, top)));
@@ -165,8 +167,8 @@ TEST(Frequencies, ShortStiffMemberCarryingLongSoftOneSpansLambda1eMinus3To1e4) {
   const double window = 0.99 * top;  // lambda_B from 9950 to 1e4: ~16 roots
   EXPECT_EQ(total - CountBelow(op, window), SignChangeCount(op, window, top, 320));
   // The lowest roots and a window at the top: all finite, as many as the count says.
-  const FrequencyResult low = NaturalFrequencies(op, {10});
-  const FrequencyResult high = NaturalFrequencies(op, {0, top, 0.999 * top});
+  const FrequencyResult low = NaturalFrequencies(model, {10});
+  const FrequencyResult high = NaturalFrequencies(model, {0, top, 0.999 * top});
   ASSERT_EQ(low.status, ComputationStatus::kSuccess) << low.message;
   ASSERT_EQ(high.status, ComputationStatus::kSuccess) << high.message;
   EXPECT_EQ(static_cast<int>(high.omega.size()), total - CountBelow(op, 0.999 * top));
@@ -235,7 +237,7 @@ TEST(Frequencies, CharacteristicFunctionOfEverySupportPairAgreesWithTheCount) {
     for (SupportKind right : kinds) {
       Model<double> model = MiniMastPlanar();
       model.supports = {{0, left}, {2, right}};
-      const int rigid = RigidBodyModeCount(model);
+      const int rigid = NetworkRigidBodyModeCount(PlanarModelNetwork(model));
       const FrequencyResult r = NaturalFrequencies(model, {0, 400.0});
       ASSERT_EQ(r.status, ComputationStatus::kSuccess) << ToString(left) << "-" << ToString(right);
       int changes = 0;
@@ -255,8 +257,8 @@ TEST(Frequencies, ManyEqualMembersAreMergedAndExact) {
   // A uniform cantilever cut into 1000 members is one beam: the operator merges the run, so
   // the roots keep full accuracy (unmerged, the short members' stiffness 12 EI / l^3 = 1.2e10
   // would round the root away at 1e-4).
-  DynamicStiffnessOperator op(UniformCantilever(1000, 1.0, 1.0, 1.0));
-  const FrequencyResult r = NaturalFrequencies(op, {10});
+  const Model<double> model = UniformCantilever(1000, 1.0, 1.0, 1.0);
+  const FrequencyResult r = NaturalFrequencies(model, {10});
   ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
   for (int n = 1; n <= 10; ++n) {
     const double x = CantileverRoot(n);

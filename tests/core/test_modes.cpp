@@ -1,17 +1,21 @@
-// Mode shapes, normalisation, orthogonality and generalised stiffness.
+// Mode shapes of planar models (answered by the one engine), normalisation, orthogonality and
+// generalised stiffness by quadrature of the exact fields.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/frequencies.hpp"
-#include "core/modes.hpp"
 #include "core/reference_models.hpp"
+#include "tests/support/planar_modes.hpp"
 
 namespace holzer {
 namespace {
 
 constexpr double kShapeTolerance = 1e-9;
 constexpr double kOrthogonality = 1e-8;  // off-diagonal / diagonal generalised mass
+
+using test::PlanarModalProducts;
+using test::PlanarModelModes;
+using test::PlanarModeState;
 
 /// Normalised cantilever mode (int phi^2 = L, m = L = 1) at x: closed form.
 double CantileverShape(double beta, double x) {
@@ -26,17 +30,17 @@ double CantileverShape(double beta, double x) {
 TEST(Modes, UniformCantileverShapesMatchClosedForm) {
   // Three members: merged by the solver, read back member by member from its exact field.
   const Model<double> model = UniformCantilever(3, 1.0, 1.0, 1.0);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {6});
+  const NetworkModes modes = PlanarModelModes(model, 6);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
   for (int n = 0; n < 6; ++n) {
-    const Mode mode = ComputeMode(op, r.omega[n]);
-    ASSERT_EQ(mode.status, ComputationStatus::kSuccess) << mode.message;
-    EXPECT_NEAR(mode.generalized_mass, 1.0, 1e-12);
-    EXPECT_NEAR(mode.generalized_stiffness, r.omega[n] * r.omega[n],
-                1e-9 * r.omega[n] * r.omega[n]);
-    const double beta = std::sqrt(r.omega[n]);
+    const NetworkMode& mode = modes.modes[n];
+    const double omega = mode.omega;
+    const test::ModalProducts self = PlanarModalProducts(model, mode, mode);
+    EXPECT_NEAR(self.mass, 1.0, 1e-12);
+    EXPECT_NEAR(self.stiffness, omega * omega, 1e-9 * omega * omega);
+    const double beta = std::sqrt(omega);
     // |phi(L)| = 2 for every mode of the uniform cantilever (normalised int phi^2 = L).
-    const Vector4<double> tip = ModeStateAt(mode, 2, 1.0 / 3.0);
+    const Eigen::Vector4d tip = PlanarModeState(model, mode, 2, 1.0 / 3.0);
     EXPECT_NEAR(std::abs(tip(0)), 2.0, kShapeTolerance);
     const double sign = tip(0) > 0 ? 1.0 : -1.0;
     const double tip_ref = CantileverShape(beta, 1.0);
@@ -44,31 +48,31 @@ TEST(Modes, UniformCantileverShapesMatchClosedForm) {
       for (double s : {0.0, 0.37, 0.81, 1.0}) {
         const double x = (member + s) / 3.0;
         const double ref = CantileverShape(beta, x) * sign * (tip_ref > 0 ? 1 : -1);
-        EXPECT_NEAR(ModeStateAt(mode, member, s / 3.0)(0), ref, kShapeTolerance) << n << " " << x;
+        EXPECT_NEAR(PlanarModeState(model, mode, member, s / 3.0)(0), ref, kShapeTolerance)
+            << n << " " << x;
       }
     // Free end: moment and shear vanish.
-    EXPECT_NEAR(tip(2), 0.0, 1e-8 * r.omega[n]);
-    EXPECT_NEAR(tip(3), 0.0, 1e-8 * r.omega[n] * beta);
+    EXPECT_NEAR(tip(2), 0.0, 1e-8 * omega);
+    EXPECT_NEAR(tip(3), 0.0, 1e-8 * omega * beta);
   }
 }
 
 TEST(Modes, DistinctModesAreOrthogonalIncludingBodies) {
   const Model<double> model = MiniMastPlanarWithOffsets();
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {12});
-  std::vector<Mode> modes;
-  for (double w : r.omega) modes.push_back(ComputeMode(op, w));
+  const NetworkModes modes = PlanarModelModes(model, 12);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
   double worst = 0;
-  for (size_t i = 0; i < modes.size(); ++i) {
-    EXPECT_NEAR(ModalMassProduct(model, modes[i], modes[i]), 1.0, 1e-12);
-    EXPECT_NEAR(modes[i].generalized_stiffness, r.omega[i] * r.omega[i],
-                1e-8 * r.omega[i] * r.omega[i]);
+  for (size_t i = 0; i < modes.modes.size(); ++i) {
+    const double wi = modes.modes[i].omega;
+    const test::ModalProducts self = PlanarModalProducts(model, modes.modes[i], modes.modes[i]);
+    EXPECT_NEAR(self.mass, 1.0, 1e-12);
+    EXPECT_NEAR(self.stiffness, wi * wi, 1e-8 * wi * wi);
     for (size_t j = 0; j < i; ++j) {
-      const double mij = ModalMassProduct(model, modes[i], modes[j]);
-      const double kij = ModalStiffnessProduct(model, modes[i], modes[j]);
-      worst = std::max(worst, std::abs(mij));
-      EXPECT_LT(std::abs(mij), kOrthogonality) << i << "," << j;
-      EXPECT_LT(std::abs(kij), kOrthogonality * r.omega[i] * r.omega[j]) << i << "," << j;
+      const double wj = modes.modes[j].omega;
+      const test::ModalProducts ij = PlanarModalProducts(model, modes.modes[i], modes.modes[j]);
+      worst = std::max(worst, std::abs(ij.mass));
+      EXPECT_LT(std::abs(ij.mass), kOrthogonality) << i << "," << j;
+      EXPECT_LT(std::abs(ij.stiffness), kOrthogonality * wi * wj) << i << "," << j;
     }
   }
   RecordProperty("worst_off_diagonal_mass", std::to_string(worst));
@@ -77,11 +81,12 @@ TEST(Modes, DistinctModesAreOrthogonalIncludingBodies) {
 TEST(Modes, BodyFollowsTheMemberEnds) {
   // The beam end at the tip body lies rL before its c.g.: w_end = w_cg - rL theta.
   const Model<double> model = MiniMastPlanarWithOffsets();
-  DynamicStiffnessOperator op(model);
-  const double w = NaturalFrequencies(op, {2}).omega[1];
-  const Mode mode = ComputeMode(op, w);
-  const Eigen::Vector2d body = BodyMotion(mode, 1);
-  const Vector4<double> end = ModeStateAt(mode, 1, model.members[1].beam.L);
+  const NetworkModes modes = PlanarModelModes(model, 2);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  const NetworkMode& mode = modes.modes[1];
+  const int node = model.bodies[1].node;
+  const Eigen::Vector2d body(mode.node_displacements(node, 1), mode.node_displacements(node, 5));
+  const Eigen::Vector4d end = PlanarModeState(model, mode, 1, model.members[1].beam.L);
   EXPECT_NEAR(end(0), body(0) - 0.8 * body(1), 1e-12 * std::abs(body(0)));
   EXPECT_NEAR(end(1), body(1), 1e-12 * std::abs(body(1)));
 }

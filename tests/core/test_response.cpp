@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "core/frequencies.hpp"
-#include "core/modes.hpp"
 #include "core/reference_models.hpp"
 #include "core/response.hpp"
+#include "tests/support/planar_modes.hpp"
 
 namespace holzer {
 namespace {
@@ -95,13 +95,14 @@ TEST(Response, HarmonicResponseEqualsTheModalExpansion) {
   // An independent method: w_B = F sum_i phi_i(A) phi_i(B) / (omega_i^2 - omega^2), with unit
   // modal mass; 200 modes leave a tail below 1e-7 of the sum at these points.
   const Model<double> model = UniformCantilever(1, 1.0, 1.0, 1.0);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {200});
+  const NetworkModes modes = test::PlanarModelModes(model, 200);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
   const double omega = 10.0, xa = 0.3, xb = 0.85;
   double sum = 0.0;
-  for (double wi : r.omega) {
-    const Mode mode = ComputeMode(op, wi);
-    sum += ModeStateAt(mode, 0, xa)(0) * ModeStateAt(mode, 0, xb)(0) / (wi * wi - omega * omega);
+  for (const NetworkMode& mode : modes.modes) {
+    const double wi = mode.omega;
+    sum += test::PlanarModeState(model, mode, 0, xa)(0) *
+           test::PlanarModeState(model, mode, 0, xb)(0) / (wi * wi - omega * omega);
   }
   const Response h = SolveResponse(model, {{0, xa, 1.0, 0.0}}, omega);
   EXPECT_NEAR(h.StateAt(0, xb)(0), sum, 1e-7 * std::abs(sum));

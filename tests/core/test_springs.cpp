@@ -3,11 +3,12 @@
 
 #include <cmath>
 
-#include "ad/finite_difference.hpp"
-#include "ad/frequency_gradients.hpp"
 #include "core/chain.hpp"
+#include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
 #include "core/response.hpp"
+#include "tests/support/finite_difference.hpp"
+#include "tests/support/planar_gradients.hpp"
 
 namespace holzer {
 namespace {
@@ -47,11 +48,12 @@ TEST(Springs, RailOnSleepersCarriesTheLoadThroughThem) {
 TEST(Springs, RigidModesLeftBySprings) {
   Model<double> model = UniformCantilever(2, 1.0, 1.0, 1.0);
   model.supports.clear();
-  EXPECT_EQ(RigidBodyModeCount(model), 2);
+  EXPECT_EQ(NetworkRigidBodyModeCount(PlanarModelNetwork(model)), 2);
   model.bodies.push_back({"s0", 0, {0.0, 0.0, 0.0, 0.0, 10.0, 0.0}});
-  EXPECT_EQ(RigidBodyModeCount(model), 1);  // rotation about the spring remains
+  EXPECT_EQ(NetworkRigidBodyModeCount(PlanarModelNetwork(model)),
+            1);  // rotation about the spring remains
   model.bodies.push_back({"s2", 2, {0.0, 0.0, 0.0, 0.0, 10.0, 0.0}});
-  EXPECT_EQ(RigidBodyModeCount(model), 0);
+  EXPECT_EQ(NetworkRigidBodyModeCount(PlanarModelNetwork(model)), 0);
   const FrequencyResult r = NaturalFrequencies(model, {3});
   ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
   EXPECT_GT(r.omega[0], 0.0);
@@ -81,13 +83,12 @@ TEST(Springs, FrequencyGradientWithRespectToSpringsMatchesDifferences) {
   model.bodies[0].body.kw = 2e4;
   model.bodies[1].body.kt = 5e5;
   const std::vector<std::string> names = {"bay10.kw", "tip.kt", "tip.m"};
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {3});
+  const FrequencyResult r = NaturalFrequencies(model, {3});
   Eigen::VectorXd p0(3);
   for (int k = 0; k < 3; ++k) p0(k) = model.Parameter(names[k]);
   for (int mode = 0; mode < 3; ++mode) {
     const double w0 = r.omega[mode];
-    const Eigen::VectorXd exact = p0.cwiseProduct(FrequencyGradient(op, w0, names)) / w0;
+    const Eigen::VectorXd exact = p0.cwiseProduct(FrequencyGradient(model, w0, names)) / w0;
     auto relative = [&](const Eigen::VectorXd& y) {
       Model<double> m = model;
       for (int k = 0; k < 3; ++k) m.Parameter(names[k]) = p0(k) * (1 + y(k));

@@ -11,7 +11,6 @@
 #include <utility>
 #include <vector>
 
-#include "ad/finite_difference.hpp"
 #include "ad/response_gradients.hpp"
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/joined_rails.hpp"
@@ -20,6 +19,7 @@
 #include "core/io/model_file.hpp"
 #include "core/quadrature.hpp"
 #include "core/response.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

@@ -12,8 +12,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
-#include "ad/finite_difference.hpp"
 #include "core/timoshenko_beam.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

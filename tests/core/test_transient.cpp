@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "ad/finite_difference.hpp"
 #include "core/transient.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

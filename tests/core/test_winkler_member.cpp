@@ -5,12 +5,12 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "ad/finite_difference.hpp"
-#include "ad/frequency_gradients.hpp"
 #include "core/frequencies.hpp"
-#include "core/modes.hpp"
 #include "core/reference_models.hpp"
 #include "tests/core/field_stiffness.hpp"
+#include "tests/support/finite_difference.hpp"
+#include "tests/support/planar_gradients.hpp"
+#include "tests/support/planar_modes.hpp"
 
 namespace holzer {
 namespace {
@@ -112,23 +112,22 @@ TEST(WinklerMember, DualDerivativesBelowTheCutoffMatchCentralDifferences) {
 TEST(WinklerMember, FrequencyGradientWithRespectToTheFoundation) {
   // omega_n^2 = (EI a^4 + k) / m: d omega / dk = 1 / (2 m omega) exactly.
   const Model<double> model = PinnedPinnedOnWinkler(2, 300.0);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {5});
+  const FrequencyResult r = NaturalFrequencies(model, {5});
   for (int n = 0; n < 5; ++n) {
-    const Eigen::VectorXd g = FrequencyGradient(op, r.omega[n], {"m0.k", "m1.k"});
+    const Eigen::VectorXd g = FrequencyGradient(model, r.omega[n], {"m0.k", "m1.k"});
     EXPECT_NEAR(g(0) + g(1), 1.0 / (2.0 * 0.5 * r.omega[n]), 1e-10 / r.omega[n]) << n;
   }
 }
 
 TEST(WinklerMember, ModesIncludeTheFoundationInTheGeneralisedStiffness) {
   const Model<double> model = PinnedPinnedOnWinkler(2, 300.0);
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult r = NaturalFrequencies(op, {4});
-  for (int n = 0; n < 4; ++n) {
-    const Mode mode = ComputeMode(op, r.omega[n]);
-    EXPECT_NEAR(mode.generalized_mass, 1.0, 1e-12);
-    EXPECT_NEAR(mode.generalized_stiffness, r.omega[n] * r.omega[n],
-                1e-9 * r.omega[n] * r.omega[n]);
+  const NetworkModes modes = test::PlanarModelModes(model, 4);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  for (const NetworkMode& mode : modes.modes) {
+    const test::ModalProducts self = test::PlanarModalProducts(model, mode, mode);
+    const double w2 = mode.omega * mode.omega;
+    EXPECT_NEAR(self.mass, 1.0, 1e-12);
+    EXPECT_NEAR(self.stiffness, w2, 1e-9 * w2);
   }
 }
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "ad/finite_difference.hpp"
 #include "ad/response_gradients.hpp"
 #include "optim/minimize.hpp"
 #include "studies/transition_zone.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer::studies {
 namespace {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <complex>
 
-#include "ad/finite_difference.hpp"
 #include "core/foundation/dynamic_closed_forms.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
 #include "core/scalars.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

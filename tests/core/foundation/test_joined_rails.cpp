@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "ad/finite_difference.hpp"
 #include "core/foundation/joined_rails.hpp"
 #include "tests/core/foundation/foundation_test_util.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "ad/finite_difference.hpp"
 #include "core/foundation/winkler_closed_forms.hpp"
 #include "tests/core/foundation/foundation_test_util.hpp"
+#include "tests/support/finite_difference.hpp"
 
 namespace holzer {
 namespace {

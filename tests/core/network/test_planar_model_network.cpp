@@ -1,7 +1,7 @@
-// Planar models answered by the network engine (PlanarModelNetwork): the same natural
-// frequencies as the planar engine, and the same derivatives with respect to the planar
-// parameter names (member.L and body offsets move nodes), on the reference models, the model
-// files of the studies and a model with every planar feature.
+// Planar models answered by the one engine (PlanarModelNetwork) on a model with every planar
+// feature: frequency derivatives with respect to the planar parameter names (member.L and
+// body offsets move nodes) against central differences, both routes to a response at points
+// against each other, and the nodes' placement on the line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "ad/frequency_gradients.hpp"
 #include "ad/network_gradients.hpp"
 #include "core/frequencies.hpp"
 #include "core/io/model_file.hpp"
@@ -18,12 +17,15 @@
 #include "core/network/planar_network.hpp"
 #include "core/reference_models.hpp"
 #include "core/response.hpp"
+#include "tests/support/planar_gradients.hpp"
 
 namespace holzer {
 namespace {
 
-constexpr double kSameRoots = 2e-10;    // both engines locate each root to 1e-10 relative
-constexpr double kSameGradient = 1e-8;  // relative to the largest entry of the row
+// Central differences of re-solved roots (h = 1e-5 of each parameter) against the exact
+// derivatives, relative to the largest entry of the row: the roots' rounding (~1e-12 relative
+// here, 1e-10 at most) over 2h leaves up to ~1e-7 of omega / p; measured 2.5e-7 of the row.
+constexpr double kFiniteDifference = 2e-6;
 
 /// Every planar feature: members with foundations (k, G) and preloads (tension and
 /// compression), a branch at node c (members c-d and c-f overlap on the line), bodies with c.g.
@@ -48,49 +50,6 @@ Model<double> EveryPlanarFeature() {
   return model;
 }
 
-struct Case {
-  std::string label;
-  Model<double> model;
-};
-
-std::vector<Case> Cases() {
-  std::vector<Case> cases = {{"uniform cantilever", UniformCantilever(12, 2.0, 3.0, 0.4)},
-                             {"Mini-MAST planar", MiniMastPlanar()},
-                             {"Mini-MAST planar, offsets", MiniMastPlanarWithOffsets()},
-                             {"every feature", EveryPlanarFeature()}};
-  for (const char* file : {"cantilever", "cantilever_tip_mass", "minimast_planar"})
-    cases.push_back({file, LoadModelFile(std::string(HOLZER_MODELS_DIR) + "/" + file + ".yaml")});
-  return cases;
-}
-
-TEST(PlanarModelNetwork, HasThePlanarEnginesNaturalFrequencies) {
-  FrequencyRequest request;
-  request.count = 30;
-  for (const Case& c : Cases()) {
-    SCOPED_TRACE(c.label);
-    const FrequencyResult planar = NaturalFrequencies(c.model, request);
-    const Network<double> net = PlanarModelNetwork(c.model);
-    const FrequencyResult network = NetworkNaturalFrequencies(net, request);
-    ASSERT_EQ(planar.status, ComputationStatus::kSuccess) << planar.message;
-    ASSERT_EQ(network.status, ComputationStatus::kSuccess) << network.message;
-    ASSERT_EQ(network.omega.size(), planar.omega.size());
-    EXPECT_EQ(network.rigid_body_modes, planar.rigid_body_modes);
-    double worst = 0.0;
-    for (size_t i = 0; i < planar.omega.size(); ++i) {
-      if (planar.omega[i] == 0.0) {
-        EXPECT_EQ(network.omega[i], 0.0);
-        continue;
-      }
-      const double e = std::abs(network.omega[i] / planar.omega[i] - 1.0);
-      worst = std::max(worst, e);
-      EXPECT_LT(e, kSameRoots) << "root " << i + 1;
-    }
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.2e", worst);
-    RecordProperty(c.label, text);
-  }
-}
-
 TEST(PlanarModelNetwork, HasThePlanarDerivativesUnderThePlanarNames) {
   const Model<double> model = EveryPlanarFeature();
   const std::vector<std::string> names = {"m1.L",  "m2.EI", "m2.k",  "m2.G",  "m3.F0",
@@ -98,10 +57,9 @@ TEST(PlanarModelNetwork, HasThePlanarDerivativesUnderThePlanarNames) {
                                           "b1.kw", "b1.kt", "b2.rR", "b3.rL"};
   FrequencyRequest request;
   request.count = 12;
-  DynamicStiffnessOperator op(model);
-  const FrequencyResult planar = NaturalFrequencies(op, request);
+  const FrequencyResult planar = NaturalFrequencies(model, request);
   ASSERT_EQ(planar.status, ComputationStatus::kSuccess) << planar.message;
-  const Eigen::MatrixXd expected = FrequencyGradients(op, planar, names);
+  const Eigen::MatrixXd adapter = FrequencyGradients(model, planar, names);
 
   const Network<double> net = PlanarModelNetwork(model);
   const NetworkModes modes = ComputeNetworkModes(net, request);
@@ -109,17 +67,31 @@ TEST(PlanarModelNetwork, HasThePlanarDerivativesUnderThePlanarNames) {
   const int np = static_cast<int>(names.size());
   const Network<Dual> seeded = PlanarModelNetwork(SeedParameters(model, names, np + 1));
   const Eigen::MatrixXd d = NetworkFrequencyDerivativesSeeded(net, seeded, np, modes);
-  ASSERT_EQ(d.rows(), expected.rows());
-  for (int i = 0; i < d.rows(); ++i) {
-    const double scale = expected.row(i).cwiseAbs().maxCoeff();
-    for (int j = 0; j < np; ++j)
-      EXPECT_NEAR(d(i, j), expected(i, j), kSameGradient * scale)
-          << "mode " << i + 1 << ", " << names[j];
+  ASSERT_EQ(d.rows(), adapter.rows());
+  // Both against central differences of re-solved roots (h = 1e-5 of the parameter, or 1e-5
+  // where it is zero: truncation ~1e-10, root rounding ~1e-10 / 1e-5 of the slope).
+  for (int j = 0; j < np; ++j) {
+    const double value = model.Parameter(names[j]);
+    const double h = 1e-5 * (value != 0.0 ? std::abs(value) : 1.0);
+    Model<double> plus = model, minus = model;
+    plus.Parameter(names[j]) = value + h;
+    minus.Parameter(names[j]) = value - h;
+    const FrequencyResult wp = NaturalFrequencies(plus, request);
+    const FrequencyResult wm = NaturalFrequencies(minus, request);
+    for (int i = 0; i < d.rows(); ++i) {
+      const double fd = (wp.omega[i] - wm.omega[i]) / (2.0 * h);
+      const double scale = std::max(d.row(i).cwiseAbs().maxCoeff(), planar.omega[i] * 1e-3);
+      EXPECT_NEAR(d(i, j), fd, kFiniteDifference * scale) << "mode " << i + 1 << ", " << names[j];
+      EXPECT_NEAR(adapter(i, j), d(i, j), 1e-12 * scale) << "mode " << i + 1 << ", " << names[j];
+    }
   }
 }
 
-/// The largest |z_network - z_planar| over the points, per state component, relative to the
-/// largest |z_planar| of that component.
+/// The largest difference between the two routes of the one engine to a planar response at
+/// points, per state component, relative to the largest |z| of that component: SolveResponse
+/// (one solve of the network split at the loads, states read from the exact fields of the
+/// pieces and of the tails in closed form) and PlanarResponseOnNetwork (the tails carrying
+/// points expanded into members, NetworkResponseAtPoints).
 Vector4<double> WorstStateDifference(const Model<double>& model, const LoadSet& loads, double omega,
                                      const std::vector<PlanarPoint>& points) {
   const Response planar = SolveResponse(model, loads, omega);
@@ -140,7 +112,7 @@ Vector4<double> WorstStateDifference(const Model<double>& model, const LoadSet& 
   return worst.cwiseQuotient(scale);
 }
 
-TEST(PlanarModelNetwork, HasThePlanarEnginesResponseEverywhere) {
+TEST(PlanarModelNetwork, BothRoutesToTheResponseAgreeEverywhere) {
   // Every feature, static and harmonic: forces, moments and uniform loads; w, theta, M, V at
   // three points of every member, one of them 0.004 from a load (the network splits members
   // at loads only and reads points from the exact fields: no short pieces, no lost digits).
@@ -176,32 +148,6 @@ TEST(PlanarModelNetwork, HasThePlanarEnginesResponseEverywhere) {
     SCOPED_TRACE("rail, omega " + std::to_string(omega));
     const Vector4<double> worst = WorstStateDifference(rail, on_rail, omega, rail_points);
     for (int k = 0; k < 4; ++k) EXPECT_LT(worst(k), 1e-10) << "component " << k;
-  }
-}
-
-TEST(PlanarModelNetwork, HasThePlanarEnginesInfluenceLine) {
-  const Model<double> model = EveryPlanarFeature();
-  std::vector<MemberPoint> positions;
-  std::vector<PlanarPoint> planar_positions;
-  for (size_t m = 0; m < model.members.size(); ++m)
-    for (int i = 0; i <= 4; ++i) {
-      const double x = model.members[m].beam.L * i / 4.0;
-      positions.push_back({static_cast<int>(m), x});
-      planar_positions.push_back({static_cast<int>(m), -1, x});
-    }
-  std::string message;
-  const std::vector<Vector4<double>> planar =
-      InfluenceLine(model, {2, 0.6}, positions, 0.0, {}, &message);
-  const std::vector<Vector4<double>> network =
-      PlanarInfluenceLineOnNetwork(model, {2, -1, 0.6}, planar_positions, 0.0, {}, &message);
-  ASSERT_EQ(network.size(), planar.size());
-  for (int k = 0; k < 4; ++k) {
-    double scale = 0.0, worst = 0.0;
-    for (size_t i = 0; i < planar.size(); ++i) {
-      scale = std::max(scale, std::abs(planar[i](k)));
-      worst = std::max(worst, std::abs(network[i](k) - planar[i](k)));
-    }
-    EXPECT_LT(worst, 1e-10 * scale) << "component " << k;
   }
 }
 
