@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 
 #include "core/network/network_assembly.hpp"
 #include "core/network/network_tails.hpp"
@@ -221,9 +222,59 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
     for (int k = 0; k < 6; ++k)
       if (dofs.node_dof[node][k] >= 0) (*v)(dofs.node_dof[node][k]) += f(k);
   };
+  const auto constant = [](const T& v) { return IsStructuralZero(v - Value(v)); };
+  const auto value = [](const T& v) { return Value(v); };
   for (size_t m = 0; m < net.members.size(); ++m) {
     const int member = static_cast<int>(m);
+    const NetworkMember<T>& mem = net.members[m];
     const MemberGeometry<T> g = Geometry(net, member);
+    if constexpr (!std::is_same_v<T, double>) {
+      // A frame and offsets without derivatives (the common case: a few parameters seeded)
+      // give T in double, and a member whose section, length and omega carry none either a
+      // K x all in double: only the derivatives that exist are carried.
+      bool frame_fixed = true, section_fixed = constant(omega) && constant(g.L);
+      for (int k = 0; k < 9; ++k) frame_fixed = frame_fixed && constant(g.R(k));
+      for (int k = 0; k < 3; ++k)
+        frame_fixed = frame_fixed && constant(mem.offset_a(k)) && constant(mem.offset_b(k));
+      if (frame_fixed) {
+        MapSection<double>(mem.section, [&](const T& v) {
+          section_fixed = section_fixed && constant(v);
+          return 0.0;
+        });
+        const Matrix3<double> R = g.R.unaryExpr(value);
+        Matrix12<double> Td = Matrix12<double>::Zero();
+        Td.topLeftCorner<6, 6>() =
+            EndTransformation(R, Vector3<double>(mem.offset_a.unaryExpr(value)), 0.0);
+        Td.bottomRightCorner<6, 6>() =
+            EndTransformation(R, Vector3<double>(mem.offset_b.unaryExpr(value)), 0.0);
+        Vector12<double> xm;
+        xm << NodeDisplacements(dofs, mem.node_a, x), NodeDisplacements(dofs, mem.node_b, x);
+        if (xm.isZero(0.0)) continue;
+        const Vector12<double> d = Td * xm;
+        const MotionSet motions = SolvedMotions(net.solved, Td);
+        Vector12<T> f;
+        if (section_fixed) {
+          const Matrix12<double> K = LocalDynamicStiffness(MapSection<double>(mem.section, value),
+                                                           Value(g.L), Value(omega), motions);
+          const Vector12<double> fd = Td.transpose() * (K * d);
+          for (int a = 0; a < 12; ++a) f(a) = zero + fd(a);
+        } else {
+          const Matrix12<T> K = LocalDynamicStiffness(mem.section, g.L, omega, motions);
+          Vector12<T> kd;
+          for (int a = 0; a < 12; ++a) {
+            kd(a) = f(a) = zero;
+            for (int b = 0; b < 12; ++b)
+              if (d(b) != 0.0 && !IsStructuralZero(K(a, b))) kd(a) += K(a, b) * d(b);
+          }
+          for (int b = 0; b < 12; ++b)
+            for (int a = 0; a < 12; ++a)
+              if (Td(a, b) != 0.0) f(b) += Td(a, b) * kd(a);
+        }
+        scatter(mem.node_a, f.template head<6>(), &y);
+        scatter(mem.node_b, f.template tail<6>(), &y);
+        continue;
+      }
+    }
     const Matrix12<T> Tm = MemberTransformation(net, member, g);
     Matrix12<T> K =
         LocalDynamicStiffness(net.members[m].section, g.L, omega, SolvedMotions(net, Tm));
