@@ -107,7 +107,7 @@ NetworkOperator::NetworkOperator(const Network<double>& net) : net_(net) {
   net_.Validate();
   frames_ = MemberFrames(net_);
   runs_ = MergeUniformRuns(net_);
-  solver_frames_ = MemberFrames(runs_.net);
+  solver_frames_ = runs_.any ? MemberFrames(runs_.net) : frames_;
 }
 
 std::vector<int> NetworkOperator::SolverCounts(double omega) const {

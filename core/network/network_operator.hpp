@@ -15,6 +15,10 @@
 
 namespace holzer {
 
+/// Structures of at most this many DOFs are factorised by a dense LU (no ordering and symbolic
+/// analysis per factorisation: cheaper for small K).
+inline constexpr int kDenseLuLimit = 60;
+
 /// A network with its runs of identical members merged (MergeUniformRuns).
 struct MergedRuns {
   Network<double> net;
@@ -129,7 +133,6 @@ class NetworkOperator {
   Eigen::MatrixXd ReadBack(double omega, const Plan& user, const Eigen::MatrixXd& U) const;
   std::pair<int, double> StableDeterminantOfK(double omega, const std::vector<int>& counts);
 
-  static constexpr int kDenseLuLimit = 60;
   /// Plans kept besides the current one (a root's bracket alternates between the
   /// discretisations of its two ends, and the isolation of the roots revisits those of the
   /// spectrum below): at most kCachedPlans, and at least 2 within kPlanCacheUpdates updates

@@ -398,14 +398,32 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
   imag_.resize(n, n);
   imag_.setFromTriplets(im.begin(), im.end());
   radiating_ = imag_.nonZeros() > 0;
+  dense_ = n <= kDenseLuLimit;
+  // A dense factorisation is regular when no pivot is zero or not finite.
+  const auto regular = [](const auto& lu) {
+    const auto pivots = lu.matrixLU().diagonal();
+    return pivots.allFinite() && pivots.cwiseAbs().minCoeff() > 0.0;
+  };
   if (!radiating_) {
-    lu_.compute(matrix_);
+    if (dense_) {
+      dense_lu_.compute(Eigen::MatrixXd(matrix_));
+      regular_ = regular(dense_lu_);
+    } else {
+      lu_.compute(matrix_);
+      regular_ = lu_.info() == Eigen::Success;
+    }
     return;
   }
   const Eigen::SparseMatrix<std::complex<double>> K =
       matrix_.cast<std::complex<double>>() +
       std::complex<double>(0.0, 1.0) * imag_.cast<std::complex<double>>();
-  complex_lu_.compute(K);
+  if (dense_) {
+    dense_complex_lu_.compute(Eigen::MatrixXcd(K));
+    regular_ = regular(dense_complex_lu_);
+  } else {
+    complex_lu_.compute(K);
+    regular_ = complex_lu_.info() == Eigen::Success;
+  }
 }
 
 ComputationStatus NetworkResponseSolver::CheckResidual(double residual, bool finite,
@@ -432,12 +450,12 @@ ComputationStatus NetworkResponseSolver::Solve(const Eigen::VectorXd& f, Eigen::
     throw std::invalid_argument("network '" + name_ + "': at " + std::to_string(omega_) +
                                 " rad/s a tail radiates, so the response is complex: a real "
                                 "solve (and its derivatives) is not defined there");
-  if (lu_.info() != Eigen::Success) {
+  if (!regular_) {
     *message = "network '" + name_ + "': K(" + std::to_string(omega_) +
                " rad/s) is singular (at omega > 0: a natural frequency of the network)";
     return ComputationStatus::kNumericalIssue;
   }
-  *x = lu_.solve(f);
+  *x = dense_ ? Eigen::VectorXd(dense_lu_.solve(f)) : Eigen::VectorXd(lu_.solve(f));
   const double residual = (matrix_ * *x - f).norm() / (f.norm() + 1e-300);
   return CheckResidual(residual, x->allFinite(), message);
 }
@@ -448,12 +466,14 @@ ComputationStatus NetworkResponseSolver::SolveComplex(const Eigen::VectorXd& f, 
   *im = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
   if (!radiating_ || !cut_off_.empty()) return Solve(f, re, message);
   *re = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
-  if (complex_lu_.info() != Eigen::Success) {
+  if (!regular_) {
     *message =
         "network '" + name_ + "': the complex K(" + std::to_string(omega_) + " rad/s) is singular";
     return ComputationStatus::kNumericalIssue;
   }
-  const Eigen::VectorXcd x = complex_lu_.solve(f.cast<std::complex<double>>());
+  const Eigen::VectorXcd fc = f.cast<std::complex<double>>();
+  const Eigen::VectorXcd x = dense_ ? Eigen::VectorXcd(dense_complex_lu_.solve(fc))
+                                    : Eigen::VectorXcd(complex_lu_.solve(fc));
   *re = x.real();
   *im = x.imag();
   const Eigen::VectorXd r_re = matrix_ * *re - imag_ * *im - f, r_im = matrix_ * *im + imag_ * *re;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <Eigen/SparseLU>
 #include <complex>
 #include <memory>
@@ -110,9 +111,13 @@ class NetworkResponseSolver {
   Eigen::SparseMatrix<double> matrix_, imag_;
   bool radiating_ = false;
   std::string cut_off_;  ///< a tail at its cut-off exactly (NetworkTailAtCutOff), else empty
+  /// K factorised: dense below kDenseLuLimit DOFs, else sparse; regular_ false when singular.
+  bool dense_ = false, regular_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   Eigen::SparseLU<Eigen::SparseMatrix<std::complex<double>>, Eigen::COLAMDOrdering<int>>
       complex_lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> dense_lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> dense_complex_lu_;
 };
 
 struct NetworkResponse {

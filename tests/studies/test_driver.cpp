@@ -688,7 +688,9 @@ TEST(Driver, InfluenceLineOfANetworkIsItsMaxwellBettiResponse) {
   for (size_t i = 0; i < 5; ++i) {
     const nlohmann::json& r = response["points"][i];
     const double along = (r["ux"].get<double>() + 2.0 * r["uy"].get<double>()) / std::sqrt(5.0);
-    EXPECT_NEAR(line["points"][i]["value"].get<double>(), along, 1e-12 * scale) << i;
+    // Two solves of K u = f, each within about cond(K) eps of exact: K's entries span
+    // 12 EI / L^3 ~ 1e4 lbf/ft to 4 EI / L ~ 3e6 lbf ft (cond ~ 1e4, 1e-12 of the response).
+    EXPECT_NEAR(line["points"][i]["value"].get<double>(), along, 1e-11 * scale) << i;
   }
   for (const auto& [args2, expected] :
        std::vector<std::pair<std::vector<std::string>, std::string>>{
