@@ -272,7 +272,10 @@ int NetworkRigidBodyModeCount(const Network<double>& net) {
 }
 
 std::string NetworkTopologyNote(const Network<double>& net) {
-  const std::vector<NetworkPart> parts = NetworkParts(net);
+  return NetworkTopologyNote(net, NetworkParts(net));
+}
+
+std::string NetworkTopologyNote(const Network<double>& net, const std::vector<NetworkPart>& parts) {
   auto modes = [](int r) {
     return std::to_string(r) + (r == 1 ? " rigid-body mode (a zero frequency)"
                                        : " rigid-body modes (zero frequencies)");

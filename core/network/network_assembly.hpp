@@ -302,6 +302,8 @@ int NetworkRigidBodyModeCount(const Network<double>& net);
 ///    b1) is free: 6 rigid-body modes (zero frequencies)"
 /// (at most 8 node names per part, then "... (n nodes)").
 std::string NetworkTopologyNote(const Network<double>& net);
+/// The same from the network's parts (NetworkParts(net)).
+std::string NetworkTopologyNote(const Network<double>& net, const std::vector<NetworkPart>& parts);
 
 /// A frequency scale of the network: the smallest of its members' first clamped-clamped
 /// bending, torsion and axial frequency scales (rad/s), of the solved motions.

@@ -172,8 +172,8 @@ NetworkModes ComputeNetworkModes(NetworkOperator& op, const FrequencyRequest& re
   out.frequencies = NetworkNaturalFrequencies(op, request);
   out.status = out.frequencies.status;
   out.message = out.frequencies.message;
-  out.parts = NetworkParts(op.network());
-  out.note = NetworkTopologyNote(op.network());
+  out.parts = op.Parts();
+  out.note = NetworkTopologyNote(op.network(), out.parts);
   const FrequencyResult& f = out.frequencies;
   const double w_low = 1e-6 * NetworkCharacteristicFrequency(op.network());
   double worst = 0.0;

@@ -110,6 +110,18 @@ NetworkOperator::NetworkOperator(const Network<double>& net) : net_(net) {
   solver_frames_ = runs_.any ? MemberFrames(runs_.net) : frames_;
 }
 
+const std::vector<NetworkPart>& NetworkOperator::Parts() {
+  if (!parts_found_) parts_ = NetworkParts(net_);
+  parts_found_ = true;
+  return parts_;
+}
+
+int NetworkOperator::RigidBodyModes() {
+  int rigid = 0;
+  for (const NetworkPart& part : Parts()) rigid += part.rigid_body_modes;
+  return rigid;
+}
+
 std::vector<int> NetworkOperator::SolverCounts(double omega) const {
   return NetworkSubdivisionCounts(runs_.net, solver_frames_, omega);
 }
@@ -569,7 +581,7 @@ FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRe
         "defined; compute its static and harmonic responses instead");
   CheckAppendageWindow(op.network(), request);
   return FindNaturalFrequencies(op, request, NetworkCharacteristicFrequency(op.network()),
-                                NetworkRigidBodyModeCount(op.network()));
+                                op.RigidBodyModes());
 }
 
 FrequencyResult NetworkNaturalFrequencies(const Network<double>& net,

@@ -55,6 +55,10 @@ class NetworkOperator {
   explicit NetworkOperator(const Network<double>& net);
 
   const Network<double>& network() const { return net_; }
+  /// The network's connected parts and their rigid-body modes (NetworkParts), computed once.
+  const std::vector<NetworkPart>& Parts();
+  /// Their sum: the number of zero frequencies.
+  int RigidBodyModes();
 
   struct Structure {
     std::vector<int> counts;
@@ -148,6 +152,8 @@ class NetworkOperator {
   bool built_ = false;
   Plan user_plan_;
   bool user_built_ = false;
+  std::vector<NetworkPart> parts_;
+  bool parts_found_ = false;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
   bool ldlt_analyzed_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_lu_;

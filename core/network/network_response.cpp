@@ -365,26 +365,26 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
                                   " rigid-body modes: a static deflection needs supports (or "
                                   "foundations) that hold every rigid motion");
   }
-  structure_ = op_.StructureAt(omega);
+  structure_ = &op_.StructureAt(omega);
   first_piece_.assign(1, 0);
   for (size_t i = 0; i < net.members.size(); ++i) {
-    first_piece_.push_back(first_piece_.back() + std::max(1, structure_.counts[i]));
+    first_piece_.push_back(first_piece_.back() + std::max(1, structure_->counts[i]));
     member_axes_.push_back(Geometry(net, static_cast<int>(i)).R);
   }
-  const int n = structure_.dofs.n_dofs;
+  const int n = structure_->dofs.n_dofs;
   if (n == 0) return;
-  matrix_ = op_.AssembleAt(omega, structure_.counts);
+  matrix_ = op_.AssembleAt(omega, structure_->counts);
   // A tail at its cut-off exactly has no bounded response: a status, as a singular K.
-  for (size_t t = 0; t < structure_.net.tails.size() && cut_off_.empty(); ++t)
-    cut_off_ = NetworkTailAtCutOff(structure_.net, static_cast<int>(t), omega);
+  for (size_t t = 0; t < structure_->net.tails.size() && cut_off_.empty(); ++t)
+    cut_off_ = NetworkTailAtCutOff(structure_->net, static_cast<int>(t), omega);
   if (!cut_off_.empty()) return;
   // The tails' end stiffnesses on their nodes' DOFs: real parts into K, imaginary apart.
   std::vector<Eigen::Triplet<double>> re, im;
-  for (size_t t = 0; t < structure_.net.tails.size(); ++t) {
+  for (size_t t = 0; t < structure_->net.tails.size(); ++t) {
     const int tail = static_cast<int>(t);
     const auto [kr, ki] =
-        TailGlobalStiffness(structure_.net, tail, omega, TailSolvedMotions(structure_.net, tail));
-    const std::array<int, 6>& g = structure_.dofs.node_dof[structure_.net.tails[t].node];
+        TailGlobalStiffness(structure_->net, tail, omega, TailSolvedMotions(structure_->net, tail));
+    const std::array<int, 6>& g = structure_->dofs.node_dof[structure_->net.tails[t].node];
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) {
         if (g[r] < 0 || g[c] < 0) continue;
@@ -440,12 +440,12 @@ ComputationStatus NetworkResponseSolver::CheckResidual(double residual, bool fin
 
 ComputationStatus NetworkResponseSolver::Solve(const Eigen::VectorXd& f, Eigen::VectorXd* x,
                                                std::string* message) const {
-  *x = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  *x = Eigen::VectorXd::Zero(structure_->dofs.n_dofs);
   if (!cut_off_.empty()) {
     *message = cut_off_;
     return ComputationStatus::kNumericalIssue;
   }
-  if (structure_.dofs.n_dofs == 0) return ComputationStatus::kSuccess;
+  if (structure_->dofs.n_dofs == 0) return ComputationStatus::kSuccess;
   if (radiating_)
     throw std::invalid_argument("network '" + name_ + "': at " + std::to_string(omega_) +
                                 " rad/s a tail radiates, so the response is complex: a real "
@@ -463,9 +463,9 @@ ComputationStatus NetworkResponseSolver::Solve(const Eigen::VectorXd& f, Eigen::
 ComputationStatus NetworkResponseSolver::SolveComplex(const Eigen::VectorXd& f, Eigen::VectorXd* re,
                                                       Eigen::VectorXd* im,
                                                       std::string* message) const {
-  *im = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  *im = Eigen::VectorXd::Zero(structure_->dofs.n_dofs);
   if (!radiating_ || !cut_off_.empty()) return Solve(f, re, message);
-  *re = Eigen::VectorXd::Zero(structure_.dofs.n_dofs);
+  *re = Eigen::VectorXd::Zero(structure_->dofs.n_dofs);
   if (!regular_) {
     *message =
         "network '" + name_ + "': the complex K(" + std::to_string(omega_) + " rad/s) is singular";
@@ -484,7 +484,7 @@ ComputationStatus NetworkResponseSolver::SolveComplex(const Eigen::VectorXd& f, 
 Eigen::VectorXd NetworkResponseSolver::LoadVector(
     const std::vector<NodeLoad>& node_loads,
     const std::vector<MemberDistributedLoad>& distributed) const {
-  Eigen::VectorXd f = NetworkLoadVector(structure_.net, structure_.dofs, node_loads);
+  Eigen::VectorXd f = NetworkLoadVector(structure_->net, structure_->dofs, node_loads);
   for (const MemberDistributedLoad& load : distributed) {
     if (load.member < 0 || load.member >= static_cast<int>(member_axes_.size()))
       throw std::invalid_argument("network '" + name_ + "': distributed load on member index " +
@@ -492,20 +492,20 @@ Eigen::VectorXd NetworkResponseSolver::LoadVector(
                                   std::to_string(member_axes_.size() - 1));
     if (!load.q.allFinite())
       throw std::invalid_argument("network '" + name_ + "': distributed load on member '" +
-                                  structure_.net.members[FirstPiece(load.member)].name +
+                                  structure_->net.members[FirstPiece(load.member)].name +
                                   "' is not finite");
     const Eigen::Vector3d q_local = member_axes_[load.member] * load.q;
-    const MotionSet solved = SolvedMotions(structure_.net, FirstPiece(load.member));
+    const MotionSet solved = SolvedMotions(structure_->net, FirstPiece(load.member));
     const MemberMotion carried[3] = {MemberMotion::kBendingX, MemberMotion::kBendingY,
                                      MemberMotion::kAxial};
     for (int k = 0; k < 3; ++k)
       if (std::abs(q_local(k)) > 1e-12 * q_local.norm() && !solved[static_cast<int>(carried[k])])
         throw std::invalid_argument(
             "network '" + name_ + "': a distributed load on member '" +
-            structure_.net.members[FirstPiece(load.member)].name +
+            structure_->net.members[FirstPiece(load.member)].name +
             "' along a motion the network does not solve (it is a plane network)");
     for (int j = FirstPiece(load.member); j < first_piece_[load.member + 1]; ++j)
-      AddPieceDistributedLoad(structure_.net, structure_.dofs, j, omega_, Vector3<double>(load.q),
+      AddPieceDistributedLoad(structure_->net, structure_->dofs, j, omega_, Vector3<double>(load.q),
                               &f);
   }
   return f;

@@ -72,7 +72,7 @@ class NetworkResponseSolver {
 
   double omega() const { return omega_; }
   /// The structure at omega the vectors live on (its first nodes are the network's).
-  const NetworkOperator::Structure& structure() const { return structure_; }
+  const NetworkOperator::Structure& structure() const { return *structure_; }
 
   /// The load vector on structure()'s DOFs of node loads and of uniform loads on the network's
   /// members (each piece of a subdivided member carries its share exactly).
@@ -104,7 +104,8 @@ class NetworkResponseSolver {
   std::string name_;
   double omega_;
   NetworkOperator op_;
-  NetworkOperator::Structure structure_;
+  /// op_'s structure at omega (op_ is asked for no other discretisation).
+  const NetworkOperator::Structure* structure_ = nullptr;
   std::vector<int> first_piece_;  ///< per member of the network, and the total at the end
   std::vector<Eigen::Matrix3d> member_axes_;  ///< R (rows e_x, e_y, e_z) of each member
   /// K(omega) with the tails' real parts, and their imaginary parts.
