@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <string>
 #include <utility>
@@ -76,7 +77,10 @@ std::pair<int, double> NetworkRodDeterminant(const Network<double>& net,
 template <class T>
 Network<T> SubdivideNetwork(const Network<T>& net, const std::vector<int>& counts) {
   Network<T> out = WithoutMembers(net);
-  out.members.reserve(net.members.size());
+  size_t pieces = 0;
+  for (size_t i = 0; i < net.members.size(); ++i) pieces += std::max(1, counts[i]);
+  out.members.reserve(pieces);  // no reallocation: a member on duals is kilobytes
+  out.nodes.reserve(net.nodes.size() + pieces - net.members.size());
   for (size_t i = 0; i < net.members.size(); ++i) {
     const NetworkMember<T>& m = net.members[i];
     const int n = counts[i];
