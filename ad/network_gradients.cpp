@@ -14,6 +14,56 @@
 
 namespace holzer {
 
+namespace {
+
+bool Constant(const Dual& v) { return IsStructuralZero(v - v.value()); }
+
+template <class Values>
+bool Varies(const Values& values) {
+  return std::any_of(values.begin(), values.end(), [](const Dual& v) { return !Constant(v); });
+}
+
+/// Per member of a seeded network: whether its K carries a derivative (its section, length,
+/// frame or offsets; a member that a parameter only moves rigidly keeps its K). Its pieces
+/// share the answer.
+std::vector<bool> MembersWithDerivatives(const Network<Dual>& net) {
+  std::vector<bool> out(net.members.size());
+  for (size_t i = 0; i < net.members.size(); ++i) {
+    const NetworkMember<Dual>& m = net.members[i];
+    const MemberGeometry<Dual> g = Geometry(net, static_cast<int>(i));
+    bool carries =
+        !Constant(g.L) || Varies(g.R.reshaped()) || Varies(m.offset_a) || Varies(m.offset_b);
+    MapSection<double>(m.section, [&](const Dual& v) {
+      carries = carries || !Constant(v);
+      return 0.0;
+    });
+    out[i] = carries;
+  }
+  return out;
+}
+
+/// The pieces (of the members marked in `active`, counts per member as SubdivideNetwork),
+/// bodies and springs of a subdivided seeded network that carry a derivative, every node kept
+/// (a DOF map of the network is one of the part).
+Network<Dual> ActivePart(const Network<Dual>& pieces, const std::vector<bool>& active,
+                         const std::vector<int>& counts) {
+  Network<Dual> out = WithoutMembers(pieces);
+  out.bodies.clear();
+  out.springs.clear();
+  for (size_t i = 0, piece = 0; i < active.size(); ++i)
+    for (int k = 0; k < std::max(1, counts[i]); ++k, ++piece)
+      if (active[i]) out.members.push_back(pieces.members[piece]);
+  for (const NetworkBody<Dual>& b : pieces.bodies) {
+    const std::array<Dual, 7> inertia{b.m, b.Jxx, b.Jyy, b.Jzz, b.Jxy, b.Jxz, b.Jyz};
+    if (Varies(inertia) || Varies(b.c)) out.bodies.push_back(b);
+  }
+  for (const NetworkSpring<Dual>& sp : pieces.springs)
+    if (Varies(sp.k)) out.springs.push_back(sp);
+  return out;
+}
+
+}  // namespace
+
 Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
                                                   const Network<Dual>& seeded, int np,
                                                   const NetworkModes& modes,
@@ -21,6 +71,8 @@ Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
   const int n_modes = static_cast<int>(modes.modes.size());
   Eigen::MatrixXd d_omega = Eigen::MatrixXd::Zero(n_modes, np);
   if (directional) directional->assign(n_modes, false);
+  const std::vector<bool> active = MembersWithDerivatives(seeded);
+  const bool all_active = std::all_of(active.begin(), active.end(), [](bool a) { return a; });
   std::vector<int> counts;
   NetworkDofMap dofs;
   Network<Dual> pieces;
@@ -45,15 +97,18 @@ Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
       counts = first.counts;
       dofs = NumberNetworkDofs(SubdivideNetwork(net, counts));
       pieces = SubdivideNetwork(seeded, counts);
+      // Where every member carries a derivative (a few members, all seeded) the whole network.
+      if (!all_active) pieces = ActivePart(pieces, active, counts);
     }
-    const auto Q = NetworkBilinearForms(pieces, dofs, MakeVariable(first.omega, np + 1, np), U);
+    // U^T K_p U from the members, bodies and springs whose K carries a derivative (the others
+    // add none), omega held; -U^T K_omega U = 2 omega U^T M U = 2 omega I at unit generalised
+    // mass.
+    const auto Q = NetworkBilinearForms(pieces, dofs, MakeConstant(first.omega, np + 1), U);
     auto derivative = [&](int a, int b, int direction) {
       const auto& d = Q(a, b).derivatives();
       return d.size() ? d(direction) : 0.0;
     };
-    Eigen::MatrixXd B(r, r);
-    for (int a = 0; a < r; ++a)
-      for (int b = 0; b < r; ++b) B(a, b) = -derivative(a, b, np);
+    const Eigen::MatrixXd B = 2.0 * first.omega * Eigen::MatrixXd::Identity(r, r);
     for (int p = 0; p < np; ++p) {
       Eigen::MatrixXd A(r, r);
       for (int a = 0; a < r; ++a)
@@ -86,7 +141,7 @@ NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net
   out.directional.assign(n_modes, false);
   for (int i = 0; i < n_modes; ++i)
     out.directional[i] = modes.modes[i].multiplicity > 1 && modes.modes[i].kind != ModeKind::kRigid;
-  // One Dual pass per root and chunk of parameters; the last direction is omega.
+  // One Dual pass per root and chunk of parameters; np + 1 directions, the last unused.
   const int chunk = kMaxDerivatives - 1;
   for (size_t c0 = 0; c0 < names.size(); c0 += chunk) {
     const std::vector<std::string> part(names.begin() + c0,

@@ -35,7 +35,9 @@ NetworkFrequencyGradients NetworkFrequencyDerivatives(const Network<double>& net
 
 /// The same for np directions carried by a network whose parameters are Duals of width np + 1
 /// (any functions of np unknowns, e.g. several members sharing one estimated EI; the last
-/// direction is reserved for omega); `net` is its value. d_omega is n_modes x np.
+/// direction is not used); `net` is its value; the modes at unit generalised mass
+/// (ComputeNetworkModes, NetworkModeAt). d_omega is n_modes x np. Only the members, bodies and
+/// springs whose K carries a derivative are evaluated on duals.
 Eigen::MatrixXd NetworkFrequencyDerivativesSeeded(const Network<double>& net,
                                                   const Network<Dual>& seeded, int np,
                                                   const NetworkModes& modes,

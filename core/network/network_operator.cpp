@@ -100,6 +100,10 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
     merged.offset_b = net.members[i].offset_b;
     out.net.members.push_back(merged);
   }
+  for (int i = 0; i < n_members; ++i)
+    if (out.group[i] < 0)
+      throw std::logic_error("MergeUniformRuns: member '" + net.members[i].name +
+                             "' lies on a closed run of joined members");
   return out;
 }
 
