@@ -92,6 +92,9 @@ Model<U> Model<T>::Cast() const {
   out.units = units;
   out.nodes = nodes;
   out.supports = supports;
+  out.members.reserve(members.size());  // members on duals: no reallocation
+  out.bodies.reserve(bodies.size());
+  out.tails.reserve(tails.size());
   for (const Member<T>& m : members) {
     out.members.push_back(
         {m.name,

@@ -362,6 +362,12 @@ Network<U> Network<T>::Cast() const {
   out.units = units;
   out.supports = supports;
   out.solved = solved;
+  // Reserved: an entity on duals is kilobytes, a reallocation copies them all.
+  out.nodes.reserve(nodes.size());
+  out.members.reserve(members.size());
+  out.bodies.reserve(bodies.size());
+  out.springs.reserve(springs.size());
+  out.tails.reserve(tails.size());
   for (const auto& n : nodes) out.nodes.push_back({n.name, v3(n.x)});
   for (const auto& m : members)
     out.members.push_back({m.name, m.node_a, m.node_b,

@@ -104,6 +104,12 @@ Network<T> PlanarModelNetwork(const Model<T>& model) {
   net.units = model.units;
   net.solved = kPlanarModelDofs;
   auto along_x = [&](const T& v) { return Vector3<T>(v, zero, zero); };
+  // Reserved: an entity on duals is kilobytes, a reallocation copies them all.
+  net.nodes.reserve(n);
+  net.members.reserve(model.members.size());
+  net.bodies.reserve(model.bodies.size());
+  net.springs.reserve(model.bodies.size());
+  net.tails.reserve(model.tails.size());
   for (int i = 0; i < n; ++i) net.nodes.push_back({model.nodes[i], along_x(x[i])});
   for (const Member<T>& m : model.members) {
     Section<T> s{zero, zero, m.beam.EI, zero, m.beam.m, zero};
