@@ -292,16 +292,24 @@ Matrix12<T> MemberGlobalStiffness(const Network<T>& net, int member, const T& om
 /// (1/2) w^T J w with v_cg = E(c) (u, r), so M = E^T blockdiag(m I, J) E.
 template <class T>
 Matrix6<T> BodyMassMatrix(const NetworkBody<T>& b) {
-  Matrix6<T> D = Matrix6<T>::Zero();
-  D.template topLeftCorner<3, 3>() = b.m * Matrix3<T>::Identity();
+  // E^T diag(m I, J) E with E = RigidLink(c) = [I, -S; 0, I], S = [c]x (S^T = -S), written
+  // out: [m I, -m S; m S, J - m S S] with -S S = |c|^2 I - c c^T (a 6x6 dual product costs
+  // 15 x more).
+  const T zero = b.m * 0.0;
+  const Vector3<T> c(b.c(0) + zero, b.c(1) + zero, b.c(2) + zero);
+  const Matrix3<T> S = Skew(c);
   Matrix3<T> J;
   J << b.Jxx, b.Jxy, b.Jxz, b.Jxy, b.Jyy, b.Jyz, b.Jxz, b.Jyz, b.Jzz;
-  D.template bottomRightCorner<3, 3>() = J;
-  Matrix6<T> E = RigidLink(b.c);
-  const T zero = b.m * 0.0;
-  MakeCoherent(D, zero);
-  MakeCoherent(E, zero);
-  return E.transpose() * D * E;
+  const T c2 = c.squaredNorm();
+  Matrix6<T> M;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      M(i, j) = i == j ? b.m + zero : zero;
+      M(i, j + 3) = -b.m * S(i, j) + zero;
+      M(i + 3, j) = b.m * S(i, j) + zero;
+      M(i + 3, j + 3) = J(i, j) + b.m * ((i == j ? c2 : zero) - c(i) * c(j)) + zero;
+    }
+  return M;
 }
 
 /// The templates above instantiated once, in core/network/network.cpp (core/scalars.hpp).

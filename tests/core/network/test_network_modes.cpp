@@ -303,5 +303,38 @@ TEST(NetworkModes, ModeAtPointsIsTheCantileverModeShape) {
   EXPECT_GE(checked, 4);
 }
 
+TEST(NetworkBodies, MassMatrixIsTheKineticEnergyOfTheOffsetBody) {
+  // 2 T = m |u + r x c|^2 + r^T J r for node motion (u, r), c.g. at offset c; on duals the
+  // derivative in m is |u + r x c|^2 and in c_x that of the same expression.
+  NetworkBody<Dual> b;
+  b.m = MakeVariable(3.7, 2, 0);
+  b.Jxx = MakeConstant(1.3, 2);
+  b.Jyy = MakeConstant(2.1, 2);
+  b.Jzz = MakeConstant(0.9, 2);
+  b.Jxy = MakeConstant(0.2, 2);
+  b.Jxz = MakeConstant(-0.15, 2);
+  b.Jyz = MakeConstant(0.05, 2);
+  b.c = Vector3<Dual>(MakeVariable(0.4, 2, 1), MakeConstant(-0.7, 2), MakeConstant(1.1, 2));
+  const Matrix6<Dual> M = BodyMassMatrix(b);
+  const Eigen::Vector3d c(0.4, -0.7, 1.1);
+  Eigen::Matrix3d J;
+  J << 1.3, 0.2, -0.15, 0.2, 2.1, 0.05, -0.15, 0.05, 0.9;
+  for (int trial = 0; trial < 4; ++trial) {
+    Eigen::Matrix<double, 6, 1> x;
+    for (int k = 0; k < 6; ++k) x(k) = std::sin(1.7 * k + 2.3 * trial) + 0.3 * trial;
+    const Eigen::Vector3d u = x.head<3>(), r = x.tail<3>();
+    const Eigen::Vector3d v = u + r.cross(c);
+    const double energy = 3.7 * v.squaredNorm() + r.dot(J * r);
+    Dual form = MakeConstant(0.0, 2);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) form += x(i) * M(i, j) * x(j);
+    EXPECT_NEAR(form.value(), energy, 1e-13 * energy) << trial;
+    EXPECT_NEAR(form.derivatives()(0), v.squaredNorm(), 1e-13 * energy) << trial;
+    // d/dc_x of m |u + r x c|^2 = 2 m v . (r x e_x).
+    const double d_cx = 2.0 * 3.7 * v.dot(r.cross(Eigen::Vector3d::UnitX()));
+    EXPECT_NEAR(form.derivatives()(1), d_cx, 1e-13 * energy) << trial;
+  }
+}
+
 }  // namespace
 }  // namespace holzer
