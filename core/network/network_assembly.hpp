@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -194,6 +195,45 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearFormsOfColumns(
   for (size_t m = 0; m < net.members.size(); ++m) {
     // Local end displacements d = T u (vectors, not T^T K T: 12 x cheaper on duals).
     const MemberGeometry<T> g = Geometry(net, static_cast<int>(m));
+    if constexpr (!std::is_same_v<T, double>) {
+      // A frame and offsets without derivatives give d in double: K d and d^T (K d) then cost
+      // a dual times a double per entry, not a dual times a dual.
+      const NetworkMember<T>& mem = net.members[m];
+      const auto constant = [](const T& v) { return IsStructuralZero(v - Value(v)); };
+      bool frame_fixed = true;
+      for (int k = 0; k < 9; ++k) frame_fixed = frame_fixed && constant(g.R(k));
+      for (int k = 0; k < 3; ++k)
+        frame_fixed = frame_fixed && constant(mem.offset_a(k)) && constant(mem.offset_b(k));
+      if (frame_fixed) {
+        const auto value = [](const T& v) { return Value(v); };
+        const Matrix3<double> R = g.R.unaryExpr(value);
+        Matrix12<double> Td = Matrix12<double>::Zero();
+        Td.template topLeftCorner<6, 6>() =
+            EndTransformation(R, Vector3<double>(mem.offset_a.unaryExpr(value)), 0.0);
+        Td.template bottomRightCorner<6, 6>() =
+            EndTransformation(R, Vector3<double>(mem.offset_b.unaryExpr(value)), 0.0);
+        Matrix12<T> K =
+            LocalDynamicStiffness(mem.section, g.L, omega, SolvedMotions(net.solved, Td));
+        MakeCoherent(K, zero);
+        std::vector<Vector12<double>> d(r);
+        for (int i = 0; i < r; ++i) {
+          d[i] = Td * MemberNodeDisplacements(net, dofs, static_cast<int>(m), U.col(i));
+          for (int a = 0; a < 12; ++a) {
+            Kd[i](a) = zero;
+            for (int b = 0; b < 12; ++b)
+              if (d[i](b) != 0.0 && !IsStructuralZero(K(a, b))) Kd[i](a) += K(a, b) * d[i](b);
+          }
+        }
+        for (int i = 0; i < r; ++i)
+          for (int j = i; j < r; ++j) {
+            T sum = zero;
+            for (int a = 0; a < 12; ++a)
+              if (d[j](a) != 0.0) sum += d[j](a) * Kd[i](a);
+            Q(i, j) += sum;
+          }
+        continue;
+      }
+    }
     const Matrix12<T> Tm = MemberTransformation(net, static_cast<int>(m), g);
     Matrix12<T> K =
         LocalDynamicStiffness(net.members[m].section, g.L, omega, SolvedMotions(net, Tm));
