@@ -16,11 +16,9 @@ namespace holzer {
 
 namespace {
 
-bool Constant(const Dual& v) { return IsStructuralZero(v - v.value()); }
-
 template <class Values>
 bool Varies(const Values& values) {
-  return std::any_of(values.begin(), values.end(), [](const Dual& v) { return !Constant(v); });
+  return std::any_of(values.begin(), values.end(), [](const Dual& v) { return !IsConstant(v); });
 }
 
 /// Per member of a seeded network: whether its K carries a derivative (its section, length,
@@ -29,12 +27,11 @@ bool Varies(const Values& values) {
 std::vector<bool> MembersWithDerivatives(const Network<Dual>& net) {
   std::vector<bool> out(net.members.size());
   for (size_t i = 0; i < net.members.size(); ++i) {
-    const NetworkMember<Dual>& m = net.members[i];
     const MemberGeometry<Dual> g = Geometry(net, static_cast<int>(i));
-    bool carries =
-        !Constant(g.L) || Varies(g.R.reshaped()) || Varies(m.offset_a) || Varies(m.offset_b);
-    MapSection<double>(m.section, [&](const Dual& v) {
-      carries = carries || !Constant(v);
+    Matrix12<double> T;
+    bool carries = !IsConstant(g.L) || !ValueTransformation(net, static_cast<int>(i), g, &T);
+    MapSection<double>(net.members[i].section, [&](const Dual& v) {
+      carries = carries || !IsConstant(v);
       return 0.0;
     });
     out[i] = carries;

@@ -44,6 +44,13 @@ bool IsStructuralZero(const Eigen::AutoDiffScalar<Derivatives>& x) {
   return x.value() == 0.0 && (x.derivatives().size() == 0 || x.derivatives().isZero(0.0));
 }
 
+/// True when x carries no derivative (every direction zero, or none).
+inline bool IsConstant(double) { return true; }
+template <class Derivatives>
+bool IsConstant(const Eigen::AutoDiffScalar<Derivatives>& x) {
+  return x.derivatives().size() == 0 || x.derivatives().isZero(0.0);
+}
+
 /// A Dual with value v and no derivatives (n directions, all zero).
 inline Dual MakeConstant(double v, int n) { return Dual(v, DualVector::Zero(n)); }
 

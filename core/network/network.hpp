@@ -229,6 +229,27 @@ Matrix12<T> MemberTransformation(const Network<T>& net, int member, const Member
   return Tm;
 }
 
+/// The member's transformation T (MemberTransformation) in double, into *Td, when its frame
+/// and offsets carry no derivative (a parameter changes only its length or section, or moves
+/// it rigidly): then T u and T^T f cost a dual times a double per entry. False otherwise.
+template <class T>
+bool ValueTransformation(const Network<T>& net, int member, const MemberGeometry<T>& g,
+                         Matrix12<double>* Td) {
+  const NetworkMember<T>& mem = net.members[member];
+  for (int k = 0; k < 9; ++k)
+    if (!IsConstant(g.R(k))) return false;
+  for (int k = 0; k < 3; ++k)
+    if (!IsConstant(mem.offset_a(k)) || !IsConstant(mem.offset_b(k))) return false;
+  const auto value = [](const T& v) { return Value(v); };
+  const Matrix3<double> R = g.R.unaryExpr(value);
+  Td->setZero();
+  Td->template topLeftCorner<6, 6>() =
+      EndTransformation(R, Vector3<double>(mem.offset_a.unaryExpr(value)), 0.0);
+  Td->template bottomRightCorner<6, 6>() =
+      EndTransformation(R, Vector3<double>(mem.offset_b.unaryExpr(value)), 0.0);
+  return true;
+}
+
 /// A tail's start point (node plus offset) and local frame (rows e_x, e_y, e_z; e_z along its
 /// direction, e_x from its reference vector).
 template <class T>

@@ -199,19 +199,8 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> NetworkBilinearFormsOfColumns(
       // A frame and offsets without derivatives give d in double: K d and d^T (K d) then cost
       // a dual times a double per entry, not a dual times a dual.
       const NetworkMember<T>& mem = net.members[m];
-      const auto constant = [](const T& v) { return IsStructuralZero(v - Value(v)); };
-      bool frame_fixed = true;
-      for (int k = 0; k < 9; ++k) frame_fixed = frame_fixed && constant(g.R(k));
-      for (int k = 0; k < 3; ++k)
-        frame_fixed = frame_fixed && constant(mem.offset_a(k)) && constant(mem.offset_b(k));
-      if (frame_fixed) {
-        const auto value = [](const T& v) { return Value(v); };
-        const Matrix3<double> R = g.R.unaryExpr(value);
-        Matrix12<double> Td = Matrix12<double>::Zero();
-        Td.template topLeftCorner<6, 6>() =
-            EndTransformation(R, Vector3<double>(mem.offset_a.unaryExpr(value)), 0.0);
-        Td.template bottomRightCorner<6, 6>() =
-            EndTransformation(R, Vector3<double>(mem.offset_b.unaryExpr(value)), 0.0);
+      Matrix12<double> Td;
+      if (ValueTransformation(net, static_cast<int>(m), g, &Td)) {
         Matrix12<T> K =
             LocalDynamicStiffness(mem.section, g.L, omega, SolvedMotions(net.solved, Td));
         MakeCoherent(K, zero);

@@ -391,14 +391,7 @@ Eigen::MatrixXd NetworkOperator::PlanNullSpace(Plan& plan, double omega, int dim
   bool factored = false;
   for (int attempt = 0; attempt < 4 && !factored; ++attempt) {
     Assemble(plan, shift);
-    if (dense) {
-      dense_lu.compute(Eigen::MatrixXd(plan.matrix));
-      const auto pivots = dense_lu.matrixLU().diagonal();
-      factored = pivots.allFinite() && pivots.cwiseAbs().minCoeff() > 0.0;
-    } else {
-      lu.compute(plan.matrix);
-      factored = lu.info() == Eigen::Success;
-    }
+    factored = FactoriseK(plan.matrix, dense, &dense_lu, &lu);
     shift = omega * (1.0 + 1e-13 * std::pow(10.0, attempt));
   }
   if (!factored) {

@@ -19,6 +19,19 @@ namespace holzer {
 /// analysis per factorisation: cheaper for small K).
 inline constexpr int kDenseLuLimit = 60;
 
+/// Factorises K by dense_lu (e.g. Eigen::PartialPivLU<Eigen::MatrixXd>) when `dense`, else by
+/// sparse_lu; false when that failed: a sparse failure, or a zero or non-finite dense pivot.
+template <class Matrix, class DenseLu, class SparseLu>
+bool FactoriseK(const Matrix& K, bool dense, DenseLu* dense_lu, SparseLu* sparse_lu) {
+  if (dense) {
+    dense_lu->compute(typename DenseLu::MatrixType(K));
+    const auto pivots = dense_lu->matrixLU().diagonal();
+    return pivots.allFinite() && pivots.cwiseAbs().minCoeff() > 0.0;
+  }
+  sparse_lu->compute(K);
+  return sparse_lu->info() == Eigen::Success;
+}
+
 /// A network with its runs of identical members merged (MergeUniformRuns).
 struct MergedRuns {
   Network<double> net;

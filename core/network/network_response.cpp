@@ -222,31 +222,22 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
     for (int k = 0; k < 6; ++k)
       if (dofs.node_dof[node][k] >= 0) (*v)(dofs.node_dof[node][k]) += f(k);
   };
-  const auto constant = [](const T& v) { return IsStructuralZero(v - Value(v)); };
   const auto value = [](const T& v) { return Value(v); };
   for (size_t m = 0; m < net.members.size(); ++m) {
     const int member = static_cast<int>(m);
     const NetworkMember<T>& mem = net.members[m];
     const MemberGeometry<T> g = Geometry(net, member);
     if constexpr (!std::is_same_v<T, double>) {
-      // A frame and offsets without derivatives (the common case: a few parameters seeded)
-      // give T in double, and a member whose section, length and omega carry none either a
-      // K x all in double: only the derivatives that exist are carried.
-      bool frame_fixed = true, section_fixed = constant(omega) && constant(g.L);
-      for (int k = 0; k < 9; ++k) frame_fixed = frame_fixed && constant(g.R(k));
-      for (int k = 0; k < 3; ++k)
-        frame_fixed = frame_fixed && constant(mem.offset_a(k)) && constant(mem.offset_b(k));
-      if (frame_fixed) {
+      Matrix12<double> Td;
+      // T in double where the frame carries no derivative (the common case: a few parameters
+      // seeded), and a K x all in double where the section, length and omega carry none
+      // either: only the derivatives that exist are carried.
+      if (ValueTransformation(net, member, g, &Td)) {
+        bool section_fixed = IsConstant(omega) && IsConstant(g.L);
         MapSection<double>(mem.section, [&](const T& v) {
-          section_fixed = section_fixed && constant(v);
+          section_fixed = section_fixed && IsConstant(v);
           return 0.0;
         });
-        const Matrix3<double> R = g.R.unaryExpr(value);
-        Matrix12<double> Td = Matrix12<double>::Zero();
-        Td.topLeftCorner<6, 6>() =
-            EndTransformation(R, Vector3<double>(mem.offset_a.unaryExpr(value)), 0.0);
-        Td.bottomRightCorner<6, 6>() =
-            EndTransformation(R, Vector3<double>(mem.offset_b.unaryExpr(value)), 0.0);
         Vector12<double> xm;
         xm << NodeDisplacements(dofs, mem.node_a, x), NodeDisplacements(dofs, mem.node_b, x);
         if (xm.isZero(0.0)) continue;
@@ -399,31 +390,14 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
   imag_.setFromTriplets(im.begin(), im.end());
   radiating_ = imag_.nonZeros() > 0;
   dense_ = n <= kDenseLuLimit;
-  // A dense factorisation is regular when no pivot is zero or not finite.
-  const auto regular = [](const auto& lu) {
-    const auto pivots = lu.matrixLU().diagonal();
-    return pivots.allFinite() && pivots.cwiseAbs().minCoeff() > 0.0;
-  };
   if (!radiating_) {
-    if (dense_) {
-      dense_lu_.compute(Eigen::MatrixXd(matrix_));
-      regular_ = regular(dense_lu_);
-    } else {
-      lu_.compute(matrix_);
-      regular_ = lu_.info() == Eigen::Success;
-    }
+    regular_ = FactoriseK(matrix_, dense_, &dense_lu_, &lu_);
     return;
   }
   const Eigen::SparseMatrix<std::complex<double>> K =
       matrix_.cast<std::complex<double>>() +
       std::complex<double>(0.0, 1.0) * imag_.cast<std::complex<double>>();
-  if (dense_) {
-    dense_complex_lu_.compute(Eigen::MatrixXcd(K));
-    regular_ = regular(dense_complex_lu_);
-  } else {
-    complex_lu_.compute(K);
-    regular_ = complex_lu_.info() == Eigen::Success;
-  }
+  regular_ = FactoriseK(K, dense_, &dense_complex_lu_, &complex_lu_);
 }
 
 ComputationStatus NetworkResponseSolver::CheckResidual(double residual, bool finite,
