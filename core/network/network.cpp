@@ -1,6 +1,8 @@
 #include "core/network/network.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -90,18 +92,17 @@ MotionSet SolvedMotions(const std::array<bool, 6>& solved, const Matrix12<double
   MotionSet out{};
   if (coupled != nullptr) *coupled = false;
   // Per row of T, its largest entry on solved and on unsolved node DOFs.
-  Eigen::Matrix<double, 12, 1> on_solved;
-  for (int c = 0; c < 12; ++c) on_solved(c) = solved[c % 6] ? 1.0 : 0.0;
-  const Matrix12<double> A = Tm.cwiseAbs();
-  const Eigen::Matrix<double, 12, 1> in_rows = (A * on_solved.asDiagonal()).rowwise().maxCoeff();
-  const Eigen::Matrix<double, 12, 1> out_rows =
-      (A * (1.0 - on_solved.array()).matrix().asDiagonal()).rowwise().maxCoeff();
+  std::array<double, 12> in_rows{}, out_rows{};
+  for (int c = 0; c < 12; ++c) {
+    std::array<double, 12>& rows = solved[c % 6] ? in_rows : out_rows;
+    for (int r = 0; r < 12; ++r) rows[r] = std::max(rows[r], std::abs(Tm(r, c)));
+  }
   for (int p = 0; p < kMemberMotions; ++p) {
     const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
     double in = 0.0, out_of = 0.0;
     for (int r = 0; r < sel.size; ++r) {
-      in = std::max(in, in_rows(sel.index[r]));
-      out_of = std::max(out_of, out_rows(sel.index[r]));
+      in = std::max(in, in_rows[sel.index[r]]);
+      out_of = std::max(out_of, out_rows[sel.index[r]]);
     }
     const double tiny = 1e-9 * std::max(in, out_of);
     out[p] = in > tiny;

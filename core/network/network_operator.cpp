@@ -110,8 +110,15 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
 NetworkOperator::NetworkOperator(const Network<double>& net) : net_(net) {
   net_.Validate();
   frames_ = MemberFrames(net_);
-  runs_ = MergeUniformRuns(net_);
-  solver_frames_ = runs_.any ? MemberFrames(runs_.net) : frames_;
+}
+
+const MergedRuns& NetworkOperator::Runs() const {
+  if (!runs_found_) {
+    runs_ = MergeUniformRuns(net_);
+    solver_frames_ = runs_.any ? MemberFrames(runs_.net) : frames_;
+    runs_found_ = true;
+  }
+  return runs_;
 }
 
 const std::vector<NetworkPart>& NetworkOperator::Parts() {
@@ -127,7 +134,7 @@ int NetworkOperator::RigidBodyModes() {
 }
 
 std::vector<int> NetworkOperator::SolverCounts(double omega) const {
-  return NetworkSubdivisionCounts(runs_.net, solver_frames_, omega);
+  return NetworkSubdivisionCounts(Runs().net, solver_frames_, omega);
 }
 
 const NetworkOperator::Structure& NetworkOperator::StructureAt(double omega) {
@@ -151,12 +158,13 @@ void NetworkOperator::Rebuild(const std::vector<int>& counts) {
     while (cache_.size() > limit) cache_.erase(cache_.begin());
     plan_ = Plan();
   }
-  BuildPlan(runs_.net, counts, &plan_);
+  BuildPlan(Runs().net, counts, &plan_);
   built_ = true;
 }
 
 NetworkOperator::Plan& NetworkOperator::UserPlan(const std::vector<int>& counts) {
-  if (!runs_.any) {
+  // Shared with the solver when it has merged no run (and not merged yet: built apart).
+  if (runs_found_ && !runs_.any) {
     Rebuild(counts);
     return plan_;
   }

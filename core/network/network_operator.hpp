@@ -156,11 +156,15 @@ class NetworkOperator {
   /// (~32 bytes each) in all.
   static constexpr size_t kCachedPlans = 16;
   static constexpr size_t kPlanCacheUpdates = size_t(1) << 22;
+  /// The solver's network (MergeUniformRuns), merged on first use: a response solver that
+  /// only assembles the user-facing structure never needs it.
+  const MergedRuns& Runs() const;
   Network<double> net_;
-  std::vector<MemberFrame> frames_;         // of net_'s members
-  MergedRuns runs_;                         // the solver's network
-  std::vector<MemberFrame> solver_frames_;  // of runs_.net's members
-  Plan plan_;                               // the solver's current plan
+  std::vector<MemberFrame> frames_;  // of net_'s members
+  mutable MergedRuns runs_;
+  mutable std::vector<MemberFrame> solver_frames_;  // of runs_.net's members
+  mutable bool runs_found_ = false;
+  Plan plan_;  // the solver's current plan
   std::vector<Plan> cache_;
   bool built_ = false;
   Plan user_plan_;
