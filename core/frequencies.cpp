@@ -7,6 +7,26 @@
 
 namespace holzer {
 
+const char* ToCode(PrecisionIssue issue) {
+  switch (issue) {
+    case PrecisionIssue::kNone:
+      return "none";
+    case PrecisionIssue::kShortMembers:
+      return "short-members";
+    case PrecisionIssue::kStiffAxial:
+      return "stiff-axial";
+    case PrecisionIssue::kNearRepeated:
+      return "near-repeated";
+    case PrecisionIssue::kIllConditioned:
+      return "ill-conditioned";
+    case PrecisionIssue::kCountMismatch:
+      return "count-mismatch";
+    case PrecisionIssue::kNoUpperBound:
+      return "no-upper-bound";
+  }
+  return "?";
+}
+
 FrequencyResult NaturalFrequencies(const Model<double>& model, const FrequencyRequest& request) {
   model.Validate();
   return NetworkNaturalFrequencies(PlanarModelNetwork(model), request);

@@ -17,9 +17,17 @@ struct FrequencyRequest {
   double max_omega = 0.0;
   /// With max_omega: only the roots above min_omega (a window [min_omega, max_omega]).
   double min_omega = 0.0;
-  /// Roots closer than this relative distance are reported as one repeated root.
-  double cluster_tolerance = 1e-11;
+  /// The relative precision every root must reach (kMinRootTolerance .. kMaxRootTolerance).
+  /// Roots that miss it are still returned, each with the precision it reached, and the
+  /// status says kNumericalIssue. Repeated roots are not a fixed distance apart: two roots
+  /// closer than their combined precision are one cluster (FrequencyResult::multiplicity).
+  double tolerance = 1e-10;
 };
+
+/// The range of FrequencyRequest::tolerance: a root is never located closer than a few
+/// units of roundoff, and beyond 1e-3 a root is no longer a number an engineer can use.
+inline constexpr double kMinRootTolerance = 1e-14;
+inline constexpr double kMaxRootTolerance = 1e-3;
 
 /// Sign count and determinant of K(omega) from an LDL^T factorisation without pivoting
 /// (Sylvester's law of inertia: the signs of D are the signs of K's eigenvalues).
@@ -34,17 +42,32 @@ struct Inertia {
   int Count() const { return negative_pivots + clamped_count; }
 };
 
-/// Relative precision every simple root is verified to (status kNumericalIssue beyond).
-inline constexpr double kRootTolerance = 1e-10;
+/// Why a root missed its tolerance (FrequencyResult::issue), for programs that read it.
+enum class PrecisionIssue {
+  kNone,
+  kShortMembers,    ///< bending stiffness of members short against the wavelength rounds K
+  kStiffAxial,      ///< axial or torsional stiffness far above the bending the mode uses
+  kNearRepeated,    ///< another root lies within the rounding of this one
+  kIllConditioned,  ///< K(omega) cancels at the root for another reason (e.g. near buckling)
+  kCountMismatch,   ///< fewer roots were located than the count says exist
+  kNoUpperBound,    ///< the count never reached the number of roots requested
+};
+/// "none", "short-members", "stiff-axial", "near-repeated", "ill-conditioned",
+/// "count-mismatch", "no-upper-bound": stable codes (JSON "code").
+const char* ToCode(PrecisionIssue issue);
 
 /// Natural frequencies in rad/s, ascending, each repeated root listed once per multiplicity.
 struct FrequencyResult {
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
+  PrecisionIssue issue = PrecisionIssue::kNone;
+  double tolerance = 1e-10;  ///< the request's
   std::vector<double> omega;
   std::vector<int> multiplicity;  ///< multiplicity of the root each entry belongs to
-  /// Verified relative precision of each root: det K changes sign across omega (1 -+ p).
-  /// At most kRootTolerance unless the status says otherwise (rigid modes: 0).
+  /// The relative precision each root reached: det K changes sign across omega (1 -+ p), with
+  /// p at least the rounding of K(omega) at the root (NetworkOperator::RootConditioning);
+  /// for a cluster it also covers the spread of its members (rigid modes: 0). Every entry is
+  /// returned; those above `tolerance` are what the status reports.
   std::vector<double> relative_precision;
   int rigid_body_modes = 0;  ///< zero frequencies (an under-constrained model)
   int evaluations = 0;       ///< factorisations of K(omega)

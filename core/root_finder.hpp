@@ -17,6 +17,7 @@
 //   Inertia Factor(double omega, const std::vector<int>& counts);
 //   std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
 //   double RootConditioning(double omega);               // rounding estimate at a root
+//   PrecisionIssue RoundingIssue(double omega);          // what that rounding comes from
 // (NetworkOperator, core/network/network_operator.hpp).
 #pragma once
 
@@ -47,7 +48,8 @@ struct Trial {
 template <class Operator>
 class RootFinder {
  public:
-  RootFinder(Operator& op, FrequencyResult& result) : op_(op), result_(result) {}
+  RootFinder(Operator& op, FrequencyResult& result, double tolerance = 1e-10)
+      : op_(op), result_(result), tolerance_(tolerance) {}
 
   Trial Evaluate(double omega, const std::vector<int>* counts = nullptr) {
     for (int attempt = 0;; ++attempt) {
@@ -59,17 +61,14 @@ class RootFinder {
   }
 
   /// Appends the roots in (lo, hi) with index < limit (index = position in ascending order).
-  void Isolate(const Trial& lo, const Trial& hi, int limit, double cluster_tolerance) {
+  /// An interval holding several roots is bisected until it is narrower than twice the
+  /// rounding of K there (IsCluster): its roots are then one cluster. Simple roots closer
+  /// than their combined precision are merged afterwards (MergeClusters).
+  void Isolate(const Trial& lo, const Trial& hi, int limit) {
     struct Interval {
       Trial lo, hi;
     };
     std::vector<Interval> stack{{lo, hi}};
-    struct Root {
-      double omega;
-      int multiplicity;
-      double precision;
-      bool operator<(const Root& other) const { return omega < other.omega; }
-    };
     std::vector<Root> roots;
     while (!stack.empty()) {
       const Interval iv = stack.back();
@@ -86,9 +85,12 @@ class RootFinder {
         roots.push_back({omega, 1, precision});
         continue;
       }
-      if (iv.hi.omega - iv.lo.omega <= cluster_tolerance * iv.hi.omega) {
+      // Several roots in a bracket narrower than kClusterCheck: one cluster when the rounding
+      // of K there cannot separate them (or cannot be judged), else bisect on.
+      const double width = (iv.hi.omega - iv.lo.omega) / iv.hi.omega;
+      if (width <= kClusterCheck && IsCluster(iv.lo.omega, iv.hi.omega)) {
         const double w = 0.5 * (iv.lo.omega + iv.hi.omega);
-        roots.push_back({w, jhi - jlo, (iv.hi.omega - iv.lo.omega) / w});
+        roots.push_back({w, jhi - jlo, width});
         continue;
       }
       const double mid = iv.hi.omega > 4.0 * iv.lo.omega ? std::sqrt(iv.lo.omega * iv.hi.omega)
@@ -99,6 +101,7 @@ class RootFinder {
       stack.push_back({iv.lo, m});
     }
     std::sort(roots.begin(), roots.end());
+    roots = MergeClusters(roots);
     for (const Root& root : roots)
       for (int k = 0; k < root.multiplicity; ++k) {
         result_.omega.push_back(root.omega);
@@ -108,6 +111,57 @@ class RootFinder {
   }
 
  private:
+  struct Root {
+    double omega;
+    int multiplicity;
+    double precision;
+    bool operator<(const Root& other) const { return omega < other.omega; }
+  };
+
+  /// Below this relative width a bracket of several roots is checked against the rounding.
+  static constexpr double kClusterCheck = 1e-11;
+
+  /// True when the roots in [lo, hi] cannot be told apart: the bracket is within twice the
+  /// rounding of K at its middle (RootConditioning; at least 32 eps), or that rounding is no
+  /// smaller than the bracket (off a root, e.g. beside a member's pole, the estimate says
+  /// nothing, and the count's bracket is what is known).
+  bool IsCluster(double lo, double hi) {
+    ++result_.evaluations;
+    const double width = (hi - lo) / hi;
+    const double rounding = op_.RootConditioning(0.5 * (lo + hi));
+    return width <= 64.0 * kRootFinderEps || !(rounding < 0.5 * width);
+  }
+
+  /// Neighbouring roots (ascending) whose distance is within their combined precision are one
+  /// cluster: its multiplicity the sum, omega the mean, precision covering every member.
+  static std::vector<Root> MergeClusters(const std::vector<Root>& roots) {
+    std::vector<Root> out;
+    for (size_t i = 0; i < roots.size();) {
+      size_t j = i + 1;
+      while (j < roots.size() &&
+             roots[j].omega - roots[j - 1].omega <=
+                 roots[j].precision * roots[j].omega + roots[j - 1].precision * roots[j - 1].omega)
+        ++j;
+      if (j == i + 1) {
+        out.push_back(roots[i++]);
+        continue;
+      }
+      Root cluster{0.0, 0, 0.0};
+      for (size_t k = i; k < j; ++k) {
+        cluster.omega += roots[k].omega * roots[k].multiplicity;
+        cluster.multiplicity += roots[k].multiplicity;
+      }
+      cluster.omega /= cluster.multiplicity;
+      for (size_t k = i; k < j; ++k)
+        cluster.precision =
+            std::max(cluster.precision,
+                     std::abs(roots[k].omega - cluster.omega) / cluster.omega + roots[k].precision);
+      out.push_back(cluster);
+      i = j;
+    }
+    return out;
+  }
+
   /// Illinois iteration on (2) inside a bracket with exactly one simple root and no pole,
   /// then a check of the achieved precision: (omega, relative precision).
   /// det K comes from a pivoted LU here: the unpivoted LDL^T that counts is not backward
@@ -142,7 +196,7 @@ class RootFinder {
     }
     if (lo.sign == 0 || hi.sign == 0 || lo.sign == hi.sign || poles_differ) {
       const double w = Bisect(lo_trial, hi_trial, counts);
-      return {w, Precision(w, counts, lo_trial.inertia.det_sign)};
+      return WithinBracket(lo_trial, hi_trial, w, Precision(w, counts, lo_trial.inertia.det_sign));
     }
     const int sign_lo = lo.sign;
     const double c = std::max(lo.log_abs, hi.log_abs);
@@ -158,7 +212,8 @@ class RootFinder {
       double w = hi.omega - ghi * width / (ghi - glo);
       if (!std::isfinite(w) || w <= lo.omega || w >= hi.omega) w = 0.5 * (lo.omega + hi.omega);
       const Point t = evaluate(w);
-      if (t.sign == 0) return {t.omega, Precision(t.omega, counts, sign_lo)};
+      if (t.sign == 0)
+        return WithinBracket(lo_trial, hi_trial, t.omega, Precision(t.omega, counts, sign_lo));
       const double gt = g(t);
       if (std::abs(gt) < best_abs) {
         best_abs = std::abs(gt), best = t.omega, stall = 0;
@@ -182,33 +237,43 @@ class RootFinder {
     // small at that end and humped inside, so the steps may stop far from this root: then
     // bisection on the count, which the hump cannot mislead, locates it.
     double omega = best, precision = Precision(best, counts, sign_lo);
-    if (precision > kRootTolerance) {
+    if (precision > tolerance_) {
       const double w = Bisect(lo_trial, hi_trial, counts);
       const double p = Precision(w, counts, lo_trial.inertia.det_sign);
       if (p < precision) omega = w, precision = p;
     }
-    // The counts put exactly one root in the bracket, so its width bounds the error too: two
-    // roots closer than the sign test's smallest step are still each located.
-    const double bracket = (hi_trial.omega - lo_trial.omega) / hi_trial.omega;
-    if (bracket < precision && omega >= lo_trial.omega && omega <= hi_trial.omega)
+    return WithinBracket(lo_trial, hi_trial, omega, precision);
+  }
+
+  /// The counts put exactly one root in [lo, hi], so the bracket's width bounds the error too
+  /// (with the rounding of K, within which the count is noise): two roots closer than a sign
+  /// test can resolve (a double root split by rounding) are still each located, and
+  /// MergeClusters then joins them.
+  std::pair<double, double> WithinBracket(const Trial& lo, const Trial& hi, double omega,
+                                          double precision) {
+    const double bracket = (hi.omega - lo.omega) / hi.omega;
+    if (bracket < precision && omega >= lo.omega && omega <= hi.omega) {
+      ++result_.evaluations;
       precision = std::max(bracket, op_.RootConditioning(omega));
+    }
     return {omega, precision};
   }
 
-  /// What is really known about the root's position: the larger of (i) the smallest tested
-  /// relative distance tau (kRootTolerance x 1, 10, 100, ...) at which det K changes sign across
-  /// [omega (1 - tau), omega (1 + tau)] as it must, and (ii) the rounding bound of K itself
-  /// (NetworkOperator::RootConditioning), which a sign test cannot see.
+  /// What is really known about the root's position: the smallest relative distance tau,
+  /// from the rounding bound of K (NetworkOperator::RootConditioning: within it the signs of
+  /// det K are noise) up by factors of 4, at which det K changes sign across
+  /// [omega (1 - tau), omega (1 + tau)] as it must. Outside the rounding band the signs are
+  /// right, so the root lies in that interval.
   double Precision(double omega, const std::vector<int>& counts, int sign_below) {
-    double tau = kRootTolerance;
-    for (; tau < 1e-2; tau *= 10.0) {
+    ++result_.evaluations;
+    double tau = std::max(op_.RootConditioning(omega), 16.0 * kRootFinderEps);
+    for (; tau < 1e-2; tau *= 4.0) {
       result_.evaluations += 2;
       const int below = op_.StableDeterminant(omega * (1.0 - tau), counts).first;
       const int above = op_.StableDeterminant(omega * (1.0 + tau), counts).first;
       if (below == sign_below && above == -sign_below) break;
     }
-    ++result_.evaluations;
-    return std::max(std::min(tau, 1e-2), op_.RootConditioning(omega));
+    return std::min(tau, 1e-2);
   }
 
   /// Plain bisection on the count to full precision (the fallback).
@@ -226,7 +291,38 @@ class RootFinder {
 
   Operator& op_;
   FrequencyResult& result_;
+  double tolerance_;
 };
+
+/// True when another root lies within 1e-6 (relative) of root i: a near pair whose
+/// rounding, not the members, limits it.
+inline bool NearRepeated(const FrequencyResult& r, int i) {
+  for (int j : {i - 1, i + 1})
+    if (j >= 0 && j < static_cast<int>(r.omega.size()) && r.omega[j] != r.omega[i] &&
+        std::abs(r.omega[j] - r.omega[i]) <= 1e-6 * r.omega[i])
+      return true;
+  return false;
+}
+
+/// What the user can do about an issue (the cause first).
+inline const char* IssueAdvice(PrecisionIssue issue) {
+  switch (issue) {
+    case PrecisionIssue::kShortMembers:
+      return "many members short against the wavelength (code short-members): their bending "
+             "stiffness rounds K(omega); use fewer, longer members where the section does not "
+             "change, or a looser --tolerance";
+    case PrecisionIssue::kStiffAxial:
+      return "axial or torsional stiffness far above the bending the mode uses (code "
+             "stiff-axial); the values are usually better than stated, a looser --tolerance "
+             "accepts them";
+    case PrecisionIssue::kNearRepeated:
+      return "another root lies within 1e-6 (code near-repeated): the pair is split by "
+             "rounding; treat it as a cluster or loosen --tolerance";
+    default:
+      return "K(omega) cancels at the root (code ill-conditioned, e.g. a preload near "
+             "buckling or a very soft spring beside stiff members)";
+  }
+}
 
 }  // namespace detail
 
@@ -244,10 +340,16 @@ FrequencyResult FindNaturalFrequencies(Operator& op, const FrequencyRequest& req
   if (request.min_omega < 0.0 ||
       (request.min_omega > 0.0 && !(by_limit && request.min_omega < request.max_omega)))
     throw std::invalid_argument("frequency request: expected 0 <= min_omega < max_omega");
-  if (!(request.cluster_tolerance > 0.0 && request.cluster_tolerance < 1e-3))
-    throw std::invalid_argument("frequency request: expected 0 < cluster_tolerance < 1e-3");
+  if (!(request.tolerance >= kMinRootTolerance && request.tolerance <= kMaxRootTolerance)) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "frequency request: expected %.0e <= tolerance <= %.0e (relative), got %g",
+                  kMinRootTolerance, kMaxRootTolerance, request.tolerance);
+    throw std::invalid_argument(text);
+  }
   FrequencyResult result;
-  detail::RootFinder<Operator> finder(op, result);
+  result.tolerance = request.tolerance;
+  detail::RootFinder<Operator> finder(op, result, request.tolerance);
   // Rigid-body modes are the eigenvalues counted below a frequency far under any elastic one.
   detail::Trial zero = finder.Evaluate(1e-9 * w_ref);
   result.rigid_body_modes = rigid_body_modes;
@@ -273,6 +375,7 @@ FrequencyResult FindNaturalFrequencies(Operator& op, const FrequencyRequest& req
       if (hi.inertia.Count() >= limit) break;
       if (doubling == 200 || !std::isfinite(w)) {
         result.status = ComputationStatus::kNoConvergence;
+        result.issue = PrecisionIssue::kNoUpperBound;
         result.message =
             "no upper bound found for the first " + std::to_string(limit) + " natural frequencies";
         return result;
@@ -296,29 +399,36 @@ FrequencyResult FindNaturalFrequencies(Operator& op, const FrequencyRequest& req
     add_rigid_modes(result.rigid_body_modes);
   }
   const int expected = limit - first;
-  finder.Isolate(zero, hi, limit, request.cluster_tolerance);
+  finder.Isolate(zero, hi, limit);
   if (static_cast<int>(result.omega.size()) > expected) {
     result.omega.resize(expected);
     result.multiplicity.resize(expected);
     result.relative_precision.resize(expected);
   }
-  double worst = 0.0;
-  int worst_index = -1;
-  for (size_t i = 0; i < result.relative_precision.size(); ++i)
-    if (result.relative_precision[i] > worst)
-      worst = result.relative_precision[i], worst_index = static_cast<int>(i);
-  if (worst > kRootTolerance) {
+  int missed = 0, worst_index = -1;
+  for (size_t i = 0; i < result.relative_precision.size(); ++i) {
+    const double p = result.relative_precision[i];
+    if (p <= request.tolerance) continue;
+    ++missed;
+    if (worst_index < 0 || p > result.relative_precision[worst_index])
+      worst_index = static_cast<int>(i);
+  }
+  if (missed > 0) {
     result.status = ComputationStatus::kNumericalIssue;
-    char text[320];
+    result.issue = detail::NearRepeated(result, worst_index)
+                       ? PrecisionIssue::kNearRepeated
+                       : op.RoundingIssue(result.omega[worst_index]);
+    char text[200];
     std::snprintf(text, sizeof(text),
-                  "root %d is located only to %.1e relative (tolerance %.0e): the rounding of "
-                  "K(omega) hides it further (many short, stiff members: merge them, or use "
-                  "fewer, longer ones)",
-                  worst_index + 1, worst, kRootTolerance);
-    result.message = text;
+                  "%d of %zu roots miss the tolerance %.0e (relative); the worst, root %d, is "
+                  "located to %.1e: ",
+                  missed, result.omega.size(), request.tolerance, worst_index + 1,
+                  result.relative_precision[worst_index]);
+    result.message = text + std::string(detail::IssueAdvice(result.issue));
   }
   if (static_cast<int>(result.omega.size()) != expected) {
     result.status = ComputationStatus::kNumericalIssue;
+    result.issue = PrecisionIssue::kCountMismatch;
     result.message = "found " + std::to_string(result.omega.size()) + " roots, the count says " +
                      std::to_string(expected);
   }

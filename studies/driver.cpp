@@ -61,6 +61,7 @@ struct ModesOptions {
   int count = 0;
   double fmax_hz = 0.0;
   double fmin_hz = 0.0;
+  double tolerance = 1e-10;
   std::vector<std::string> wrt;
 };
 
@@ -907,11 +908,15 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
   const Network<double> net = model.network();
   const std::vector<std::string> wrt = WrtNames(model, modes);
   const NetworkModes result = ComputeNetworkModes(net, request);
-  if (result.status != ComputationStatus::kSuccess) {
+  // Every root is shown, with the precision it reached; a miss is the exit status and a
+  // message, never withheld numbers.
+  const bool success = result.status == ComputationStatus::kSuccess;
+  if (!success)
     err << "holzer modes: the computation of the modes of " << net.name << " reported status '"
         << ToString(result.status) << "': " << result.message << "\n";
-    return 1;
-  }
+  const int exit_code = success ? 0 : 1;
+  const FrequencyResult& f = result.frequencies;
+  const auto missed = [&](size_t i) { return f.relative_precision[i] > f.tolerance; };
   NetworkFrequencyGradients g;
   if (!wrt.empty()) g = NetworkFrequencyDerivatives(net, result, wrt, model.Seeder());
   const size_t n_modes = result.modes.size();
@@ -928,6 +933,8 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
       mode["rad_s"] = m.omega;
       mode["kind"] = ToString(m.kind);
       mode["multiplicity"] = m.multiplicity;
+      mode["precision"] = f.relative_precision[i];
+      mode["within_tolerance"] = !missed(i);
       mode["energy_share"] = {{"bending-x", m.energy_share[0]},
                               {"bending-y", m.energy_share[1]},
                               {"torsion", m.energy_share[2]},
@@ -941,6 +948,9 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
       list.push_back(mode);
     }
     doc["modes"] = list;
+    doc["status"] = ToString(result.status);
+    doc["tolerance"] = f.tolerance;
+    if (!success) doc["issue"] = {{"code", ToCode(f.issue)}, {"message", result.message}};
     doc["evaluations"] = result.frequencies.evaluations;
     Json parts = Json::array();
     for (const NetworkPart& part : result.parts) {
@@ -951,43 +961,48 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
     doc["parts"] = parts;
     if (!result.note.empty()) doc["note"] = result.note;
     out << doc.dump(2) << "\n";
-    return 0;
+    return exit_code;
   }
   // Text and CSV: the topology note goes with the table (text) or to the error stream (CSV,
   // which stays machine-readable); it is information, the exit code stays 0.
   if (options.format == "csv") {
     if (!result.note.empty()) err << "holzer modes: note: " << result.note << "\n";
-    out << "n,hz,rad_s,kind,multiplicity";
+    out << "n,hz,rad_s,kind,multiplicity,precision,within_tolerance";
     for (const std::string& name : wrt) out << ",d_hz(" << name << ")";
     out << "\n";
     for (size_t i = 0; i < n_modes; ++i) {
       const NetworkMode& m = result.modes[i];
-      out << fmt::format("{},{},{},{},{}", i + 1, m.omega / kTwoPi, m.omega, ToString(m.kind),
-                         m.multiplicity);
+      out << fmt::format("{},{},{},{},{},{:.2e},{}", i + 1, m.omega / kTwoPi, m.omega,
+                         ToString(m.kind), m.multiplicity, f.relative_precision[i],
+                         missed(i) ? "no" : "yes");
       for (size_t k = 0; k < wrt.size(); ++k) out << "," << g.d_omega(i, k) / kTwoPi;
       out << "\n";
     }
-    return 0;
+    return exit_code;
   }
   out << fmt::format("model {} ({})\n", net.name, UnitsText(net.units));
-  out << fmt::format("{:>4}  {:>17}  {:>17}  {:<10}  {:>12}", "n", "Hz", "rad/s", "kind",
-                     "multiplicity");
+  out << fmt::format("{:>4}  {:>17}  {:>17}  {:<10}  {:>12}  {:>10}", "n", "Hz", "rad/s", "kind",
+                     "multiplicity", "precision");
   for (const std::string& name : wrt) out << fmt::format("  {:>17}", "d Hz/d " + name);
   out << "\n";
   for (size_t i = 0; i < n_modes; ++i) {
     const NetworkMode& m = result.modes[i];
-    out << fmt::format("{:>4}  {:>17.10g}  {:>17.10g}  {:<10}  {:>12}", i + 1, m.omega / kTwoPi,
-                       m.omega, ToString(m.kind), m.multiplicity);
+    out << fmt::format("{:>4}  {:>17.10g}  {:>17.10g}  {:<10}  {:>12}  {:>9.1e}{}", i + 1,
+                       m.omega / kTwoPi, m.omega, ToString(m.kind), m.multiplicity,
+                       f.relative_precision[i], missed(i) ? "!" : " ");
     for (size_t k = 0; k < wrt.size(); ++k)
       out << fmt::format("  {:>17.9g}", g.d_omega(i, k) / kTwoPi) << (g.directional[i] ? "*" : " ");
     out << "\n";
   }
   if (n_modes == 0) out << "(no natural frequency in the requested range)\n";
+  out << fmt::format("precision: relative, reached by each root (tolerance {:.0e}{})\n",
+                     f.tolerance,
+                     success ? "" : fmt::format("; ! marks a miss, code {}", ToCode(f.issue)));
   if (!wrt.empty())
     out << "d Hz/d p: Hz per unit of p in the file's units. *: a repeated root's directional\n"
            "derivatives (the rates of its branches, ascending), not derivatives of one mode.\n";
   if (!result.note.empty()) out << "note: " << result.note << "\n";
-  return 0;
+  return exit_code;
 }
 
 int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostream& out,
@@ -1001,7 +1016,12 @@ int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostrea
     throw std::invalid_argument("--fmin: expected 0 < fmin < fmax (Hz, with --fmax), got " +
                                 fmt::format("{}", modes.fmin_hz));
   }
+  if (!(modes.tolerance >= kMinRootTolerance && modes.tolerance <= kMaxRootTolerance))
+    throw std::invalid_argument(
+        fmt::format("--tolerance: expected a relative precision in [{:.0e}, {:.0e}], got {}",
+                    kMinRootTolerance, kMaxRootTolerance, modes.tolerance));
   FrequencyRequest request;
+  request.tolerance = modes.tolerance;
   if (modes.fmax_hz > 0.0) {
     request.max_omega = kTwoPi * modes.fmax_hz;
     request.min_omega = kTwoPi * modes.fmin_hz;
@@ -1039,6 +1059,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   modes_command->add_option("--fmin", modes.fmin_hz,
                             "with --fmax: only those above HZ (a window; a network with "
                             "appendages needs windows on one side of each absorber frequency)");
+  modes_command->add_option("--tolerance", modes.tolerance,
+                            "relative precision every root must reach (default 1e-10); roots "
+                            "that miss it are printed with their precision, marked, exit 1");
   modes_command
       ->add_option("--wrt", modes.wrt,
                    "derivatives d Hz / d p for the parameters NAME.PROPERTY[,NAME.PROPERTY...] "

@@ -496,6 +496,50 @@ double NetworkOperator::RootConditioning(double omega) {
   return std::isfinite(bound) ? bound : 1.0;
 }
 
+PrecisionIssue NetworkOperator::RoundingIssue(double omega) {
+  // A compression near a member's Euler load cancels its bending stiffness, whatever else.
+  for (size_t i = 0; i < net_.members.size(); ++i) {
+    const Section<double>& s = net_.members[i].section;
+    const double L = frames_[i].L;
+    if (s.F0 < 0.0 && -s.F0 * L * L > kPreloadCancellation * M_PI * M_PI * std::min(s.EIx, s.EIy))
+      return PrecisionIssue::kIllConditioned;
+  }
+  Rebuild(SolverCounts(omega));
+  const Eigen::MatrixXd U = PlanNullSpace(plan_, omega, 1, nullptr);
+  if (U.size() == 0 || !U.allFinite()) return PrecisionIssue::kIllConditioned;
+  const Eigen::VectorXd u = U.col(0).cwiseAbs();
+  // The motion of each local end displacement (0..11) of a piece.
+  std::array<int, 12> motion_of{};
+  for (int p = 0; p < kMemberMotions; ++p) {
+    const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
+    for (int a = 0; a < sel.size; ++a) motion_of[sel.index[a]] = p;
+  }
+  double rods = 0.0, short_bending = 0.0, total = 0.0;
+  const Network<double>& s = plan_.structure.net;
+  for (size_t m = 0; m < s.members.size(); ++m) {
+    if (plan_.updates[m].empty()) continue;
+    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, plan_.frames[m].L, omega,
+                                                     plan_.frames[m].motions);
+    const bool short_piece =
+        NetworkBendingWaveLength(s.members[m].section, plan_.frames[m].L, omega,
+                                 plan_.frames[m].motions) < kShortPieceBetaL;
+    for (const MemberUpdate& up : plan_.updates[m]) {
+      const double term = std::abs(up.c * K.data()[up.local]) * u(up.row) * u(up.col);
+      total += term;
+      const int motion = motion_of[up.local % 12];
+      if (motion == static_cast<int>(MemberMotion::kAxial) ||
+          motion == static_cast<int>(MemberMotion::kTorsion))
+        rods += term;
+      else if (short_piece)
+        short_bending += term;
+    }
+  }
+  if (!(total > 0.0)) return PrecisionIssue::kIllConditioned;
+  if (rods > 0.5 * total) return PrecisionIssue::kStiffAxial;
+  if (short_bending > 0.5 * total) return PrecisionIssue::kShortMembers;
+  return PrecisionIssue::kIllConditioned;
+}
+
 Eigen::MatrixXd NetworkOperator::FrequencySlopes(double omega, const Eigen::MatrixXd& U) {
   return Slopes(UserPlan(NetworkSubdivisionCounts(net_, frames_, omega)), omega, U);
 }

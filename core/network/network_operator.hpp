@@ -93,6 +93,13 @@ class NetworkOperator {
   /// (sign, log|.|) of det K(omega) NetworkRodDeterminant(omega), det K by a pivoted LU.
   std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
   double RootConditioning(double omega);
+  /// What the rounding of RootConditioning comes from: a compression above
+  /// kPreloadCancellation of a member's Euler load pi^2 EI / L^2 -> kIllConditioned; else by
+  /// the shares of |u|^T |K| |u| at the root: rods (axial, torsion) -> kStiffAxial; bending of
+  /// pieces with beta l below kShortPieceBetaL -> kShortMembers; otherwise kIllConditioned.
+  PrecisionIssue RoundingIssue(double omega);
+  static constexpr double kShortPieceBetaL = 0.5;
+  static constexpr double kPreloadCancellation = 0.1;
 
   /// U^T K'(omega) U (K' = dK/domega, exact: each piece's local stiffness on Duals in omega
   /// alone, bodies -2 omega M) for vectors U (columns) on StructureAt(omega). The generalised

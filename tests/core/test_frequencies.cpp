@@ -274,7 +274,9 @@ TEST(Frequencies, ManyShortUnequalMembersReportTheirPrecision) {
   for (size_t i = 1; i < model.members.size(); i += 2) model.members[i].beam.EI = 1.0 + 1e-9;
   const FrequencyResult r = NaturalFrequencies(model, {3});
   EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
-  EXPECT_NE(r.message.find("located only to"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("3 of 3 roots miss the tolerance 1e-10"), std::string::npos)
+      << r.message;
+  EXPECT_EQ(r.issue, PrecisionIssue::kShortMembers) << r.message;
   for (int n = 1; n <= 3; ++n) {
     const double x = CantileverRoot(n), error = std::abs(r.omega[n - 1] - x * x) / (x * x);
     EXPECT_LE(error, r.relative_precision[n - 1] + 1e-9) << n;

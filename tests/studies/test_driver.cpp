@@ -242,9 +242,12 @@ TEST(Driver, CsvAndTable) {
   std::vector<std::string> rows;
   for (std::string line; std::getline(lines, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 7u + 1u);
-  EXPECT_EQ(rows[0], "n,hz,rad_s,kind,multiplicity,d_hz(beam.EI),d_hz(beam.m)");
-  for (size_t i = 1; i < rows.size(); ++i)
-    EXPECT_EQ(std::count(rows[i].begin(), rows[i].end(), ','), 6) << rows[i];
+  EXPECT_EQ(rows[0],
+            "n,hz,rad_s,kind,multiplicity,precision,within_tolerance,d_hz(beam.EI),d_hz(beam.m)");
+  for (size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(std::count(rows[i].begin(), rows[i].end(), ','), 8) << rows[i];
+    EXPECT_NE(rows[i].find(",yes,"), std::string::npos) << rows[i];
+  }
 
   const RunResult table =
       RunDriver({"modes", ModelPath("minimast_planar.yaml"), "--count", "3", "--wrt", "tip.m"});
@@ -287,6 +290,9 @@ TEST(Driver, ExitCodes) {
       {{"modes", model, "--fmax", "-1"}, "--fmax"},
       {{"modes", model, "--fmax", "10", "--fmin", "20"}, "--fmin"},
       {{"modes", model, "--format", "xml"}, "xml"},
+      {{"modes", model, "--tolerance", "0"}, "--tolerance: expected a relative precision"},
+      {{"modes", model, "--tolerance", "1e-20"}, "--tolerance"},
+      {{"modes", model, "--tolerance", "nan"}, "--tolerance"},
       {{"modes"}, "MODEL"},
       {{}, "subcommand"},
       {{"estimate", model}, "estimate"},
@@ -318,6 +324,59 @@ TEST(Driver, ExitCodes) {
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << h.out;
   }
   EXPECT_EQ(RunDriver({"modes", model}).code, 0);
+}
+
+/// A cantilever of 30 members stepped by 2 % in EI and m (a tapered beam in steps): the short
+/// distinct members round K(omega) (issue 13).
+std::string SteppedCantilever(int members) {
+  std::string text = "holzer: 1\nname: stepped\nmembers:\n";
+  for (int i = 0; i < members; ++i) {
+    const double f = 1.0 + 0.02 * (i % 3);
+    text += "  - {name: b" + std::to_string(i) + ", from: n" + std::to_string(i) + ", to: n" +
+            std::to_string(i + 1) + ", L: " + std::to_string(1.0 / members) +
+            ", EI: " + std::to_string(f) + ", m: " + std::to_string(f) + "}\n";
+  }
+  return text + "supports:\n  - {at: n0, type: clamped}\n";
+}
+
+TEST(Driver, RootsThatMissTheToleranceAreShownMarkedAndExitOne) {
+  const TemporaryModel model("stepped.yaml", SteppedCantilever(30));
+  // Met at a looser tolerance: exit 0, every root within it.
+  const RunResult loose =
+      RunDriver({"modes", model.path(), "--count", "5", "--tolerance", "1e-6", "--format", "json"});
+  ASSERT_EQ(loose.code, 0) << loose.err;
+  const nlohmann::json ok = nlohmann::json::parse(loose.out);
+  EXPECT_EQ(ok["status"], "success");
+  ASSERT_EQ(ok["modes"].size(), 5u);
+  for (const nlohmann::json& mode : ok["modes"]) {
+    EXPECT_TRUE(mode["within_tolerance"].get<bool>());
+    EXPECT_LE(mode["precision"].get<double>(), 1e-6);
+  }
+  // A tolerance no root of this model reaches: every root still printed, with its precision,
+  // marked; the code names the cause; exit 1.
+  const RunResult tight = RunDriver(
+      {"modes", model.path(), "--count", "5", "--tolerance", "1e-14", "--format", "json"});
+  EXPECT_EQ(tight.code, 1) << tight.err;
+  const nlohmann::json doc = nlohmann::json::parse(tight.out);
+  EXPECT_EQ(doc["status"], "numerical issue");
+  EXPECT_EQ(doc["issue"]["code"], "short-members") << doc["issue"];
+  EXPECT_NE(tight.err.find("miss the tolerance 1e-14"), std::string::npos) << tight.err;
+  ASSERT_EQ(doc["modes"].size(), 5u);
+  int missed = 0;
+  for (size_t i = 0; i < 5; ++i) {
+    const nlohmann::json& mode = doc["modes"][i];
+    missed += !mode["within_tolerance"].get<bool>();
+    EXPECT_EQ(mode["within_tolerance"].get<bool>(), mode["precision"].get<double>() <= 1e-14);
+    // The same roots as at the looser tolerance, to the precision each states.
+    const double hz = mode["hz"].get<double>(), ok_hz = ok["modes"][i]["hz"].get<double>();
+    EXPECT_NEAR(hz, ok_hz, 2.0 * std::max(1e-6, mode["precision"].get<double>()) * ok_hz) << i;
+  }
+  EXPECT_GT(missed, 0);
+  const RunResult table =
+      RunDriver({"modes", model.path(), "--count", "5", "--tolerance", "1e-14"});
+  EXPECT_EQ(table.code, 1);
+  EXPECT_NE(table.out.find("! marks a miss, code short-members"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("!\n"), std::string::npos) << table.out;
 }
 
 TEST(Driver, ResponseOfTheCantilever) {

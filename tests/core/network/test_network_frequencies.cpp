@@ -244,7 +244,8 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
         // the rounding bound (RootConditioning, ~ eps / (1 - P / P_E)) exceeds the 1e-10
         // tolerance and the result says so, with a precision that still holds.
         EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
-        EXPECT_NE(r.message.find("root 2 is located only to"), std::string::npos) << r.message;
+        EXPECT_NE(r.message.find("root 2, is located to"), std::string::npos) << r.message;
+        EXPECT_EQ(r.issue, PrecisionIssue::kIllConditioned) << r.message;
         EXPECT_GT(r.relative_precision[1], 1e-10);
         EXPECT_LT(r.relative_precision[1], 1e-8);
         EXPECT_LT(error, r.relative_precision[1]);
