@@ -143,7 +143,7 @@ void Model<T>::Validate() const {
     if (m.node_a == m.node_b) fail("member " + m.name + ": both ends at node " + nodes[m.node_a]);
     check_positive(m.name + ".L", m.beam.L);
     check_positive(m.name + ".EI", m.beam.EI);
-    check_positive(m.name + ".m", m.beam.m);
+    check_non_negative(m.name + ".m", m.beam.m);  // 0: a massless member (static in bending)
     check_non_negative(m.name + ".k", m.beam.k);
     check_non_negative(m.name + ".G", m.beam.G);
     if (!std::isfinite(Value(m.beam.F0)))

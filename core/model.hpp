@@ -74,7 +74,7 @@ struct Model {
   T& Parameter(const std::string& parameter_name);
   const T& Parameter(const std::string& parameter_name) const;
 
-  /// Throws std::invalid_argument if a property is out of range (L, EI, m > 0; k, G >= 0; F0
+  /// Throws std::invalid_argument if a property is out of range (L, EI > 0; m, k, G >= 0; F0
   /// finite; body m, J >= 0),
   /// a name repeats, an index is invalid, or a node carries two bodies or two supports.
   void Validate() const;

@@ -18,7 +18,7 @@
 //       to: tip               # first mention here; from != to
 //       L: 1.0                # required: length (> 0)
 //       EI: 1.0               # required: bending stiffness (> 0)
-//       m: 1.0                # required: mass per length (> 0)
+//       m: 1.0                # required: mass per length (>= 0; 0: massless)
 //       k: 0.0                # optional, default 0: Winkler foundation modulus (>= 0), force
 //                             #   per length per unit deflection
 //   bodies:                   # optional list of rigid bodies, at most one per node

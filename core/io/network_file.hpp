@@ -21,8 +21,8 @@
 //       GJ: 2163465            # torsional stiffness (> 0)
 //       EIx: 27565000          # bending stiffness, deflection along the section's x axis (> 0)
 //       EIy: 27565000          # bending stiffness, deflection along y (> 0)
-//       m: 0.1075              # mass per length (> 0)
-//       Ip: 0.27               # polar mass moment of inertia per length (> 0)
+//       m: 0.1075              # mass per length (>= 0; 0: massless)
+//       Ip: 0.27               # polar mass inertia per length (>= 0; 0: massless)
 //       ref: [1, 0, 0]         # optional: its part normal to the axis is the section's x axis
 //                              #   (default: global x, or global y for a member along x)
 //       offset_from: [0, 0, 0] # optional rigid end offsets from the nodes (global)

@@ -217,13 +217,10 @@ void Network<T>::Validate() const {
     };
     const Section<T>& s = m.section;
     using M = MemberMotion;
-    const std::tuple<const char*, T, bool> positive[] = {
-        {"EA", s.EA, needed({M::kAxial})},
-        {"GJ", s.GJ, needed({M::kTorsion})},
-        {"EIx", s.EIx, needed({M::kBendingX})},
-        {"EIy", s.EIy, needed({M::kBendingY})},
-        {"m", s.m, needed({M::kBendingX, M::kBendingY, M::kAxial})},
-        {"Ip", s.Ip, needed({M::kTorsion})}};
+    const std::tuple<const char*, T, bool> positive[] = {{"EA", s.EA, needed({M::kAxial})},
+                                                         {"GJ", s.GJ, needed({M::kTorsion})},
+                                                         {"EIx", s.EIx, needed({M::kBendingX})},
+                                                         {"EIy", s.EIy, needed({M::kBendingY})}};
     for (const auto& [key, v, in_problem] : positive) {
       if (in_problem && (!(Value(v) > 0.0) || !finite(v)))
         fail(where + ": expected " + key + " > 0 (finite), got " + std::to_string(Value(v)));
@@ -231,9 +228,11 @@ void Network<T>::Validate() const {
         fail(where + ": expected " + key + " >= 0 (finite; its motion is not solved), got " +
              std::to_string(Value(v)));
     }
+    // m = 0 or Ip = 0: a massless member, exact as its static stiffness in those motions.
     const std::pair<const char*, T> non_negative[] = {
-        {"kGAx", s.kGAx}, {"kGAy", s.kGAy}, {"rIx", s.rIx}, {"rIy", s.rIy}, {"kx", s.kx},
-        {"ky", s.ky},     {"kz", s.kz},     {"krz", s.krz}, {"Gx", s.Gx},   {"Gy", s.Gy}};
+        {"m", s.m},     {"Ip", s.Ip},   {"kGAx", s.kGAx}, {"kGAy", s.kGAy},
+        {"rIx", s.rIx}, {"rIy", s.rIy}, {"kx", s.kx},     {"ky", s.ky},
+        {"kz", s.kz},   {"krz", s.krz}, {"Gx", s.Gx},     {"Gy", s.Gy}};
     for (const auto& [key, v] : non_negative)
       if (!(Value(v) >= 0.0) || !finite(v))
         fail(where + ": expected " + key + " >= 0 (finite), got " + std::to_string(Value(v)));

@@ -303,18 +303,31 @@ std::string NetworkTopologyNote(const Network<double>& net, const std::vector<Ne
 }
 
 double NetworkCharacteristicFrequency(const Network<double>& net) {
+  // A massless member's scale is that of its stiffness against the heaviest body instead.
+  double body_m = 0.0, body_J = 0.0;
+  for (const NetworkBody<double>& b : net.bodies) {
+    body_m = std::max(body_m, b.m);
+    body_J = std::max({body_J, b.Jxx, b.Jyy, b.Jzz});
+  }
+  const auto scale = [](double stiffness, double mass, double length, double other_mass,
+                        double other_length) {
+    if (mass > 0.0) return std::sqrt(stiffness / mass) / length;
+    if (other_mass > 0.0) return std::sqrt(stiffness / (other_mass * other_length));
+    return std::numeric_limits<double>::infinity();
+  };
   double w = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < net.members.size(); ++i) {
     const Section<double>& s = net.members[i].section;
     const double L = Geometry(net, static_cast<int>(i)).L;
     const MotionSet motions = SolvedMotions(net, static_cast<int>(i));
     using M = MemberMotion;
-    const std::pair<M, double> scales[] = {{M::kBendingX, std::sqrt(s.EIx / s.m) / (L * L)},
-                                           {M::kBendingY, std::sqrt(s.EIy / s.m) / (L * L)},
-                                           {M::kAxial, std::sqrt(s.EA / s.m) / L},
-                                           {M::kTorsion, std::sqrt(s.GJ / s.Ip) / L}};
-    for (const auto& [motion, scale] : scales)
-      if (motions[static_cast<int>(motion)]) w = std::min(w, scale);
+    const std::pair<M, double> scales[] = {
+        {M::kBendingX, scale(s.EIx, s.m, L * L, body_m, L * L * L)},
+        {M::kBendingY, scale(s.EIy, s.m, L * L, body_m, L * L * L)},
+        {M::kAxial, scale(s.EA, s.m, L, body_m, L)},
+        {M::kTorsion, scale(s.GJ, s.Ip, L, body_J, L)}};
+    for (const auto& [motion, value] : scales)
+      if (motions[static_cast<int>(motion)]) w = std::min(w, value);
   }
   return w;
 }

@@ -339,7 +339,8 @@ std::string NetworkTopologyNote(const Network<double>& net);
 std::string NetworkTopologyNote(const Network<double>& net, const std::vector<NetworkPart>& parts);
 
 /// A frequency scale of the network: the smallest of its members' first clamped-clamped
-/// bending, torsion and axial frequency scales (rad/s), of the solved motions.
+/// bending, torsion and axial frequency scales (rad/s), of the solved motions; for a massless
+/// motion its stiffness against the heaviest body (infinite when nothing has mass).
 double NetworkCharacteristicFrequency(const Network<double>& net);
 
 }  // namespace holzer

@@ -629,8 +629,12 @@ FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRe
         "'): its spectrum is continuous above their cut-off, so natural frequencies are not "
         "defined; compute its static and harmonic responses instead");
   CheckAppendageWindow(op.network(), request);
-  return FindNaturalFrequencies(op, request, NetworkCharacteristicFrequency(op.network()),
-                                op.RigidBodyModes());
+  const double w_ref = NetworkCharacteristicFrequency(op.network());
+  if (!std::isfinite(w_ref))
+    throw std::invalid_argument("model '" + op.network().name +
+                                "' has no mass in any motion it solves (massless members and no "
+                                "body with mass or inertia): it has no natural frequencies");
+  return FindNaturalFrequencies(op, request, w_ref, op.RigidBodyModes());
 }
 
 FrequencyResult NetworkNaturalFrequencies(const Network<double>& net,

@@ -303,7 +303,7 @@ TEST(ModelFileErrors, NodesNoMemberTouches) {
 TEST(ModelFileErrors, ValuesRejectedByValidate) {
   ExpectError(Edit(7, "    EI: -1"), 7, "members[0].EI", "expected a finite value > 0");
   ExpectError(Edit(6, "    L: 0"), 6, "members[0].L", "expected a finite value > 0");
-  ExpectError(Edit(8, "    m: 2-3"), 8, "members[0].m", "expected a finite value > 0");
+  ExpectError(Edit(8, "    m: 2-3"), 8, "members[0].m", "expected a finite value >= 0");
   ExpectError(Edit(12, "    m: -1"), 12, "bodies[0].m", "expected a finite value >= 0");
   ExpectError(Edit(12, "    m: 1\n    J: -0.5"), 13, "bodies[0].J", "expected a finite value >= 0");
 }

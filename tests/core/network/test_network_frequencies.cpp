@@ -6,15 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "core/frequencies.hpp"
 #include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
 #include "core/network/reference_networks.hpp"
+#include "core/reference_models.hpp"
 #include "tests/core/network/line_networks.hpp"
 #include "tests/support/beam_roots.hpp"
 
@@ -63,6 +66,90 @@ TEST(NetworkFrequencies, SkewCantileverHasTheFourClosedFormSpectra) {
   EXPECT_GT(expected.size(), 40u);
   for (size_t i = 0; i < expected.size(); ++i)
     EXPECT_NEAR(r.omega[i] / expected[i], 1.0, 1e-10) << "root " << i;
+}
+
+/// omega of a massless Euler cantilever of length L carrying a body (mass M, inertia J) at its
+/// tip, in one bending plane: the two roots of det(K - omega^2 diag(M, J)) = 0 with the tip
+/// stiffness K = EI [12 / L^3, -6 / L^2; -6 / L^2, 4 / L].
+/// With shear (kGA > 0, Timoshenko) K is the inverse of the tip flexibility
+/// [L^3 / (3 EI) + L / kGA, L^2 / (2 EI); L^2 / (2 EI), L / EI].
+std::array<double, 2> MasslessCantileverWithTipBody(double EI, double L, double M, double J,
+                                                    double kGA = 0.0) {
+  const double fw = L * L * L / (3.0 * EI) + (kGA > 0.0 ? L / kGA : 0.0);
+  const double fc = L * L / (2.0 * EI), ft = L / EI, det = fw * ft - fc * fc;
+  const double a = ft / det, b = -fc / det, d = fw / det;
+  // omega^4 M J - omega^2 (a J + d M) + (a d - b^2) = 0.
+  const double p = a * J + d * M, q = a * d - b * b;
+  const double disc = std::sqrt(p * p - 4.0 * M * J * q);
+  return {std::sqrt((p - disc) / (2.0 * M * J)), std::sqrt((p + disc) / (2.0 * M * J))};
+}
+
+TEST(NetworkFrequencies, MasslessMembersAreTheirStaticStiffness) {
+  // A light arm (m = 0, Ip = 0) carrying a body at its tip (NAFEMS-type lumped-mass tests):
+  // exactly six roots, the two bending planes' 2x2 problems, EA / (L M) and GJ / (L J); a
+  // massless motion has no clamped-end poles, so the count finds nothing else far above.
+  const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 0.0, 0.0};
+  const SkewAxis skew;
+  const double L = 1.7, M = 3.0, J = 0.2;
+  Network<double> net = Cantilever(skew.from, skew.To(L), skew.ref, s);
+  net.bodies.push_back({"tip", 1, M, J, J, J, 0.0, 0.0, 0.0, Vector3<double>::Zero()});
+  std::vector<double> expected;
+  for (double EI : {s.EIx, s.EIy})
+    for (double w : MasslessCantileverWithTipBody(EI, L, M, J)) expected.push_back(w);
+  expected.push_back(std::sqrt(s.EA / (L * M)));
+  expected.push_back(std::sqrt(s.GJ / (L * J)));
+  std::sort(expected.begin(), expected.end());
+  FrequencyRequest request;
+  request.max_omega = 1e4 * expected.back();
+  const FrequencyResult r = NetworkNaturalFrequencies(net, request);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  ASSERT_EQ(r.omega.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i)
+    EXPECT_NEAR(r.omega[i] / expected[i], 1.0, 1e-12) << "root " << i;
+  // The same arm as a planar model: bending in its plane alone.
+  Model<double> planar = UniformCantilever(1, L, s.EIx, 0.0);
+  planar.bodies.push_back({"tip", 1, {M, J, 0.0, 0.0}});
+  const FrequencyResult p = NaturalFrequencies(planar, {10});
+  ASSERT_EQ(p.status, ComputationStatus::kNoConvergence) << p.message;  // only two roots exist
+  EXPECT_EQ(p.issue, PrecisionIssue::kNoUpperBound);
+  const FrequencyResult both = NaturalFrequencies(planar, {2});
+  ASSERT_EQ(both.status, ComputationStatus::kSuccess) << both.message;
+  const std::array<double, 2> w = MasslessCantileverWithTipBody(s.EIx, L, M, J);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(both.omega[i] / w[i], 1.0, 1e-12) << i;
+  // Its modes: the tip body's motions, at unit generalised mass (the body's alone).
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  ASSERT_EQ(modes.modes.size(), expected.size());
+  for (const NetworkMode& mode : modes.modes) {
+    const Eigen::Matrix<double, 6, 1> x = mode.node_displacements.row(1).transpose();
+    EXPECT_NEAR(M * x.head<3>().squaredNorm() + J * x.tail<3>().squaredNorm(), 1.0, 1e-10);
+  }
+  // A massless Timoshenko arm: shear adds L / kGA to the tip flexibility.
+  Network<double> shear = net;
+  shear.members[0].section.kGAx = shear.members[0].section.kGAy = 40.0;
+  std::vector<double> with_shear;
+  for (double EI : {s.EIx, s.EIy})
+    for (double w : MasslessCantileverWithTipBody(EI, L, M, J, 40.0)) with_shear.push_back(w);
+  with_shear.push_back(std::sqrt(s.EA / (L * M)));
+  with_shear.push_back(std::sqrt(s.GJ / (L * J)));
+  std::sort(with_shear.begin(), with_shear.end());
+  const FrequencyResult t = NetworkNaturalFrequencies(shear, request);
+  ASSERT_EQ(t.status, ComputationStatus::kSuccess) << t.message;
+  ASSERT_EQ(t.omega.size(), with_shear.size());
+  for (size_t i = 0; i < with_shear.size(); ++i)
+    EXPECT_NEAR(t.omega[i] / with_shear[i], 1.0, 1e-12) << "Timoshenko root " << i;
+  // Nothing with mass at all: no natural frequencies, said so.
+  net.bodies.clear();
+  EXPECT_THROW(
+      {
+        try {
+          NetworkNaturalFrequencies(net, request);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("has no mass"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
 }
 
 TEST(NetworkFrequencies, EqualBendingStiffnessGivesDoubleRoots) {
