@@ -272,6 +272,8 @@ void ValidateOptions(const IpoptOptions& o) {
   if (o.max_iterations < 0) fail("max_iterations >= 0, got " + std::to_string(o.max_iterations));
   if (!(o.tolerance > 0.0)) fail("tolerance > 0, got " + std::to_string(o.tolerance));
   if (!(o.max_seconds > 0.0)) fail("max_seconds > 0, got " + std::to_string(o.max_seconds));
+  if (!(o.stationarity_tolerance >= 0.0))
+    fail("stationarity_tolerance >= 0, got " + std::to_string(o.stationarity_tolerance));
   if (o.print_level < 0 || o.print_level > 12) {
     fail("0 <= print_level <= 12, got " + std::to_string(o.print_level));
   }
@@ -383,6 +385,11 @@ Estimate SolveIpopt(const LeastSquaresProblem& problem, const IpoptOptions& opti
   if (!have_jacobian && status == SolveStatus::kConverged) {
     detail::AppendMessage(&message, "no Jacobian at the solution: " + evaluator.last_error());
   }
+  if (have_jacobian)
+    status = detail::VerifyStationary(
+        status, J * layout.scale.asDiagonal(), r, x.cwiseQuotient(layout.scale),
+        layout.lower.cwiseQuotient(layout.scale), layout.upper.cwiseQuotient(layout.scale),
+        options.stationarity_tolerance, SolveStatus::kSolverFailure, &message);
 
   detail::FinishEstimate(status, message, iterations, evaluator, have_jacobian ? &J : nullptr,
                          options.covariance, clock, &estimate);

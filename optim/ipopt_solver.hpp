@@ -20,6 +20,10 @@ struct IpoptOptions {
   std::map<std::string, std::string> string_options;  ///< Further Ipopt options by name.
   std::map<std::string, double> numeric_options;      ///< e.g. {"bound_push", 1e-6}.
   std::map<std::string, int> integer_options;         ///< e.g. {"max_soc", 2}.
+  /// Ipopt's success (or acceptable level) counts as converged only if the Gauss-Newton step
+  /// from its point is at most this long in standard deviations (detail::VerifyStationary);
+  /// otherwise kSolverFailure, Ipopt's own message kept.
+  double stationarity_tolerance = 1e-4;
   CovarianceOptions covariance;  ///< How the covariance at the solution is computed.
 };
 

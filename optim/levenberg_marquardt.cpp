@@ -46,6 +46,7 @@ void ValidateOptions(const LevenbergMarquardtOptions& o) {
           "0 <= min_relative_decrease < 1", o.min_relative_decrease);
   Require(o.max_consecutive_failures >= 0, "max_consecutive_failures >= 0",
           o.max_consecutive_failures);
+  Require(o.stationarity_tolerance >= 0.0, "stationarity_tolerance >= 0", o.stationarity_tolerance);
 }
 
 }  // namespace
@@ -234,6 +235,9 @@ Estimate SolveLevenbergMarquardt(const LeastSquaresProblem& problem,
     }
   }
 
+  if (jacobian_valid)
+    status = detail::VerifyStationary(status, js, r, z, lz, uz, options.stationarity_tolerance,
+                                      SolveStatus::kSolverFailure, &message);
   estimate.x = x;
   report.status = status;
   report.message = message;

@@ -20,6 +20,10 @@ struct LevenbergMarquardtOptions {
   double min_relative_decrease = 1e-4;
   /// Give up after this many consecutive trial points that fail to evaluate.
   int max_consecutive_failures = 5;
+  /// Whichever test stopped the iteration, the point counts as converged only if the
+  /// Gauss-Newton step from it is at most this long in standard deviations
+  /// (detail::VerifyStationary); otherwise the status is kSolverFailure (best point kept).
+  double stationarity_tolerance = 1e-4;
   CovarianceOptions covariance;  ///< How the covariance at the solution is computed.
 };
 

@@ -261,18 +261,11 @@ Estimate SolveNlopt(const LeastSquaresProblem& problem, const NloptOptions& opti
   // derivative-free method can stall far from it): verify every claimed success the same way.
   if (roundoff_limited || generic_failure || status == SolveStatus::kConverged) {
     if (have_jacobian) {
-      const double distance = detail::GaussNewtonStepInSigmas(
-          J * layout.scale.asDiagonal(), r, x.cwiseQuotient(layout.scale), lz, uz);
-      const bool accepted = distance <= options.roundoff_tolerance;
-      if (accepted && !context.failed) status = SolveStatus::kConverged;
-      if (!accepted)
-        status = roundoff_limited ? SolveStatus::kNumericalFailure : SolveStatus::kSolverFailure;
-      char note[160];
-      std::snprintf(note, sizeof(note),
-                    "best point is %.3g standard deviations from the linearised optimum (%s "
-                    "roundoff_tolerance)",
-                    distance, accepted ? "<=" : ">");
-      detail::AppendMessage(&message, note);
+      const SolveStatus otherwise =
+          roundoff_limited ? SolveStatus::kNumericalFailure : SolveStatus::kSolverFailure;
+      status = detail::VerifyStationary(
+          context.failed ? status : SolveStatus::kConverged, J * layout.scale.asDiagonal(), r,
+          x.cwiseQuotient(layout.scale), lz, uz, options.roundoff_tolerance, otherwise, &message);
     } else {
       detail::AppendMessage(&message, "best point kept, not verified");
     }

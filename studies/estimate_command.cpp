@@ -80,10 +80,14 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
   try {
     at_prior = Predict(data, prior, "prior");
     e = Solve(*problem, options, &note);
-    if (e.x.size() == 0 || !e.report.Converged()) {
+    if (e.x.size() == 0) {
       err << "holzer estimate: " << e.report.Summary() << ": " << e.report.message << "\n";
       return 1;
     }
+    // Not converged: the point reached is still shown (its status in the solver line), and
+    // the exit status says so.
+    if (!e.report.Converged())
+      err << "holzer estimate: " << e.report.Summary() << ": " << e.report.message << "\n";
     at_estimate = Predict(data, e.x, "estimate");
   } catch (const std::exception& ex) {
     err << "holzer estimate: " << ex.what() << "\n";
@@ -100,6 +104,8 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
     Json j;
     j["file"] = options.path;
     j["solver"] = e.report.Summary();
+    j["converged"] = e.report.Converged();
+    j["solver_message"] = e.report.message;
     if (!note.empty()) j["multistart"] = note;
     j["priors_in_cost"] = data.priors_in_cost;
     j["cost"] = e.report.final_cost;
@@ -135,12 +141,16 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
       for (Eigen::Index b = 0; b < corr.cols(); ++b) c[a][b] = corr(a, b);
     j["correlation"] = c;
     out << j.dump(2) << "\n";
-    return 0;
+    return e.report.Converged() ? 0 : 1;
   }
   out << fmt::format("holzer estimate {} ({})\n", options.path,
                      data.priors_in_cost ? "maximum a posteriori: priors and data"
                                          : "maximum likelihood: data only");
   out << "   " << e.report.Summary() << "\n";
+  // The first-order test's verdict: a local solver's optimum need not be the lowest one.
+  out << "   " << e.report.message << "\n";
+  if (e.report.Converged() && options.starts == 0)
+    out << "   (a local optimum: --starts N searches N starts over the bounds for others)\n";
   if (!note.empty()) out << "   " << note << "\n";
   out << fmt::format("   {:<12} {:>14} {:>14} {:>12} {:>8}\n", "parameter", "a priori", "estimate",
                      "std", "sigmas");
@@ -173,7 +183,7 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
     for (Eigen::Index b = 0; b < corr.cols(); ++b) out << fmt::format(" {:>6.2f}", corr(a, b));
     out << "\n";
   }
-  return 0;
+  return e.report.Converged() ? 0 : 1;
 }
 
 }  // namespace holzer

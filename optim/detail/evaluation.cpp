@@ -121,8 +121,14 @@ double GaussNewtonStepInSigmas(const Eigen::MatrixXd& jz, const Eigen::VectorXd&
                                const Eigen::VectorXd& upper) {
   const Eigen::VectorXd g = jz.transpose() * r;
   std::vector<Eigen::Index> free_set;
+  // An interior-point solver (Ipopt) stops a hair inside an active bound.
+  const auto near = [](double a, double bound) {
+    return std::isfinite(bound) &&
+           std::abs(a - bound) <= kActiveBoundGap * std::max(1.0, std::abs(bound));
+  };
   for (Eigen::Index j = 0; j < z.size(); ++j) {
-    const bool held = (z(j) <= lower(j) && g(j) > 0.0) || (z(j) >= upper(j) && g(j) < 0.0);
+    const bool held = ((z(j) <= lower(j) || near(z(j), lower(j))) && g(j) > 0.0) ||
+                      ((z(j) >= upper(j) || near(z(j), upper(j))) && g(j) < 0.0);
     if (!held) free_set.push_back(j);
   }
   if (free_set.empty()) return 0.0;
@@ -132,6 +138,21 @@ double GaussNewtonStepInSigmas(const Eigen::MatrixXd& jz, const Eigen::VectorXd&
   }
   const Eigen::VectorXd step = jf.completeOrthogonalDecomposition().solve(-r);
   return (jf * step).norm();
+}
+
+SolveStatus VerifyStationary(SolveStatus status, const Eigen::MatrixXd& jz,
+                             const Eigen::VectorXd& r, const Eigen::VectorXd& z,
+                             const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                             double tolerance, SolveStatus otherwise, std::string* message) {
+  if (status != SolveStatus::kConverged) return status;
+  const double distance = GaussNewtonStepInSigmas(jz, r, z, lower, upper);
+  const bool accepted = distance <= tolerance;
+  char note[200];
+  std::snprintf(note, sizeof(note),
+                "%sbest point is %.3g standard deviations from the linearised optimum (%s %.0e)",
+                accepted ? "" : "not converged: ", distance, accepted ? "<=" : ">", tolerance);
+  AppendMessage(message, note);
+  return accepted ? SolveStatus::kConverged : otherwise;
 }
 
 void AppendMessage(std::string* message, const std::string& note) {

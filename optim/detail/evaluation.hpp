@@ -96,13 +96,27 @@ inline double ProjectedGradientNorm(const Eigen::VectorXd& z, const Eigen::Vecto
   return (z - Clamp(z - g, lower, upper)).cwiseAbs().maxCoeff();
 }
 
-/// Length |J_F dz_F| of the Gauss-Newton step over the free variables F (those not on a bound
-/// with the gradient g = jz^T r pointing outwards), dz_F = argmin |J_F dz_F + r|. For
+/// Within this (relative to max(1, |bound|), in scaled units) of a bound a variable is on it.
+inline constexpr double kActiveBoundGap = 1e-7;
+
+/// Length |J_F dz_F| of the Gauss-Newton step over the free variables F (those not on a bound,
+/// within kActiveBoundGap, with the gradient g = jz^T r pointing outwards),
+/// dz_F = argmin |J_F dz_F + r|. For
 /// whitened residuals it is the distance from z to the linearised optimum in standard
 /// deviations, sqrt(2 x predicted cost decrease).
 double GaussNewtonStepInSigmas(const Eigen::MatrixXd& jz, const Eigen::VectorXd& r,
                                const Eigen::VectorXd& z, const Eigen::VectorXd& lower,
                                const Eigen::VectorXd& upper);
+
+/// Verifies a solver's claim of convergence (status kConverged) at z: the Gauss-Newton step
+/// from z (GaussNewtonStepInSigmas, a first-order optimality test in whitened units whose free
+/// set respects the bound multipliers' signs) must be at most `tolerance` standard deviations.
+/// Returns kConverged when it is, else `otherwise`; any other status is returned unchanged.
+/// Appends the distance found to *message (after the solver's own words).
+SolveStatus VerifyStationary(SolveStatus status, const Eigen::MatrixXd& jz,
+                             const Eigen::VectorXd& r, const Eigen::VectorXd& z,
+                             const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                             double tolerance, SolveStatus otherwise, std::string* message);
 
 /// Appends note to message, separated by "; ".
 void AppendMessage(std::string* message, const std::string& note);

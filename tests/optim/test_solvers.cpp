@@ -241,10 +241,46 @@ TEST(optim_Nlopt, RoundoffLimitedKeepsTheBestPointAndIsVerified) {
   options.roundoff_tolerance = 1e-12;  // now the same point is not accepted
   const Estimate rejected = SolveNlopt(*problem, options);
   EXPECT_EQ(rejected.report.status, SolveStatus::kNumericalFailure);
-  EXPECT_NE(rejected.report.message.find("> roundoff_tolerance"), std::string::npos)
+  EXPECT_NE(rejected.report.message.find("not converged: best point is"), std::string::npos)
+      << rejected.report.message;
+  EXPECT_NE(rejected.report.message.find("(> 1e-12)"), std::string::npos)
       << rejected.report.message;
   EXPECT_EQ(rejected.x, accepted.x);
   EXPECT_EQ(rejected.covariance_status, CovarianceStatus::kOk);
+}
+
+TEST(optim_Convergence, AClaimedConvergenceShortOfTheOptimumIsNotReported) {
+  // Each solver stopped early by its own test (a relative cost decrease of 0.5, Ipopt
+  // tolerances of 1e3 and more) would say "converged" on Rosenbrock's valley; the first-order test
+  // in whitened units (the Gauss-Newton step from the point) says how far it is, and the status is
+  // not converged; the point reached is kept and its solver's words stay in the message.
+  const auto problem = testing::MakeRosenbrockProblem();
+  LevenbergMarquardtOptions lm;
+  lm.function_tolerance = 0.5;
+  const Estimate early = SolveLevenbergMarquardt(*problem, lm);
+  EXPECT_EQ(early.report.status, SolveStatus::kSolverFailure) << early.report.message;
+  EXPECT_NE(early.report.message.find("<= function_tolerance"), std::string::npos)
+      << early.report.message;
+  EXPECT_NE(early.report.message.find("not converged: best point is"), std::string::npos)
+      << early.report.message;
+  EXPECT_EQ(early.x.size(), 2);
+  EXPECT_LT(early.report.final_cost, early.report.initial_cost);
+  IpoptOptions ipopt;
+  ipopt.tolerance = 1e3;
+  ipopt.numeric_options["dual_inf_tol"] = 1e6;
+  ipopt.numeric_options["compl_inf_tol"] = 1e6;
+  const Estimate loose = SolveIpopt(*problem, ipopt);
+  EXPECT_NE(loose.report.message.find("Solve_Succeeded"), std::string::npos)
+      << loose.report.message;
+  EXPECT_EQ(loose.report.status, SolveStatus::kSolverFailure) << loose.report.message;
+  EXPECT_NE(loose.report.message.find("not converged"), std::string::npos) << loose.report.message;
+  // With the defaults both reach (1, 1) and pass the test (within 1e-4 standard deviations).
+  for (const Estimate& e : {SolveLevenbergMarquardt(*problem), SolveIpopt(*problem)}) {
+    EXPECT_EQ(e.report.status, SolveStatus::kConverged) << e.report.message;
+    EXPECT_NE(e.report.message.find("standard deviations from the linearised optimum (<="),
+              std::string::npos)
+        << e.report.message;
+  }
 }
 
 TEST(optim_SolverOptions, InvalidOptionsThrow) {
