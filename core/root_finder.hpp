@@ -308,9 +308,11 @@ inline bool NearRepeated(const FrequencyResult& r, int i) {
 inline const char* IssueAdvice(PrecisionIssue issue) {
   switch (issue) {
     case PrecisionIssue::kShortMembers:
-      return "many members short against the wavelength (code short-members): their bending "
-             "stiffness rounds K(omega); use fewer, longer members where the section does not "
-             "change, or a looser --tolerance";
+      return "many members short against the wavelength (code short-members) at joints that "
+             "are not condensed (a kink, another section frame, an end offset, a Timoshenko "
+             "member or an absorber): their bending stiffness rounds K(omega); straight runs of "
+             "Euler members are condensed exactly, else use fewer, longer members or a looser "
+             "--tolerance";
     case PrecisionIssue::kStiffAxial:
       return "axial or torsional stiffness far above the bending the mode uses (code "
              "stiff-axial); the values are usually better than stated, a looser --tolerance "

@@ -74,30 +74,27 @@ std::vector<int> NetworkSubdivisionCounts(const Network<double>& net,
   return counts;
 }
 
-std::pair<int, double> NetworkRodDeterminant(const Network<double>& net,
-                                             const std::vector<MemberFrame>& frames, double omega) {
+std::pair<int, double> MemberRodDeterminant(const Section<double>& section,
+                                            const MemberFrame& frame, double omega) {
   int sign = 1;
   double log_abs = 0.0;
-  for (size_t i = 0; i < net.members.size(); ++i) {
-    const Section<double> s = EffectiveSection(net.members[i].section, omega);
-    const double L = frames[i].L;
-    for (const auto& [S, mu, k, motion] : {std::tuple{s.EA, s.m, s.kz, MemberMotion::kAxial},
-                                           std::tuple{s.GJ, s.Ip, s.krz, MemberMotion::kTorsion}}) {
-      if (!frames[i].motions[static_cast<int>(motion)]) continue;
-      const double x2 = RodFrequencyParameter(S, mu, k, L, omega);
-      const double x = std::sqrt(std::abs(x2));
-      if (x < 1e-4) continue;  // sin x / x = 1 - x^2 / 6 + ...: log below 2e-9, positive
-      if (x2 < 0.0) {
-        // Below the foundation's cut-off or in an appendage's band gap: the hyperbolic rod,
-        // sinh x / x > 0 (log without overflow).
-        log_abs += x - std::log(2.0 * x) + std::log1p(-std::exp(-2.0 * x));
-        continue;
-      }
-      const double f = std::sin(x) / x;
-      if (f == 0.0) return {0, -std::numeric_limits<double>::infinity()};
-      if (f < 0.0) sign = -sign;
-      log_abs += std::log(std::abs(f));
+  const Section<double> s = EffectiveSection(section, omega);
+  for (const auto& [S, mu, k, motion] : {std::tuple{s.EA, s.m, s.kz, MemberMotion::kAxial},
+                                         std::tuple{s.GJ, s.Ip, s.krz, MemberMotion::kTorsion}}) {
+    if (!frame.motions[static_cast<int>(motion)]) continue;
+    const double x2 = RodFrequencyParameter(S, mu, k, frame.L, omega);
+    const double x = std::sqrt(std::abs(x2));
+    if (x < 1e-4) continue;  // sin x / x = 1 - x^2 / 6 + ...: log below 2e-9, positive
+    if (x2 < 0.0) {
+      // Below the foundation's cut-off or in an appendage's band gap: the hyperbolic rod,
+      // sinh x / x > 0 (log without overflow).
+      log_abs += x - std::log(2.0 * x) + std::log1p(-std::exp(-2.0 * x));
+      continue;
     }
+    const double f = std::sin(x) / x;
+    if (f == 0.0) return {0, -std::numeric_limits<double>::infinity()};
+    if (f < 0.0) sign = -sign;
+    log_abs += std::log(std::abs(f));
   }
   return {sign, log_abs};
 }

@@ -33,7 +33,7 @@ NetworkDofMap NumberNetworkDofs(const Network<double>& net);
 /// (axial, torsion) are left whole: their stiffness (S / L) [x cot x, -x csc x; ...] is exact at
 /// any x = k L, J0 counts their poles x = n pi, their roots keep away from those poles (no
 /// exponential approach: cantilever roots lie half-way between them), and det K loses the poles
-/// once multiplied by their clamped-clamped determinants (NetworkRodDeterminant). Splitting the
+/// once multiplied by their clamped-clamped determinants (MemberRodDeterminant). Splitting the
 /// rods too (k L <= 2.5) made members with fast torsion reach the cap, after which the capped
 /// pieces all crossed their first pole together: det K got a pole of order 256 next to the
 /// roots, regula falsi stalled and roots came out 0.4 % wrong (a cantilever with 578 torsion
@@ -67,9 +67,9 @@ std::vector<int> NetworkSubdivisionCounts(const Network<double>& net,
 /// residue has rank 1 (det of the bracket = -x^2 sin^2 x), so it raises the order of det K's
 /// pole by one at most: det K times this product has no rod poles (the Wittrick-Williams
 /// frequency determinant, up to the bending factors, which are positive on pieces with
-/// beta L <= 2.5). Its sign is (-1)^(rod J0). frames: MemberFrames(net).
-std::pair<int, double> NetworkRodDeterminant(const Network<double>& net,
-                                             const std::vector<MemberFrame>& frames, double omega);
+/// beta L <= 2.5). Its sign is (-1)^(rod J0). Of one member (piece) of the given frame.
+std::pair<int, double> MemberRodDeterminant(const Section<double>& section,
+                                            const MemberFrame& frame, double omega);
 
 /// The network with member i split into counts[i] equal pieces "name#k" along the straight
 /// line between its end points; the new nodes "name#k" (k = 1..n-1) are appended after the

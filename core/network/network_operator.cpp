@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/network/network_response.hpp"
 #include "core/root_finder.hpp"
@@ -41,37 +42,68 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
     if (m.offset_a.isZero(0.0)) starting[m.node_a] = i;
     if (m.offset_b.isZero(0.0)) ending[m.node_b] = i;
   }
-  std::vector<bool> attached(n_nodes, false);
+  std::vector<bool> held(n_nodes, false), attached(n_nodes, false);
+  for (const NetworkSupport& s : net.supports) held[s.node] = true;
+  for (const NetworkTail<double>& t : net.tails) held[t.node] = true;
   for (const NetworkBody<double>& b : net.bodies) attached[b.node] = true;
   for (const NetworkSpring<double>& s : net.springs) attached[s.node] = true;
-  for (const NetworkSupport& s : net.supports) attached[s.node] = true;
-  for (const NetworkTail<double>& t : net.tails) attached[t.node] = true;
   std::vector<MemberGeometry<double>> geometry;
   geometry.reserve(n_members);
   for (int i = 0; i < n_members; ++i) geometry.push_back(Geometry(net, i));
-  // A node joins the member ending there to the one starting there.
-  std::vector<bool> joins(n_nodes, false);
+  // The bodies and springs of a node in a member's local axes.
+  const auto point_at = [&](int n, const Matrix3<double>& R) {
+    Matrix6<double> T = Matrix6<double>::Zero();
+    T.topLeftCorner<3, 3>() = T.bottomRightCorner<3, 3>() = R;
+    ChainPoint point;
+    for (const NetworkBody<double>& b : net.bodies)
+      if (b.node == n) point.M += T * BodyMassMatrix(b) * T.transpose();
+    for (const NetworkSpring<double>& s : net.springs)
+      if (s.node == n) point.K += T * s.k.asDiagonal() * T.transpose();
+    return point;
+  };
+  // A node joins the member ending there to the one starting there: uniformly (equal sections,
+  // nothing at the node) or as a chain.
+  enum class Join { kNone, kUniform, kChain };
+  std::vector<Join> joins(n_nodes, Join::kNone);
   for (int n = 0; n < n_nodes; ++n) {
     const int a = ending[n], b = starting[n];
-    if (ends[n] != 2 || attached[n] || a < 0 || b < 0 || a == b) continue;
+    if (ends[n] != 2 || held[n] || a < 0 || b < 0 || a == b) continue;
     // The frames' difference against what the rounding of the coordinates leaves in them.
     const double scale =
         std::max({geometry[a].end_a.cwiseAbs().maxCoeff(), geometry[a].end_b.cwiseAbs().maxCoeff(),
                   geometry[b].end_b.cwiseAbs().maxCoeff()});
     const double tolerance = kFrameRounding * std::numeric_limits<double>::epsilon() * scale /
                              std::min(geometry[a].L, geometry[b].L);
-    joins[n] = SameUniformSection(net.members[a].section, net.members[b].section) &&
-               (geometry[a].R - geometry[b].R).cwiseAbs().maxCoeff() <= tolerance;
+    if ((geometry[a].R - geometry[b].R).cwiseAbs().maxCoeff() > tolerance) continue;
+    if (!attached[n] && SameUniformSection(net.members[a].section, net.members[b].section)) {
+      joins[n] = Join::kUniform;
+      continue;
+    }
+    const MotionSet motions = SolvedMotions(net, a);
+    const ChainPoint point = point_at(n, geometry[a].R);
+    if (ChainableSection(net.members[a].section, motions) &&
+        ChainableSection(net.members[b].section, motions) &&
+        PointDecouplesMotions(point.K, point.M, motions))
+      joins[n] = Join::kChain;
   }
   MergedRuns out;
   out.net = WithoutMembers(net);
   out.net.nodes.clear();
   out.node.assign(n_nodes, -1);
   for (int n = 0; n < n_nodes; ++n)
-    if (!joins[n]) {
+    if (joins[n] == Join::kNone) {
       out.node[n] = static_cast<int>(out.net.nodes.size());
       out.net.nodes.push_back(net.nodes[n]);
     }
+  // Bodies and springs inside a chain go into its points.
+  const auto inside = [&](int node) { return out.node[node] < 0; };
+  out.net.bodies.erase(std::remove_if(out.net.bodies.begin(), out.net.bodies.end(),
+                                      [&](const NetworkBody<double>& b) { return inside(b.node); }),
+                       out.net.bodies.end());
+  out.net.springs.erase(
+      std::remove_if(out.net.springs.begin(), out.net.springs.end(),
+                     [&](const NetworkSpring<double>& s) { return inside(s.node); }),
+      out.net.springs.end());
   for (NetworkBody<double>& b : out.net.bodies) b.node = out.node[b.node];
   for (NetworkSpring<double>& s : out.net.springs) s.node = out.node[s.node];
   for (NetworkSupport& s : out.net.supports) s.node = out.node[s.node];
@@ -81,17 +113,28 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
   // Every run starts at a member whose node a does not join (a closed loop of joins is
   // impossible for members along one direction).
   for (int first = 0; first < n_members; ++first) {
-    if (joins[net.members[first].node_a]) continue;
+    if (joins[net.members[first].node_a] != Join::kNone) continue;
     NetworkMember<double> merged = net.members[first];
     const int g = static_cast<int>(out.net.members.size());
+    Chain chain;
+    bool condensed = false;
     double s = 0.0;
     int i = first;
     for (;;) {
       out.group[i] = g;
       out.start[i] = s;
+      chain.parts.push_back({net.members[i].section, s, geometry[i].L});
       s += geometry[i].L;
       const int next_node = net.members[i].node_b;
-      if (!joins[next_node]) break;
+      if (joins[next_node] == Join::kNone) break;
+      if (joins[next_node] == Join::kChain) {
+        condensed = true;
+        if (attached[next_node]) {
+          ChainPoint point = point_at(next_node, geometry[first].R);
+          point.s = s;
+          chain.points.push_back(point);
+        }
+      }
       i = starting[next_node];
       out.any = true;
     }
@@ -99,6 +142,13 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
     merged.node_b = out.node[net.members[i].node_b];
     merged.offset_b = net.members[i].offset_b;
     out.net.members.push_back(merged);
+    out.chain.push_back(-1);
+    if (condensed) {
+      chain.length = s;
+      // The parts' starts as the merged member measures them (its nodes' distance).
+      out.chain.back() = static_cast<int>(out.chains.size());
+      out.chains.push_back(std::move(chain));
+    }
   }
   for (int i = 0; i < n_members; ++i)
     if (out.group[i] < 0)
@@ -134,7 +184,20 @@ int NetworkOperator::RigidBodyModes() {
 }
 
 std::vector<int> NetworkOperator::SolverCounts(double omega) const {
-  return NetworkSubdivisionCounts(Runs().net, solver_frames_, omega);
+  const MergedRuns& runs = Runs();
+  std::vector<int> counts = NetworkSubdivisionCounts(runs.net, solver_frames_, omega);
+  // A chain's segments: beta L <= kNetworkSubdivisionLambda with its parts' largest beta.
+  for (size_t g = 0; g < counts.size(); ++g) {
+    if (runs.chain[g] < 0) continue;
+    const Chain& chain = runs.chains[runs.chain[g]];
+    double beta = 0.0;
+    for (const ChainPart& part : chain.parts)
+      beta = std::max(
+          beta, NetworkBendingWaveLength(part.section, 1.0, omega, solver_frames_[g].motions));
+    const double n = std::ceil(beta * chain.length / kNetworkSubdivisionLambda);
+    counts[g] = static_cast<int>(std::clamp(n, 1.0, double(kChainMaxSegments)));
+  }
+  return counts;
 }
 
 const NetworkOperator::Structure& NetworkOperator::StructureAt(double omega) {
@@ -158,7 +221,7 @@ void NetworkOperator::Rebuild(const std::vector<int>& counts) {
     while (cache_.size() > limit) cache_.erase(cache_.begin());
     plan_ = Plan();
   }
-  BuildPlan(Runs().net, counts, &plan_);
+  BuildPlan(Runs().net, counts, &plan_, &Runs());
   built_ = true;
 }
 
@@ -177,11 +240,64 @@ NetworkOperator::Plan& NetworkOperator::UserPlan(const std::vector<int>& counts)
 }
 
 void NetworkOperator::BuildPlan(const Network<double>& base, const std::vector<int>& counts,
-                                Plan* plan) {
+                                Plan* plan, const MergedRuns* runs) {
   plan->structure.counts = counts;
   plan->structure.net = SubdivideNetwork(base, counts);
   plan->structure.dofs = NumberNetworkDofs(plan->structure.net);
+  // The pieces of member g are consecutive and equal (SubdivideNetwork).
+  plan->chain_pieces.assign(plan->structure.net.members.size(), {});
+  plan->chains = runs ? &runs->chains : nullptr;
+  for (size_t g = 0, piece = 0; g < base.members.size(); ++g) {
+    const int n = std::max(1, counts[g]);
+    const int chain = runs ? runs->chain[g] : -1;
+    for (int k = 0; k < n; ++k, ++piece) {
+      if (chain < 0) continue;
+      const double length = runs->chains[chain].length;
+      plan->chain_pieces[piece] = {chain, length * k / n,
+                                   k + 1 == n ? length : length * (k + 1) / n};
+    }
+  }
   PlanAssembly(plan);
+}
+
+template <class T>
+Matrix12<T> NetworkOperator::PieceStiffness(const Plan& plan, size_t m, const T& omega) {
+  const ChainPiece& c = plan.chain_pieces[m];
+  const MemberFrame& frame = plan.frames[m];
+  if (c.chain >= 0)
+    return ChainSegmentStiffness((*plan.chains)[c.chain], c.s0, c.s1, omega, frame.motions);
+  if constexpr (std::is_same_v<T, double>)
+    return LocalDynamicStiffness(plan.structure.net.members[m].section, frame.L, omega,
+                                 frame.motions);
+  const T zero = omega * 0.0;
+  const auto constant = [&zero](double v) { return T(zero + v); };
+  const T length = constant(frame.L);
+  return LocalDynamicStiffness(MapSection<T>(plan.structure.net.members[m].section, constant),
+                               length, omega, frame.motions);
+}
+
+int NetworkOperator::PieceClampedCount(const Plan& plan, size_t m, double omega) {
+  const ChainPiece& c = plan.chain_pieces[m];
+  const MemberFrame& frame = plan.frames[m];
+  if (c.chain >= 0)
+    return ChainSegmentClampedCount((*plan.chains)[c.chain], c.s0, c.s1, omega, frame.motions);
+  return LocalClampedEndCount(plan.structure.net.members[m].section, frame.L, omega, frame.motions);
+}
+
+std::pair<int, double> NetworkOperator::PoleFactor(const Plan& plan, double omega) {
+  int sign = 1;
+  double log_abs = 0.0;
+  for (size_t m = 0; m < plan.structure.net.members.size(); ++m) {
+    const ChainPiece& c = plan.chain_pieces[m];
+    const auto [s, l] = c.chain >= 0 ? ChainSegmentPoleFactor((*plan.chains)[c.chain], c.s0, c.s1,
+                                                              omega, plan.frames[m].motions)
+                                     : MemberRodDeterminant(plan.structure.net.members[m].section,
+                                                            plan.frames[m], omega);
+    if (s == 0) return {0, -std::numeric_limits<double>::infinity()};
+    sign *= s;
+    log_abs += l;
+  }
+  return {sign, log_abs};
 }
 
 namespace {
@@ -270,8 +386,7 @@ void NetworkOperator::Assemble(Plan& plan, double omega) {
   const Network<double>& s = plan.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
     if (plan.updates[m].empty()) continue;
-    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, plan.frames[m].L, omega,
-                                                     plan.frames[m].motions);
+    const Matrix12<double> K = PieceStiffness(plan, m, omega);
     const double* k = K.data();
     for (const MemberUpdate& u : plan.updates[m]) values[u.slot] += u.c * k[u.local];
   }
@@ -293,16 +408,15 @@ Inertia NetworkOperator::Factor(double omega, const std::vector<int>& counts) {
   Assemble(plan_, omega);
   Inertia inertia;
   for (size_t m = 0; m < plan_.structure.net.members.size(); ++m)
-    inertia.clamped_count += LocalClampedEndCount(
-        plan_.structure.net.members[m].section, plan_.frames[m].L, omega, plan_.frames[m].motions);
+    inertia.clamped_count += PieceClampedCount(plan_, m, omega);
   // The roots accumulated below each appendage frequency, once per member of the model (not per
   // piece: the offset must not depend on the subdivision).
   for (const NetworkMember<double>& m : net_.members)
     for (double w0 : {m.section.omega_a, m.section.omega_t})
       if (w0 > 0.0 && omega > w0) inertia.clamped_count += kAppendageAccumulatedRoots;
   // The determinant reported is det K times the rods' clamped-clamped determinants (no rod
-  // poles), as StableDeterminant's.
-  const auto [rod_sign, rod_log] = NetworkRodDeterminant(plan_.structure.net, plan_.frames, omega);
+  // poles) and the chains' segments' pole factors, as StableDeterminant's.
+  const auto [rod_sign, rod_log] = PoleFactor(plan_, omega);
   if (rod_sign == 0) inertia.singular = true;
   inertia.det_sign *= rod_sign == 0 ? 1 : rod_sign;
   inertia.log_abs_det += rod_log;
@@ -332,7 +446,7 @@ std::pair<int, double> NetworkOperator::StableDeterminant(double omega,
                                                           const std::vector<int>& counts) {
   const auto [sign, log_abs] = StableDeterminantOfK(omega, counts);
   if (sign == 0) return {sign, log_abs};
-  const auto [rod_sign, rod_log] = NetworkRodDeterminant(plan_.structure.net, plan_.frames, omega);
+  const auto [rod_sign, rod_log] = PoleFactor(plan_, omega);
   if (rod_sign == 0) return {0, -std::numeric_limits<double>::infinity()};
   return {sign * rod_sign, log_abs + rod_log};
 }
@@ -453,15 +567,32 @@ Eigen::MatrixXd NetworkOperator::ReadBack(double omega, const Plan& user,
   };
   const auto field_at = [&](int user_node, int group, double s) {
     const int n = std::max(1, solver_counts[group]);
-    const double piece_length = plan_.frames[first_piece[group]].L;
+    const int chain = runs_.chain[group];
+    const double piece_length =
+        chain >= 0 ? runs_.chains[chain].length / n : plan_.frames[first_piece[group]].L;
     const int k = std::min(n - 1, static_cast<int>(s / piece_length));
     const int piece = first_piece[group] + k;
     const double z = std::clamp(s - k * piece_length, 0.0, piece_length);
+    const MemberGeometry<double> geometry = Geometry(solver, piece);
+    const Matrix12<double> T = MemberTransformation(solver, piece, geometry);
+    const std::array<int, 12> g = MemberDofIndices(solver, solver_dofs, piece);
     for (Eigen::Index j = 0; j < U.cols(); ++j) {
       const Eigen::VectorXd u = U.col(j);
       Vector6<double> displacement, resultant;
-      StructurePointState(solver, solver_dofs, piece, omega, u,
-                          Vector3<double>(Vector3<double>::Zero()), z, &displacement, &resultant);
+      if (chain >= 0) {
+        // A chain's segment: the transfer from its end a (network_chains.hpp), to global axes.
+        Vector12<double> ends;
+        for (int c = 0; c < 12; ++c) ends(c) = g[c] >= 0 ? u(g[c]) : 0.0;
+        const ChainPiece& c = plan_.chain_pieces[piece];
+        const Vector6<double> local = ChainSegmentDisplacement(runs_.chains[chain], c.s0, c.s1,
+                                                               omega, plan_.frames[piece].motions,
+                                                               T * ends, std::clamp(s, c.s0, c.s1));
+        displacement << geometry.R.transpose() * local.head<3>(),
+            geometry.R.transpose() * local.tail<3>();
+      } else {
+        StructurePointState(solver, solver_dofs, piece, omega, u,
+                            Vector3<double>(Vector3<double>::Zero()), z, &displacement, &resultant);
+      }
       for (int c = 0; c < 6; ++c) {
         const int to = user.structure.dofs.node_dof[user_node][c];
         if (to >= 0) out(to, j) = displacement(c);
@@ -518,9 +649,9 @@ PrecisionIssue NetworkOperator::RoundingIssue(double omega) {
   const Network<double>& s = plan_.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
     if (plan_.updates[m].empty()) continue;
-    const Matrix12<double> K = LocalDynamicStiffness(s.members[m].section, plan_.frames[m].L, omega,
-                                                     plan_.frames[m].motions);
+    const Matrix12<double> K = PieceStiffness(plan_, m, omega);
     const bool short_piece =
+        plan_.chain_pieces[m].chain < 0 &&
         NetworkBendingWaveLength(s.members[m].section, plan_.frames[m].L, omega,
                                  plan_.frames[m].motions) < kShortPieceBetaL;
     for (const MemberUpdate& up : plan_.updates[m]) {
@@ -548,13 +679,10 @@ Eigen::MatrixXd NetworkOperator::Slopes(const Plan& plan, double omega, const Ei
   const int r = static_cast<int>(U.cols());
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(r, r);
   const Dual w = MakeVariable(omega, 1, 0);
-  auto constant = [](double v) { return MakeConstant(v, 1); };
   const Network<double>& s = plan.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
     if (plan.updates[m].empty()) continue;
-    const Matrix12<Dual> K =
-        LocalDynamicStiffness(MapSection<Dual>(s.members[m].section, constant),
-                              constant(plan.frames[m].L), w, plan.frames[m].motions);
+    const Matrix12<Dual> K = PieceStiffness(plan, m, w);
     for (const MemberUpdate& u : plan.updates[m]) {
       const auto& d = K.data()[u.local].derivatives();
       if (d.size() == 0 || d(0) == 0.0) continue;

@@ -12,6 +12,7 @@
 
 #include "core/frequencies.hpp"
 #include "core/network/network_assembly.hpp"
+#include "core/network/network_chains.hpp"
 
 namespace holzer {
 
@@ -32,20 +33,30 @@ bool FactoriseK(const Matrix& K, bool dense, DenseLu* dense_lu, SparseLu* sparse
   return sparse_lu->info() == Eigen::Success;
 }
 
-/// A network with its runs of identical members merged (MergeUniformRuns).
+/// A network with its runs of members merged (MergeUniformRuns).
 struct MergedRuns {
   Network<double> net;
   std::vector<int> group;     ///< member of the network -> its merged member
   std::vector<double> start;  ///< the member's end a along its merged member, from its end a
   std::vector<int> node;      ///< node of the network -> merged node, -1 inside a run
   bool any = false;           ///< some run had more than one member
+  /// merged member -> its chain in `chains` (a run condensed by transfer matrices), or -1 (a
+  /// member, or a uniform run: one member of the run's length).
+  std::vector<int> chain;
+  std::vector<Chain> chains;
 };
 
 /// Merges every run of members joined head to tail (node_b of one is node_a of the next) at
-/// plain nodes: exactly two member ends there, no end offset, body, spring, support or tail;
-/// equal sections without appendages; the same section frame up to the rounding of the
-/// coordinates (256 eps max|x| / L in each entry of the frames, L the shorter member's
-/// length). Exact: such a run is one uniform member of the run's length.
+/// nodes with exactly two member ends, no end offset, support or tail, and the same section
+/// frame up to the rounding of the coordinates (256 eps max|x| / L in each entry of the
+/// frames, L the shorter member's length):
+/// - a run of equal sections without appendages and with nothing at its joints is one uniform
+///   member of the run's length (exact);
+/// - a run of Euler-Bernoulli members and rods without appendages (ChainableSection), whose
+///   joints may carry bodies and springs that couple no two motions in the run's axes
+///   (PointDecouplesMotions), is a chain: one member to the solver, its segments' stiffness
+///   from transfer matrices (core/network/network_chains.hpp), so that many short distinct
+///   members keep the roots' accuracy.
 MergedRuns MergeUniformRuns(const Network<double>& net);
 
 /// The solver works on its own exact discretisation of the network at omega:
@@ -129,10 +140,17 @@ class NetworkOperator {
     int row, col;
   };
 
+  /// A piece that is a segment [s0, s1] of a chain (chain < 0: a member's own piece).
+  struct ChainPiece {
+    int chain = -1;
+    double s0 = 0.0, s1 = 0.0;
+  };
   /// A discretisation and its assembly plan.
   struct Plan {
     Structure structure;
-    std::vector<MemberFrame> frames;  // of structure.net's members
+    std::vector<MemberFrame> frames;       // of structure.net's members
+    std::vector<ChainPiece> chain_pieces;  // of structure.net's members
+    const std::vector<Chain>* chains = nullptr;
     std::vector<std::vector<MemberUpdate>> updates;
     std::vector<GroundUpdate> ground;
     Eigen::SparseMatrix<double> matrix;  // full symmetric pattern of the structure
@@ -143,8 +161,19 @@ class NetworkOperator {
   /// The user-facing structure's plan for counts (pieces per member of the network); the
   /// solver's plan itself when no run was merged.
   Plan& UserPlan(const std::vector<int>& counts);
-  /// `base` subdivided by counts, numbered, and the assembly's plan (below) into *plan.
-  static void BuildPlan(const Network<double>& base, const std::vector<int>& counts, Plan* plan);
+  /// `base` subdivided by counts, numbered, and the assembly's plan (below) into *plan; with
+  /// `runs` (the solver's), a chain's pieces are its segments.
+  static void BuildPlan(const Network<double>& base, const std::vector<int>& counts, Plan* plan,
+                        const MergedRuns* runs = nullptr);
+  /// The local 12x12 dynamic stiffness of piece m of the plan (a chain's segment or a member's
+  /// piece).
+  template <class T>
+  static Matrix12<T> PieceStiffness(const Plan& plan, size_t m, const T& omega);
+  /// The Wittrick-Williams clamped count J0 of piece m.
+  static int PieceClampedCount(const Plan& plan, size_t m, double omega);
+  /// det K's pole factor of the plan: its pieces' MemberRodDeterminant, its chain segments'
+  /// ChainSegmentPoleFactor, as (sign, log |.|).
+  static std::pair<int, double> PoleFactor(const Plan& plan, double omega);
   /// The sparsity pattern of K on the plan's structure and the updates that fill its values.
   static void PlanAssembly(Plan* plan);
   /// K(omega) of the plan's structure into its matrix's values (pattern fixed by PlanAssembly).

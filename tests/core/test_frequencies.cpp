@@ -266,21 +266,23 @@ TEST(Frequencies, ManyEqualMembersAreMergedAndExact) {
   }
 }
 
-TEST(Frequencies, ManyShortUnequalMembersReportTheirPrecision) {
-  // EI alternating 1 and 1 + 1e-9 prevents merging and changes the roots by < 1e-9: the
-  // 400 short members leave the roots uncertain at ~1e-6, and the result must say so, with
-  // a reported precision that covers the actual error.
+TEST(Frequencies, ManyShortUnequalMembersAreAChainAndKeepFullPrecision) {
+  // EI alternating 1 and 1 + 1e-9 prevents merging: assembled, the 400 short members' stiffness
+  // 12 EI / l^3 = 7.7e8 rounded the roots away at ~1e-6. As a chain (transfer matrices,
+  // core/network/network_chains.hpp) they keep full precision: the roots are the uniform
+  // cantilever's with the harmonic mean of EI up to the homogenisation error, ~1e-9 l / L =
+  // 2.5e-12 (measured 1.23e-12 on each root; the 50-digit reference of test_network_chains
+  // checks the precision itself).
   Model<double> model = UniformCantilever(400, 1.0, 1.0, 1.0);
   for (size_t i = 1; i < model.members.size(); i += 2) model.members[i].beam.EI = 1.0 + 1e-9;
+  const double EI = 2.0 / (1.0 + 1.0 / (1.0 + 1e-9));
   const FrequencyResult r = NaturalFrequencies(model, {3});
-  EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
-  EXPECT_NE(r.message.find("3 of 3 roots miss the tolerance 1e-10"), std::string::npos)
-      << r.message;
-  EXPECT_EQ(r.issue, PrecisionIssue::kShortMembers) << r.message;
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
   for (int n = 1; n <= 3; ++n) {
-    const double x = CantileverRoot(n), error = std::abs(r.omega[n - 1] - x * x) / (x * x);
-    EXPECT_LE(error, r.relative_precision[n - 1] + 1e-9) << n;
-    EXPECT_GT(r.relative_precision[n - 1], kRootTolerance) << n;
+    const double x = CantileverRoot(n), exact = x * x * std::sqrt(EI);
+    const double error = std::abs(r.omega[n - 1] - exact) / exact;
+    EXPECT_LT(error, 5e-12) << n;
+    EXPECT_LE(r.relative_precision[n - 1], kRootTolerance) << n;
   }
 }
 

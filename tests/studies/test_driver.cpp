@@ -326,21 +326,26 @@ TEST(Driver, ExitCodes) {
   EXPECT_EQ(RunDriver({"modes", model}).code, 0);
 }
 
-/// A cantilever of 30 members stepped by 2 % in EI and m (a tapered beam in steps): the short
-/// distinct members round K(omega) (issue 13).
-std::string SteppedCantilever(int members) {
-  std::string text = "holzer: 1\nname: stepped\nmembers:\n";
+/// A slightly crooked column of `members` members stepped by 2 % in EI and m (the nodes 1e-3
+/// off the axis in turn): kinked joints are not condensed, so the short distinct members round
+/// K(omega) (issue 13), root 1 to ~7e-10.
+std::string CrookedColumn(int members) {
+  std::string text = "holzer: 1\nkind: network\nname: crooked\nnodes:\n";
+  for (int i = 0; i <= members; ++i)
+    text += "  - {name: n" + std::to_string(i) + ", x: " + std::to_string(double(i) / members) +
+            ", y: " + std::to_string(1e-3 * (i % 2)) + ", z: 0}\n";
+  text += "members:\n";
   for (int i = 0; i < members; ++i) {
-    const double f = 1.0 + 0.02 * (i % 3);
+    const std::string f = std::to_string(1.0 + 0.02 * (i % 3));
     text += "  - {name: b" + std::to_string(i) + ", from: n" + std::to_string(i) + ", to: n" +
-            std::to_string(i + 1) + ", L: " + std::to_string(1.0 / members) +
-            ", EI: " + std::to_string(f) + ", m: " + std::to_string(f) + "}\n";
+            std::to_string(i + 1) + ", EA: 1e4, GJ: 1, EIx: " + f + ", EIy: " + f + ", m: " + f +
+            ", Ip: 0.1}\n";
   }
   return text + "supports:\n  - {at: n0, type: clamped}\n";
 }
 
 TEST(Driver, RootsThatMissTheToleranceAreShownMarkedAndExitOne) {
-  const TemporaryModel model("stepped.yaml", SteppedCantilever(30));
+  const TemporaryModel model("crooked.yaml", CrookedColumn(30));
   // Met at a looser tolerance: exit 0, every root within it.
   const RunResult loose =
       RunDriver({"modes", model.path(), "--count", "5", "--tolerance", "1e-6", "--format", "json"});

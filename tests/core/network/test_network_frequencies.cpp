@@ -309,23 +309,30 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
     Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
     s.F0 = -f * euler_x;
     const Network<double> net = PinnedLine(skew.from, skew.To(L), {0.37}, skew.ref, s);
-    // The same beam with a spring of zero stiffness at the interior node: the solver can no
-    // longer merge the two members into one (MergeUniformRuns), and the node's DOFs carry the
-    // cancellation of the stiffness against the preload.
-    Network<double> split = net;
-    split.springs.push_back({"zero", 1, Vector6<double>::Zero()});
+    // The same beam with a spring of zero stiffness at the interior node: no longer one
+    // uniform member, but a chain (core/network/network_chains.hpp) whose transfer keeps the
+    // stiffness against the preload exact.
+    Network<double> chained = net;
+    chained.springs.push_back({"zero", 1, Vector6<double>::Zero()});
+    // And with a 1e-13 end offset there: neither merged nor chained, an assembled joint whose
+    // DOFs carry the cancellation of the stiffness against the preload.
+    Network<double> joint = net;
+    joint.members[1].offset_a = Vector3<double>(1e-13, 0.0, 0.0);
     FrequencyRequest request;
     request.count = 3;  // the rigid rotation, the first x and the first y mode
     const double expected = omega_free * std::sqrt(1.0 - f);
-    for (const Network<double>* model : {&net, static_cast<const Network<double>*>(&split)}) {
+    for (const Network<double>* model :
+         std::vector<const Network<double>*>{&net, &chained, &joint}) {
+      const char* name = model == &net ? "merged" : model == &chained ? "chained" : "joint";
       const FrequencyResult r = NetworkNaturalFrequencies(*model, request);
       ASSERT_EQ(r.omega.size(), 3u);
       EXPECT_EQ(r.omega[0], 0.0);
       const double error = std::abs(r.omega[1] / expected - 1.0);
-      if (f < 0.9995 || model == &net) {
-        // One member to the solver: no assembled entry cancels, at any preload.
+      EXPECT_LE(error, r.relative_precision[1]) << name << " P / P_E = " << f;
+      if (f < 0.9995 || model != &joint) {
+        // No assembled entry cancels (one member, or a chain), at any preload.
         ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
-        EXPECT_LT(error, 1e-10) << "P / P_E = " << f;
+        EXPECT_LT(error, 1e-10) << name << " P / P_E = " << f;
       } else {
         // So close to buckling the stiffness at the interior node cancels to 1e-4 of its terms:
         // the rounding bound (RootConditioning, ~ eps / (1 - P / P_E)) exceeds the 1e-10
@@ -335,7 +342,6 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
         EXPECT_EQ(r.issue, PrecisionIssue::kIllConditioned) << r.message;
         EXPECT_GT(r.relative_precision[1], 1e-10);
         EXPECT_LT(r.relative_precision[1], 1e-8);
-        EXPECT_LT(error, r.relative_precision[1]);
       }
       EXPECT_LT(r.omega[1], previous);
       // The stiffer plane is still far from buckling: its first root stays finite.
@@ -344,8 +350,7 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
       std::printf(
           "P / P_E = %g (%s): omega_1 = %.10g (closed form %.10g, rel. error %.2e, "
           "stated %.1e)\n",
-          f, model == &net ? "merged" : "split", r.omega[1], expected, error,
-          r.relative_precision[1]);
+          f, name, r.omega[1], expected, error, r.relative_precision[1]);
     }
     previous = expected;
   }
@@ -572,7 +577,7 @@ TEST(NetworkFrequencies, PinnedNetworksNameTheirRigidModes) {
   EXPECT_EQ(ComputeNetworkModes(net, request).note, "");
 }
 
-TEST(NetworkMergedRuns, OnlyPlainCollinearJointsOfEqualMembersAreMerged) {
+TEST(NetworkMergedRuns, PlainJointsMergeAndJointsWithPointsOrNewSectionsChain) {
   const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.0, 0.05};
   const Network<double> cut = test::CutCantilever(5, 1.0, s);
   MergedRuns runs = MergeUniformRuns(cut);
@@ -584,7 +589,6 @@ TEST(NetworkMergedRuns, OnlyPlainCollinearJointsOfEqualMembersAreMerged) {
     EXPECT_NEAR(runs.start[i], 0.2 * i, 1e-15);
   }
   EXPECT_NEAR(Geometry(runs.net, 0).L, 1.0, 1e-15);
-  // Each of these keeps node n2 (members m0, m1 | m2, m3, m4).
   std::vector<Network<double>> kept(6, cut);
   NetworkBody<double> body;
   body.name = "body";
@@ -599,15 +603,37 @@ TEST(NetworkMergedRuns, OnlyPlainCollinearJointsOfEqualMembersAreMerged) {
   for (int i = 3; i <= 5; ++i)  // a kink of 1e-6 at n2
     kept[3].nodes[i].x += Eigen::Vector3d(0.0, 0.0, 2e-7 * (i - 2));
   kept[5].members[1].offset_b = -1e-3 * test::SkewAxis().dir;  // along the axis
-  for (size_t k = 0; k < kept.size(); ++k) {
+  // A body, a spring or a section that differs at n2: not uniform, but a chain of the five
+  // members (one solver member whose segments come from transfer matrices), the body or
+  // spring a point of it at n2 in the chain's axes.
+  for (size_t k = 0; k < 3; ++k) {
+    runs = MergeUniformRuns(kept[k]);
+    ASSERT_EQ(runs.net.members.size(), 1u) << k;
+    ASSERT_EQ(runs.chain[0], 0) << k;
+    EXPECT_EQ(runs.node[2], -1) << k;
+    EXPECT_TRUE(runs.net.bodies.empty() && runs.net.springs.empty()) << k;
+    const Chain& chain = runs.chains[0];
+    ASSERT_EQ(chain.parts.size(), 5u) << k;
+    EXPECT_NEAR(chain.length, 1.0, 1e-15) << k;
+    ASSERT_EQ(chain.points.size(), k < 2 ? 1u : 0u) << k;
+    if (k == 0) {
+      EXPECT_DOUBLE_EQ(chain.points[0].s, chain.parts[2].start);
+      const double translation_mass = chain.points[0].M.topLeftCorner<3, 3>().trace();
+      EXPECT_NEAR(translation_mass, 3 * 0.1, 1e-15);
+    }
+  }
+  // A kink, another frame, an end offset: node n2 stays (members m0, m1 | m2, m3, m4).
+  for (size_t k = 3; k < kept.size(); ++k) {
     runs = MergeUniformRuns(kept[k]);
     ASSERT_EQ(runs.net.members.size(), 2u) << k;
     EXPECT_EQ(runs.node[2], 1) << k;
     EXPECT_EQ(runs.group[1], 0) << k;
     EXPECT_EQ(runs.group[2], 1) << k;
     EXPECT_EQ(runs.start[2], 0.0) << k;
+    EXPECT_EQ(runs.chain[0], -1) << k;
   }
-  // Members with appendages are never merged (their accumulated roots are per member).
+  // Members with appendages are never merged nor chained (their accumulated roots are per
+  // member).
   Network<double> absorbers = cut;
   for (NetworkMember<double>& m : absorbers.members) m.section.phi_a = 0.1, m.section.omega_a = 9;
   EXPECT_EQ(MergeUniformRuns(absorbers).net.members.size(), 5u);

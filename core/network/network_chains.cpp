@@ -1,0 +1,355 @@
+#include "core/network/network_chains.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/euler_beam.hpp"
+#include "core/network/network_assembly.hpp"
+
+namespace holzer {
+
+namespace {
+
+bool IsRod(MemberMotion p) { return p == MemberMotion::kAxial || p == MemberMotion::kTorsion; }
+
+/// The rod's (stiffness, inertia, foundation) of a section for axial or torsional motion.
+std::array<double, 3> RodProperties(const Section<double>& s, MemberMotion p) {
+  if (p == MemberMotion::kAxial) return {s.EA, s.m, s.kz};
+  return {s.GJ, s.Ip, s.krz};
+}
+
+/// cos(sqrt q) and sin(sqrt q) / sqrt q (cosh and sinh / for q < 0), by their series near 0
+/// (exact and smooth through q = 0, the static rod).
+template <class T>
+void RodFunctions(const T& q, T* c, T* sn) {
+  using std::cos;
+  using std::cosh;
+  using std::sin;
+  using std::sinh;
+  using std::sqrt;
+  if (std::abs(Value(q)) < 1e-2) {
+    T term_c = q * 0.0 + 1.0, term_s = q * 0.0 + 1.0;
+    *c = term_c;
+    *sn = term_s;
+    for (int k = 1; k <= 8; ++k) {
+      term_c = term_c * (-q) / double((2 * k - 1) * (2 * k));
+      term_s = term_s * (-q) / double((2 * k) * (2 * k + 1));
+      *c += term_c;
+      *sn += term_s;
+    }
+    return;
+  }
+  if (Value(q) > 0.0) {
+    const T r = sqrt(q);
+    *c = cos(r);
+    *sn = sin(r) / r;
+  } else {
+    const T r = sqrt(-q);
+    *c = cosh(r);
+    *sn = sinh(r) / r;
+  }
+}
+
+/// Field matrix of one motion over length x of a part (rods in the top-left 2x2 of an
+/// identity): bending FieldMatrix (seed 000 eq. 2.7, with foundation and preload), a rod
+/// S u'' + (mu omega^2 - k) u = 0 in (u, N): [c, x sn / S; -S a x sn, c] with a = (mu omega^2 -
+/// k) / S and c, sn of q = a x^2 (RodFunctions).
+template <class T>
+Matrix4<T> PartTransfer(const Section<double>& s, MemberMotion p, double x, const T& omega) {
+  const T zero = omega * 0.0;
+  if (!IsRod(p)) {
+    const BendingPlane<double> plane = PlaneOf(s, p);
+    const BeamProperties<T> beam{zero + x,       zero + plane.EI, zero + plane.m,
+                                 zero + plane.k, zero + plane.F0, zero + plane.G};
+    const T length = zero + x;
+    return FieldMatrix(beam, omega, length);
+  }
+  const auto [S, mu, k] = RodProperties(s, p);
+  const T a = (mu * omega * omega - k) / S;
+  T c, sn;
+  const T q = a * (x * x);
+  RodFunctions(q, &c, &sn);
+  Matrix4<T> F;
+  for (int r = 0; r < 4; ++r)
+    for (int q = 0; q < 4; ++q) F(r, q) = zero + (r == q ? 1.0 : 0.0);
+  F(0, 0) = c;
+  F(0, 1) = sn * (x / S);
+  F(1, 0) = -S * a * x * sn;
+  F(1, 1) = c;
+  return F;
+}
+
+/// P_e = K - omega^2 M of a point in one motion's (w, theta) (rods: (u)), with the selection's
+/// signs of end a.
+template <class T>
+Eigen::Matrix<T, 2, 2> PointBlock(const ChainPoint& point, MemberMotion p, const T& omega) {
+  const MotionDofs sel = MotionSelection(p);
+  const int n = IsRod(p) ? 1 : 2;
+  const T zero = omega * 0.0;
+  Eigen::Matrix<T, 2, 2> P;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      if (a >= n || b >= n) {
+        P(a, b) = zero;
+        continue;
+      }
+      const int i = sel.index[a], j = sel.index[b];
+      P(a, b) = (sel.sign[a] * sel.sign[b]) * (point.K(i, j) - omega * omega * point.M(i, j));
+    }
+  return P;
+}
+
+/// P <- (point matrix) P: the forces jump by the node's point element (see the header).
+template <class T>
+void ApplyPoint(const ChainPoint& point, MemberMotion p, const T& omega, Matrix4<T>* P) {
+  const Eigen::Matrix<T, 2, 2> E = PointBlock(point, p, omega);
+  if (IsRod(p)) {
+    P->row(1) += E(0, 0) * P->row(0);
+    return;
+  }
+  const Eigen::Matrix<T, 1, 4> w = P->row(0), theta = P->row(1);
+  P->row(2) += E(1, 0) * w + E(1, 1) * theta;
+  P->row(3) -= E(0, 0) * w + E(0, 1) * theta;
+}
+
+/// The transfer of one motion over [s0, s) of the chain: parts and points in order.
+template <class T>
+Matrix4<T> MotionTransfer(const Chain& chain, double s0, double s, const T& omega, MemberMotion p) {
+  const T zero = omega * 0.0;
+  Matrix4<T> P;
+  for (int r = 0; r < 4; ++r)
+    for (int q = 0; q < 4; ++q) P(r, q) = zero + (r == q ? 1.0 : 0.0);
+  size_t next = 0;
+  while (next < chain.points.size() && chain.points[next].s < s0) ++next;
+  for (const ChainPart& part : chain.parts) {
+    const double a = std::max(part.start, s0), b = std::min(part.start + part.length, s);
+    if (b < a) continue;
+    for (; next < chain.points.size() && chain.points[next].s <= a && chain.points[next].s < s;
+         ++next)
+      ApplyPoint(chain.points[next], p, omega, &P);
+    if (b > a) P = Matrix4<T>(PartTransfer(part.section, p, b - a, omega) * P);
+  }
+  return P;
+}
+
+/// Per motion, the segment's end-force block from its transfer P (see the header): 4x4 in
+/// (w_a, theta_a, w_b, theta_b), rods 2x2 in the top-left.
+template <class T>
+Matrix4<T> StiffnessFromTransfer(const Matrix4<T>& P, MemberMotion p, const T& zero) {
+  Matrix4<T> K;
+  for (int r = 0; r < 4; ++r)
+    for (int q = 0; q < 4; ++q) K(r, q) = zero;
+  if (IsRod(p)) {
+    const T a = P(0, 0), b = P(0, 1), c = P(1, 0), d = P(1, 1);
+    K(0, 0) = a / b;
+    K(0, 1) = -1.0 / b;
+    K(1, 0) = c - d * a / b;
+    K(1, 1) = d / b;
+    return K;
+  }
+  using M2 = Eigen::Matrix<T, 2, 2>;
+  const M2 A = P.template topLeftCorner<2, 2>(), B = P.template topRightCorner<2, 2>();
+  const M2 C = P.template bottomLeftCorner<2, 2>(), D = P.template bottomRightCorner<2, 2>();
+  const T det = B(0, 0) * B(1, 1) - B(0, 1) * B(1, 0);
+  M2 Binv;
+  Binv << B(1, 1) / det, -B(0, 1) / det, -B(1, 0) / det, B(0, 0) / det;
+  // (M, V) -> (V, -M) at end a, (M, V) -> (-V, M) at end b.
+  const M2 fa_ua = -(Binv * A), fa_ub = Binv;
+  const M2 fb_ua = C + D * fa_ua, fb_ub = D * Binv;
+  for (int c = 0; c < 2; ++c) {
+    K(0, c) = fa_ua(1, c);
+    K(1, c) = -fa_ua(0, c);
+    K(0, c + 2) = fa_ub(1, c);
+    K(1, c + 2) = -fa_ub(0, c);
+    K(2, c) = -fb_ua(1, c);
+    K(3, c) = fb_ua(0, c);
+    K(2, c + 2) = -fb_ub(1, c);
+    K(3, c + 2) = fb_ub(0, c);
+  }
+  return K;
+}
+
+/// The parts' overlaps with [s0, s1] in order: (part index, length).
+std::vector<std::pair<int, double>> Overlaps(const Chain& chain, double s0, double s1) {
+  std::vector<std::pair<int, double>> out;
+  for (size_t i = 0; i < chain.parts.size(); ++i) {
+    const ChainPart& part = chain.parts[i];
+    const double a = std::max(part.start, s0), b = std::min(part.start + part.length, s1);
+    if (b > a) out.push_back({static_cast<int>(i), b - a});
+  }
+  return out;
+}
+
+/// Negative eigenvalues of a symmetric n x n (n = 1, 2) block.
+int NegativeEigenvalues(const Eigen::Matrix2d& D, int n) {
+  if (n == 1) return D(0, 0) < 0.0 ? 1 : 0;
+  const double det = D(0, 0) * D(1, 1) - D(0, 1) * D(1, 0), trace = D(0, 0) + D(1, 1);
+  if (det < 0.0) return 1;
+  if (det > 0.0 && trace < 0.0) return 2;
+  if (det == 0.0) return trace < 0.0 ? 1 : 0;
+  return 0;
+}
+
+}  // namespace
+
+bool ChainableSection(const Section<double>& s, const MotionSet& motions) {
+  if (s.omega_a != 0.0 || s.omega_t != 0.0) return false;
+  if (motions[static_cast<int>(MemberMotion::kBendingX)] && s.kGAx > 0.0) return false;
+  if (motions[static_cast<int>(MemberMotion::kBendingY)] && s.kGAy > 0.0) return false;
+  return true;
+}
+
+bool PointDecouplesMotions(const Matrix6<double>& K, const Matrix6<double>& M,
+                           const MotionSet& motions) {
+  std::array<int, 6> motion_of;
+  motion_of.fill(-1);
+  for (int p = 0; p < kMemberMotions; ++p) {
+    if (!motions[p]) continue;
+    const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
+    for (int a = 0; a < (IsRod(static_cast<MemberMotion>(p)) ? 1 : 2); ++a)
+      motion_of[sel.index[a]] = p;
+  }
+  const double scale_k = K.cwiseAbs().maxCoeff(), scale_m = M.cwiseAbs().maxCoeff();
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      if (motion_of[i] < 0 || motion_of[j] < 0 || motion_of[i] == motion_of[j]) continue;
+      if (std::abs(K(i, j)) > 1e-12 * scale_k || std::abs(M(i, j)) > 1e-12 * scale_m) return false;
+    }
+  return true;
+}
+
+namespace {
+
+/// The index of the part that holds all of [s0, s1] when no point lies in [s0, s1), else -1.
+int SinglePart(const Chain& chain, double s0, double s1) {
+  for (const ChainPoint& point : chain.points)
+    if (point.s >= s0 && point.s < s1) return -1;
+  const std::vector<std::pair<int, double>> overlaps = Overlaps(chain, s0, s1);
+  return overlaps.size() == 1 ? overlaps[0].first : -1;
+}
+
+}  // namespace
+
+template <class T>
+Matrix12<T> ChainSegmentStiffness(const Chain& chain, double s0, double s1, const T& omega,
+                                  const MotionSet& motions) {
+  const T zero = omega * 0.0;
+  if (const int part = SinglePart(chain, s0, s1); part >= 0) {
+    const auto constant = [&zero](double v) { return T(zero + v); };
+    const T length = constant(s1 - s0);
+    return LocalDynamicStiffness(MapSection<T>(chain.parts[part].section, constant), length, omega,
+                                 motions);
+  }
+  Matrix12<T> K;
+  for (int r = 0; r < 12; ++r)
+    for (int c = 0; c < 12; ++c) K(r, c) = zero;
+  for (int p = 0; p < kMemberMotions; ++p) {
+    if (!motions[p]) continue;
+    const auto motion = static_cast<MemberMotion>(p);
+    const Matrix4<T> P = MotionTransfer(chain, s0, s1, omega, motion);
+    AddMotionBlock(motion, StiffnessFromTransfer(P, motion, zero), &K);
+  }
+  return K;
+}
+
+int ChainSegmentClampedCount(const Chain& chain, double s0, double s1, double omega,
+                             const MotionSet& motions) {
+  const std::vector<std::pair<int, double>> overlaps = Overlaps(chain, s0, s1);
+  int count = 0;
+  for (const auto& [i, length] : overlaps)
+    count += LocalClampedEndCount(chain.parts[i].section, length, omega, motions);
+  if (overlaps.size() < 2) return count;
+  // The interior nodes (between consecutive overlaps), clamped at the segment's ends: a block
+  // tridiagonal stiffness per motion, its inertia by block LDL^T (Sylvester).
+  for (int p = 0; p < kMemberMotions; ++p) {
+    if (!motions[p]) continue;
+    const auto motion = static_cast<MemberMotion>(p);
+    const int n = IsRod(motion) ? 1 : 2;
+    std::vector<Matrix4<double>> Kq;
+    for (const auto& [i, length] : overlaps)
+      Kq.push_back(MotionDynamicStiffness(chain.parts[i].section, length, omega, motion));
+    Eigen::Matrix2d D = Eigen::Matrix2d::Zero(), previous_inverse = Eigen::Matrix2d::Zero();
+    Eigen::Matrix2d coupling = Eigen::Matrix2d::Zero();
+    for (size_t j = 0; j + 1 < overlaps.size(); ++j) {
+      // Node j between overlap j (its end b) and j + 1 (its end a).
+      Eigen::Matrix2d diag = Eigen::Matrix2d::Zero();
+      diag.topLeftCorner(n, n) = Kq[j].block(n, n, n, n) + Kq[j + 1].block(0, 0, n, n);
+      const double node_s = chain.parts[overlaps[j + 1].first].start;
+      for (const ChainPoint& point : chain.points)
+        if (point.s == node_s && point.s > s0 && point.s < s1)
+          diag.topLeftCorner(n, n) += PointBlock(point, motion, omega).topLeftCorner(n, n);
+      D = diag;
+      if (j > 0)
+        D.topLeftCorner(n, n) -= coupling.topLeftCorner(n, n).transpose() *
+                                 previous_inverse.topLeftCorner(n, n) *
+                                 coupling.topLeftCorner(n, n);
+      count += NegativeEigenvalues(D, n);
+      previous_inverse.setZero();
+      previous_inverse.topLeftCorner(n, n) = D.topLeftCorner(n, n).inverse();
+      coupling.setZero();
+      coupling.topLeftCorner(n, n) = Kq[j + 1].block(0, n, n, n);
+    }
+  }
+  return count;
+}
+
+std::pair<int, double> ChainSegmentPoleFactor(const Chain& chain, double s0, double s1,
+                                              double omega, const MotionSet& motions) {
+  if (const int part = SinglePart(chain, s0, s1); part >= 0)
+    return MemberRodDeterminant(chain.parts[part].section, MemberFrame{s1 - s0, motions}, omega);
+  const std::vector<std::pair<int, double>> overlaps = Overlaps(chain, s0, s1);
+  if (overlaps.empty()) return {1, 0.0};
+  const Section<double>& first = chain.parts[overlaps[0].first].section;
+  const double L = s1 - s0;
+  int sign = 1;
+  double log_abs = 0.0;
+  for (int p = 0; p < kMemberMotions; ++p) {
+    if (!motions[p]) continue;
+    const auto motion = static_cast<MemberMotion>(p);
+    const Matrix4<double> P = MotionTransfer(chain, s0, s1, omega, motion);
+    double value;
+    if (IsRod(motion)) {
+      value = P(0, 1) * RodProperties(first, motion)[0] / L;
+    } else {
+      const double EI = PlaneOf(first, motion).EI;
+      value = (P(0, 2) * P(1, 3) - P(0, 3) * P(1, 2)) * 12.0 * EI * EI / (L * L * L * L);
+    }
+    if (value == 0.0 || !std::isfinite(value)) return {0, -INFINITY};
+    if (value < 0.0) sign = -sign;
+    log_abs += std::log(std::abs(value));
+  }
+  return {sign, log_abs};
+}
+
+Vector6<double> ChainSegmentDisplacement(const Chain& chain, double s0, double s1, double omega,
+                                         const MotionSet& motions, const Vector12<double>& d_local,
+                                         double s) {
+  Vector6<double> out = Vector6<double>::Zero();
+  for (int p = 0; p < kMemberMotions; ++p) {
+    if (!motions[p]) continue;
+    const auto motion = static_cast<MemberMotion>(p);
+    const MotionDofs sel = MotionSelection(motion);
+    const Matrix4<double> P = MotionTransfer(chain, s0, s1, omega, motion);
+    const Matrix4<double> Ps = MotionTransfer(chain, s0, s, omega, motion);
+    const Vector4<double> d = MotionDisplacements(motion, d_local);
+    if (IsRod(motion)) {
+      const double N = (d(1) - P(0, 0) * d(0)) / P(0, 1);
+      out(sel.index[0]) = Ps(0, 0) * d(0) + Ps(0, 1) * N;
+      continue;
+    }
+    const Eigen::Vector2d ua = d.head<2>(), ub = d.tail<2>();
+    const Eigen::Vector2d fa =
+        P.topRightCorner<2, 2>().inverse() * (ub - P.topLeftCorner<2, 2>() * ua);
+    Vector4<double> za;
+    za << ua, fa;
+    const Vector4<double> z = Ps * za;
+    for (int a = 0; a < 2; ++a) out(sel.index[a]) = sel.sign[a] * z(a);
+  }
+  return out;
+}
+
+HOLZER_INSTANTIATE(HOLZER_NETWORK_CHAIN_INSTANCES, double)
+HOLZER_INSTANTIATE(HOLZER_NETWORK_CHAIN_INSTANCES, Dual)
+
+}  // namespace holzer
