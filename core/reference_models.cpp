@@ -8,7 +8,8 @@ Model<double> UniformCantilever(int n_members, double L, double EI, double m) {
   if (n_members < 1) throw std::invalid_argument("UniformCantilever: expected n_members >= 1");
   Model<double> model;
   model.name = "uniform cantilever";
-  for (int i = 0; i <= n_members; ++i) model.AddNode("n" + std::to_string(i));
+  // Names n0..nN are distinct: appended without AddNode's search (linear per node).
+  for (int i = 0; i <= n_members; ++i) model.nodes.push_back("n" + std::to_string(i));
   for (int i = 0; i < n_members; ++i)
     model.members.push_back({"m" + std::to_string(i), i, i + 1, {L / n_members, EI, m}});
   model.supports.push_back({0, SupportKind::kClamped});

@@ -5,7 +5,7 @@ set -euo pipefail
 # unversioned libraries coinor-libipopt-dev does not pull in without recommends.
 packages=(cmake ninja-build g++ make pkg-config libeigen3-dev libnlopt-cxx-dev coinor-libipopt-dev
           liblapack-dev libblas-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-          nlohmann-json3-dev libyaml-cpp-dev libfmt-dev)
+          nlohmann-json3-dev libyaml-cpp-dev libfmt-dev libboost-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,6 +13,23 @@ namespace {
 
 bool IsRod(MemberMotion p) { return p == MemberMotion::kAxial || p == MemberMotion::kTorsion; }
 
+/// The first part that reaches beyond s0 (parts are in order along the chain): segments read
+/// only their own parts, so a chain costs its parts once per evaluation, not once per segment.
+size_t FirstPart(const Chain& chain, double s0) {
+  const auto it = std::upper_bound(
+      chain.parts.begin(), chain.parts.end(), s0,
+      [](double s, const ChainPart& part) { return s < part.start + part.length; });
+  return std::min(static_cast<size_t>(it - chain.parts.begin()), chain.parts.size() - 1);
+}
+
+/// The first point at or after s0.
+size_t FirstPoint(const Chain& chain, double s0) {
+  return static_cast<size_t>(
+      std::lower_bound(chain.points.begin(), chain.points.end(), s0,
+                       [](const ChainPoint& point, double s) { return point.s < s; }) -
+      chain.points.begin());
+}
+
 /// The rod's (stiffness, inertia, foundation) of a section for axial or torsional motion.
 std::array<double, 3> RodProperties(const Section<double>& s, MemberMotion p) {
   if (p == MemberMotion::kAxial) return {s.EA, s.m, s.kz};
@@ -115,17 +132,20 @@ void ApplyPoint(const ChainPoint& point, MemberMotion p, const T& omega, Matrix4
 
 /// The transfer of one motion over [s0, s) of the chain: parts and points in order.
 template <class T>
-Matrix4<T> MotionTransfer(const Chain& chain, double s0, double s, const T& omega, MemberMotion p) {
+Matrix4<T> MotionTransfer(const Chain& chain, double s0, double s, const T& omega, MemberMotion p,
+                          bool with_points = true) {
   const T zero = omega * 0.0;
   Matrix4<T> P;
   for (int r = 0; r < 4; ++r)
     for (int q = 0; q < 4; ++q) P(r, q) = zero + (r == q ? 1.0 : 0.0);
-  size_t next = 0;
-  while (next < chain.points.size() && chain.points[next].s < s0) ++next;
-  for (const ChainPart& part : chain.parts) {
+  size_t next = FirstPoint(chain, s0);
+  for (size_t i = FirstPart(chain, s0); i < chain.parts.size(); ++i) {
+    const ChainPart& part = chain.parts[i];
+    if (part.start > s) break;
     const double a = std::max(part.start, s0), b = std::min(part.start + part.length, s);
     if (b < a) continue;
-    for (; next < chain.points.size() && chain.points[next].s <= a && chain.points[next].s < s;
+    for (; with_points && next < chain.points.size() && chain.points[next].s <= a &&
+           chain.points[next].s < s;
          ++next)
       ApplyPoint(chain.points[next], p, omega, &P);
     if (b > a) P = Matrix4<T>(PartTransfer(part.section, p, b - a, omega) * P);
@@ -173,22 +193,13 @@ Matrix4<T> StiffnessFromTransfer(const Matrix4<T>& P, MemberMotion p, const T& z
 /// The parts' overlaps with [s0, s1] in order: (part index, length).
 std::vector<std::pair<int, double>> Overlaps(const Chain& chain, double s0, double s1) {
   std::vector<std::pair<int, double>> out;
-  for (size_t i = 0; i < chain.parts.size(); ++i) {
+  for (size_t i = FirstPart(chain, s0); i < chain.parts.size(); ++i) {
     const ChainPart& part = chain.parts[i];
+    if (part.start > s1) break;
     const double a = std::max(part.start, s0), b = std::min(part.start + part.length, s1);
     if (b > a) out.push_back({static_cast<int>(i), b - a});
   }
   return out;
-}
-
-/// Negative eigenvalues of a symmetric n x n (n = 1, 2) block.
-int NegativeEigenvalues(const Eigen::Matrix2d& D, int n) {
-  if (n == 1) return D(0, 0) < 0.0 ? 1 : 0;
-  const double det = D(0, 0) * D(1, 1) - D(0, 1) * D(1, 0), trace = D(0, 0) + D(1, 1);
-  if (det < 0.0) return 1;
-  if (det > 0.0 && trace < 0.0) return 2;
-  if (det == 0.0) return trace < 0.0 ? 1 : 0;
-  return 0;
 }
 
 }  // namespace
@@ -223,10 +234,11 @@ namespace {
 
 /// The index of the part that holds all of [s0, s1] when no point lies in [s0, s1), else -1.
 int SinglePart(const Chain& chain, double s0, double s1) {
-  for (const ChainPoint& point : chain.points)
-    if (point.s >= s0 && point.s < s1) return -1;
-  const std::vector<std::pair<int, double>> overlaps = Overlaps(chain, s0, s1);
-  return overlaps.size() == 1 ? overlaps[0].first : -1;
+  const size_t point = FirstPoint(chain, s0);
+  if (point < chain.points.size() && chain.points[point].s < s1) return -1;
+  const size_t i = FirstPart(chain, s0);
+  const ChainPart& part = chain.parts[i];
+  return part.start <= s0 && part.start + part.length >= s1 ? static_cast<int>(i) : -1;
 }
 
 }  // namespace
@@ -253,34 +265,84 @@ Matrix12<T> ChainSegmentStiffness(const Chain& chain, double s0, double s1, cons
   return K;
 }
 
+namespace {
+
+/// Conjugate points in (g0, g1) of one motion, no point element inside (Morse's index theorem:
+/// the clamped-clamped frequencies below omega of [g0, g1]): zeros of det B(s) of the solution
+/// clamped at g0, B from the transfer (no assembled short member rounds it), sampled at steps
+/// of (wave number) x step <= 0.5, far below the distance between conjugate points of a part
+/// (at least pi / wave number).
+int ConjugatePoints(const Chain& chain, double g0, double g1, double omega, MemberMotion motion,
+                    const MotionSet& motions) {
+  int count = 0;
+  Matrix4<double> P = Matrix4<double>::Identity();
+  int sign = 1;  // det B > 0 just after g0 (x^4 / (12 EI^2), or x / S for a rod)
+  for (size_t i = FirstPart(chain, g0); i < chain.parts.size(); ++i) {
+    const ChainPart& part = chain.parts[i];
+    if (part.start > g1) break;
+    const double a = std::max(part.start, g0), b = std::min(part.start + part.length, g1);
+    if (b <= a) continue;
+    double wave;
+    if (IsRod(motion)) {
+      const auto [S, mu, k] = RodProperties(part.section, motion);
+      wave = std::sqrt(std::abs(mu * omega * omega - k) / S);
+    } else {
+      wave = NetworkBendingWaveLength(part.section, 1.0, omega, motions);
+    }
+    const int steps = std::max(1, static_cast<int>(std::ceil(wave * (b - a) / 0.5)));
+    const Matrix4<double> F = PartTransfer(part.section, motion, (b - a) / steps, omega);
+    for (int k = 0; k < steps; ++k) {
+      P = F * P;
+      const double det = IsRod(motion) ? P(0, 1) : P(0, 2) * P(1, 3) - P(0, 3) * P(1, 2);
+      if ((det < 0.0) != (sign < 0)) ++count, sign = -sign;
+    }
+  }
+  return count;
+}
+
+/// Negative eigenvalues of the symmetric n x n (n = 1, 2) top-left block of D.
+int NegativeEigenvalues(const Eigen::Matrix2d& D, int n) {
+  if (n == 1) return D(0, 0) < 0.0 ? 1 : 0;
+  const double det = D(0, 0) * D(1, 1) - D(0, 1) * D(1, 0), trace = D(0, 0) + D(1, 1);
+  if (det < 0.0) return 1;
+  return det > 0.0 && trace < 0.0 ? 2 : 0;
+}
+
+}  // namespace
+
 int ChainSegmentClampedCount(const Chain& chain, double s0, double s1, double omega,
                              const MotionSet& motions) {
-  const std::vector<std::pair<int, double>> overlaps = Overlaps(chain, s0, s1);
+  if (const int part = SinglePart(chain, s0, s1); part >= 0)
+    return LocalClampedEndCount(chain.parts[part].section, s1 - s0, omega, motions);
+  // Wittrick-Williams within the segment: the groups between its interior nodes with point
+  // elements, each clamped (ConjugatePoints), plus the inertia of those nodes' stiffness with
+  // the segment's ends clamped (block LDL^T over the nodes, each group's end-force blocks from
+  // its transfer). The nodes with points are the only ones assembled: a run of short members
+  // between them is one group.
+  std::vector<double> cuts{s0};
+  for (size_t k = FirstPoint(chain, s0); k < chain.points.size() && chain.points[k].s < s1; ++k)
+    if (chain.points[k].s > s0) cuts.push_back(chain.points[k].s);
+  cuts.push_back(s1);
   int count = 0;
-  for (const auto& [i, length] : overlaps)
-    count += LocalClampedEndCount(chain.parts[i].section, length, omega, motions);
-  if (overlaps.size() < 2) return count;
-  // The interior nodes (between consecutive overlaps), clamped at the segment's ends: a block
-  // tridiagonal stiffness per motion, its inertia by block LDL^T (Sylvester).
   for (int p = 0; p < kMemberMotions; ++p) {
     if (!motions[p]) continue;
     const auto motion = static_cast<MemberMotion>(p);
     const int n = IsRod(motion) ? 1 : 2;
-    std::vector<Matrix4<double>> Kq;
-    for (const auto& [i, length] : overlaps)
-      Kq.push_back(MotionDynamicStiffness(chain.parts[i].section, length, omega, motion));
-    Eigen::Matrix2d D = Eigen::Matrix2d::Zero(), previous_inverse = Eigen::Matrix2d::Zero();
-    Eigen::Matrix2d coupling = Eigen::Matrix2d::Zero();
-    for (size_t j = 0; j + 1 < overlaps.size(); ++j) {
-      // Node j between overlap j (its end b) and j + 1 (its end a).
-      Eigen::Matrix2d diag = Eigen::Matrix2d::Zero();
-      diag.topLeftCorner(n, n) = Kq[j].block(n, n, n, n) + Kq[j + 1].block(0, 0, n, n);
-      const double node_s = chain.parts[overlaps[j + 1].first].start;
-      for (const ChainPoint& point : chain.points)
-        if (point.s == node_s && point.s > s0 && point.s < s1)
-          diag.topLeftCorner(n, n) += PointBlock(point, motion, omega).topLeftCorner(n, n);
-      D = diag;
-      if (j > 0)
+    std::vector<Matrix4<double>> group;
+    for (size_t g = 0; g + 1 < cuts.size(); ++g) {
+      count += ConjugatePoints(chain, cuts[g], cuts[g + 1], omega, motion, motions);
+      group.push_back(StiffnessFromTransfer(
+          MotionTransfer(chain, cuts[g], cuts[g + 1], omega, motion, false), motion, 0.0));
+    }
+    Eigen::Matrix2d previous_inverse = Eigen::Matrix2d::Zero(), coupling = Eigen::Matrix2d::Zero();
+    size_t point = FirstPoint(chain, s0);
+    for (size_t j = 1; j + 1 < cuts.size(); ++j) {
+      // Node j between group j - 1 (its end b) and group j (its end a), with its point.
+      while (chain.points[point].s < cuts[j]) ++point;
+      Eigen::Matrix2d D = Eigen::Matrix2d::Zero();
+      D.topLeftCorner(n, n) = group[j - 1].block(n, n, n, n) + group[j].block(0, 0, n, n) +
+                              PointBlock(chain.points[point], motion, omega).topLeftCorner(n, n);
+      if (j > 1)
         D.topLeftCorner(n, n) -= coupling.topLeftCorner(n, n).transpose() *
                                  previous_inverse.topLeftCorner(n, n) *
                                  coupling.topLeftCorner(n, n);
@@ -288,7 +350,7 @@ int ChainSegmentClampedCount(const Chain& chain, double s0, double s1, double om
       previous_inverse.setZero();
       previous_inverse.topLeftCorner(n, n) = D.topLeftCorner(n, n).inverse();
       coupling.setZero();
-      coupling.topLeftCorner(n, n) = Kq[j + 1].block(0, n, n, n);
+      coupling.topLeftCorner(n, n) = group[j].block(0, n, n, n);
     }
   }
   return count;

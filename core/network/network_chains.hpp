@@ -23,9 +23,10 @@
 //   K = [Ea (-B^-1 A), Ea B^-1; Eb (C - D B^-1 A), Eb D B^-1] (rods: (-N_a, N_b)).
 // K has poles where det B = 0 (the segment clamped at both ends resonates); det K times the
 // product of the segments' det B (normalised to 1 at omega = 0 for a uniform segment) is free
-// of them (ChainSegmentPoleFactor), and the segment's Wittrick-Williams count is the sum of
-// its parts' clamped counts plus the negative eigenvalues of the stiffness of its interior
-// nodes clamped at its ends (ChainSegmentClampedCount).
+// of them (ChainSegmentPoleFactor), and the segment's Wittrick-Williams count is the number of
+// its clamped-clamped frequencies below omega: by Morse's index theorem the number of zeros
+// of det B(s) along it (ChainSegmentClampedCount; an assembly of its interior nodes would
+// count with the rounding this scheme avoids).
 #pragma once
 
 #include <utility>
@@ -80,8 +81,8 @@ Matrix12<T> ChainSegmentStiffness(const Chain& chain, double s0, double s1, cons
                                   const MotionSet& motions);
 
 /// Wittrick-Williams clamped count J0 of the segment: the natural frequencies below omega of
-/// the segment with both ends clamped (its parts' J0 plus the negative eigenvalues of its
-/// interior nodes' stiffness, by a block LDL^T along the segment).
+/// the segment with both ends clamped, by Morse's index theorem (the conjugate points of the
+/// solution clamped at s0, zeros of det B along the segment), per motion.
 int ChainSegmentClampedCount(const Chain& chain, double s0, double s1, double omega,
                              const MotionSet& motions);
 

@@ -757,7 +757,9 @@ FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRe
         "'): its spectrum is continuous above their cut-off, so natural frequencies are not "
         "defined; compute its static and harmonic responses instead");
   CheckAppendageWindow(op.network(), request);
-  const double w_ref = NetworkCharacteristicFrequency(op.network());
+  // The scale of the solver's members: a run of many short members is one long one, whose
+  // roots lie far below its pieces' (the rigid modes are probed at 1e-9 of it).
+  const double w_ref = NetworkCharacteristicFrequency(op.solver_network());
   if (!std::isfinite(w_ref))
     throw std::invalid_argument("model '" + op.network().name +
                                 "' has no mass in any motion it solves (massless members and no "

@@ -79,6 +79,8 @@ class NetworkOperator {
   explicit NetworkOperator(const Network<double>& net);
 
   const Network<double>& network() const { return net_; }
+  /// The network the solver discretises: runs merged and chains condensed (MergeUniformRuns).
+  const Network<double>& solver_network() const { return Runs().net; }
   /// The network's connected parts and their rigid-body modes (NetworkParts), computed once.
   const std::vector<NetworkPart>& Parts();
   /// Their sum: the number of zero frequencies.

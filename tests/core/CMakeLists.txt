@@ -16,5 +16,11 @@ holzer_add_test(test_planar_model_network SOURCES network/test_planar_model_netw
 target_compile_definitions(test_planar_model_network PRIVATE
   HOLZER_MODELS_DIR="${PROJECT_SOURCE_DIR}/studies/models")
 holzer_add_test(test_network_appendage SOURCES network/test_network_appendage.cpp LIBS holzer::ad)
+# The 50-digit reference (Boost.Multiprecision, header-only from libboost-dev) at -O2: its
+# arithmetic is the test's own.
+find_package(Boost 1.74 REQUIRED)
+holzer_add_test(test_chain_reference SOURCES network/test_chain_reference.cpp
+  LIBS holzer::core Boost::headers)
+target_compile_options(test_chain_reference PRIVATE -O2)
 holzer_add_test(test_timoshenko_beam SOURCES test_timoshenko_beam.cpp LIBS holzer::core)
 holzer_add_test(test_tails SOURCES test_tails.cpp LIBS holzer::ad holzer::io)

@@ -109,20 +109,22 @@ TEST(NetworkChains, TwoPartsAndABodyAreTheCondensedAssembly) {
 }
 
 TEST(NetworkChains, ClampedCountIsTheSignChangesOfThePoleFactor) {
-  // A heavy body between two short parts: the clamped segment has low roots of its own, where
-  // det B changes sign (simple roots), and the count must step there.
+  // A heavy body between two short parts: the clamped segment has low roots of its own (the
+  // body's six motions on the parts' stiffness), where det B changes sign (simple roots), and
+  // the count must step there. Up to omega = 8 (beta L = 4.2: beyond the solver's 2.5, still
+  // where the transfer is accurate).
   const Section<double> a = Sample(1.0), b = Sample(1.7);
   Chain chain;
   chain.parts = {{a, 0.0, 0.6}, {b, 0.6, 0.9}};
   ChainPoint heavy = Body(0.6);
-  heavy.M *= 40.0;
+  heavy.M *= 400.0;
   chain.points = {heavy};
   chain.length = 1.5;
   int changes = 0, steps = 0;
   int previous_sign = ChainSegmentPoleFactor(chain, 0.0, 1.5, 1e-6, kAllMotions).first;
   int previous_count = ChainSegmentClampedCount(chain, 0.0, 1.5, 1e-6, kAllMotions);
   EXPECT_EQ(previous_count, 0);
-  for (double omega = 0.05; omega < 120.0; omega += 0.05) {
+  for (double omega = 0.01; omega < 8.0; omega += 0.01) {
     const int sign = ChainSegmentPoleFactor(chain, 0.0, 1.5, omega, kAllMotions).first;
     const int count = ChainSegmentClampedCount(chain, 0.0, 1.5, omega, kAllMotions);
     changes += sign != previous_sign;
