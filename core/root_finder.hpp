@@ -62,11 +62,12 @@ class RootFinder {
 
   /// Appends the roots in (lo, hi) with index < limit (index = position in ascending order).
   /// An interval holding several roots is bisected until it is narrower than twice the
-  /// rounding of K there (IsCluster): its roots are then one cluster. Simple roots closer
+  /// rounding of K there (Rounding): its roots are then one cluster. Simple roots closer
   /// than their combined precision are merged afterwards (MergeClusters).
   void Isolate(const Trial& lo, const Trial& hi, int limit) {
     struct Interval {
       Trial lo, hi;
+      double rounding = -1.0;  // of K in it, once its width is below kClusterCheck
     };
     std::vector<Interval> stack{{lo, hi}};
     std::vector<Root> roots;
@@ -88,7 +89,9 @@ class RootFinder {
       // Several roots in a bracket narrower than kClusterCheck: one cluster when the rounding
       // of K there cannot separate them (or cannot be judged), else bisect on.
       const double width = (iv.hi.omega - iv.lo.omega) / iv.hi.omega;
-      if (width <= kClusterCheck && IsCluster(iv.lo.omega, iv.hi.omega)) {
+      double rounding = iv.rounding;
+      if (width <= kClusterCheck && rounding < 0.0) rounding = Rounding(iv.lo.omega, iv.hi.omega);
+      if (width <= kClusterCheck && (width <= 64.0 * kRootFinderEps || !(rounding < 0.5 * width))) {
         const double w = 0.5 * (iv.lo.omega + iv.hi.omega);
         roots.push_back({w, jhi - jlo, width});
         continue;
@@ -97,8 +100,8 @@ class RootFinder {
                                                          : 0.5 * (iv.lo.omega + iv.hi.omega);
       const Trial m = Evaluate(mid);
       // Push the upper half first so that the lower half is processed first.
-      stack.push_back({m, iv.hi});
-      stack.push_back({iv.lo, m});
+      stack.push_back({m, iv.hi, rounding});
+      stack.push_back({iv.lo, m, rounding});
     }
     std::sort(roots.begin(), roots.end());
     roots = MergeClusters(roots);
@@ -121,15 +124,14 @@ class RootFinder {
   /// Below this relative width a bracket of several roots is checked against the rounding.
   static constexpr double kClusterCheck = 1e-11;
 
-  /// True when the roots in [lo, hi] cannot be told apart: the bracket is within twice the
-  /// rounding of K at its middle (RootConditioning; at least 32 eps), or that rounding is no
-  /// smaller than the bracket (off a root, e.g. beside a member's pole, the estimate says
-  /// nothing, and the count's bracket is what is known).
-  bool IsCluster(double lo, double hi) {
+  /// The rounding of K in [lo, hi] (RootConditioning at its middle), computed once per
+  /// bracket of several roots and kept by its halves. The roots in a bracket are one cluster
+  /// when it is within twice that rounding (at least 32 eps), or when the rounding is no smaller
+  /// than the bracket (off a root, e.g. beside a member's pole, the estimate says nothing, and
+  /// the count's bracket is what is known).
+  double Rounding(double lo, double hi) {
     ++result_.evaluations;
-    const double width = (hi - lo) / hi;
-    const double rounding = op_.RootConditioning(0.5 * (lo + hi));
-    return width <= 64.0 * kRootFinderEps || !(rounding < 0.5 * width);
+    return op_.RootConditioning(0.5 * (lo + hi));
   }
 
   /// Neighbouring roots (ascending) whose distance is within their combined precision are one

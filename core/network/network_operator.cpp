@@ -86,6 +86,21 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
         PointDecouplesMotions(point.K, point.M, motions))
       joins[n] = Join::kChain;
   }
+  // A short run stays members joined at nodes: its few members are no rounding problem, and
+  // their closed forms cost less than a chain's transfers, counts and pole factors (the
+  // 2-member 3-D Mini-MAST: 1.8 ms assembled, 2.8 ms as a chain).
+  for (int first = 0; first < n_members; ++first) {
+    if (joins[net.members[first].node_a] != Join::kNone) continue;
+    std::vector<int> chain_joints;
+    size_t members = 1;
+    for (int i = first; joins[net.members[i].node_b] != Join::kNone; ++members) {
+      const int node = net.members[i].node_b;
+      if (joins[node] == Join::kChain) chain_joints.push_back(node);
+      i = starting[node];
+    }
+    if (members < kChainMinParts)
+      for (const int node : chain_joints) joins[node] = Join::kNone;
+  }
   MergedRuns out;
   out.net = WithoutMembers(net);
   out.net.nodes.clear();
@@ -120,10 +135,11 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
     bool condensed = false;
     double s = 0.0;
     int i = first;
+    std::vector<int> run;  // the run's members, made parts only if it is a chain
     for (;;) {
       out.group[i] = g;
       out.start[i] = s;
-      chain.parts.push_back({net.members[i].section, s, geometry[i].L});
+      run.push_back(i);
       s += geometry[i].L;
       const int next_node = net.members[i].node_b;
       if (joins[next_node] == Join::kNone) break;
@@ -144,8 +160,10 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
     out.net.members.push_back(merged);
     out.chain.push_back(-1);
     if (condensed) {
+      chain.parts.reserve(run.size());
+      for (const int k : run)
+        chain.parts.push_back({net.members[k].section, out.start[k], geometry[k].L});
       chain.length = s;
-      // The parts' starts as the merged member measures them (its nodes' distance).
       out.chain.back() = static_cast<int>(out.chains.size());
       out.chains.push_back(std::move(chain));
     }

@@ -59,6 +59,10 @@ struct MergedRuns {
 ///   members keep the roots' accuracy.
 MergedRuns MergeUniformRuns(const Network<double>& net);
 
+/// Chains have at least this many members; shorter runs with joints that are not uniform stay
+/// members joined at nodes.
+inline constexpr size_t kChainMinParts = 4;
+
 /// The solver works on its own exact discretisation of the network at omega:
 /// - runs of identical collinear members joined head to tail at plain nodes (two member ends,
 ///   no offset, body, spring, support or tail) are merged into one member (MergeUniformRuns):

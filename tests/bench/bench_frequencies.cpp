@@ -283,7 +283,7 @@ void BM_TimePerRoot(benchmark::State& state) {
   state.counters["rel_err"] = worst;
 }
 BENCHMARK(BM_TimePerRoot)
-    ->ArgsProduct({{10, 100, 1000}, {0, 1}})
+    ->ArgsProduct({{10, 100, 1000, 10000}, {0, 1}})
     ->ArgNames({"members", "distinct"})
     ->Unit(benchmark::kMillisecond);
 

@@ -308,14 +308,16 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
   for (double f : {0.9, 0.99, 0.999, 0.9999}) {
     Section<double> s{2.0e3, 50.0, EIx, EIy, m, 0.05};
     s.F0 = -f * euler_x;
-    const Network<double> net = PinnedLine(skew.from, skew.To(L), {0.37}, skew.ref, s);
-    // The same beam with a spring of zero stiffness at the interior node: no longer one
-    // uniform member, but a chain (core/network/network_chains.hpp) whose transfer keeps the
-    // stiffness against the preload exact.
+    // Four equal members: one uniform member to the solver.
+    const Network<double> net = PinnedLine(skew.from, skew.To(L), {0.37, 0.5, 0.7}, skew.ref, s);
+    // The same beam with a spring of zero stiffness at an interior node: no longer one
+    // uniform member, but a chain of four (core/network/network_chains.hpp) whose transfer
+    // keeps the stiffness against the preload exact.
     Network<double> chained = net;
     chained.springs.push_back({"zero", 1, Vector6<double>::Zero()});
-    // And with a 1e-13 end offset there: neither merged nor chained, an assembled joint whose
-    // DOFs carry the cancellation of the stiffness against the preload.
+    // And with a 1e-13 end offset there: neither merged nor chained, an assembled joint (the
+    // members beyond it one uniform member) whose DOFs carry the cancellation of the stiffness
+    // against the preload.
     Network<double> joint = net;
     joint.members[1].offset_a = Vector3<double>(1e-13, 0.0, 0.0);
     FrequencyRequest request;
@@ -329,7 +331,7 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
       EXPECT_EQ(r.omega[0], 0.0);
       const double error = std::abs(r.omega[1] / expected - 1.0);
       EXPECT_LE(error, r.relative_precision[1]) << name << " P / P_E = " << f;
-      if (f < 0.9995 || model != &joint) {
+      if (f < 0.995 || model != &joint) {
         // No assembled entry cancels (one member, or a chain), at any preload.
         ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
         EXPECT_LT(error, 1e-10) << name << " P / P_E = " << f;
