@@ -51,14 +51,15 @@ MergedRuns MergeUniformRuns(const Network<double>& net) {
   geometry.reserve(n_members);
   for (int i = 0; i < n_members; ++i) geometry.push_back(Geometry(net, i));
   // The bodies and springs of a node in a member's local axes.
+  std::vector<std::vector<int>> bodies_at(n_nodes), springs_at(n_nodes);
+  for (size_t b = 0; b < net.bodies.size(); ++b) bodies_at[net.bodies[b].node].push_back(int(b));
+  for (size_t k = 0; k < net.springs.size(); ++k) springs_at[net.springs[k].node].push_back(int(k));
   const auto point_at = [&](int n, const Matrix3<double>& R) {
     Matrix6<double> T = Matrix6<double>::Zero();
     T.topLeftCorner<3, 3>() = T.bottomRightCorner<3, 3>() = R;
     ChainPoint point;
-    for (const NetworkBody<double>& b : net.bodies)
-      if (b.node == n) point.M += T * BodyMassMatrix(b) * T.transpose();
-    for (const NetworkSpring<double>& s : net.springs)
-      if (s.node == n) point.K += T * s.k.asDiagonal() * T.transpose();
+    for (const int b : bodies_at[n]) point.M += T * BodyMassMatrix(net.bodies[b]) * T.transpose();
+    for (const int k : springs_at[n]) point.K += T * net.springs[k].k.asDiagonal() * T.transpose();
     return point;
   };
   // A node joins the member ending there to the one starting there: uniformly (equal sections,
