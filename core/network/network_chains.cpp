@@ -132,8 +132,7 @@ void ApplyPoint(const ChainPoint& point, MemberMotion p, const T& omega, Matrix4
 
 /// The transfer of one motion over [s0, s) of the chain: parts and points in order.
 template <class T>
-Matrix4<T> MotionTransfer(const Chain& chain, double s0, double s, const T& omega, MemberMotion p,
-                          bool with_points = true) {
+Matrix4<T> MotionTransfer(const Chain& chain, double s0, double s, const T& omega, MemberMotion p) {
   const T zero = omega * 0.0;
   Matrix4<T> P;
   for (int r = 0; r < 4; ++r)
@@ -144,8 +143,7 @@ Matrix4<T> MotionTransfer(const Chain& chain, double s0, double s, const T& omeg
     if (part.start > s) break;
     const double a = std::max(part.start, s0), b = std::min(part.start + part.length, s);
     if (b < a) continue;
-    for (; with_points && next < chain.points.size() && chain.points[next].s <= a &&
-           chain.points[next].s < s;
+    for (; next < chain.points.size() && chain.points[next].s <= a && chain.points[next].s < s;
          ++next)
       ApplyPoint(chain.points[next], p, omega, &P);
     if (b > a) P = Matrix4<T>(PartTransfer(part.section, p, b - a, omega) * P);
@@ -271,9 +269,10 @@ namespace {
 /// the clamped-clamped frequencies below omega of [g0, g1]): zeros of det B(s) of the solution
 /// clamped at g0, B from the transfer (no assembled short member rounds it), sampled at steps
 /// of (wave number) x step <= 0.5, far below the distance between conjugate points of a part
-/// (at least pi / wave number).
+/// (at least pi / wave number). *transfer receives the transfer over [g0, g1] (its product of
+/// the steps), from which the group's end-force blocks come.
 int ConjugatePoints(const Chain& chain, double g0, double g1, double omega, MemberMotion motion,
-                    const MotionSet& motions) {
+                    const MotionSet& motions, Matrix4<double>* transfer) {
   int count = 0;
   Matrix4<double> P = Matrix4<double>::Identity();
   int sign = 1;  // det B > 0 just after g0 (x^4 / (12 EI^2), or x / S for a rod)
@@ -297,6 +296,7 @@ int ConjugatePoints(const Chain& chain, double g0, double g1, double omega, Memb
       if ((det < 0.0) != (sign < 0)) ++count, sign = -sign;
     }
   }
+  *transfer = P;
   return count;
 }
 
@@ -330,9 +330,9 @@ int ChainSegmentClampedCount(const Chain& chain, double s0, double s1, double om
     const int n = IsRod(motion) ? 1 : 2;
     std::vector<Matrix4<double>> group;
     for (size_t g = 0; g + 1 < cuts.size(); ++g) {
-      count += ConjugatePoints(chain, cuts[g], cuts[g + 1], omega, motion, motions);
-      group.push_back(StiffnessFromTransfer(
-          MotionTransfer(chain, cuts[g], cuts[g + 1], omega, motion, false), motion, 0.0));
+      Matrix4<double> P;
+      count += ConjugatePoints(chain, cuts[g], cuts[g + 1], omega, motion, motions, &P);
+      group.push_back(StiffnessFromTransfer(P, motion, 0.0));
     }
     Eigen::Matrix2d previous_inverse = Eigen::Matrix2d::Zero(), coupling = Eigen::Matrix2d::Zero();
     size_t point = FirstPoint(chain, s0);
