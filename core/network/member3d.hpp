@@ -123,6 +123,23 @@ inline constexpr int kMemberMotions = 4;
 using MotionSet = std::array<bool, kMemberMotions>;
 inline constexpr MotionSet kAllMotions{true, true, true, true};
 
+/// True for the rods' motions (axial, torsion); false for the bending planes.
+inline bool IsRodMotion(MemberMotion p) {
+  return p == MemberMotion::kAxial || p == MemberMotion::kTorsion;
+}
+
+/// A rod's stiffness S, inertia mu and foundation k per length: axial (EA, m, kz) or torsion
+/// (GJ, Ip, krz) of the section (the rods' counterpart of PlaneOf).
+template <class T>
+struct RodMotion {
+  T S, mu, k;
+};
+template <class T>
+RodMotion<T> RodOf(const Section<T>& s, MemberMotion motion) {
+  if (motion == MemberMotion::kAxial) return {s.EA, s.m, s.kz};
+  return {s.GJ, s.Ip, s.krz};
+}
+
 /// x cot x and x csc x as functions of s = x^2 (smooth at 0: series for |s| < 1e-4, error
 /// below 1e-22 relative there; closed forms above; for s < 0, x = i y, they are y coth y and
 /// y csch y, written with e^{-2y} so that nothing overflows).
@@ -208,6 +225,17 @@ inline MotionDofs MotionSelection(MemberMotion motion) {
   return {{0, 0, 0, 0}, {0, 0, 0, 0}, 0};
 }
 
+/// The motion each of a member's 12 local end displacements belongs to (MotionSelection
+/// inverted; indices 0..5 are end a).
+inline std::array<MemberMotion, 12> LocalDofMotions() {
+  std::array<MemberMotion, 12> out{};
+  for (int p = 0; p < kMemberMotions; ++p) {
+    const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
+    for (int a = 0; a < sel.size; ++a) out[sel.index[a]] = static_cast<MemberMotion>(p);
+  }
+  return out;
+}
+
 /// True when bending in the plane of kGA is Timoshenko's (shear-deformable, rotary inertia).
 template <class T>
 bool IsTimoshenko(const T& kGA) {
@@ -268,11 +296,11 @@ Matrix4<T> MotionDynamicStiffness(const Section<T>& section, const T& L, const T
     case MemberMotion::kBendingY:
       return BendingDynamicStiffness(L, PlaneOf(s, motion), omega);
     case MemberMotion::kAxial:
-      K.template topLeftCorner<2, 2>() = RodDynamicStiffness(s.EA, s.m, s.kz, L, omega);
+    case MemberMotion::kTorsion: {
+      const RodMotion<T> rod = RodOf(s, motion);
+      K.template topLeftCorner<2, 2>() = RodDynamicStiffness(rod.S, rod.mu, rod.k, L, omega);
       return K;
-    case MemberMotion::kTorsion:
-      K.template topLeftCorner<2, 2>() = RodDynamicStiffness(s.GJ, s.Ip, s.krz, L, omega);
-      return K;
+    }
   }
   return K;
 }
@@ -321,8 +349,11 @@ inline int LocalClampedEndCount(const Section<double>& section, double L, double
   int count = 0;
   for (const MemberMotion p : {MemberMotion::kBendingX, MemberMotion::kBendingY})
     if (solved(p)) count += BendingClampedEndCount(L, PlaneOf(s, p), omega);
-  if (solved(MemberMotion::kAxial)) count += RodClampedEndCount(s.EA, s.m, s.kz, L, omega);
-  if (solved(MemberMotion::kTorsion)) count += RodClampedEndCount(s.GJ, s.Ip, s.krz, L, omega);
+  for (const MemberMotion p : {MemberMotion::kAxial, MemberMotion::kTorsion})
+    if (solved(p)) {
+      const RodMotion<double> rod = RodOf(s, p);
+      count += RodClampedEndCount(rod.S, rod.mu, rod.k, L, omega);
+    }
   return count;
 }
 

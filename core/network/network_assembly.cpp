@@ -79,9 +79,9 @@ std::pair<int, double> MemberRodDeterminant(const Section<double>& section,
   int sign = 1;
   double log_abs = 0.0;
   const Section<double> s = EffectiveSection(section, omega);
-  for (const auto& [S, mu, k, motion] : {std::tuple{s.EA, s.m, s.kz, MemberMotion::kAxial},
-                                         std::tuple{s.GJ, s.Ip, s.krz, MemberMotion::kTorsion}}) {
+  for (const MemberMotion motion : {MemberMotion::kAxial, MemberMotion::kTorsion}) {
     if (!frame.motions[static_cast<int>(motion)]) continue;
+    const auto [S, mu, k] = RodOf(s, motion);
     const double x2 = RodFrequencyParameter(S, mu, k, frame.L, omega);
     const double x = std::sqrt(std::abs(x2));
     if (x < 1e-4) continue;  // sin x / x = 1 - x^2 / 6 + ...: log below 2e-9, positive

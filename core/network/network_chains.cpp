@@ -11,8 +11,6 @@ namespace holzer {
 
 namespace {
 
-bool IsRod(MemberMotion p) { return p == MemberMotion::kAxial || p == MemberMotion::kTorsion; }
-
 /// The first part that reaches beyond s0 (parts are in order along the chain): segments read
 /// only their own parts, so a chain costs its parts once per evaluation, not once per segment.
 size_t FirstPart(const Chain& chain, double s0) {
@@ -28,12 +26,6 @@ size_t FirstPoint(const Chain& chain, double s0) {
       std::lower_bound(chain.points.begin(), chain.points.end(), s0,
                        [](const ChainPoint& point, double s) { return point.s < s; }) -
       chain.points.begin());
-}
-
-/// The rod's (stiffness, inertia, foundation) of a section for axial or torsional motion.
-std::array<double, 3> RodProperties(const Section<double>& s, MemberMotion p) {
-  if (p == MemberMotion::kAxial) return {s.EA, s.m, s.kz};
-  return {s.GJ, s.Ip, s.krz};
 }
 
 /// cos(sqrt q) and sin(sqrt q) / sqrt q (cosh and sinh / for q < 0), by their series near 0
@@ -75,14 +67,14 @@ void RodFunctions(const T& q, T* c, T* sn) {
 template <class T>
 Matrix4<T> PartTransfer(const Section<double>& s, MemberMotion p, double x, const T& omega) {
   const T zero = omega * 0.0;
-  if (!IsRod(p)) {
+  if (!IsRodMotion(p)) {
     const BendingPlane<double> plane = PlaneOf(s, p);
     const BeamProperties<T> beam{zero + x,       zero + plane.EI, zero + plane.m,
                                  zero + plane.k, zero + plane.F0, zero + plane.G};
     const T length = zero + x;
     return FieldMatrix(beam, omega, length);
   }
-  const auto [S, mu, k] = RodProperties(s, p);
+  const auto [S, mu, k] = RodOf(s, p);
   const T a = (mu * omega * omega - k) / S;
   T c, sn;
   const T q = a * (x * x);
@@ -102,7 +94,7 @@ Matrix4<T> PartTransfer(const Section<double>& s, MemberMotion p, double x, cons
 template <class T>
 Eigen::Matrix<T, 2, 2> PointBlock(const ChainPoint& point, MemberMotion p, const T& omega) {
   const MotionDofs sel = MotionSelection(p);
-  const int n = IsRod(p) ? 1 : 2;
+  const int n = IsRodMotion(p) ? 1 : 2;
   const T zero = omega * 0.0;
   Eigen::Matrix<T, 2, 2> P;
   for (int a = 0; a < 2; ++a)
@@ -121,7 +113,7 @@ Eigen::Matrix<T, 2, 2> PointBlock(const ChainPoint& point, MemberMotion p, const
 template <class T>
 void ApplyPoint(const ChainPoint& point, MemberMotion p, const T& omega, Matrix4<T>* P) {
   const Eigen::Matrix<T, 2, 2> E = PointBlock(point, p, omega);
-  if (IsRod(p)) {
+  if (IsRodMotion(p)) {
     P->row(1) += E(0, 0) * P->row(0);
     return;
   }
@@ -158,7 +150,7 @@ Matrix4<T> StiffnessFromTransfer(const Matrix4<T>& P, MemberMotion p, const T& z
   Matrix4<T> K;
   for (int r = 0; r < 4; ++r)
     for (int q = 0; q < 4; ++q) K(r, q) = zero;
-  if (IsRod(p)) {
+  if (IsRodMotion(p)) {
     const T a = P(0, 0), b = P(0, 1), c = P(1, 0), d = P(1, 1);
     K(0, 0) = a / b;
     K(0, 1) = -1.0 / b;
@@ -211,14 +203,10 @@ bool ChainableSection(const Section<double>& s, const MotionSet& motions) {
 
 bool PointDecouplesMotions(const Matrix6<double>& K, const Matrix6<double>& M,
                            const MotionSet& motions) {
+  // End a's DOFs of the solved motions (-1: a DOF no solved motion moves).
+  const std::array<MemberMotion, 12> of = LocalDofMotions();
   std::array<int, 6> motion_of;
-  motion_of.fill(-1);
-  for (int p = 0; p < kMemberMotions; ++p) {
-    if (!motions[p]) continue;
-    const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
-    for (int a = 0; a < (IsRod(static_cast<MemberMotion>(p)) ? 1 : 2); ++a)
-      motion_of[sel.index[a]] = p;
-  }
+  for (int i = 0; i < 6; ++i) motion_of[i] = motions[static_cast<int>(of[i])] ? int(of[i]) : -1;
   const double scale_k = K.cwiseAbs().maxCoeff(), scale_m = M.cwiseAbs().maxCoeff();
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
@@ -282,8 +270,8 @@ int ConjugatePoints(const Chain& chain, double g0, double g1, double omega, Memb
     const double a = std::max(part.start, g0), b = std::min(part.start + part.length, g1);
     if (b <= a) continue;
     double wave;
-    if (IsRod(motion)) {
-      const auto [S, mu, k] = RodProperties(part.section, motion);
+    if (IsRodMotion(motion)) {
+      const auto [S, mu, k] = RodOf(part.section, motion);
       wave = std::sqrt(std::abs(mu * omega * omega - k) / S);
     } else {
       wave = NetworkBendingWaveLength(part.section, 1.0, omega, motions);
@@ -292,7 +280,7 @@ int ConjugatePoints(const Chain& chain, double g0, double g1, double omega, Memb
     const Matrix4<double> F = PartTransfer(part.section, motion, (b - a) / steps, omega);
     for (int k = 0; k < steps; ++k) {
       P = F * P;
-      const double det = IsRod(motion) ? P(0, 1) : P(0, 2) * P(1, 3) - P(0, 3) * P(1, 2);
+      const double det = IsRodMotion(motion) ? P(0, 1) : P(0, 2) * P(1, 3) - P(0, 3) * P(1, 2);
       if ((det < 0.0) != (sign < 0)) ++count, sign = -sign;
     }
   }
@@ -327,7 +315,7 @@ int ChainSegmentClampedCount(const Chain& chain, double s0, double s1, double om
   for (int p = 0; p < kMemberMotions; ++p) {
     if (!motions[p]) continue;
     const auto motion = static_cast<MemberMotion>(p);
-    const int n = IsRod(motion) ? 1 : 2;
+    const int n = IsRodMotion(motion) ? 1 : 2;
     std::vector<Matrix4<double>> group;
     for (size_t g = 0; g + 1 < cuts.size(); ++g) {
       Matrix4<double> P;
@@ -371,8 +359,8 @@ std::pair<int, double> ChainSegmentPoleFactor(const Chain& chain, double s0, dou
     const auto motion = static_cast<MemberMotion>(p);
     const Matrix4<double> P = MotionTransfer(chain, s0, s1, omega, motion);
     double value;
-    if (IsRod(motion)) {
-      value = P(0, 1) * RodProperties(first, motion)[0] / L;
+    if (IsRodMotion(motion)) {
+      value = P(0, 1) * RodOf(first, motion).S / L;
     } else {
       const double EI = PlaneOf(first, motion).EI;
       value = (P(0, 2) * P(1, 3) - P(0, 3) * P(1, 2)) * 12.0 * EI * EI / (L * L * L * L);
@@ -395,7 +383,7 @@ Vector6<double> ChainSegmentDisplacement(const Chain& chain, double s0, double s
     const Matrix4<double> P = MotionTransfer(chain, s0, s1, omega, motion);
     const Matrix4<double> Ps = MotionTransfer(chain, s0, s, omega, motion);
     const Vector4<double> d = MotionDisplacements(motion, d_local);
-    if (IsRod(motion)) {
+    if (IsRodMotion(motion)) {
       const double N = (d(1) - P(0, 0) * d(0)) / P(0, 1);
       out(sel.index[0]) = Ps(0, 0) * d(0) + Ps(0, 1) * N;
       continue;

@@ -658,12 +658,7 @@ PrecisionIssue NetworkOperator::RoundingIssue(double omega) {
   const Eigen::MatrixXd U = PlanNullSpace(plan_, omega, 1, nullptr);
   if (U.size() == 0 || !U.allFinite()) return PrecisionIssue::kIllConditioned;
   const Eigen::VectorXd u = U.col(0).cwiseAbs();
-  // The motion of each local end displacement (0..11) of a piece.
-  std::array<int, 12> motion_of{};
-  for (int p = 0; p < kMemberMotions; ++p) {
-    const MotionDofs sel = MotionSelection(static_cast<MemberMotion>(p));
-    for (int a = 0; a < sel.size; ++a) motion_of[sel.index[a]] = p;
-  }
+  const std::array<MemberMotion, 12> motion_of = LocalDofMotions();
   double rods = 0.0, short_bending = 0.0, total = 0.0;
   const Network<double>& s = plan_.structure.net;
   for (size_t m = 0; m < s.members.size(); ++m) {
@@ -676,9 +671,7 @@ PrecisionIssue NetworkOperator::RoundingIssue(double omega) {
     for (const MemberUpdate& up : plan_.updates[m]) {
       const double term = std::abs(up.c * K.data()[up.local]) * u(up.row) * u(up.col);
       total += term;
-      const int motion = motion_of[up.local % 12];
-      if (motion == static_cast<int>(MemberMotion::kAxial) ||
-          motion == static_cast<int>(MemberMotion::kTorsion))
+      if (IsRodMotion(motion_of[up.local % 12]))
         rods += term;
       else if (short_piece)
         short_bending += term;

@@ -56,12 +56,10 @@ std::pair<Matrix6<T>, Matrix6<T>> LocalTailStiffness(const NetworkTail<T>& tail,
         im(sel.index[a], sel.index[b]) += sign * ki(a, b);
       }
   }
-  const std::pair<MemberMotion, std::tuple<T, T, T>> rods[] = {
-      {MemberMotion::kAxial, {s.EA, s.m, s.kz}}, {MemberMotion::kTorsion, {s.GJ, s.Ip, s.krz}}};
-  for (const auto& [p, properties] : rods) {
+  for (const MemberMotion p : {MemberMotion::kAxial, MemberMotion::kTorsion}) {
     if (!motions[static_cast<int>(p)]) continue;
-    const auto& [S, mu, k] = properties;
-    const auto [kr, ki] = RodTailStiffnessParts(S, mu, k, omega);
+    const RodMotion<T> rod = RodOf(s, p);
+    const auto [kr, ki] = RodTailStiffnessParts(rod.S, rod.mu, rod.k, omega);
     const int i = MotionSelection(p).index[0];
     re(i, i) += kr;
     im(i, i) += ki;
