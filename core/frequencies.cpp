@@ -2,6 +2,9 @@
 // (NetworkNaturalFrequencies).
 #include "core/frequencies.hpp"
 
+#include <cstdio>
+#include <stdexcept>
+
 #include "core/network/network_operator.hpp"
 #include "core/network/planar_network.hpp"
 
@@ -25,6 +28,14 @@ const char* ToCode(PrecisionIssue issue) {
       return "no-upper-bound";
   }
   return "?";
+}
+
+void CheckRootTolerance(double tolerance, const std::string& where) {
+  if (tolerance >= kMinRootTolerance && tolerance <= kMaxRootTolerance) return;
+  char text[160];
+  std::snprintf(text, sizeof(text), ": expected a relative precision in [%.0e, %.0e], got %g",
+                kMinRootTolerance, kMaxRootTolerance, tolerance);
+  throw std::invalid_argument(where + text);
 }
 
 FrequencyResult NaturalFrequencies(const Model<double>& model, const FrequencyRequest& request) {

@@ -29,6 +29,10 @@ struct FrequencyRequest {
 inline constexpr double kMinRootTolerance = 1e-14;
 inline constexpr double kMaxRootTolerance = 1e-3;
 
+/// Throws std::invalid_argument, prefixed by `where` (an option or a field), unless
+/// kMinRootTolerance <= tolerance <= kMaxRootTolerance.
+void CheckRootTolerance(double tolerance, const std::string& where);
+
 /// Sign count and determinant of K(omega) from an LDL^T factorisation without pivoting
 /// (Sylvester's law of inertia: the signs of D are the signs of K's eigenvalues).
 struct Inertia {

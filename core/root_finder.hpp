@@ -344,13 +344,7 @@ FrequencyResult FindNaturalFrequencies(Operator& op, const FrequencyRequest& req
   if (request.min_omega < 0.0 ||
       (request.min_omega > 0.0 && !(by_limit && request.min_omega < request.max_omega)))
     throw std::invalid_argument("frequency request: expected 0 <= min_omega < max_omega");
-  if (!(request.tolerance >= kMinRootTolerance && request.tolerance <= kMaxRootTolerance)) {
-    char text[160];
-    std::snprintf(text, sizeof(text),
-                  "frequency request: expected %.0e <= tolerance <= %.0e (relative), got %g",
-                  kMinRootTolerance, kMaxRootTolerance, request.tolerance);
-    throw std::invalid_argument(text);
-  }
+  CheckRootTolerance(request.tolerance, "frequency request: tolerance");
   FrequencyResult result;
   result.tolerance = request.tolerance;
   detail::RootFinder<Operator> finder(op, result, request.tolerance);

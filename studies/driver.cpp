@@ -1016,10 +1016,7 @@ int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostrea
     throw std::invalid_argument("--fmin: expected 0 < fmin < fmax (Hz, with --fmax), got " +
                                 fmt::format("{}", modes.fmin_hz));
   }
-  if (!(modes.tolerance >= kMinRootTolerance && modes.tolerance <= kMaxRootTolerance))
-    throw std::invalid_argument(
-        fmt::format("--tolerance: expected a relative precision in [{:.0e}, {:.0e}], got {}",
-                    kMinRootTolerance, kMaxRootTolerance, modes.tolerance));
+  CheckRootTolerance(modes.tolerance, "--tolerance");
   FrequencyRequest request;
   request.tolerance = modes.tolerance;
   if (modes.fmax_hz > 0.0) {
