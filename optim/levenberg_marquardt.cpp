@@ -150,10 +150,8 @@ Estimate SolveLevenbergMarquardt(const LeastSquaresProblem& problem,
 
     // (1) free variables
     free_set.clear();
-    for (int j = 0; j < n; ++j) {
-      const bool held = (z(j) <= lz(j) && g(j) > 0.0) || (z(j) >= uz(j) && g(j) < 0.0);
-      if (!held) free_set.push_back(j);
-    }
+    for (int j = 0; j < n; ++j)
+      if (!detail::HeldByBound(z(j), g(j), lz(j), uz(j), 0.0)) free_set.push_back(j);
     const int nf = static_cast<int>(free_set.size());
     // (2) damped step on the free variables
     const int rows = m + (lambda > 0.0 ? nf : 0);

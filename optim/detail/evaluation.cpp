@@ -121,16 +121,8 @@ double GaussNewtonStepInSigmas(const Eigen::MatrixXd& jz, const Eigen::VectorXd&
                                const Eigen::VectorXd& upper) {
   const Eigen::VectorXd g = jz.transpose() * r;
   std::vector<Eigen::Index> free_set;
-  // An interior-point solver (Ipopt) stops a hair inside an active bound.
-  const auto near = [](double a, double bound) {
-    return std::isfinite(bound) &&
-           std::abs(a - bound) <= kActiveBoundGap * std::max(1.0, std::abs(bound));
-  };
-  for (Eigen::Index j = 0; j < z.size(); ++j) {
-    const bool held = ((z(j) <= lower(j) || near(z(j), lower(j))) && g(j) > 0.0) ||
-                      ((z(j) >= upper(j) || near(z(j), upper(j))) && g(j) < 0.0);
-    if (!held) free_set.push_back(j);
-  }
+  for (Eigen::Index j = 0; j < z.size(); ++j)
+    if (!HeldByBound(z(j), g(j), lower(j), upper(j), kActiveBoundGap)) free_set.push_back(j);
   if (free_set.empty()) return 0.0;
   Eigen::MatrixXd jf(jz.rows(), static_cast<Eigen::Index>(free_set.size()));
   for (std::size_t k = 0; k < free_set.size(); ++k) {

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "optim/problem.hpp"
@@ -96,8 +98,19 @@ inline double ProjectedGradientNorm(const Eigen::VectorXd& z, const Eigen::Vecto
   return (z - Clamp(z - g, lower, upper)).cwiseAbs().maxCoeff();
 }
 
-/// Within this (relative to max(1, |bound|), in scaled units) of a bound a variable is on it.
+/// Within this (relative to max(1, |bound|), in scaled units) of a bound a variable is on it
+/// when a solver's claim is verified (an interior-point solver stops a hair inside).
 inline constexpr double kActiveBoundGap = 1e-7;
+
+/// True when z_j is held by a bound: on it (within gap relative to max(1, |bound|) of a finite
+/// bound) with the gradient g_j pointing outwards. The Levenberg-Marquardt iteration uses
+/// gap 0 (it clamps exactly), the verification kActiveBoundGap.
+inline bool HeldByBound(double z, double g, double lower, double upper, double gap) {
+  const auto on = [gap, z](double bound) {
+    return std::isfinite(bound) && std::abs(z - bound) <= gap * std::max(1.0, std::abs(bound));
+  };
+  return ((z <= lower || on(lower)) && g > 0.0) || ((z >= upper || on(upper)) && g < 0.0);
+}
 
 /// Length |J_F dz_F| of the Gauss-Newton step over the free variables F (those not on a bound,
 /// within kActiveBoundGap, with the gradient g = jz^T r pointing outwards),
