@@ -29,12 +29,8 @@ std::vector<bool> MembersWithDerivatives(const Network<Dual>& net) {
   for (size_t i = 0; i < net.members.size(); ++i) {
     const MemberGeometry<Dual> g = Geometry(net, static_cast<int>(i));
     Matrix12<double> T;
-    bool carries = !IsConstant(g.L) || !ValueTransformation(net, static_cast<int>(i), g, &T);
-    MapSection<double>(net.members[i].section, [&](const Dual& v) {
-      carries = carries || !IsConstant(v);
-      return 0.0;
-    });
-    out[i] = carries;
+    out[i] = !IsConstant(g.L) || !ValueTransformation(net, static_cast<int>(i), g, &T) ||
+             !IsConstantSection(net.members[i].section);
   }
   return out;
 }

@@ -79,6 +79,17 @@ Section<U> MapSection(const Section<T>& s, F&& f) {
           f(s.omega_t), f(s.kx),   f(s.ky),  f(s.kz),  f(s.krz),   f(s.Gx),      f(s.Gy)};
 }
 
+/// True when no property of the section carries a derivative (IsConstant, core/scalars.hpp).
+template <class T>
+bool IsConstantSection(const Section<T>& s) {
+  bool constant = true;
+  MapSection<double>(s, [&constant](const T& v) {
+    constant = constant && IsConstant(v);
+    return 0.0;
+  });
+  return constant;
+}
+
 /// The factor 1 - phi + phi / (1 - omega^2 / omega_0^2) of EffectiveSection (1 without absorbers).
 template <class T>
 T AbsorberFactor(const T& phi, const T& omega_0, const T& omega) {

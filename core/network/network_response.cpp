@@ -233,11 +233,8 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> NetworkStiffnessTimes(
       // seeded), and a K x all in double where the section, length and omega carry none
       // either: only the derivatives that exist are carried.
       if (ValueTransformation(net, member, g, &Td)) {
-        bool section_fixed = IsConstant(omega) && IsConstant(g.L);
-        MapSection<double>(mem.section, [&](const T& v) {
-          section_fixed = section_fixed && IsConstant(v);
-          return 0.0;
-        });
+        const bool section_fixed =
+            IsConstant(omega) && IsConstant(g.L) && IsConstantSection(mem.section);
         Vector12<double> xm;
         xm << NodeDisplacements(dofs, mem.node_a, x), NodeDisplacements(dofs, mem.node_b, x);
         if (xm.isZero(0.0)) continue;
