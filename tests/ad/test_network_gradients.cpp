@@ -107,14 +107,18 @@ TEST(NetworkModeGradients, ShapesAtPointsAgainstCentralDifferences) {
     };
     for (size_t j = 0; j < names.size(); ++j) {
       const double p = tower.Parameter(names[j]);
-      // A node coordinate moves the members' axial forces with a large second derivative:
-      // at a relative step of 1e-5 its truncation is still 2e-6 of d Fz / dx (h^2 shrinks it
-      // to the exact value as the step falls); the re-solved modes round to ~1e-13, so 1e-6.
-      const double h = 1e-6 * std::max(std::abs(p), 1.0);
-      Network<double> hi = tower, lo = tower;
-      hi.Parameter(names[j]) += h;
-      lo.Parameter(names[j]) -= h;
-      const Eigen::MatrixXd fd = (shape(hi) - shape(lo)) / (2.0 * h);
+      // A node coordinate moves the members' axial forces with a large third derivative: the
+      // plain central difference at a relative step of 1e-5 is still 2e-6 off d Fz / dx,
+      // while at 1e-6 the re-solved axial forces' rounding (~1e-13 of EA / L |u|) is 1e-5 of
+      // some derivatives. The five-point stencil (error h^4 f^(5) / 30) at 1e-5 has neither.
+      const double h = 1e-5 * std::max(std::abs(p), 1.0);
+      auto shifted = [&](double by) {
+        Network<double> net = tower;
+        net.Parameter(names[j]) += by;
+        return shape(net);
+      };
+      const Eigen::MatrixXd fd =
+          (8.0 * (shifted(h) - shifted(-h)) - (shifted(2.0 * h) - shifted(-2.0 * h))) / (12.0 * h);
       for (size_t pt = 0; pt < points.size(); ++pt)
         for (int q = 0; q < 12; ++q)
           EXPECT_NEAR(g.d_values[pt](q, j), fd(pt, q),
