@@ -38,6 +38,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "core/euler_beam.hpp"
 #include "core/scalars.hpp"
@@ -72,18 +73,29 @@ inline double MaxRootSquared(double q, double n) {
 
 inline constexpr int kCauchyTerms = 27;  // odd a_m, m = 3..55: 2.5^55 / 52! < 1e-45
 
-/// 1 / m! for m = 0..64.
+/// 1 / m! for m = 0..64, in the precision R of the scalar it scales (long double for the
+/// extended-precision quotient of NetworkOperator::StrainFormQuotient, double otherwise).
+template <class R>
 struct InverseFactorials {
-  double v[65];
+  R v[65];
   constexpr InverseFactorials() : v{} {
-    double f = 1.0;
+    R f = 1.0;
     for (int m = 0; m <= 64; ++m) {
       if (m > 0) f *= m;
-      v[m] = 1.0 / f;
+      v[m] = R(1.0) / f;
     }
   }
 };
-inline constexpr InverseFactorials kInverseFactorial{};
+inline constexpr InverseFactorials<double> kInverseFactorial{};
+inline constexpr InverseFactorials<long double> kInverseFactorialLong{};
+/// The table for scalar T.
+template <class T>
+constexpr const auto& InverseFactorialsOf() {
+  if constexpr (std::is_same_v<T, long double>)
+    return kInverseFactorialLong;
+  else
+    return kInverseFactorial;
+}
 
 /// The Cauchy function at xi = 1 by its series: phi[-1] = int_0^1 phi, phi[k] = phi^(k)(1),
 /// k = 0..3, stored as c[0..4] = (Phi, phi, phi', phi'', phi''').
@@ -94,8 +106,8 @@ std::array<T, 5> CauchySeries(const T& q, const T& n) {
   T a_prev(0.0), a(1.0);  // a_{m-2}, a_m for m = 3 (a_1 = 0)
   for (int j = 0; j < kCauchyTerms; ++j) {
     const int m = 2 * j + 3;
-    c[0] += a * kInverseFactorial.v[m + 1];
-    for (int k = 0; k < 4; ++k) c[k + 1] += a * kInverseFactorial.v[m - k];
+    c[0] += a * InverseFactorialsOf<T>().v[m + 1];
+    for (int k = 0; k < 4; ++k) c[k + 1] += a * InverseFactorialsOf<T>().v[m - k];
     const T next = n * a + q * a_prev;  // a_{m+2} = n a_m + q a_{m-2}
     a_prev = a;
     a = next;
@@ -116,8 +128,8 @@ void CoshSinhPair(const T& p, const T& t, T* C, T* S) {
   if (std::abs(Value(z)) <= 1.0) {
     T c(0.0), s(0.0), term(1.0);  // term = z^k
     for (int k = 0; k < 15; ++k) {
-      c += term * kInverseFactorial.v[2 * k];
-      s += term * kInverseFactorial.v[2 * k + 1];
+      c += term * InverseFactorialsOf<T>().v[2 * k];
+      s += term * InverseFactorialsOf<T>().v[2 * k + 1];
       term = term * z;
     }
     *C = c;

@@ -60,6 +60,30 @@ enum class PrecisionIssue {
 /// "count-mismatch", "no-upper-bound": stable codes (JSON "code").
 const char* ToCode(PrecisionIssue issue);
 
+/// The rounding of a root omega of K and the step that removes most of it, from the null
+/// vector u of K(omega) and the slope u^T K'(omega) u (the root finder's operator provides it:
+/// NetworkOperator::RootConditioning):
+/// - bound: 4 eps |u|^T |K| |u| / |omega u^T K' u|, the relative rounding of the assembled K
+///   (inside omega (1 -+ bound) the sign of det K is noise); stiff rods (EA >> EI / L^2) and
+///   short pieces make it large, whatever the members' accuracy;
+/// - step: the Newton step q / (omega u^T K' u) on the Rayleigh quotient q = u^T K(omega) u,
+///   summed piece by piece in extended precision with the rods in strain form
+///   (NetworkOperator::StrainFormQuotient), whose rounding is that of the energies the mode
+///   has: the root is omega (1 - step);
+/// - step_precision: of omega (1 - step) as far as the quotient goes: its rounding and the
+///   model's own in double (the pieces' lengths from their ends' coordinates, eps times the
+///   sum of max(1, |ends| / L) |L dq/dL|) over the
+///   slope, and 3 eps (the pieces' frames and the final rounding). The root
+///   finder, which knows the count's bracket, adds what depends on the distance s (relative)
+///   to the nearest other root or member pole: the bias of q by the error of u (rounding mixes
+///   in the eigenvectors of other eigenvalues), at most bound^2 / s, and the step's
+///   linearisation error, at most step^2 / s.
+struct RootRounding {
+  double bound = 1.0;
+  double step = 0.0;
+  double step_precision = 1.0;
+};
+
 /// Natural frequencies in rad/s, ascending, each repeated root listed once per multiplicity.
 struct FrequencyResult {
   ComputationStatus status = ComputationStatus::kSuccess;
@@ -68,10 +92,12 @@ struct FrequencyResult {
   double tolerance = 1e-10;  ///< the request's
   std::vector<double> omega;
   std::vector<int> multiplicity;  ///< multiplicity of the root each entry belongs to
-  /// The relative precision each root reached: det K changes sign across omega (1 -+ p), with
-  /// p at least the rounding of K(omega) at the root (NetworkOperator::RootConditioning);
-  /// for a cluster it also covers the spread of its members (rigid modes: 0). Every entry is
-  /// returned; those above `tolerance` are what the status reports.
+  /// The relative precision each root reached, a bound on its error: for a simple root
+  /// polished by the Rayleigh step, that step's precision (RootRounding::step_precision plus
+  /// the null vector's bias); otherwise det K changes sign across omega (1 -+ p), with p at
+  /// least the rounding of the assembled K at the root (RootRounding::bound). For a cluster it
+  /// also covers the spread of its members (rigid modes: 0). Every entry is returned; those
+  /// above `tolerance` are what the status reports.
   std::vector<double> relative_precision;
   int rigid_body_modes = 0;  ///< zero frequencies (an under-constrained model)
   int evaluations = 0;       ///< factorisations of K(omega)

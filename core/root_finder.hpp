@@ -9,14 +9,16 @@
 // continuous with one simple zero and Illinois regula falsi on
 //   g(omega) = sign(det K) exp(log|det K| - c)                                       (2)
 // converges superlinearly, every step checked against the count (the count decides which side
-// of the root a trial point is on; g only proposes the point).
+// of the root a trial point is on; g only proposes the point). The root so located is as
+// accurate as the assembled K (its rounding, RootRounding::bound); a last Newton step on the
+// Rayleigh quotient in strain form (Polish) then removes the rounding that stiff rods add.
 //
 // An Operator provides
 //   Inertia Factor(double omega);                        // count at omega
 //   std::vector<int> SolverCounts(double omega) const;   // its discretisation at omega
 //   Inertia Factor(double omega, const std::vector<int>& counts);
 //   std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
-//   double RootConditioning(double omega);               // rounding estimate at a root
+//   RootRounding RootConditioning(double omega);         // rounding and step at a root
 //   PrecisionIssue RoundingIssue(double omega);          // what that rounding comes from
 // (NetworkOperator, core/network/network_operator.hpp).
 #pragma once
@@ -82,7 +84,7 @@ class RootFinder {
       // wide brackets slow regula falsi down; bisection on the count is cheap).
       const bool narrow = iv.hi.omega <= 2.0 * iv.lo.omega;
       if (one_root && no_pole && narrow) {
-        const auto [omega, precision] = Refine(iv.lo, iv.hi);
+        const auto [omega, precision] = Polish(iv.lo, iv.hi, Refine(iv.lo, iv.hi));
         roots.push_back({omega, 1, precision});
         continue;
       }
@@ -129,10 +131,7 @@ class RootFinder {
   /// when it is within twice that rounding (at least 32 eps), or when the rounding is no smaller
   /// than the bracket (off a root, e.g. beside a member's pole, the estimate says nothing, and
   /// the count's bracket is what is known).
-  double Rounding(double lo, double hi) {
-    ++result_.evaluations;
-    return op_.RootConditioning(0.5 * (lo + hi));
-  }
+  double Rounding(double lo, double hi) { return Conditioning(0.5 * (lo + hi)).bound; }
 
   /// Neighbouring roots (ascending) whose distance is within their combined precision are one
   /// cluster: its multiplicity the sum, omega the mean, precision covering every member.
@@ -255,8 +254,7 @@ class RootFinder {
                                           double precision) {
     const double bracket = (hi.omega - lo.omega) / hi.omega;
     if (bracket < precision && omega >= lo.omega && omega <= hi.omega) {
-      ++result_.evaluations;
-      precision = std::max(bracket, op_.RootConditioning(omega));
+      precision = std::max(bracket, Conditioning(omega).bound);
     }
     return {omega, precision};
   }
@@ -267,8 +265,7 @@ class RootFinder {
   /// [omega (1 - tau), omega (1 + tau)] as it must. Outside the rounding band the signs are
   /// right, so the root lies in that interval.
   double Precision(double omega, const std::vector<int>& counts, int sign_below) {
-    ++result_.evaluations;
-    double tau = std::max(op_.RootConditioning(omega), 16.0 * kRootFinderEps);
+    double tau = std::max(Conditioning(omega).bound, 16.0 * kRootFinderEps);
     for (; tau < 1e-2; tau *= 4.0) {
       result_.evaluations += 2;
       const int below = op_.StableDeterminant(omega * (1.0 - tau), counts).first;
@@ -276,6 +273,36 @@ class RootFinder {
       if (below == sign_below && above == -sign_below) break;
     }
     return std::min(tau, 1e-2);
+  }
+
+  /// The operator's RootConditioning at omega, kept for the last omega asked (Precision, then
+  /// Polish, ask at the same root).
+  const RootRounding& Conditioning(double omega) {
+    if (!(conditioned_omega_ == omega)) {
+      ++result_.evaluations;
+      conditioning_ = op_.RootConditioning(omega);
+      conditioned_omega_ = omega;
+    }
+    return conditioning_;
+  }
+
+  /// A located simple root (omega, precision) moved by the Rayleigh step of the strain form
+  /// (RootRounding::step), when the step stays inside the interval the sign test verified and
+  /// inside the count's bracket [lo, hi], and states a smaller precision: step_precision plus
+  /// (bound^2 + step^2) / separation, the bias of the quotient by the null vector's error and
+  /// the step's linearisation error (other roots, and the members' poles, where the quotient's
+  /// curvature is, lie no nearer than the bracket's ends).
+  std::pair<double, double> Polish(const Trial& lo, const Trial& hi,
+                                   std::pair<double, double> located) {
+    const auto [omega, precision] = located;
+    const RootRounding& r = Conditioning(omega);
+    const double separation = std::min(omega - lo.omega, hi.omega - omega) / omega;
+    const double polished = r.step_precision + (r.bound * r.bound + r.step * r.step) / separation;
+    const double w = omega * (1.0 - r.step);
+    if (!(polished < precision) || !(std::abs(r.step) <= precision + polished) ||
+        !(w > lo.omega && w < hi.omega))
+      return located;
+    return {w, polished};
   }
 
   /// Plain bisection on the count to full precision (the fallback).
@@ -294,6 +321,8 @@ class RootFinder {
   Operator& op_;
   FrequencyResult& result_;
   double tolerance_;
+  double conditioned_omega_ = std::numeric_limits<double>::quiet_NaN();
+  RootRounding conditioning_;
 };
 
 /// True when another root lies within 1e-6 (relative) of root i: a near pair whose

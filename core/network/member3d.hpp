@@ -205,6 +205,28 @@ Matrix2<T> RodDynamicStiffness(const T& S, const T& mu, const T& k, const T& L, 
   return K;
 }
 
+/// The sum of a rod's row, (S / L) (x cot x - x csc x) = -(S / L) x tan(x / 2): its end force
+/// under a rigid translation u_a = u_b = 1, which the two entries of RodDynamicStiffness give
+/// only with the cancellation of S / L against mu omega^2 L / 2 (own derivation; series
+/// -(s/2 + s^2/24 + s^3/240 + 17 s^4/40320) for |s| < 1e-4, error below 1e-21 relative; for
+/// s < 0, x = i y: (S / L) y tanh(y / 2)). With it a rod's share of u^T K u is
+/// (S / L) [x cot x (u_a - u_b)^2] + 2 RodTranslationStiffness u_a u_b without cancellation.
+template <class T>
+T RodTranslationStiffness(const T& S, const T& mu, const T& k, const T& L, const T& omega) {
+  using std::sqrt;
+  using std::tan;
+  using std::tanh;
+  const T s = RodFrequencyParameter(S, mu, k, L, omega);
+  T t;
+  if (std::abs(Value(s)) < 1e-4)
+    t = -s * (0.5 + s * (1.0 / 24.0 + s * (1.0 / 240.0 + s * (17.0 / 40320.0))));
+  else if (Value(s) < 0.0)
+    t = sqrt(-s) * tanh(0.5 * sqrt(-s));
+  else
+    t = -sqrt(s) * tan(0.5 * sqrt(s));
+  return S / L * t;
+}
+
 /// Clamped-clamped count of a rod: its fixed-fixed frequencies are x = n pi (n >= 1), so
 /// J0 = number of n >= 1 with n pi < x (none for x^2 <= 0: the hyperbolic rod is positive).
 inline int RodClampedEndCount(double S, double mu, double k, double L, double omega) {

@@ -401,5 +401,8 @@ Vector6<double> ChainSegmentDisplacement(const Chain& chain, double s0, double s
 
 HOLZER_INSTANTIATE(HOLZER_NETWORK_CHAIN_INSTANCES, double)
 HOLZER_INSTANTIATE(HOLZER_NETWORK_CHAIN_INSTANCES, Dual)
+// The extended-precision quotient of NetworkOperator::StrainFormQuotient.
+template Matrix12<long double> ChainSegmentStiffness(const Chain&, double, double,
+                                                     const long double&, const MotionSet&);
 
 }  // namespace holzer

@@ -632,18 +632,106 @@ Eigen::MatrixXd NetworkOperator::ReadBack(double omega, const Plan& user,
   return out;
 }
 
-double NetworkOperator::RootConditioning(double omega) {
-  constexpr double kRoundingFactor = 2.0;
+RootRounding NetworkOperator::RootConditioning(double omega) {
+  // 4 eps |u|^T |K| |u|: the entries' rounding, with a factor 2 for the factorisation's (2
+  // alone was 1.25 times below the actual error of a root of the box frame in
+  // tests/core/network/test_frame_reference.cpp).
+  constexpr double kRoundingFactor = 4.0;
+  constexpr double eps = std::numeric_limits<double>::epsilon();
   Rebuild(SolverCounts(omega));
-  const Eigen::MatrixXd u = PlanNullSpace(plan_, omega, 1, nullptr);
-  if (u.size() == 0) return 0.0;
-  const double derivative = std::abs(Slopes(plan_, omega, u)(0, 0));
+  const Eigen::MatrixXd U = PlanNullSpace(plan_, omega, 1, nullptr);
+  RootRounding out;
+  if (U.size() == 0) {
+    out.bound = 0.0;
+    return out;
+  }
+  const auto [slope, length_sensitivity] = SlopeAndLengthSensitivity(plan_, omega, U.col(0));
   Assemble(plan_, omega);
-  const Eigen::VectorXd abs_u = u.col(0).cwiseAbs();
+  const Eigen::VectorXd abs_u = U.col(0).cwiseAbs();
   const double scale = abs_u.dot(plan_.matrix.cwiseAbs() * abs_u);
-  const double bound =
-      kRoundingFactor * std::numeric_limits<double>::epsilon() * scale / (derivative * omega);
-  return std::isfinite(bound) ? bound : 1.0;
+  const double bound = kRoundingFactor * eps * scale / std::abs(slope * omega);
+  out.bound = std::isfinite(bound) ? bound : 1.0;
+  // The step in extended precision (long double: 64-bit significands on x86-64): the pieces'
+  // stiffness then rounds 2^11 times less than the assembled K's.
+  const auto [q, rounding] = StrainFormQuotient<long double>(plan_, omega, U.col(0));
+  const double step = q / (slope * omega);
+  // Besides the quotient's rounding, the model's own: the pieces' lengths, computed in double
+  // from the node coordinates, are off by up to 2 u (= eps) times max(1, |ends| / L) each,
+  // which moves q by eps times the sum of those weights times |L dq/dL| (large where omega is
+  // sensitive to the lengths, e.g. near buckling, or the coordinates large against short
+  // pieces); their frames' rounding (2 eps, measured up to 3 eps with the lengths' on the
+  // frames of tests/core/network/test_frame_reference.cpp) and that of omega (1 - step) (eps).
+  const double precision =
+      (rounding + eps * length_sensitivity) / std::abs(slope * omega) + 3.0 * eps;
+  if (std::isfinite(step) && std::isfinite(precision))
+    out.step = step, out.step_precision = precision;
+  return out;
+}
+
+template <class T>
+std::pair<double, double> NetworkOperator::StrainFormQuotient(const Plan& plan, double omega,
+                                                              const Eigen::VectorXd& u) {
+  constexpr double kRoundingFactor = 4.0;
+  const double eps_t = std::numeric_limits<T>::epsilon();
+  const double eps = std::numeric_limits<double>::epsilon();
+  const Network<double>& s = plan.structure.net;
+  const T w = omega;
+  T q = 0.0;
+  double rounding = 0.0;
+  for (size_t m = 0; m < s.members.size(); ++m) {
+    if (plan.updates[m].empty()) continue;
+    const int i = static_cast<int>(m);
+    const Matrix12<T> Tm = MemberTransformation(s, i, Geometry(s, i)).cast<T>();
+    const std::array<int, 12> g = MemberDofIndices(s, plan.structure.dofs, i);
+    Vector12<T> ends;
+    for (int c = 0; c < 12; ++c) ends(c) = g[c] >= 0 ? T(u(g[c])) : T(0.0);
+    const Vector12<T> d = Tm * ends;
+    const Vector12<double> d_abs = (Tm.cwiseAbs() * ends.cwiseAbs()).template cast<double>();
+    // A chain's segment from its transfer product in T, summed plainly; a member's piece in T,
+    // its rods in strain form.
+    const ChainPiece& piece = plan.chain_pieces[m];
+    const bool chain = piece.chain >= 0;
+    const Section<T> section = MapSection<T>(s.members[m].section, [](double v) { return T(v); });
+    const T L = plan.frames[m].L;
+    const Matrix12<T> K = chain ? ChainSegmentStiffness((*plan.chains)[piece.chain], piece.s0,
+                                                        piece.s1, w, plan.frames[m].motions)
+                                : LocalDynamicStiffness(section, L, w, plan.frames[m].motions);
+    for (int p = 0; p < kMemberMotions; ++p) {
+      if (!plan.frames[m].motions[p]) continue;
+      const auto motion = static_cast<MemberMotion>(p);
+      const MotionDofs sel = MotionSelection(motion);
+      // Rods, Euler bending (with a preload, a foundation) and chains are evaluated in T
+      // throughout; the Timoshenko planes (their wave numbers in double) only to double's
+      // rounding.
+      const bool in_t =
+          IsRodMotion(motion) || !IsTimoshenko(PlaneOf(s.members[m].section, motion).kGA);
+      const double eps_piece = in_t ? eps_t : eps;
+      if (!chain && IsRodMotion(motion)) {
+        const int a = sel.index[0], b = sel.index[1];
+        const RodMotion<T> rod = RodOf(EffectiveSection(section, w), motion);
+        const T t = RodTranslationStiffness(rod.S, rod.mu, rod.k, L, w);
+        const T strain = d(a) - d(b);
+        const T strained = K(a, a) * strain * strain, moved = 2.0 * t * d(a) * d(b);
+        q += strained + moved;
+        rounding += eps_piece * double(abs(strained) + abs(moved) +
+                                       2.0 * abs(K(a, a) * strain) * T(d_abs(a) + d_abs(b)));
+        continue;
+      }
+      for (int r = 0; r < sel.size; ++r)
+        for (int c = 0; c < sel.size; ++c) {
+          const int i1 = sel.index[r], i2 = sel.index[c];
+          q += d(i1) * K(i1, i2) * d(i2);
+          rounding += eps_piece * d_abs(i1) * std::abs(double(K(i1, i2))) * d_abs(i2);
+        }
+    }
+  }
+  const double w2 = omega * omega;
+  for (const GroundUpdate& g : plan.ground) {
+    const T term = (T(g.k) - T(w2) * g.m) * u(g.row) * u(g.col);
+    q += term;
+    rounding += eps_t * std::abs(double(term));
+  }
+  return {double(q), kRoundingFactor * rounding};
 }
 
 PrecisionIssue NetworkOperator::RoundingIssue(double omega) {
@@ -704,6 +792,55 @@ Eigen::MatrixXd NetworkOperator::Slopes(const Plan& plan, double omega, const Ei
   for (const GroundUpdate& u : plan.ground)
     if (u.m != 0.0) S.noalias() += (-2.0 * omega * u.m) * U.row(u.row).transpose() * U.row(u.col);
   return S;
+}
+
+std::pair<double, double> NetworkOperator::SlopeAndLengthSensitivity(const Plan& plan, double omega,
+                                                                     const Eigen::VectorXd& u) {
+  const Network<double>& s = plan.structure.net;
+  double slope = 0.0, sensitivity = 0.0;
+  const auto quadratic = [&](size_t m, const Matrix12<Dual>& K, int direction) {
+    double sum = 0.0;
+    for (const MemberUpdate& up : plan.updates[m]) {
+      const auto& d = K.data()[up.local].derivatives();
+      if (d.size() > direction) sum += up.c * d(direction) * u(up.row) * u(up.col);
+    }
+    return sum;
+  };
+  for (size_t m = 0; m < s.members.size(); ++m) {
+    if (plan.updates[m].empty()) continue;
+    // The piece's length is as uncertain as its ends' coordinates: u of their magnitude (a
+    // decimal in a file, a planar model's running sum of lengths), relative to L.
+    const MemberGeometry<double> geometry = Geometry(s, static_cast<int>(m));
+    const double weight = std::max(
+        1.0,
+        (geometry.end_a.cwiseAbs().maxCoeff() + geometry.end_b.cwiseAbs().maxCoeff()) / geometry.L);
+    const ChainPiece& piece = plan.chain_pieces[m];
+    if (piece.chain >= 0) {
+      slope += quadratic(m, PieceStiffness(plan, m, MakeVariable(omega, 1, 0)), 0);
+      // The segment's length by a central difference of its end (its parts' sections held).
+      const Chain& chain = (*plan.chains)[piece.chain];
+      const double length = piece.s1 - piece.s0, h = 1e-6 * length;
+      const Matrix12<double> dK =
+          (ChainSegmentStiffness(chain, piece.s0, piece.s1 + h, omega, plan.frames[m].motions) -
+           ChainSegmentStiffness(chain, piece.s0, piece.s1 - h, omega, plan.frames[m].motions)) /
+          (2.0 * h);
+      double dq = 0.0;
+      for (const MemberUpdate& up : plan.updates[m])
+        dq += up.c * dK.data()[up.local] * u(up.row) * u(up.col);
+      sensitivity += weight * std::abs(length * dq);
+      continue;
+    }
+    // omega and the piece's length L as two directions.
+    const auto constant = [](double v) { return MakeConstant(v, 2); };
+    const double L = plan.frames[m].L;
+    const Matrix12<Dual> K = LocalDynamicStiffness(MapSection<Dual>(s.members[m].section, constant),
+                                                   MakeVariable(L, 2, 1), MakeVariable(omega, 2, 0),
+                                                   plan.frames[m].motions);
+    slope += quadratic(m, K, 0);
+    sensitivity += weight * std::abs(L * quadratic(m, K, 1));
+  }
+  for (const GroundUpdate& g : plan.ground) slope += -2.0 * omega * g.m * u(g.row) * u(g.col);
+  return {slope, sensitivity};
 }
 
 std::vector<double> AppendageFrequencies(const Network<double>& net) {

@@ -109,7 +109,9 @@ class NetworkOperator {
   Inertia Factor(double omega, const std::vector<int>& counts);
   /// (sign, log|.|) of det K(omega) NetworkRodDeterminant(omega), det K by a pivoted LU.
   std::pair<int, double> StableDeterminant(double omega, const std::vector<int>& counts);
-  double RootConditioning(double omega);
+  /// What the null vector u of K(omega) at a root says about the root's rounding: the
+  /// assembled K's bound and the Rayleigh step of the strain form (RootRounding).
+  RootRounding RootConditioning(double omega);
   /// What the rounding of RootConditioning comes from: a compression above
   /// kPreloadCancellation of a member's Euler load pi^2 EI / L^2 -> kIllConditioned; else by
   /// the shares of |u|^T |K| |u| at the root: rods (axial, torsion) -> kStiffAxial; bending of
@@ -185,6 +187,21 @@ class NetworkOperator {
   /// K(omega) of the plan's structure into its matrix's values (pattern fixed by PlanAssembly).
   static void Assemble(Plan& plan, double omega);
   static Eigen::MatrixXd Slopes(const Plan& plan, double omega, const Eigen::MatrixXd& U);
+  /// u^T K'(omega) u (Slopes of one vector) and the sum over the pieces of
+  /// max(1, (|end_a| + |end_b|) / L) |L u^T dK/dL u| (max-norms of the ends' coordinates), at
+  /// fixed sections (a chain's segment: its length moved at its end b, by a central
+  /// difference): the lengths' share of RootRounding.
+  static std::pair<double, double> SlopeAndLengthSensitivity(const Plan& plan, double omega,
+                                                             const Eigen::VectorXd& u);
+  /// u^T K(omega) u of the plan, summed piece by piece in the pieces' local frames (d = T u_e),
+  /// each rod's share in strain form (S / L) x cot x (d_a - d_b)^2 + 2 RodTranslationStiffness
+  /// d_a d_b: no term is of the size of a stiff rod's S / L unless the rod is strained. Returns
+  /// (q, magnitude): its rounding is a few eps times the magnitude, the sum of the terms'
+  /// absolute values and of the rods' S / L |d_a - d_b| times the rounding of d_a, d_b. A
+  /// chain's segments are summed plainly (their rods come from transfer products).
+  template <class T>
+  static std::pair<double, double> StrainFormQuotient(const Plan& plan, double omega,
+                                                      const Eigen::VectorXd& u);
   /// Null space of the plan's K(omega) on its own DOFs (NullSpace's iteration).
   static Eigen::MatrixXd PlanNullSpace(Plan& plan, double omega, int dimension,
                                        double* relative_residual);

@@ -22,5 +22,8 @@ find_package(Boost 1.74 REQUIRED)
 holzer_add_test(test_chain_reference SOURCES network/test_chain_reference.cpp
   LIBS holzer::core Boost::headers)
 target_compile_options(test_chain_reference PRIVATE -O2)
+holzer_add_test(test_frame_reference SOURCES network/test_frame_reference.cpp
+  LIBS holzer::core Boost::headers)
+target_compile_options(test_frame_reference PRIVATE -O2)
 holzer_add_test(test_timoshenko_beam SOURCES test_timoshenko_beam.cpp LIBS holzer::core)
 holzer_add_test(test_tails SOURCES test_tails.cpp LIBS holzer::ad holzer::io)

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -82,12 +84,15 @@ inline Network<double> CutCantilever(int members, double L, const Section<double
 }
 
 /// Compares a result with the sorted closed-form list: the count, then each root to tol
-/// relative (zeros exactly); returns the worst relative error.
+/// relative (zeros exactly), and each root's error against its stated precision (the closed
+/// forms, evaluated in double, round to a few u themselves: 8 u allowed for that); returns the
+/// worst relative error.
 inline double WorstRelativeError(const FrequencyResult& r, std::vector<double> expected,
                                  double tol) {
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(r.omega.size(), expected.size());
-  double worst = 0.0;
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  double worst = 0.0, worst_ratio = 0.0;
   for (size_t i = 0; i < std::min(r.omega.size(), expected.size()); ++i) {
     if (expected[i] == 0.0) {
       EXPECT_EQ(r.omega[i], 0.0) << "root " << i;
@@ -96,7 +101,10 @@ inline double WorstRelativeError(const FrequencyResult& r, std::vector<double> e
     const double e = std::abs(r.omega[i] / expected[i] - 1.0);
     worst = std::max(worst, e);
     EXPECT_LT(e, tol) << "root " << i << ": " << r.omega[i] << " vs " << expected[i];
+    EXPECT_LE(e, r.relative_precision[i] + 8.0 * u) << "root " << i;
+    worst_ratio = std::max(worst_ratio, r.relative_precision[i] / std::max(e, 10.0 * u));
   }
+  std::printf("worst stated precision / max(error, 10 u): %.2f\n", worst_ratio);
   return worst;
 }
 

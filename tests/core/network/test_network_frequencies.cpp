@@ -315,11 +315,11 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
     // keeps the stiffness against the preload exact.
     Network<double> chained = net;
     chained.springs.push_back({"zero", 1, Vector6<double>::Zero()});
-    // And with a 1e-13 end offset there: neither merged nor chained, an assembled joint (the
-    // members beyond it one uniform member) whose DOFs carry the cancellation of the stiffness
+    // And three members with the zero spring at a joint: too short a run for a chain
+    // (kChainMinParts), an assembled joint whose DOFs carry the cancellation of the stiffness
     // against the preload.
-    Network<double> joint = net;
-    joint.members[1].offset_a = Vector3<double>(1e-13, 0.0, 0.0);
+    Network<double> joint = PinnedLine(skew.from, skew.To(L), {0.37, 0.7}, skew.ref, s);
+    joint.springs.push_back({"zero", 1, Vector6<double>::Zero()});
     FrequencyRequest request;
     request.count = 3;  // the rigid rotation, the first x and the first y mode
     const double expected = omega_free * std::sqrt(1.0 - f);
@@ -331,20 +331,14 @@ TEST(NetworkFrequencies, CompressionTowardsTheEulerLoadDrivesTheFirstRootToZero)
       EXPECT_EQ(r.omega[0], 0.0);
       const double error = std::abs(r.omega[1] / expected - 1.0);
       EXPECT_LE(error, r.relative_precision[1]) << name << " P / P_E = " << f;
-      if (f < 0.995 || model != &joint) {
-        // No assembled entry cancels (one member, or a chain), at any preload.
-        ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
-        EXPECT_LT(error, 1e-10) << name << " P / P_E = " << f;
-      } else {
-        // So close to buckling the stiffness at the interior node cancels to 1e-4 of its terms:
-        // the rounding bound (RootConditioning, ~ eps / (1 - P / P_E)) exceeds the 1e-10
-        // tolerance and the result says so, with a precision that still holds.
-        EXPECT_EQ(r.status, ComputationStatus::kNumericalIssue);
-        EXPECT_NE(r.message.find("root 2, is located to"), std::string::npos) << r.message;
-        EXPECT_EQ(r.issue, PrecisionIssue::kIllConditioned) << r.message;
-        EXPECT_GT(r.relative_precision[1], 1e-10);
-        EXPECT_LT(r.relative_precision[1], 1e-8);
-      }
+      // Every variant within the 1e-10 tolerance at every preload: the Rayleigh step in
+      // extended precision (RootRounding) removes the cancellation of the stiffness against
+      // the preload that the assembled K carries (before it, the joint's stated precision
+      // reached 2e-9 at 0.9999). The precision stated includes the model's own rounding, the
+      // lengths' (eps |L dq/dL|), which near buckling is amplified by 1 / (1 - P / P_E); the
+      // closed form's inputs (F0 = -f P_E rounded, L) carry the same amplification.
+      ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+      EXPECT_LT(error, 1e-10) << name << " P / P_E = " << f;
       EXPECT_LT(r.omega[1], previous);
       // The stiffer plane is still far from buckling: its first root stays finite.
       const double expected_y = std::sqrt((EIy * std::pow(k, 4) + s.F0 * k * k) / m);
