@@ -1,5 +1,6 @@
 add_library(holzer_ad STATIC response_gradients.cpp
-                              network_gradients.cpp network_response_gradients.cpp)
+                              network_gradients.cpp network_response_gradients.cpp
+                              network_sensitivity.cpp)
 add_library(holzer::ad ALIAS holzer_ad)
 set_target_properties(holzer_ad PROPERTIES EXPORT_NAME ad)
 target_include_directories(holzer_ad PUBLIC

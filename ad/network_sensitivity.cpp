@@ -1,0 +1,202 @@
+#include "ad/network_sensitivity.hpp"
+
+#include <fnmatch.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "core/network/network_operator.hpp"
+
+namespace holzer {
+
+std::vector<std::string> MatchParameters(const std::vector<std::string>& names,
+                                         const std::vector<std::string>& patterns) {
+  std::vector<bool> taken(names.size(), false);
+  for (const std::string& pattern : patterns) {
+    bool any = false;
+    for (size_t i = 0; i < names.size(); ++i)
+      if (fnmatch(pattern.c_str(), names[i].c_str(), 0) == 0) taken[i] = any = true;
+    if (!any)
+      throw std::invalid_argument("parameter pattern '" + pattern +
+                                  "' matches no parameter of the model (see 'holzer params')");
+  }
+  std::vector<std::string> out;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (taken[i]) out.push_back(names[i]);
+  return out;
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// True when name is NODE.x, NODE.y or NODE.z of a node of net.
+bool IsNodeCoordinate(const Network<double>& net, const std::string& name) {
+  const size_t dot = name.rfind('.');
+  if (dot == std::string::npos) return false;
+  const std::string property = name.substr(dot + 1), owner = name.substr(0, dot);
+  if (property != "x" && property != "y" && property != "z") return false;
+  return std::any_of(net.nodes.begin(), net.nodes.end(),
+                     [&](const NetworkNode<double>& n) { return n.name == owner; });
+}
+
+/// The largest coordinate difference between two nodes (at least 1 in the file's length unit
+/// when the network has one node).
+double Extent(const Network<double>& net) {
+  if (net.nodes.empty()) return 1.0;
+  Eigen::Vector3d lo = net.nodes[0].x, hi = net.nodes[0].x;
+  for (const NetworkNode<double>& n : net.nodes) lo = lo.cwiseMin(n.x), hi = hi.cwiseMax(n.x);
+  const double extent = (hi - lo).maxCoeff();
+  return extent > 0.0 ? extent : 1.0;
+}
+
+Eigen::MatrixXd ModalAssurance(const std::vector<NetworkMode>& modes) {
+  const int n = static_cast<int>(modes.size());
+  Eigen::MatrixXd mac = Eigen::MatrixXd::Zero(n, n);
+  std::vector<Eigen::VectorXd> phi(n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::MatrixXd t = modes[i].node_displacements.leftCols(3);
+    phi[i] = Eigen::Map<const Eigen::VectorXd>(t.data(), t.size());
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double d = phi[i].squaredNorm() * phi[j].squaredNorm();
+      mac(i, j) = d > 0.0 ? std::pow(phi[i].dot(phi[j]), 2) / d : kNaN;
+    }
+  return mac;
+}
+
+}  // namespace
+
+ParameterSet NetworkParameterSet(const Network<double>& net,
+                                 const std::vector<std::string>& names) {
+  ParameterSet p;
+  p.names = names;
+  p.values.resize(static_cast<Eigen::Index>(names.size()));
+  for (size_t j = 0; j < names.size(); ++j) p.values(j) = net.Parameter(names[j]);
+  p.seed = OwnParameters(net);
+  p.variant = [net](const std::string& name, double value) {
+    Network<double> out = net;
+    out.Parameter(name) = value;
+    return out;
+  };
+  return p;
+}
+
+FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
+                                                     const FrequencyRequest& request,
+                                                     const ParameterSet& parameters,
+                                                     const SensitivityOptions& options) {
+  if (!(options.fd_step > 0.0 && options.fd_step <= 1e-2))
+    throw std::invalid_argument(
+        "sensitivity: expected a relative finite-difference step in (0, 1e-2], got " +
+        std::to_string(options.fd_step));
+  if (parameters.values.size() != static_cast<Eigen::Index>(parameters.names.size()))
+    throw std::invalid_argument("sensitivity: expected one value per parameter");
+  FrequencySensitivities s;
+  s.names = parameters.names;
+  s.values = parameters.values;
+  const int np = static_cast<int>(s.names.size());
+  s.modes = ComputeNetworkModes(net, request);
+  const int nm = static_cast<int>(s.modes.modes.size());
+  const NetworkFrequencyGradients g =
+      NetworkFrequencyDerivatives(net, s.modes, s.names, parameters.seed);
+  s.d_omega = g.d_omega;
+  s.directional = g.directional;
+  s.mac = ModalAssurance(s.modes.modes);
+  // Elasticities and ranks.
+  s.elasticity = Eigen::MatrixXd::Constant(nm, np, kNaN);
+  s.rank.assign(nm, {});
+  for (int i = 0; i < nm; ++i) {
+    const double w = s.modes.modes[i].omega;
+    for (int j = 0; j < np; ++j)
+      if (w > 0.0 && s.values(j) != 0.0) s.elasticity(i, j) = s.values(j) / w * s.d_omega(i, j);
+    for (int j = 0; j < np; ++j)
+      if (!std::isnan(s.elasticity(i, j))) s.rank[i].push_back(j);
+    std::stable_sort(s.rank[i].begin(), s.rank[i].end(), [&](int a, int b) {
+      return std::abs(s.elasticity(i, a)) > std::abs(s.elasticity(i, b));
+    });
+  }
+  // The trust column: central differences of re-solved roots, the same count of roots so that
+  // the indices correspond (roots that cross within 2 h show as disagreement, not silence).
+  s.fd_d_omega = Eigen::MatrixXd::Constant(nm, np, kNaN);
+  s.fd_agreement = Eigen::MatrixXd::Constant(nm, np, kNaN);
+  s.fd_step = Eigen::VectorXd::Constant(np, kNaN);
+  if (!options.finite_differences || nm == 0) return s;
+  const NetworkVariant variant = parameters.variant;
+  if (!variant) throw std::invalid_argument("sensitivity: finite differences need a variant");
+  FrequencyRequest again = request;
+  again.count = nm, again.max_omega = 0.0, again.min_omega = 0.0;
+  const double extent = Extent(net);
+  for (int j = 0; j < np; ++j) {
+    const double p = s.values(j);
+    const bool coordinate = IsNodeCoordinate(net, s.names[j]);
+    if (p == 0.0 && !coordinate) continue;
+    const double scale = p != 0.0 ? std::abs(p) : extent;
+    const double h = options.fd_step * scale;
+    s.fd_step(j) = h;
+    const FrequencyResult hi = NetworkNaturalFrequencies(variant(s.names[j], p + h), again);
+    const FrequencyResult lo = NetworkNaturalFrequencies(variant(s.names[j], p - h), again);
+    s.fd_solves += 2;
+    if (hi.omega.size() != static_cast<size_t>(nm) || lo.omega.size() != static_cast<size_t>(nm))
+      continue;
+    for (int i = 0; i < nm; ++i) {
+      const double w = s.modes.modes[i].omega;
+      if (s.directional[i] || !(w > 0.0)) continue;
+      s.fd_d_omega(i, j) = (hi.omega[i] - lo.omega[i]) / (2.0 * h);
+      s.fd_agreement(i, j) = std::abs(s.d_omega(i, j) - s.fd_d_omega(i, j)) * scale / w;
+    }
+  }
+  return s;
+}
+
+FrequencyIdentifiability FrequencyFisherInformation(const FrequencySensitivities& s, double sigma) {
+  if (!(sigma > 0.0 && std::isfinite(sigma)))
+    throw std::invalid_argument("identifiability: expected a relative standard deviation > 0");
+  FrequencyIdentifiability out;
+  out.sigma = sigma;
+  const int nm = static_cast<int>(s.modes.modes.size());
+  for (int j = 0; j < static_cast<int>(s.names.size()); ++j)
+    if (s.values(j) != 0.0) out.parameters.push_back(j);
+  for (int i = 0; i < nm; ++i)
+    if (s.modes.modes[i].omega > 0.0 && !s.directional[i]) out.modes.push_back(i);
+  const int n = static_cast<int>(out.parameters.size());
+  Eigen::MatrixXd E(out.modes.size(), n);
+  for (size_t r = 0; r < out.modes.size(); ++r)
+    for (int c = 0; c < n; ++c) E(r, c) = s.elasticity(out.modes[r], out.parameters[c]);
+  out.fisher = E.transpose() * E / (sigma * sigma);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(out.fisher);
+  const Eigen::VectorXd lambda = eig.eigenvalues().reverse();  // descending
+  const Eigen::MatrixXd V = eig.eigenvectors().rowwise().reverse();
+  out.singular_values = lambda.cwiseMax(0.0);
+  const double top = n > 0 ? out.singular_values(0) : 0.0;
+  const double tol = 1e-10 * top;
+  out.rank = 0;
+  for (int k = 0; k < n; ++k) out.rank += out.singular_values(k) > tol;
+  out.condition = out.rank == n && n > 0 ? top / out.singular_values(n - 1)
+                                         : std::numeric_limits<double>::infinity();
+  // Posterior covariance F^+ on the identifiable directions; a parameter with a component
+  // along a direction F cannot see has no finite standard deviation.
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < out.rank; ++k)
+    C.noalias() += V.col(k) * V.col(k).transpose() / out.singular_values(k);
+  out.relative_std.resize(n);
+  std::vector<bool> seen(n, true);
+  for (int c = 0; c < n; ++c) {
+    double blind = 0.0;
+    for (int k = out.rank; k < n; ++k) blind = std::max(blind, std::abs(V(c, k)));
+    seen[c] = blind < 1e-6;
+    out.relative_std(c) = seen[c] ? std::sqrt(C(c, c)) : std::numeric_limits<double>::infinity();
+  }
+  out.correlation = Eigen::MatrixXd::Constant(n, n, kNaN);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      if (seen[a] && seen[b]) out.correlation(a, b) = C(a, b) / std::sqrt(C(a, a) * C(b, b));
+  return out;
+}
+
+}  // namespace holzer

@@ -1,0 +1,111 @@
+// Sensitivities of a network's natural frequencies, for reports a structural engineer reads:
+// the exact derivatives (ad/network_gradients.hpp), the normalised sensitivities
+// (elasticities) e = (p / omega) d omega / d p, each parameter's rank per mode, a central
+// difference of re-solved frequencies beside every exact derivative (the trust column), the
+// modal assurance criterion between the modes, and what a frequency test can identify: the
+// Fisher information of the frequencies in relative parameter units, its rank and condition,
+// the parameters' posterior standard deviations and correlations.
+//
+// Repeated roots have no derivative of their own: their modes carry the directional
+// derivatives (the rates of the branches a change of p alone splits off, ascending), marked
+// `directional`; their elasticities are those rates, and the finite difference of sorted
+// re-solved roots is not comparable (reported as not computed).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ad/network_gradients.hpp"
+#include "core/network/network_modes.hpp"
+
+namespace holzer {
+
+/// The names among `names` that match any of the glob patterns (`*`, `?`, `[...]`, as in a
+/// shell: `beam*.EI*`, `tip.*`), in the order of `names`; every pattern must match at least
+/// one. Throws std::invalid_argument naming the pattern that matches nothing.
+std::vector<std::string> MatchParameters(const std::vector<std::string>& names,
+                                         const std::vector<std::string>& patterns);
+
+/// The network with parameter `name` set to `value`, the others as given: what a finite
+/// difference re-solves.
+using NetworkVariant = std::function<Network<double>(const std::string& name, double value)>;
+
+/// The parameters a sensitivity study varies: their names and values, the seeding of the
+/// network on duals (ad/network_gradients.hpp) and the network at another value of one of
+/// them. A network's own: NetworkParameterSet; a model file's (a planar file's member.L moves
+/// the nodes beyond it): built from its LoadedModel.
+struct ParameterSet {
+  std::vector<std::string> names;
+  Eigen::VectorXd values;
+  NetworkSeeder seed;
+  NetworkVariant variant;
+};
+/// The named parameters of net itself (Network::Parameter). Throws std::invalid_argument on
+/// an unknown name.
+ParameterSet NetworkParameterSet(const Network<double>& net, const std::vector<std::string>& names);
+
+struct SensitivityOptions {
+  /// Central differences of re-solved frequencies at a relative step fd_step (of |p|; of the
+  /// network's extent for a node coordinate at 0); false: none.
+  bool finite_differences = true;
+  double fd_step = 1e-6;
+  /// The frequencies' measurement standard deviation, relative (seed 001: 1 %).
+  double sigma = 0.01;
+};
+
+/// One mode's entries, per parameter (columns of the matrices below).
+struct FrequencySensitivities {
+  std::vector<std::string> names;
+  Eigen::VectorXd values;  ///< the parameters' values
+  NetworkModes modes;
+  /// d omega_i / d p_j (rad/s per unit of p_j); directional derivatives for a repeated root.
+  Eigen::MatrixXd d_omega;
+  std::vector<bool> directional;  ///< per mode
+  /// (p_j / omega_i) d omega_i / d p_j; NaN where p_j = 0 or omega_i = 0 (no relative change).
+  Eigen::MatrixXd elasticity;
+  /// Per mode, the parameters' indices by decreasing |elasticity| (those with an elasticity).
+  std::vector<std::vector<int>> rank;
+  /// Central differences (omega(p + h) - omega(p - h)) / 2h of the re-solved roots, rad/s per
+  /// unit; NaN where not computed (a repeated root, a rigid mode, a parameter at 0 that is not
+  /// a node coordinate: 0 there is a switch or a bound). fd_step: the h used per parameter.
+  Eigen::MatrixXd fd_d_omega;
+  Eigen::VectorXd fd_step;
+  /// |exact - difference| in elasticity units (|p| / omega times the rad/s difference; per
+  /// unit of p for a coordinate at 0, times the network's extent); NaN where not computed.
+  Eigen::MatrixXd fd_agreement;
+  int fd_solves = 0;  ///< re-solved frequency problems
+  /// MAC_ij = (phi_i . phi_j)^2 / (|phi_i|^2 |phi_j|^2) of the modes' node translations.
+  Eigen::MatrixXd mac;
+};
+
+/// Frequencies and modes of net for request, their derivatives with respect to the
+/// parameters, elasticities, ranks, finite differences (re-solved on parameters.variant) and
+/// the MAC. Throws std::invalid_argument on a bad option; the modes' own status is in
+/// modes.status.
+FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
+                                                     const FrequencyRequest& request,
+                                                     const ParameterSet& parameters,
+                                                     const SensitivityOptions& options = {});
+
+/// What a frequency test can determine: the Fisher information F = E^T E / sigma^2 of the
+/// elastic simple modes' frequencies in relative parameter units (E the elasticities, rows the
+/// modes, columns the parameters with a nonzero value), its singular values, rank (singular
+/// values above 1e-10 of the largest, squared) and condition number, and the Gaussian
+/// posterior without prior: relative standard deviations sqrt(diag(F^+)) (infinite along
+/// directions F cannot see) and the correlation matrix.
+struct FrequencyIdentifiability {
+  std::vector<int> parameters;  ///< indices into FrequencySensitivities::names
+  std::vector<int> modes;       ///< the modes used
+  double sigma = 0.01;
+  Eigen::MatrixXd fisher;
+  Eigen::VectorXd singular_values;  ///< of F, descending
+  int rank = 0;
+  double condition = 0.0;  ///< largest / smallest singular value of F (inf when rank-deficient)
+  Eigen::VectorXd relative_std;  ///< per parameter; inf where not identifiable
+  Eigen::MatrixXd correlation;   ///< NaN rows / columns for the unidentifiable
+};
+FrequencyIdentifiability FrequencyFisherInformation(const FrequencySensitivities& s, double sigma);
+
+}  // namespace holzer
