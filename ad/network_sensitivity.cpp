@@ -139,8 +139,13 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
     const double scale = p != 0.0 ? std::abs(p) : extent;
     const double h = options.fd_step * scale;
     s.fd_step(j) = h;
-    const FrequencyResult hi = NetworkNaturalFrequencies(variant(s.names[j], p + h), again);
-    const FrequencyResult lo = NetworkNaturalFrequencies(variant(s.names[j], p - h), again);
+    FrequencyResult hi, lo;
+    try {
+      hi = NetworkNaturalFrequencies(variant(s.names[j], p + h), again);
+      lo = NetworkNaturalFrequencies(variant(s.names[j], p - h), again);
+    } catch (const std::invalid_argument&) {
+      continue;  // p -+ h is outside the parameter's range: no difference (NaN stays)
+    }
     s.fd_solves += 2;
     if (hi.omega.size() != static_cast<size_t>(nm) || lo.omega.size() != static_cast<size_t>(nm))
       continue;
@@ -162,12 +167,22 @@ FrequencyIdentifiability FrequencyFisherInformation(const FrequencySensitivities
   const int nm = static_cast<int>(s.modes.modes.size());
   for (int j = 0; j < static_cast<int>(s.names.size()); ++j)
     if (s.values(j) != 0.0) out.parameters.push_back(j);
-  for (int i = 0; i < nm; ++i)
-    if (s.modes.modes[i].omega > 0.0 && !s.directional[i]) out.modes.push_back(i);
+  // One row per elastic root; a repeated root (which a test sees as one frequency) once, by
+  // the mean of its branches, whose derivative is the mean of the directional ones.
+  std::vector<int> size;
+  for (int i = 0; i < nm;) {
+    const int r = std::max(1, s.modes.modes[i].multiplicity);
+    if (s.modes.modes[i].omega > 0.0) out.modes.push_back(i), size.push_back(std::min(r, nm - i));
+    i += r;
+  }
   const int n = static_cast<int>(out.parameters.size());
-  Eigen::MatrixXd E(out.modes.size(), n);
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(out.modes.size(), n);
   for (size_t r = 0; r < out.modes.size(); ++r)
-    for (int c = 0; c < n; ++c) E(r, c) = s.elasticity(out.modes[r], out.parameters[c]);
+    for (int c = 0; c < n; ++c) {
+      for (int k = 0; k < size[r]; ++k)
+        E(r, c) += s.elasticity(out.modes[r] + k, out.parameters[c]);
+      E(r, c) /= size[r];
+    }
   out.fisher = E.transpose() * E / (sigma * sigma);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(out.fisher);
   const Eigen::VectorXd lambda = eig.eigenvalues().reverse();  // descending

@@ -90,14 +90,15 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
                                                      const SensitivityOptions& options = {});
 
 /// What a frequency test can determine: the Fisher information F = E^T E / sigma^2 of the
-/// elastic simple modes' frequencies in relative parameter units (E the elasticities, rows the
-/// modes, columns the parameters with a nonzero value), its singular values, rank (singular
+/// elastic roots' frequencies in relative parameter units (E the elasticities, rows the roots,
+/// a repeated root once by the mean of its branches, which a test sees as one frequency;
+/// columns the parameters with a nonzero value), its singular values, rank (singular
 /// values above 1e-10 of the largest, squared) and condition number, and the Gaussian
 /// posterior without prior: relative standard deviations sqrt(diag(F^+)) (infinite along
 /// directions F cannot see) and the correlation matrix.
 struct FrequencyIdentifiability {
   std::vector<int> parameters;  ///< indices into FrequencySensitivities::names
-  std::vector<int> modes;       ///< the modes used
+  std::vector<int> modes;       ///< the roots used (a repeated root's first mode)
   double sigma = 0.01;
   Eigen::MatrixXd fisher;
   Eigen::VectorXd singular_values;  ///< of F, descending

@@ -1,10 +1,17 @@
 # studies: the general driver `holzer` and one executable per seed study.
 
+# The sensitivity report (HTML, JSON, CSV) of `holzer sensitivity` and the study.
+add_library(holzer_sensitivity_report STATIC sensitivity_report.cpp)
+target_include_directories(holzer_sensitivity_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holzer_sensitivity_report
+  PUBLIC holzer::io holzer::ad
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
+
 # The driver's logic as a library (tested through RunHolzer in tests/studies).
 add_library(holzer_driver STATIC driver.cpp estimate_command.cpp)
 target_include_directories(holzer_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_driver
-  PUBLIC holzer::io holzer::ad holzer::estimation_file
+  PUBLIC holzer::io holzer::ad holzer::estimation_file holzer_sensitivity_report
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt holzer_warnings)
 
 # holzer SUBCOMMAND MODEL.yaml [options]
@@ -80,3 +87,9 @@ target_link_libraries(holzer_minimast_estimation
 add_executable(minimast_estimation minimast_estimation_main.cpp)
 target_link_libraries(minimast_estimation PRIVATE holzer_minimast_estimation holzer_warnings)
 install(TARGETS minimast_estimation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# sensitivity_report: issue 14's report of the 3-D Mini-MAST a-priori model (HTML, JSON, CSV).
+add_executable(sensitivity_report sensitivity_report_main.cpp)
+target_link_libraries(sensitivity_report
+  PRIVATE holzer_sensitivity_report holzer_command_line fmt::fmt holzer_warnings)
+install(TARGETS sensitivity_report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

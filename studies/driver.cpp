@@ -23,6 +23,7 @@
 #include "core/network/planar_network.hpp"
 #include "core/response.hpp"
 #include "studies/estimate_command.hpp"
+#include "studies/sensitivity_report.hpp"
 
 namespace holzer {
 namespace {
@@ -65,7 +66,8 @@ struct ModesOptions {
   std::vector<std::string> wrt;
 };
 
-void AddModelOptions(CLI::App& command, ModelOptions& options) {
+void AddModelOptions(CLI::App& command, ModelOptions& options,
+                     const std::vector<std::string>& formats = {"table", "json", "csv"}) {
   command
       .add_option("MODEL", options.model_path,
                   "model file (YAML; schema in core/io/model_file.hpp)")
@@ -76,7 +78,7 @@ void AddModelOptions(CLI::App& command, ModelOptions& options) {
                   "(e.g. beam.EI=2*1e7); repeatable")
       ->allow_extra_args(false);
   command.add_option("--format", options.format, "output format")
-      ->check(CLI::IsMember({"table", "json", "csv"}))
+      ->check(CLI::IsMember(formats))
       ->capture_default_str();
 }
 
@@ -1005,8 +1007,8 @@ int RunNetworkModes(const ModelOptions& options, const ModesOptions& modes,
   return exit_code;
 }
 
-int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostream& out,
-             std::ostream& err) {
+/// The roots --count, --fmax, --fmin and --tolerance ask for (checked).
+FrequencyRequest RootRequest(const ModesOptions& modes) {
   if (modes.fmax_hz != 0.0 && !(modes.fmax_hz > 0.0 && std::isfinite(modes.fmax_hz))) {
     throw std::invalid_argument("--fmax: expected a frequency > 0 in Hz, got " +
                                 fmt::format("{}", modes.fmax_hz));
@@ -1025,7 +1027,68 @@ int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostrea
   } else {
     request.count = modes.count > 0 ? modes.count : kDefaultCount;
   }
-  return RunNetworkModes(options, modes, request, out, err);
+  return request;
+}
+
+int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostream& out,
+             std::ostream& err) {
+  return RunNetworkModes(options, modes, RootRequest(modes), out, err);
+}
+
+// --- holzer sensitivity ----------------------------------------------------------------------
+
+struct SensitivityCommandOptions {
+  double sigma = 0.01;
+  double fd_step = 1e-6;
+  bool no_fd = false;
+  std::string output;
+};
+
+/// holzer sensitivity: the report of studies/sensitivity_report.hpp on a model file of either
+/// kind; --wrt takes glob patterns (every parameter without it).
+int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
+                   const SensitivityCommandOptions& command, std::ostream& out, std::ostream& err) {
+  if (!(command.sigma > 0.0 && std::isfinite(command.sigma)))
+    throw std::invalid_argument("--sigma: expected a relative standard deviation > 0, got " +
+                                fmt::format("{}", command.sigma));
+  if (!(command.fd_step > 0.0 && command.fd_step <= 1e-2))
+    throw std::invalid_argument("--fd-step: expected a relative step in (0, 1e-2], got " +
+                                fmt::format("{}", command.fd_step));
+  const LoadedModel model = LoadAnyModel(options);
+  SensitivityReportOptions report_options;
+  report_options.request = RootRequest(modes);
+  for (const std::string& w : modes.wrt) report_options.wrt.push_back(Trim(w));
+  report_options.sensitivity.sigma = command.sigma;
+  report_options.sensitivity.fd_step = command.fd_step;
+  report_options.sensitivity.finite_differences = !command.no_fd;
+  report_options.source = options.model_path;
+  SensitivityReport report;
+  try {
+    report = BuildSensitivityReport(model, report_options);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--wrt: ") + e.what());
+  }
+  const bool success = report.s.modes.status == ComputationStatus::kSuccess;
+  if (!success)
+    err << "holzer sensitivity: the modes of " << report.model << " reported status '"
+        << ToString(report.s.modes.status) << "': " << report.s.modes.message << "\n";
+  if (!command.output.empty()) {
+    try {
+      WriteSensitivityFiles(report, command.output);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string("--output: ") + e.what());
+    }
+    out << fmt::format("written: {0}/report.html, {0}/report.json, {0}/report.csv\n",
+                       command.output);
+  } else if (options.format == "json") {
+    WriteSensitivityJson(report, out);
+  } else if (options.format == "csv") {
+    WriteSensitivityCsv(report, out);
+  } else if (options.format == "html") {
+    WriteSensitivityHtml(report, out);
+  }
+  if (options.format == "table" || !command.output.empty()) WriteSensitivityTable(report, out);
+  return success ? 0 : 1;
 }
 
 constexpr const char* kExitStatus =
@@ -1140,6 +1203,46 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   AddModelOptions(*params_command, params_model);
   params_command->footer(kExitStatus);
 
+  ModelOptions sensitivity_model;
+  ModesOptions sensitivity_roots;
+  SensitivityCommandOptions sensitivity;
+  CLI::App* sensitivity_command = app.add_subcommand(
+      "sensitivity",
+      "Sensitivity report of the natural frequencies: exact derivatives, elasticities\n"
+      "(p / f) df/dp ranked per mode, a central difference of re-solved frequencies beside\n"
+      "each, the MAC of the modes, mode-shape drawings and the Fisher information of a\n"
+      "frequency test (HTML with inline SVG, JSON, CSV).");
+  AddModelOptions(*sensitivity_command, sensitivity_model, {"table", "json", "csv", "html"});
+  CLI::Option* sensitivity_count = sensitivity_command
+                                       ->add_option("--count", sensitivity_roots.count,
+                                                    "the first N natural frequencies (default 10)")
+                                       ->check(CLI::Range(1, kMaxCount));
+  sensitivity_command
+      ->add_option("--fmax", sensitivity_roots.fmax_hz, "all natural frequencies below HZ")
+      ->excludes(sensitivity_count);
+  sensitivity_command->add_option("--tolerance", sensitivity_roots.tolerance,
+                                  "relative precision every root must reach (default 1e-10)");
+  sensitivity_command
+      ->add_option("--wrt", sensitivity_roots.wrt,
+                   "parameters by glob patterns, e.g. 'beam*.EI*,tip.*' (default: every "
+                   "parameter; see 'holzer params MODEL'); repeatable")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  sensitivity_command->add_option(
+      "--sigma", sensitivity.sigma,
+      "frequency measurement standard deviation, relative (default 0.01, seed 001's 1 %)");
+  sensitivity_command->add_option("--fd-step", sensitivity.fd_step,
+                                  "relative step of the finite-difference check (default 1e-6)");
+  sensitivity_command->add_flag("--no-fd", sensitivity.no_fd,
+                                "no finite-difference check (exact derivatives only)");
+  sensitivity_command->add_option(
+      "--output", sensitivity.output,
+      "directory: write report.html, report.json and report.csv there (and a summary here)");
+  sensitivity_command->footer(
+      "Example: holzer sensitivity studies/models/minimast.yaml --fmax 100 --output report\n"
+      "         holzer sensitivity studies/models/cantilever.yaml --wrt 'beam.*' --format csv\n" +
+      std::string(kExitStatus));
+
   EstimateOptions estimate;
   CLI::App* estimate_command = app.add_subcommand(
       "estimate",
@@ -1165,10 +1268,11 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   std::vector<const char*> args(argv, argv + argc);
   if (args.empty()) args.push_back("holzer");
-  const std::set<std::string> subcommands = {"modes", "params", "response", "influence",
-                                             "estimate"};
+  const std::set<std::string> subcommands = {"modes",     "params",   "response",
+                                             "influence", "estimate", "sensitivity"};
   if (args.size() > 1 && args[1][0] != '-' && !subcommands.count(args[1])) {
-    err << "holzer: expected a subcommand (modes, response, influence, params, estimate), got '"
+    err << "holzer: expected a subcommand (modes, response, influence, params, estimate, "
+           "sensitivity), got '"
         << args[1] << "'\nRun 'holzer --help' for the subcommands.\n";
     return 2;
   }
@@ -1179,16 +1283,19 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     return code == 0 ? 0 : 2;
   }
 
-  const std::string command = modes_command->parsed()       ? "modes"
-                              : response_command->parsed()  ? "response"
-                              : influence_command->parsed() ? "influence"
-                              : estimate_command->parsed()  ? "estimate"
-                                                            : "params";
+  const std::string command = modes_command->parsed()         ? "modes"
+                              : response_command->parsed()    ? "response"
+                              : influence_command->parsed()   ? "influence"
+                              : estimate_command->parsed()    ? "estimate"
+                              : sensitivity_command->parsed() ? "sensitivity"
+                                                              : "params";
   try {
     if (modes_command->parsed()) return RunModes(modes_model, modes, out, err);
     if (response_command->parsed()) return RunResponse(response_model, response, out, err);
     if (influence_command->parsed()) return RunInfluence(influence_model, influence, out, err);
     if (estimate_command->parsed()) return RunEstimate(estimate, out, err);
+    if (sensitivity_command->parsed())
+      return RunSensitivity(sensitivity_model, sensitivity_roots, sensitivity, out, err);
     return RunParams(params_model, out);
   } catch (const std::invalid_argument& e) {
     err << "holzer " << command << ": " << e.what() << "\nRun 'holzer " << command

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "studies/xml_text.hpp"
+
 namespace holzer::studies {
 
 namespace {
@@ -18,21 +20,6 @@ double TickStep(double span, int target) {
   for (double m : {1.0, 2.0, 5.0, 10.0})
     if (m * p >= raw) return m * p;
   return 10 * p;
-}
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 }  // namespace
@@ -66,7 +53,7 @@ void WriteSvg(const std::string& path, const std::vector<Panel>& panels, int wid
     auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * w; };
     auto Y = [&](double y) { return oy + top + (y1 - y) / (y1 - y0) * h; };
     svg << "<text x='" << width / 2 << "' y='" << oy + 18
-        << "' text-anchor='middle' font-size='14'>" << Escape(panel.title) << "</text>\n";
+        << "' text-anchor='middle' font-size='14'>" << EscapeXml(panel.title) << "</text>\n";
     svg << "<rect x='" << left << "' y='" << oy + top << "' width='" << w << "' height='" << h
         << "' fill='none' stroke='black'/>\n";
     const double xs = TickStep(x1 - x0, 8), ys = TickStep(y1 - y0, 6);
@@ -79,9 +66,9 @@ void WriteSvg(const std::string& path, const std::vector<Panel>& panels, int wid
           << "' stroke='#ddd'/><text x='" << left - 6 << "' y='" << Y(t) + 4
           << "' text-anchor='end'>" << (std::abs(t) < 1e-12 * ys ? 0.0 : t) << "</text>\n";
     svg << "<text x='" << left + w / 2 << "' y='" << oy + panel_height - 8
-        << "' text-anchor='middle'>" << Escape(panel.x_label) << "</text>\n";
+        << "' text-anchor='middle'>" << EscapeXml(panel.x_label) << "</text>\n";
     svg << "<text transform='translate(16," << oy + top + h / 2
-        << ") rotate(-90)' text-anchor='middle'>" << Escape(panel.y_label) << "</text>\n";
+        << ") rotate(-90)' text-anchor='middle'>" << EscapeXml(panel.y_label) << "</text>\n";
     svg << "<clipPath id='c" << p << "'><rect x='" << left << "' y='" << oy + top << "' width='"
         << w << "' height='" << h << "'/></clipPath>\n<g clip-path='url(#c" << p << ")'>\n";
     for (const Series& s : panel.series) {
@@ -101,7 +88,7 @@ void WriteSvg(const std::string& path, const std::vector<Panel>& panels, int wid
       const double lx = left + w - 300, ly = oy + top + 16 + 16 * k;
       svg << "<rect x='" << lx << "' y='" << ly - 9 << "' width='14' height='3' fill='"
           << panel.series[k].color << "'/><text x='" << lx + 20 << "' y='" << ly << "'>"
-          << Escape(panel.series[k].label) << "</text>\n";
+          << EscapeXml(panel.series[k].label) << "</text>\n";
     }
   }
   svg << "</svg>\n";

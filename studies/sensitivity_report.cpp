@@ -1,0 +1,432 @@
+#include "studies/sensitivity_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "studies/xml_text.hpp"
+
+namespace holzer {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * M_PI;
+using Json = nlohmann::json;
+
+Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+std::string Cell(double x, const char* format = "{:.6g}") {
+  return std::isfinite(x) ? fmt::format(fmt::runtime(format), x) : std::string();
+}
+
+/// A diverging colour for v in [-1, 1]: blue (negative), white (0), red (positive).
+std::string Diverging(double v) {
+  if (!std::isfinite(v)) return "#dddddd";
+  v = std::clamp(v, -1.0, 1.0);
+  const int a = static_cast<int>(std::lround(255.0 * (1.0 - std::abs(v))));
+  return v >= 0.0 ? fmt::format("#ff{:02x}{:02x}", a, a) : fmt::format("#{:02x}{:02x}ff", a, a);
+}
+
+/// A grey level for v in [0, 1]: white (0) to black (1).
+std::string Grey(double v) {
+  if (!std::isfinite(v)) return "#ffdddd";
+  const int a = static_cast<int>(std::lround(255.0 * (1.0 - std::clamp(v, 0.0, 1.0))));
+  return fmt::format("#{:02x}{:02x}{:02x}", a, a, a);
+}
+
+/// The parameters that have an elasticity for some mode (value not 0).
+std::vector<int> RatedParameters(const FrequencySensitivities& s) {
+  std::vector<int> out;
+  for (int j = 0; j < static_cast<int>(s.names.size()); ++j)
+    if (s.values(j) != 0.0) out.push_back(j);
+  return out;
+}
+
+/// A heat map of a matrix (rows x columns) with labels; colour(v) per cell.
+template <class Colour>
+std::string HeatMap(const Eigen::MatrixXd& m, const std::vector<std::string>& rows,
+                    const std::vector<std::string>& columns, Colour colour, const char* title) {
+  const int cell = 14, left = 150, top = 120;
+  const int w = left + cell * static_cast<int>(columns.size()) + 10;
+  const int h = top + cell * static_cast<int>(rows.size()) + 10;
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" role=\"img\" "
+      "aria-label=\"{}\" font-size=\"10\" font-family=\"sans-serif\">\n",
+      w, h, title);
+  for (size_t c = 0; c < columns.size(); ++c)
+    svg +=
+        fmt::format("<text transform=\"translate({},{}) rotate(-60)\">{}</text>\n",
+                    left + cell * static_cast<int>(c) + cell / 2, top - 4, EscapeXml(columns[c]));
+  for (size_t r = 0; r < rows.size(); ++r) {
+    svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n", left - 4,
+                       top + cell * static_cast<int>(r) + cell - 3, EscapeXml(rows[r]));
+    for (size_t c = 0; c < columns.size(); ++c)
+      svg += fmt::format(
+          "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} / {}: "
+          "{}</title></rect>\n",
+          left + cell * static_cast<int>(c), top + cell * static_cast<int>(r), cell, cell,
+          colour(m(r, c)), EscapeXml(rows[r]), EscapeXml(columns[c]), Cell(m(r, c), "{:.4g}"));
+  }
+  return svg + "</svg>\n";
+}
+
+/// Horizontal bars of the largest |elasticities| of one mode.
+std::string Tornado(const FrequencySensitivities& s, int mode, int bars) {
+  const std::vector<int>& rank = s.rank[mode];
+  const int n = std::min(bars, static_cast<int>(rank.size()));
+  const int row = 16, left = 110, width = 220, h = row * std::max(n, 1) + 24;
+  double top = 0.0;
+  for (int k = 0; k < n; ++k) top = std::max(top, std::abs(s.elasticity(mode, rank[k])));
+  if (!(top > 0.0)) top = 1.0;
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" role=\"img\" "
+      "aria-label=\"tornado of mode {}\" font-size=\"10\" font-family=\"sans-serif\">\n",
+      left + width + 60, h, mode + 1);
+  const int axis = left + width / 2;
+  svg += fmt::format("<line x1=\"{0}\" y1=\"4\" x2=\"{0}\" y2=\"{1}\" stroke=\"#444\"/>\n", axis,
+                     h - 18);
+  for (int k = 0; k < n; ++k) {
+    const int j = rank[k];
+    const double e = s.elasticity(mode, j);
+    const int len = static_cast<int>(std::lround(std::abs(e) / top * (width / 2 - 4)));
+    const int x = e >= 0.0 ? axis : axis - len;
+    svg += fmt::format(
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text><rect x=\"{}\" y=\"{}\" "
+        "width=\"{}\" height=\"{}\" fill=\"{}\"><title>{}: {:.4g}</title></rect><text x=\"{}\" "
+        "y=\"{}\">{:+.3f}</text>\n",
+        left - 4, 8 + row * k + 9, EscapeXml(s.names[j]), x, 8 + row * k, std::max(len, 1), row - 4,
+        e >= 0.0 ? "#d62728" : "#1f77b4", EscapeXml(s.names[j]), e, left + width + 4,
+        8 + row * k + 9, e);
+  }
+  svg += fmt::format(
+      "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">elasticity (p / f) df/dp, "
+      "|max| {:.3g}</text>\n",
+      axis, h - 4, top);
+  return svg + "</svg>\n";
+}
+
+/// An oblique projection of the network: members as lines between their nodes, undeformed
+/// (grey) and displaced by the mode's node translations (scaled to 8 % of the extent).
+std::string ModeDrawing(const Network<double>& net, const NetworkMode& mode, int index) {
+  const int size = 180;
+  const auto project = [](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d(p.x() - 0.5 * p.y(), -(p.z() + 0.35 * p.y()));
+  };
+  const Eigen::MatrixXd& u = mode.node_displacements;
+  Eigen::Vector3d lo = net.nodes[0].x, hi = lo;
+  double umax = 0.0;
+  for (size_t n = 0; n < net.nodes.size(); ++n) {
+    lo = lo.cwiseMin(net.nodes[n].x), hi = hi.cwiseMax(net.nodes[n].x);
+    umax = std::max(umax, u.row(n).head<3>().cwiseAbs().maxCoeff());
+  }
+  const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
+  const double a = umax > 0.0 ? 0.08 * extent / umax : 0.0;
+  std::vector<Eigen::Vector2d> base(net.nodes.size()), moved(net.nodes.size());
+  Eigen::Vector2d plo(1e300, 1e300), phi(-1e300, -1e300);
+  for (size_t n = 0; n < net.nodes.size(); ++n) {
+    base[n] = project(net.nodes[n].x);
+    moved[n] = project(net.nodes[n].x + a * u.row(n).head<3>().transpose());
+    plo = plo.cwiseMin(base[n]).cwiseMin(moved[n]);
+    phi = phi.cwiseMax(base[n]).cwiseMax(moved[n]);
+  }
+  const double scale = (size - 10) / std::max((phi - plo).maxCoeff(), 1e-300);
+  const auto at = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector2d((scale * (p - plo)).array() + 5.0);
+  };
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{0}\" role=\"img\" "
+      "aria-label=\"mode {1}\">\n",
+      size, index + 1);
+  for (const auto* points : {&base, &moved}) {
+    const bool deformed = points == &moved;
+    for (const NetworkMember<double>& m : net.members) {
+      const Eigen::Vector2d p = at((*points)[m.node_a]), q = at((*points)[m.node_b]);
+      svg += fmt::format(
+          "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" "
+          "stroke-width=\"{}\"/>\n",
+          p.x(), p.y(), q.x(), q.y(), deformed ? "#d62728" : "#bbbbbb", deformed ? 1.2 : 0.8);
+    }
+  }
+  return svg + "</svg>\n";
+}
+
+}  // namespace
+
+SensitivityReport BuildSensitivityReport(const LoadedModel& model,
+                                         const SensitivityReportOptions& options) {
+  SensitivityReport report;
+  report.model = model.name();
+  report.units = model.units();
+  report.source = options.source;
+  report.network = model.network();
+  const std::vector<std::string> all = model.ParameterNames();
+  ParameterSet p;
+  p.names = options.wrt.empty() ? all : MatchParameters(all, options.wrt);
+  p.values.resize(static_cast<Eigen::Index>(p.names.size()));
+  for (size_t j = 0; j < p.names.size(); ++j) p.values(j) = model.Parameter(p.names[j]);
+  p.seed = model.Seeder();
+  p.variant = [&model](const std::string& name, double value) {
+    LoadedModel m = model;
+    m.Parameter(name) = value;
+    m.Validate();
+    return m.network();
+  };
+  report.s = NetworkFrequencySensitivities(report.network, options.request, p, options.sensitivity);
+  report.identifiability = FrequencyFisherInformation(report.s, options.sensitivity.sigma);
+  for (Eigen::Index i = 0; i < report.s.fd_agreement.rows(); ++i)
+    for (Eigen::Index j = 0; j < report.s.fd_agreement.cols(); ++j)
+      if (std::isfinite(report.s.fd_agreement(i, j))) {
+        ++report.compared;
+        report.worst_agreement = std::max(report.worst_agreement, report.s.fd_agreement(i, j));
+      }
+  return report;
+}
+
+void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  Json doc;
+  doc["model"] = r.model;
+  doc["units"] = r.units;
+  doc["source"] = r.source;
+  doc["status"] = ToString(s.modes.status);
+  if (!s.modes.message.empty()) doc["message"] = s.modes.message;
+  Json parameters = Json::array();
+  for (size_t j = 0; j < s.names.size(); ++j)
+    parameters.push_back(
+        {{"name", s.names[j]}, {"value", s.values(j)}, {"fd_step", Number(s.fd_step(j))}});
+  doc["parameters"] = parameters;
+  Json modes = Json::array();
+  for (size_t i = 0; i < s.modes.modes.size(); ++i) {
+    const NetworkMode& m = s.modes.modes[i];
+    Json d = Json::object(), e = Json::object(), fd = Json::object(), agree = Json::object();
+    for (size_t j = 0; j < s.names.size(); ++j) {
+      d[s.names[j]] = Number(s.d_omega(i, j) / kTwoPi);
+      e[s.names[j]] = Number(s.elasticity(i, j));
+      fd[s.names[j]] = Number(s.fd_d_omega(i, j) / kTwoPi);
+      agree[s.names[j]] = Number(s.fd_agreement(i, j));
+    }
+    Json rank = Json::array();
+    for (int j : s.rank[i]) rank.push_back(s.names[j]);
+    modes.push_back({{"n", i + 1},
+                     {"hz", m.omega / kTwoPi},
+                     {"kind", ToString(m.kind)},
+                     {"multiplicity", m.multiplicity},
+                     {"precision", s.modes.frequencies.relative_precision[i]},
+                     {"directional", static_cast<bool>(s.directional[i])},
+                     {"d_hz", d},
+                     {"elasticity", e},
+                     {"rank", rank},
+                     {"fd_d_hz", fd},
+                     {"fd_agreement", agree}});
+  }
+  doc["modes"] = modes;
+  Json mac = Json::array();
+  for (Eigen::Index i = 0; i < s.mac.rows(); ++i) {
+    Json row = Json::array();
+    for (Eigen::Index j = 0; j < s.mac.cols(); ++j) row.push_back(Number(s.mac(i, j)));
+    mac.push_back(row);
+  }
+  doc["mac"] = mac;
+  doc["finite_differences"] = {
+      {"compared", r.compared}, {"worst_agreement", r.worst_agreement}, {"solves", s.fd_solves}};
+  const FrequencyIdentifiability& f = r.identifiability;
+  Json std_dev = Json::object();
+  for (size_t c = 0; c < f.parameters.size(); ++c)
+    std_dev[s.names[f.parameters[c]]] = Number(f.relative_std(c));
+  Json singular = Json::array();
+  for (Eigen::Index k = 0; k < f.singular_values.size(); ++k)
+    singular.push_back(f.singular_values(k));
+  doc["identifiability"] = {{"sigma", f.sigma},
+                            {"modes", f.modes.size()},
+                            {"parameters", f.parameters.size()},
+                            {"rank", f.rank},
+                            {"condition", Number(f.condition)},
+                            {"singular_values", singular},
+                            {"relative_std", std_dev}};
+  out << doc.dump(2) << "\n";
+}
+
+void WriteSensitivityCsv(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  out << "mode,hz,kind,multiplicity,directional,parameter,value,d_hz,elasticity,rank,fd_d_hz,"
+         "fd_step,agreement\n";
+  for (size_t i = 0; i < s.modes.modes.size(); ++i) {
+    const NetworkMode& m = s.modes.modes[i];
+    std::vector<int> rank_of(s.names.size(), 0);
+    for (size_t k = 0; k < s.rank[i].size(); ++k) rank_of[s.rank[i][k]] = static_cast<int>(k) + 1;
+    for (size_t j = 0; j < s.names.size(); ++j)
+      out << fmt::format("{},{:.12g},{},{},{},{},{:.12g},{},{},{},{},{},{}\n", i + 1,
+                         m.omega / kTwoPi, ToString(m.kind), m.multiplicity,
+                         s.directional[i] ? "yes" : "no", s.names[j], s.values(j),
+                         Cell(s.d_omega(i, j) / kTwoPi, "{:.10g}"), Cell(s.elasticity(i, j)),
+                         rank_of[j] > 0 ? std::to_string(rank_of[j]) : std::string(),
+                         Cell(s.fd_d_omega(i, j) / kTwoPi, "{:.10g}"), Cell(s.fd_step(j)),
+                         Cell(s.fd_agreement(i, j), "{:.2e}"));
+  }
+}
+
+void WriteSensitivityTable(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  out << fmt::format("model {} ({}): {} modes, {} parameters\n", r.model,
+                     r.units.empty() ? "units not declared" : r.units, s.modes.modes.size(),
+                     s.names.size());
+  out << fmt::format("{:>4}  {:>14}  {:<10}  largest elasticities (p / f) df/dp\n", "n", "Hz",
+                     "kind");
+  for (size_t i = 0; i < s.modes.modes.size(); ++i) {
+    const NetworkMode& m = s.modes.modes[i];
+    std::string top;
+    for (size_t k = 0; k < std::min<size_t>(5, s.rank[i].size()); ++k)
+      top += fmt::format("  {} {:+.3f}", s.names[s.rank[i][k]], s.elasticity(i, s.rank[i][k]));
+    out << fmt::format("{:>4}  {:>14.8g}  {:<10}{}{}\n", i + 1, m.omega / kTwoPi, ToString(m.kind),
+                       s.directional[i] ? " *" : "", top);
+  }
+  const FrequencyIdentifiability& f = r.identifiability;
+  out << fmt::format(
+      "finite differences: {} entries compared, worst |exact - difference| {:.1e} (elasticity "
+      "units), {} re-solves\n",
+      r.compared, r.worst_agreement, s.fd_solves);
+  out << fmt::format(
+      "frequency test (sigma {:.3g} relative): Fisher information of {} modes in {} parameters, "
+      "rank {}, condition {:.3g}\n",
+      f.sigma, f.modes.size(), f.parameters.size(), f.rank, f.condition);
+  if (std::find(s.directional.begin(), s.directional.end(), true) != s.directional.end())
+    out << "*: a repeated root: its entries are directional derivatives (the rates of the\n"
+           "branches a change of that parameter alone splits off, ascending).\n";
+}
+
+void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  const FrequencyIdentifiability& f = r.identifiability;
+  const int nm = static_cast<int>(s.modes.modes.size());
+  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      << "<title>holzer sensitivity report: " << EscapeXml(r.model) << "</title>\n"
+      << "<style>body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em}"
+         "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px "
+         "6px;text-align:right}th{background:#f4f4f4}.l{text-align:left}.figs{display:flex;"
+         "flex-wrap:wrap;gap:8px}.fig{border:1px solid #ddd;padding:4px;font-size:12px;"
+         "width:555px;display:flex;flex-wrap:wrap;align-items:flex-start}.fig b{width:100%}"
+         "</style>\n</head>\n<body>\n";
+  out << "<h1>Sensitivity of the natural frequencies of " << EscapeXml(r.model) << "</h1>\n";
+  out << "<p>Units: " << EscapeXml(r.units.empty() ? "not declared" : r.units)
+      << (r.source.empty() ? "" : ". Model file: " + EscapeXml(r.source)) << ". " << nm
+      << " modes, " << s.names.size() << " parameters. Status: " << ToString(s.modes.status)
+      << ". Exact derivatives by implicit differentiation at each root; elasticity e = (p / f) "
+         "df/dp (a 1 % change of p moves f by e %). Beside each, a central difference of "
+         "re-solved frequencies: "
+      << r.compared << " entries compared, worst |exact - difference| "
+      << fmt::format("{:.1e}", r.worst_agreement) << " in elasticity units.</p>\n";
+  // Modes.
+  out << "<h2>Modes</h2>\n<table><tr><th>n</th><th>Hz</th><th class=\"l\">kind</th>"
+         "<th>multiplicity</th><th>precision</th><th class=\"l\">largest elasticities</th></tr>\n";
+  for (int i = 0; i < nm; ++i) {
+    const NetworkMode& m = s.modes.modes[i];
+    std::string top;
+    for (size_t k = 0; k < std::min<size_t>(4, s.rank[i].size()); ++k)
+      top += fmt::format("{} {:+.3f}; ", EscapeXml(s.names[s.rank[i][k]]),
+                         s.elasticity(i, s.rank[i][k]));
+    out << fmt::format(
+        "<tr><td>{}</td><td>{:.8g}</td><td class=\"l\">{}</td><td>{}{}</td><td>{:.1e}</td>"
+        "<td class=\"l\">{}</td></tr>\n",
+        i + 1, m.omega / kTwoPi, ToString(m.kind), m.multiplicity,
+        s.directional[i] ? " (directional)" : "", s.modes.frequencies.relative_precision[i], top);
+  }
+  out << "</table>\n";
+  if (std::find(s.directional.begin(), s.directional.end(), true) != s.directional.end())
+    out << "<p>A repeated root has no derivative of its own: its modes carry the directional "
+           "derivatives, the rates at which the branches split off when that parameter alone "
+           "changes (ascending); a finite difference of sorted roots does not measure them.</p>\n";
+  // Heat map of the elasticities.
+  const std::vector<int> rated = RatedParameters(s);
+  std::vector<std::string> rows, columns;
+  for (int i = 0; i < nm; ++i)
+    rows.push_back(fmt::format("{} ({:.4g} Hz)", i + 1, s.modes.modes[i].omega / kTwoPi));
+  Eigen::MatrixXd E(nm, rated.size());
+  double emax = 0.0;
+  for (size_t c = 0; c < rated.size(); ++c) {
+    columns.push_back(s.names[rated[c]]);
+    for (int i = 0; i < nm; ++i) {
+      E(i, c) = s.elasticity(i, rated[c]);
+      if (std::isfinite(E(i, c))) emax = std::max(emax, std::abs(E(i, c)));
+    }
+  }
+  if (!(emax > 0.0)) emax = 1.0;
+  out << "<h2>Elasticities: modes against parameters</h2>\n<p>Red positive, blue negative, "
+         "full colour at |e| = "
+      << fmt::format("{:.3g}", emax) << "; grey: not defined (p = 0 or a rigid mode).</p>\n";
+  out << HeatMap(
+      E, rows, columns, [emax](double v) { return Diverging(v / emax); }, "elasticities");
+  // Tornado charts and mode drawings.
+  out << "<h2>Each mode: shape and its largest elasticities</h2>\n<div class=\"figs\">\n";
+  for (int i = 0; i < nm; ++i) {
+    out << fmt::format("<div class=\"fig\"><b>mode {}: {:.6g} Hz, {}</b>\n", i + 1,
+                       s.modes.modes[i].omega / kTwoPi, ToString(s.modes.modes[i].kind));
+    out << ModeDrawing(r.network, s.modes.modes[i], i);
+    if (s.rank[i].empty())
+      out << "<p>No elasticity: a rigid mode (0 Hz) or no parameter with a value.</p>\n";
+    else
+      out << Tornado(s, i, 8);
+    out << "</div>\n";
+  }
+  out << "</div>\n";
+  // MAC.
+  out << "<h2>Modal assurance criterion between the modes</h2>\n<p>MAC of the node "
+         "translations, white 0, black 1.</p>\n";
+  out << HeatMap(
+      s.mac, rows, rows, [](double v) { return Grey(v); }, "MAC");
+  // Identifiability.
+  out << "<h2>What a frequency test can determine</h2>\n";
+  out << fmt::format(
+      "<p>Fisher information of the {} simple elastic frequencies, each measured to {:.3g} "
+      "(relative), in the {} parameters with a value (relative units): rank {}, condition "
+      "{:.3g}. A parameter along a direction the frequencies cannot see has no finite "
+      "posterior standard deviation.</p>\n",
+      f.modes.size(), f.sigma, f.parameters.size(), f.rank, f.condition);
+  out << "<table><tr><th class=\"l\">parameter</th><th>value</th><th>posterior std "
+         "(relative)</th></tr>\n";
+  for (size_t c = 0; c < f.parameters.size(); ++c)
+    out << fmt::format("<tr><td class=\"l\">{}</td><td>{:.6g}</td><td>{}</td></tr>\n",
+                       EscapeXml(s.names[f.parameters[c]]), s.values(f.parameters[c]),
+                       std::isfinite(f.relative_std(c)) ? fmt::format("{:.3g}", f.relative_std(c))
+                                                        : std::string("not identifiable"));
+  out << "</table>\n";
+  // The full table, per mode.
+  out << "<h2>Every derivative, with its finite-difference check</h2>\n";
+  for (int i = 0; i < nm; ++i) {
+    out << fmt::format("<details><summary>mode {} ({:.8g} Hz)</summary>\n", i + 1,
+                       s.modes.modes[i].omega / kTwoPi);
+    out << "<table><tr><th class=\"l\">parameter</th><th>value</th><th>d Hz / d p</th>"
+           "<th>elasticity</th><th>difference d Hz / d p</th><th>step</th><th>agreement</th>"
+           "</tr>\n";
+    for (size_t j = 0; j < s.names.size(); ++j)
+      out << fmt::format(
+          "<tr><td class=\"l\">{}</td><td>{:.6g}</td><td>{}</td><td>{}</td><td>{}</td><td>{}"
+          "</td><td>{}</td></tr>\n",
+          EscapeXml(s.names[j]), s.values(j), Cell(s.d_omega(i, j) / kTwoPi, "{:.8g}"),
+          Cell(s.elasticity(i, j), "{:.5g}"), Cell(s.fd_d_omega(i, j) / kTwoPi, "{:.8g}"),
+          Cell(s.fd_step(j), "{:.2g}"), Cell(s.fd_agreement(i, j), "{:.1e}"));
+    out << "</table></details>\n";
+  }
+  out << "<p>Produced by holzer (studies/sensitivity_report.cpp).</p>\n</body>\n</html>\n";
+}
+
+void WriteSensitivityFiles(const SensitivityReport& report, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, auto writer) {
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    std::ofstream file(path);
+    if (!file) throw std::runtime_error("cannot write " + path);
+    writer(report, file);
+    if (!file) throw std::runtime_error("cannot write " + path);
+  };
+  write("report.html", WriteSensitivityHtml);
+  write("report.json", WriteSensitivityJson);
+  write("report.csv", WriteSensitivityCsv);
+}
+
+}  // namespace holzer

@@ -1,0 +1,56 @@
+// The sensitivity report of a model's natural frequencies (issue 14), as a structural engineer
+// reads it: one self-contained HTML page (inline SVG, nothing fetched), and the same tables as
+// JSON and CSV. Built on ad/network_sensitivity.hpp: per mode and parameter the exact
+// derivative, the elasticity (p / f) df/dp, its rank (tornado chart), the central difference
+// of re-solved frequencies beside it (step and agreement); a heat map of elasticities over
+// modes and parameters; the MAC between the modes; a drawing of each mode shape (an oblique
+// projection of the network, undeformed and deformed); the Fisher information of a frequency
+// test (rank, condition, posterior relative standard deviations, correlations).
+//
+// Used by `holzer sensitivity` (studies/driver.cpp) and the study sensitivity_report.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ad/network_sensitivity.hpp"
+#include "core/io/loaded_model.hpp"
+
+namespace holzer {
+
+struct SensitivityReportOptions {
+  std::vector<std::string> wrt;  ///< glob patterns (empty: every parameter)
+  FrequencyRequest request;      ///< which roots
+  SensitivityOptions sensitivity;
+  std::string source;  ///< the model file's path ("" for a built-in model)
+};
+
+struct SensitivityReport {
+  std::string model, units, source;
+  Network<double> network;  ///< the network solved (for the drawings)
+  FrequencySensitivities s;
+  FrequencyIdentifiability identifiability;
+  /// Largest fd_agreement over the entries compared, and how many were compared.
+  double worst_agreement = 0.0;
+  int compared = 0;
+};
+
+/// The report of `model` (a file's LoadedModel: its parameters, seeding and re-solves). Throws
+/// std::invalid_argument on a pattern that matches nothing or a bad option.
+SensitivityReport BuildSensitivityReport(const LoadedModel& model,
+                                         const SensitivityReportOptions& options);
+
+void WriteSensitivityJson(const SensitivityReport& report, std::ostream& out);
+/// One row per mode and parameter: mode,hz,kind,multiplicity,directional,parameter,value,
+/// d_hz,elasticity,rank,fd_d_hz,fd_step,agreement (empty cells where not defined).
+void WriteSensitivityCsv(const SensitivityReport& report, std::ostream& out);
+/// A terminal summary: per mode its frequency and its five largest elasticities.
+void WriteSensitivityTable(const SensitivityReport& report, std::ostream& out);
+void WriteSensitivityHtml(const SensitivityReport& report, std::ostream& out);
+
+/// Writes report.html, report.json and report.csv into directory dir (created if needed);
+/// throws std::runtime_error naming the file that cannot be written.
+void WriteSensitivityFiles(const SensitivityReport& report, const std::string& dir);
+
+}  // namespace holzer

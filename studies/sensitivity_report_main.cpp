@@ -1,0 +1,44 @@
+// sensitivity_report: the sensitivity report of the 3-D Mini-MAST a-priori model (seed 001's
+// PDEMOD model, studies/models/minimast.yaml built in): every mode below 100 Hz, every
+// parameter, written as report.html, report.json and report.csv into --output (default
+// sensitivity_report/); runs with no arguments.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <stdexcept>
+
+#include "core/network/reference_networks.hpp"
+#include "studies/command_line.hpp"
+#include "studies/sensitivity_report.hpp"
+
+int main(int argc, char** argv) {
+  using namespace holzer;
+  CommandLine app{
+      "sensitivity_report: exact sensitivities of the 3-D Mini-MAST a-priori model's natural "
+      "frequencies (HTML, JSON, CSV)"};
+  std::string output = "sensitivity_report";
+  double fmax = 100.0, sigma = 0.01;
+  app.Add("--output", output, "directory for report.html, report.json, report.csv");
+  app.Add("--fmax", fmax, "highest frequency (Hz)").Positive();
+  app.Add("--sigma", sigma, "frequency measurement standard deviation, relative (seed 001: 1 %)")
+      .Positive();
+  if (const int code = app.Parse(argc, argv, std::cout, std::cerr); code >= 0) return code;
+  try {
+    SensitivityReportOptions options;
+    options.request.max_omega = 2.0 * M_PI * fmax;
+    options.sensitivity.sigma = sigma;
+    options.source = "built-in MiniMastNetwork() (= studies/models/minimast.yaml)";
+    const SensitivityReport report =
+        BuildSensitivityReport(LoadedModel(MiniMastNetwork()), options);
+    WriteSensitivityFiles(report, output);
+    WriteSensitivityTable(report, std::cout);
+    std::cout << fmt::format("written: {0}/report.html, {0}/report.json, {0}/report.csv\n", output);
+    return report.s.modes.status == ComputationStatus::kSuccess ? 0 : 1;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "sensitivity_report: " << e.what() << "\n";
+    return 2;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "sensitivity_report: " << e.what() << "\n";
+    return 1;
+  }
+}
