@@ -34,3 +34,10 @@ holzer_add_test(test_estimation_file
   LIBS holzer_driver holzer_minimast_estimation nlohmann_json::nlohmann_json)
 target_compile_definitions(test_estimation_file PRIVATE
   HOLZER_MODELS_DIR="${PROJECT_SOURCE_DIR}/studies/models")
+
+# The sensitivity report rendered in headless Chromium (scripts/setup-debian.sh --tests):
+# no console message, every figure of non-zero size; the screenshot stays in the build folder
+# (tests/studies/sensitivity_report_render/report.png).
+add_test(NAME SensitivityReportRendersInChromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:sensitivity_report>
+          ${CMAKE_CURRENT_BINARY_DIR}/sensitivity_report_render)
