@@ -1,7 +1,7 @@
 # studies: the general driver `holzer` and one executable per seed study.
 
 # The sensitivity report (HTML, JSON, CSV) of `holzer sensitivity` and the study.
-add_library(holzer_sensitivity_report STATIC sensitivity_report.cpp)
+add_library(holzer_sensitivity_report STATIC sensitivity_report.cpp network_vtk.cpp)
 target_include_directories(holzer_sensitivity_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holzer_sensitivity_report
   PUBLIC holzer::io holzer::ad

@@ -1078,8 +1078,9 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
     } catch (const std::exception& e) {
       throw std::invalid_argument(std::string("--output: ") + e.what());
     }
-    out << fmt::format("written: {0}/report.html, {0}/report.json, {0}/report.csv\n",
-                       command.output);
+    out << fmt::format(
+        "written: {0}/report.html, report.json, report.csv, network.vtk, mode_NN.vtk\n",
+        command.output);
   } else if (options.format == "json") {
     WriteSensitivityJson(report, out);
   } else if (options.format == "csv") {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "studies/network_vtk.hpp"
 #include "studies/xml_text.hpp"
 
 namespace holzer {
@@ -427,6 +428,20 @@ void WriteSensitivityFiles(const SensitivityReport& report, const std::string& d
   write("report.html", WriteSensitivityHtml);
   write("report.json", WriteSensitivityJson);
   write("report.csv", WriteSensitivityCsv);
+  // ParaView: the undeformed network, and each mode shape on the same points.
+  write("network.vtk", [](const SensitivityReport& r, std::ostream& out) {
+    WriteNetworkVtk(out, r.network, "holzer " + r.model + ": network");
+  });
+  for (size_t i = 0; i < report.s.modes.modes.size(); ++i) {
+    const NetworkMode& mode = report.s.modes.modes[i];
+    write(fmt::format("mode_{:02d}.vtk", i + 1),
+          [&](const SensitivityReport& r, std::ostream& out) {
+            WriteNetworkVtk(out, r.network,
+                            fmt::format("holzer {}: mode {}, {:.8g} Hz, {}", r.model, i + 1,
+                                        mode.omega / kTwoPi, ToString(mode.kind)),
+                            &mode);
+          });
+  }
 }
 
 }  // namespace holzer

@@ -49,8 +49,9 @@ void WriteSensitivityCsv(const SensitivityReport& report, std::ostream& out);
 void WriteSensitivityTable(const SensitivityReport& report, std::ostream& out);
 void WriteSensitivityHtml(const SensitivityReport& report, std::ostream& out);
 
-/// Writes report.html, report.json and report.csv into directory dir (created if needed);
-/// throws std::runtime_error naming the file that cannot be written.
+/// Writes report.html, report.json, report.csv, network.vtk and mode_NN.vtk per mode
+/// (studies/network_vtk.hpp) into directory dir (created if needed); throws
+/// std::runtime_error naming the file that cannot be written.
 void WriteSensitivityFiles(const SensitivityReport& report, const std::string& dir);
 
 }  // namespace holzer

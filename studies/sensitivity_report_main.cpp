@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
         BuildSensitivityReport(LoadedModel(MiniMastNetwork()), options);
     WriteSensitivityFiles(report, output);
     WriteSensitivityTable(report, std::cout);
-    std::cout << fmt::format("written: {0}/report.html, {0}/report.json, {0}/report.csv\n", output);
+    std::cout << fmt::format(
+        "written: {0}/report.html, report.json, report.csv, network.vtk, mode_NN.vtk\n", output);
     return report.s.modes.status == ComputationStatus::kSuccess ? 0 : 1;
   } catch (const std::invalid_argument& e) {
     std::cerr << "sensitivity_report: " << e.what() << "\n";

@@ -4,6 +4,9 @@
 //                               6 rigid), shapes and kinds
 //   BM_MiniMast3DGradients      the same plus derivatives of every root in 10 parameters
 //                               (repeated roots: directional derivatives)
+//   BM_SensitivityReport        issue 14's whole report of the 3-D Mini-MAST: every mode below
+//                               100 Hz and all 81 parameters, differences re-solved, the HTML,
+//                               JSON, CSV and VTK text built in memory (goal: under 2 s)
 //   BM_TrussFrequencies/BAYS    first 10 roots of SpaceTrussTower(BAYS) (12 members per bay);
 //                               counter per_root (CPU seconds per root)
 //   BM_TrussGradients/BAYS      the same with modes and gradients in 10 parameters
@@ -20,6 +23,7 @@
 
 #include <cstdio>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +32,8 @@
 #include "core/network/reference_networks.hpp"
 #include "optim/network_estimation.hpp"
 #include "studies/minimast_estimation.hpp"
+#include "studies/network_vtk.hpp"
+#include "studies/sensitivity_report.hpp"
 
 namespace holzer {
 namespace {
@@ -61,6 +67,24 @@ void BM_MiniMast3DGradients(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MiniMast3DGradients)->Unit(benchmark::kMillisecond);
+
+void BM_SensitivityReport(benchmark::State& state) {
+  const LoadedModel model(MiniMastNetwork());
+  SensitivityReportOptions options;
+  options.request = Below100Hz();
+  for (auto _ : state) {
+    const SensitivityReport report = BuildSensitivityReport(model, options);
+    std::ostringstream text;
+    WriteSensitivityHtml(report, text);
+    WriteSensitivityJson(report, text);
+    WriteSensitivityCsv(report, text);
+    for (const NetworkMode& mode : report.s.modes.modes)
+      WriteNetworkVtk(text, report.network, "mode", &mode);
+    benchmark::DoNotOptimize(text.str().size());
+    state.counters["bytes"] = static_cast<double>(text.str().size());
+  }
+}
+BENCHMARK(BM_SensitivityReport)->Unit(benchmark::kMillisecond);
 
 std::vector<std::string> TrussParameters(const Network<double>& net) {
   std::vector<std::string> names;
