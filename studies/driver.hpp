@@ -20,6 +20,10 @@
 //   holzer estimate ESTIMATION [--solver lm|ipopt|nlopt] [--starts N] [--format table|json]
 //       Bayesian updating of a network model from measured frequencies and static
 //       displacements (studies/estimate_command.hpp; file schema in optim/estimation_file.hpp).
+//   holzer sensitivity MODEL [--wrt PATTERN[,PATTERN...]] [--count N | --fmax HZ] [--sigma S]
+//                [--fd-step H] [--no-fd] [--format table|json|csv|html] [--output DIR]
+//       exact sensitivities of the natural frequencies, elasticities, finite-difference
+//       checks, MAC and identifiability (studies/sensitivity_report.hpp).
 //
 // --set values are numbers or arithmetic as in model files ("2*27565000"). The program never
 // converts units: the file's declared units are reported as given.
