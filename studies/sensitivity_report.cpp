@@ -180,6 +180,16 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
   };
   report.s = NetworkFrequencySensitivities(report.network, options.request, p, options.sensitivity);
   report.identifiability = FrequencyFisherInformation(report.s, options.sensitivity.sigma);
+  try {
+    report.rigid_mass = NetworkRigidMasses(report.network);
+    for (const NetworkMode& mode : report.s.modes.modes) {
+      const Eigen::Matrix<double, 6, 1> gamma = NetworkParticipationFactors(report.network, mode);
+      report.effective_mass.push_back(gamma.cwiseProduct(gamma));
+    }
+  } catch (const std::invalid_argument& e) {
+    report.effective_mass.clear();
+    report.effective_mass_note = e.what();
+  }
   for (Eigen::Index i = 0; i < report.s.fd_agreement.rows(); ++i)
     for (Eigen::Index j = 0; j < report.s.fd_agreement.cols(); ++j)
       if (std::isfinite(report.s.fd_agreement(i, j))) {
@@ -234,6 +244,20 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     mac.push_back(row);
   }
   doc["mac"] = mac;
+  constexpr const char* kMotions[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  if (!r.effective_mass.empty()) {
+    Json masses = Json::array();
+    for (const auto& m : r.effective_mass) {
+      Json one = Json::object();
+      for (int k = 0; k < 6; ++k) one[kMotions[k]] = m(k);
+      masses.push_back(one);
+    }
+    Json total = Json::object();
+    for (int k = 0; k < 6; ++k) total[kMotions[k]] = r.rigid_mass(k);
+    doc["effective_mass"] = {{"per_mode", masses}, {"rigid", total}, {"about", {0.0, 0.0, 0.0}}};
+  } else {
+    doc["effective_mass"] = {{"note", r.effective_mass_note}};
+  }
   doc["finite_differences"] = {
       {"compared", r.compared}, {"worst_agreement", r.worst_agreement}, {"solves", s.fd_solves}};
   const FrequencyIdentifiability& f = r.identifiability;
@@ -375,6 +399,32 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
     out << "</div>\n";
   }
   out << "</div>\n";
+  // Effective modal masses.
+  out << "<h2>Effective modal masses</h2>\n";
+  if (r.effective_mass.empty()) {
+    out << "<p>Not computed: " << EscapeXml(r.effective_mass_note) << "</p>\n";
+  } else {
+    out << "<p>Gamma<sup>2</sup> of each mode (unit generalised mass) in the rigid motions of the "
+           "whole model: translations along x, y, z (mass) and rotations about the global axes "
+           "through the origin (moment of inertia), with the running sum as a percentage of the "
+           "model's own (the masses at held DOFs never participate).</p>\n<table><tr><th>n</th>"
+           "<th>Hz</th>";
+    constexpr const char* kMotions[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    for (const char* k : kMotions) out << "<th>" << k << "</th><th>sum %</th>";
+    out << "</tr>\n";
+    Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int i = 0; i < nm; ++i) {
+      sum += r.effective_mass[i];
+      out << fmt::format("<tr><td>{}</td><td>{:.6g}</td>", i + 1, s.modes.modes[i].omega / kTwoPi);
+      for (int k = 0; k < 6; ++k)
+        out << fmt::format("<td>{:.4g}</td><td>{:.1f}</td>", r.effective_mass[i](k),
+                           r.rigid_mass(k) > 0.0 ? 100.0 * sum(k) / r.rigid_mass(k) : 0.0);
+      out << "</tr>\n";
+    }
+    out << "<tr><th class=\"l\" colspan=\"2\">the model's</th>";
+    for (int k = 0; k < 6; ++k) out << fmt::format("<td>{:.4g}</td><td>100</td>", r.rigid_mass(k));
+    out << "</tr>\n</table>\n";
+  }
   // MAC.
   out << "<h2>Modal assurance criterion between the modes</h2>\n<p>MAC of the node "
          "translations, white 0, black 1.</p>\n";

@@ -4,7 +4,13 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <tuple>
+
+#include "core/network/network_assembly.hpp"
+#include "core/network/network_response.hpp"
+#include "core/quadrature.hpp"
 
 namespace holzer {
 
@@ -268,6 +274,132 @@ SensorModes<double> NetworkSensorModes(const Network<double>& net,
         e.dot(NetworkModeAtPoints(net, mode, {point}).row(0).head<3>().transpose()));
   }
   return out;
+}
+
+}  // namespace holzer
+
+namespace holzer {
+
+namespace {
+
+/// Rigid motion k of the whole network at position p (global): 0..2 the unit translation along
+/// axis k, 3..5 the unit rotation about axis k - 3 through `about` (displacement, rotation).
+Eigen::Matrix<double, 6, 1> RigidMotion(int k, const Eigen::Vector3d& p,
+                                        const Eigen::Vector3d& about) {
+  Eigen::Matrix<double, 6, 1> r = Eigen::Matrix<double, 6, 1>::Zero();
+  const Eigen::Vector3d e = Eigen::Vector3d::Unit(k % 3);
+  if (k < 3) {
+    r.head<3>() = e;
+  } else {
+    r.head<3>() = e.cross(p - about);
+    r.tail<3>() = e;
+  }
+  return r;
+}
+
+/// The mass inner product density of two local six-vectors (displacements, rotations) of a
+/// section: m on the translations, Ip on the torsional rotation, rIx on the x-z bending
+/// rotation (ry), rIy on the y-z one (rx), as NetworkKineticMass.
+double MassDensity(const Section<double>& s, const Vector6<double>& w, const Vector6<double>& v) {
+  return s.m * w.head<3>().dot(v.head<3>()) + s.Ip * w(5) * v(5) + s.rIx * w(4) * v(4) +
+         s.rIy * w(3) * v(3);
+}
+
+/// Sum over the members of `structure`, each split into n Gauss intervals, of the Gauss points'
+/// f(member, geometry, z, position), times the weight and length.
+template <class F>
+void AlongMembers(const Network<double>& structure, const std::function<int(int)>& intervals,
+                  F&& f) {
+  for (size_t m = 0; m < structure.members.size(); ++m) {
+    const Section<double>& s = structure.members[m].section;
+    if (s.omega_a != 0.0 || s.omega_t != 0.0)
+      throw std::invalid_argument("network '" + structure.name + "': member '" +
+                                  structure.members[m].name +
+                                  "' carries an appendage, whose mass depends on omega: no "
+                                  "participation factors or rigid masses for it");
+    const MemberGeometry<double> g = Geometry(structure, static_cast<int>(m));
+    const int n = intervals(static_cast<int>(m));
+    for (int j = 0; j < n; ++j)
+      for (int q = 0; q < kGaussPoints; ++q) {
+        const double z = g.L * ((j + 0.5 * (1.0 + kGaussX[q])) / n);
+        const Eigen::Vector3d p = g.end_a + (g.end_b - g.end_a) * (z / g.L);
+        f(static_cast<int>(m), g, z, p, (0.5 * kGaussW[q] / n) * g.L);
+      }
+  }
+}
+
+Vector6<double> Local(const MemberGeometry<double>& g, const Eigen::Matrix<double, 6, 1>& r) {
+  Vector6<double> out;
+  out << g.R * r.head<3>(), g.R * r.tail<3>();
+  return out;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 6, 1> NetworkParticipationFactors(const Network<double>& net,
+                                                        const NetworkMode& mode,
+                                                        const Eigen::Vector3d& about) {
+  const Network<double> structure = SubdivideNetwork(net, mode.counts);
+  const NetworkDofMap dofs = NumberNetworkDofs(structure);
+  Eigen::Matrix<double, 6, 1> gamma = Eigen::Matrix<double, 6, 1>::Zero();
+  std::vector<Vector12<double>> ends(structure.members.size());
+  std::vector<MotionSet> motions(structure.members.size());
+  for (size_t m = 0; m < structure.members.size(); ++m) {
+    const int i = static_cast<int>(m);
+    const Matrix12<double> Tm = MemberTransformation(structure, i, Geometry(structure, i));
+    motions[m] = SolvedMotions(structure, Tm);
+    ends[m] = Tm * MemberNodeDisplacements(structure, dofs, i, mode.u);
+  }
+  // The rods are not subdivided: split the integral where their wave is long (as
+  // NetworkKineticMass).
+  const auto intervals = [&](int m) {
+    const Section<double>& s = structure.members[m].section;
+    const double L = Geometry(structure, m).L;
+    double x = 0.0;
+    for (const auto& [S, mu, k] :
+         {std::make_tuple(s.EA, s.m, s.kz), std::make_tuple(s.GJ, s.Ip, s.krz)})
+      if (S > 0.0)
+        x = std::max(x, std::sqrt(std::abs(RodFrequencyParameter(S, mu, k, L, mode.omega))));
+    return std::max(1, static_cast<int>(std::ceil(x / 2.5)));
+  };
+  AlongMembers(structure, intervals,
+               [&](int m, const MemberGeometry<double>& g, double z, const Eigen::Vector3d& p,
+                   double weight) {
+                 const Section<double>& s = structure.members[m].section;
+                 Vector6<double> w, resultant;
+                 PieceStateAt(s, g.L, mode.omega, motions[m], ends[m],
+                              Vector3<double>(Vector3<double>::Zero()), z, &w, &resultant);
+                 for (int k = 0; k < 6; ++k)
+                   gamma(k) += weight * MassDensity(s, w, Local(g, RigidMotion(k, p, about)));
+               });
+  for (const NetworkBody<double>& b : structure.bodies) {
+    const Vector6<double> x = NodeDisplacements(dofs, b.node, mode.u);
+    const Matrix6<double> M = BodyMassMatrix(b);
+    for (int k = 0; k < 6; ++k)
+      gamma(k) += x.dot(M * RigidMotion(k, structure.nodes[b.node].x, about));
+  }
+  return gamma;
+}
+
+Eigen::Matrix<double, 6, 1> NetworkRigidMasses(const Network<double>& net,
+                                               const Eigen::Vector3d& about) {
+  Eigen::Matrix<double, 6, 1> mass = Eigen::Matrix<double, 6, 1>::Zero();
+  AlongMembers(
+      net, [](int) { return 1; },
+      [&](int m, const MemberGeometry<double>& g, double, const Eigen::Vector3d& p, double weight) {
+        for (int k = 0; k < 6; ++k) {
+          const Vector6<double> r = Local(g, RigidMotion(k, p, about));
+          mass(k) += weight * MassDensity(net.members[m].section, r, r);
+        }
+      });
+  for (const NetworkBody<double>& b : net.bodies) {
+    const Matrix6<double> M = BodyMassMatrix(b);
+    for (int k = 0; k < 6; ++k) {
+      const Eigen::Matrix<double, 6, 1> r = RigidMotion(k, net.nodes[b.node].x, about);
+      mass(k) += r.dot(M * r);
+    }
+  }
+  return mass;
 }
 
 }  // namespace holzer

@@ -59,6 +59,23 @@ NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequ
 /// one). Throws std::invalid_argument for omega <= 0 or not finite.
 NetworkMode NetworkModeAt(NetworkOperator& op, double omega, double* relative_residual = nullptr);
 
+/// The participation factors of a mode (unit generalised mass) in the six rigid motions r of
+/// the whole network: Gamma = phi^T M r for the translations along x, y, z and the rotations
+/// about the global axes through `about`, the members' mass integrated along the exact field of
+/// each piece of the mode's discretisation (10-point Gauss-Legendre; m on the translations, Ip,
+/// rIx, rIy on the section rotations, as NetworkKineticMass) and the bodies' 6x6 mass
+/// matrices. Gamma^2 is the mode's effective mass in that motion; over all modes the effective
+/// masses sum to NetworkRigidMasses (the masses at held DOFs excepted). Throws
+/// std::invalid_argument for a member with an appendage (its mass depends on omega).
+Eigen::Matrix<double, 6, 1> NetworkParticipationFactors(
+    const Network<double>& net, const NetworkMode& mode,
+    const Eigen::Vector3d& about = Eigen::Vector3d::Zero());
+
+/// r^T M r of the six rigid motions of NetworkParticipationFactors: the total mass in each
+/// translation, the moments of inertia about the axes through `about`.
+Eigen::Matrix<double, 6, 1> NetworkRigidMasses(
+    const Network<double>& net, const Eigen::Vector3d& about = Eigen::Vector3d::Zero());
+
 /// Where a point on a member of `net` lies on the discretisation `counts` (SubdivideNetwork: a
 /// member's pieces are consecutive and equal): the piece, its index k along the member, the
 /// pieces' length h and the distance z from the piece's end a. Throws std::invalid_argument for

@@ -338,3 +338,85 @@ TEST(NetworkBodies, MassMatrixIsTheKineticEnergyOfTheOffsetBody) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(NetworkModes, CantileverEffectiveMassesAreTheClosedForms) {
+  // A uniform cantilever along x (section x axis along global y): its bending-x modes move in
+  // y with effective mass 4 sigma_n^2 / (beta_n L)^2 m L, sigma_n = (sinh - sin) / (cosh + cos)
+  // at beta_n L (the integral of the unit-mass cantilever shape); its axial modes move in x
+  // with 8 / ((2n - 1) pi)^2 m L; its torsion modes in the rotation about x with the same
+  // fractions of Ip L. Every other participation is zero.
+  const Section<double> s{2.0e3, 50.0, 1.0, 2.3, 1.3, 0.05};
+  const double L = 1.7;
+  const Network<double> net = test::Cantilever(Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0, 0),
+                                               Eigen::Vector3d(0, 1, 0), s);
+  FrequencyRequest request;
+  request.count = 14;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  int bending = 0, axial = 0, torsion = 0;
+  for (const NetworkMode& mode : modes.modes) {
+    const Eigen::Matrix<double, 6, 1> gamma = NetworkParticipationFactors(net, mode);
+    Eigen::Matrix<double, 6, 1> expected = Eigen::Matrix<double, 6, 1>::Zero();
+    int along = -1;
+    if (mode.kind == ModeKind::kBendingX) {
+      const double b = static_cast<double>(test::CantileverRoot(++bending));
+      const double sigma = (std::sinh(b) - std::sin(b)) / (std::cosh(b) + std::cos(b));
+      along = 1, expected(1) = 4.0 * sigma * sigma / (b * b) * s.m * L;
+    } else if (mode.kind == ModeKind::kAxial) {
+      const double n = ++axial;
+      along = 0, expected(0) = 8.0 / std::pow((2 * n - 1) * M_PI, 2) * s.m * L;
+    } else if (mode.kind == ModeKind::kTorsion) {
+      const double n = ++torsion;
+      along = 3, expected(3) = 8.0 / std::pow((2 * n - 1) * M_PI, 2) * s.Ip * L;
+    } else {
+      continue;  // bending-y: moves in z with a rotation about y through the origin
+    }
+    for (int k = 0; k < 6; ++k) {
+      if (k == along) {
+        EXPECT_NEAR(gamma(k) * gamma(k) / expected(k), 1.0, 1e-12) << ToString(mode.kind);
+      } else if (!(along == 1 && k == 5)) {  // bending in y also rotates about z
+        EXPECT_LT(std::abs(gamma(k)), 1e-13) << ToString(mode.kind) << " " << k;
+      }
+    }
+  }
+  EXPECT_GE(bending, 3);
+  EXPECT_GE(axial, 1);
+  EXPECT_GE(torsion, 1);
+}
+
+TEST(NetworkModes, FreeRigidModesCarryTheWholeMass) {
+  // A free space truss with bodies: its six rigid modes (any orthonormal basis of them) carry
+  // all of the mass in each translation, and all of the moments of inertia in each rotation;
+  // the elastic modes none.
+  Network<double> net = SpaceTrussTower(2, 1.0);
+  net.supports.clear();
+  net.bodies.push_back({"top", static_cast<int>(net.nodes.size()) - 1, 3.0, 0.2, 0.3, 0.4, 0.01,
+                        0.02, 0.03, Eigen::Vector3d(0.1, -0.2, 0.05)});
+  FrequencyRequest request;
+  request.count = 10;
+  const NetworkModes modes = ComputeNetworkModes(net, request);
+  ASSERT_EQ(modes.status, ComputationStatus::kSuccess) << modes.message;
+  ASSERT_EQ(modes.frequencies.rigid_body_modes, 6);
+  const Eigen::Vector3d about(0.3, 0.2, 0.5);
+  const Eigen::Matrix<double, 6, 1> total = NetworkRigidMasses(net, about);
+  Eigen::Matrix<double, 6, 1> rigid = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const NetworkMode& mode : modes.modes) {
+    const Eigen::Matrix<double, 6, 1> gamma = NetworkParticipationFactors(net, mode, about);
+    if (mode.omega == 0.0)
+      rigid += gamma.cwiseProduct(gamma);
+    else
+      EXPECT_LT(gamma.cwiseAbs().maxCoeff(), 1e-10 * std::sqrt(total.maxCoeff()));
+  }
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(rigid(k) / total(k), 1.0, 1e-10) << k;
+  // The translations' rigid mass is the total mass: m L of every member plus the bodies.
+  double mass = 3.0;
+  for (int m = 0; m < static_cast<int>(net.members.size()); ++m)
+    mass += net.members[m].section.m * Geometry(net, m).L;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(total(k) / mass, 1.0, 1e-14);
+}
+
+}  // namespace
+}  // namespace holzer
