@@ -1042,6 +1042,7 @@ struct SensitivityCommandOptions {
   double fd_step = 1e-6;
   bool no_fd = false;
   std::string output;
+  std::string test;
 };
 
 /// holzer sensitivity: the report of studies/sensitivity_report.hpp on a model file of either
@@ -1062,11 +1063,19 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
   report_options.sensitivity.fd_step = command.fd_step;
   report_options.sensitivity.finite_differences = !command.no_fd;
   report_options.source = options.model_path;
+  report_options.test_path = command.test;
+  try {
+    MatchParameters(model.ParameterNames(), report_options.wrt);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--wrt: ") + e.what());
+  }
   SensitivityReport report;
   try {
     report = BuildSensitivityReport(model, report_options);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--wrt: ") + e.what());
+    // What is left to be wrong is the measured modes' file (its reader names line and column).
+    if (command.test.empty()) throw;
+    throw std::invalid_argument("--test " + command.test + ": " + e.what());
   }
   const bool success = report.s.modes.status == ComputationStatus::kSuccess;
   if (!success)
@@ -1236,6 +1245,10 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                                   "relative step of the finite-difference check (default 1e-6)");
   sensitivity_command->add_flag("--no-fd", sensitivity.no_fd,
                                 "no finite-difference check (exact derivatives only)");
+  sensitivity_command->add_option(
+      "--test", sensitivity.test,
+      "measured modes (CSV: hz,NODE.DOF,... one row per mode; core/io/measured_modes.hpp) to "
+      "correlate with the model's: MAC pairs, frequency errors, COMAC, cross-orthogonality");
   sensitivity_command->add_option(
       "--output", sensitivity.output,
       "directory: write report.html, report.json and report.csv there (and a summary here)");

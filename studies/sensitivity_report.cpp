@@ -157,6 +157,76 @@ std::string ModeDrawing(const Network<double>& net, const NetworkMode& mode, int
   return svg + "</svg>\n";
 }
 
+/// The test-correlation section: the pairs with their frequency errors and the changes of the
+/// most influential parameters that would close them alone, COMAC, the MAC of test against
+/// model and the cross-orthogonality.
+void WriteTestCorrelationHtml(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  const ModeCorrelation& c = r.correlation;
+  const int nt = static_cast<int>(r.test.hz.size());
+  out << "<h2>Test correlation</h2>\n<p>" << nt << " measured modes at " << r.test.sensors.size()
+      << " sensors (" << EscapeXml(r.test.source)
+      << "), each paired with the model mode of largest MAC (each model mode once). Beside each "
+         "frequency error, the parameters that move that frequency most, with the relative "
+         "change of each that would close the error alone (error / elasticity).</p>\n";
+  out << "<table><tr><th>test</th><th>Hz</th><th>model</th><th>Hz</th><th>error %</th>"
+         "<th>MAC</th><th>XOR</th><th class=\"l\">would close it alone</th></tr>\n";
+  int paired = 0;
+  for (int i = 0; i < nt; ++i) {
+    const int j = c.pair[i];
+    if (j < 0) {
+      out << fmt::format(
+          "<tr><td>{}</td><td>{:.6g}</td><td colspan=\"6\" class=\"l\">no model "
+          "mode left to pair</td></tr>\n",
+          i + 1, r.test.hz[i]);
+      continue;
+    }
+    const double model_hz = s.modes.modes[j].omega / kTwoPi;
+    const double error = model_hz / r.test.hz[i] - 1.0;
+    std::string fixes;
+    for (size_t k = 0; k < std::min<size_t>(3, s.rank[j].size()); ++k) {
+      const int p = s.rank[j][k];
+      fixes +=
+          fmt::format("{} {:+.2f} %; ", EscapeXml(s.names[p]), -100.0 * error / s.elasticity(j, p));
+    }
+    const double xor_diag = c.cross_orthogonality.size() > 0
+                                ? c.cross_orthogonality(paired, paired)
+                                : std::numeric_limits<double>::quiet_NaN();
+    ++paired;
+    out << fmt::format(
+        "<tr><td>{}</td><td>{:.6g}</td><td>{}</td><td>{:.6g}</td><td>{:+.3f}</td><td>{:.4f}</td>"
+        "<td>{}</td><td class=\"l\">{}</td></tr>\n",
+        i + 1, r.test.hz[i], j + 1, model_hz, 100.0 * error, c.mac(i, j), Cell(xor_diag, "{:.4f}"),
+        fixes);
+  }
+  out << "</table>\n<h3>COMAC per sensor</h3>\n<table><tr><th class=\"l\">sensor</th>"
+         "<th>COMAC</th></tr>\n";
+  for (size_t k = 0; k < r.test.sensors.size(); ++k)
+    out << fmt::format("<tr><td class=\"l\">{}</td><td>{:.4f}</td></tr>\n",
+                       EscapeXml(r.test.sensors[k]), c.comac(k));
+  out << "</table>\n";
+  std::vector<std::string> test_rows, model_columns;
+  for (int i = 0; i < nt; ++i)
+    test_rows.push_back(fmt::format("test {} ({:.4g} Hz)", i + 1, r.test.hz[i]));
+  for (size_t j = 0; j < s.modes.modes.size(); ++j)
+    model_columns.push_back(fmt::format("{} ({:.4g} Hz)", j + 1, s.modes.modes[j].omega / kTwoPi));
+  out << "<h3>MAC of the measured against the model modes</h3>\n";
+  out << HeatMap(
+      c.mac, test_rows, model_columns, [](double v) { return Grey(v); }, "test MAC");
+  if (c.cross_orthogonality.size() > 0) {
+    out << "<h3>Cross-orthogonality of the pairs (SEREP mass at the sensors)</h3>\n";
+    std::vector<std::string> pair_rows;
+    for (int i = 0; i < nt; ++i)
+      if (c.pair[i] >= 0) pair_rows.push_back(fmt::format("{} / {}", i + 1, c.pair[i] + 1));
+    out << HeatMap(
+        Eigen::MatrixXd(c.cross_orthogonality.cwiseAbs()), pair_rows, pair_rows,
+        [](double v) { return Grey(v); }, "cross-orthogonality");
+  } else {
+    out << "<p>No cross-orthogonality: fewer sensors than pairs (the mass condensed to the "
+           "sensors is not defined).</p>\n";
+  }
+}
+
 }  // namespace
 
 SensitivityReport BuildSensitivityReport(const LoadedModel& model,
@@ -180,6 +250,12 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
   };
   report.s = NetworkFrequencySensitivities(report.network, options.request, p, options.sensitivity);
   report.identifiability = FrequencyFisherInformation(report.s, options.sensitivity.sigma);
+  if (!options.test_path.empty()) {
+    report.test = ReadMeasuredModesCsv(options.test_path);
+    report.correlation = CorrelateModes(report.network, report.s.modes.modes, report.test.sensors,
+                                        report.test.shapes);
+    report.has_test = true;
+  }
   try {
     report.rigid_mass = NetworkRigidMasses(report.network);
     for (const NetworkMode& mode : report.s.modes.modes) {
@@ -257,6 +333,35 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     doc["effective_mass"] = {{"per_mode", masses}, {"rigid", total}, {"about", {0.0, 0.0, 0.0}}};
   } else {
     doc["effective_mass"] = {{"note", r.effective_mass_note}};
+  }
+  if (r.has_test) {
+    const ModeCorrelation& c = r.correlation;
+    Json pairs = Json::array();
+    for (size_t i = 0; i < r.test.hz.size(); ++i) {
+      const int j = c.pair[i];
+      Json p = {{"measured", i + 1}, {"measured_hz", r.test.hz[i]}};
+      if (j >= 0) {
+        const double model_hz = s.modes.modes[j].omega / kTwoPi;
+        p["model"] = j + 1;
+        p["model_hz"] = model_hz;
+        p["error_percent"] = 100.0 * (model_hz / r.test.hz[i] - 1.0);
+        p["mac"] = c.mac(i, j);
+      }
+      pairs.push_back(p);
+    }
+    Json comac = Json::object();
+    for (size_t k = 0; k < r.test.sensors.size(); ++k) comac[r.test.sensors[k]] = c.comac(k);
+    doc["test"] = {{"source", r.test.source}, {"pairs", pairs}, {"comac", comac}};
+    if (c.cross_orthogonality.size() > 0) {
+      Json xor_rows = Json::array();
+      for (Eigen::Index a = 0; a < c.cross_orthogonality.rows(); ++a) {
+        Json row = Json::array();
+        for (Eigen::Index b = 0; b < c.cross_orthogonality.cols(); ++b)
+          row.push_back(c.cross_orthogonality(a, b));
+        xor_rows.push_back(row);
+      }
+      doc["test"]["cross_orthogonality"] = xor_rows;
+    }
   }
   doc["finite_differences"] = {
       {"compared", r.compared}, {"worst_agreement", r.worst_agreement}, {"solves", s.fd_solves}};
@@ -425,6 +530,7 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
     for (int k = 0; k < 6; ++k) out << fmt::format("<td>{:.4g}</td><td>100</td>", r.rigid_mass(k));
     out << "</tr>\n</table>\n";
   }
+  if (r.has_test) WriteTestCorrelationHtml(r, out);
   // MAC.
   out << "<h2>Modal assurance criterion between the modes</h2>\n<p>MAC of the node "
          "translations, white 0, black 1.</p>\n";

@@ -4,8 +4,12 @@
 // derivative, the elasticity (p / f) df/dp, its rank (tornado chart), the central difference
 // of re-solved frequencies beside it (step and agreement); a heat map of elasticities over
 // modes and parameters; the MAC between the modes; a drawing of each mode shape (an oblique
-// projection of the network, undeformed and deformed); the Fisher information of a frequency
-// test (rank, condition, posterior relative standard deviations, correlations).
+// projection of the network, undeformed and deformed); the effective modal masses; the Fisher
+// information of a frequency test (rank, condition, posterior relative standard deviations,
+// correlations); with measured modes, the test correlation: each measured mode paired with the
+// model mode of largest MAC, the frequency errors beside the changes of the most influential
+// parameters that would close them alone (error / elasticity), COMAC per sensor and the
+// cross-orthogonality with the model's mass condensed to the sensors.
 //
 // Used by `holzer sensitivity` (studies/driver.cpp) and the study sensitivity_report.
 #pragma once
@@ -16,6 +20,8 @@
 
 #include "ad/network_sensitivity.hpp"
 #include "core/io/loaded_model.hpp"
+#include "core/io/measured_modes.hpp"
+#include "core/network/mode_correlation.hpp"
 
 namespace holzer {
 
@@ -24,6 +30,8 @@ struct SensitivityReportOptions {
   FrequencyRequest request;      ///< which roots
   SensitivityOptions sensitivity;
   std::string source;  ///< the model file's path ("" for a built-in model)
+  /// Measured modes for test correlation (core/io/measured_modes.hpp); empty: none.
+  std::string test_path;
 };
 
 struct SensitivityReport {
@@ -40,6 +48,11 @@ struct SensitivityReport {
   std::vector<Eigen::Matrix<double, 6, 1>> effective_mass;
   Eigen::Matrix<double, 6, 1> rigid_mass = Eigen::Matrix<double, 6, 1>::Zero();
   std::string effective_mass_note;  ///< why there are none, if so
+  /// Test correlation, when a test was given: the measured modes, their correlation with the
+  /// model's (core/network/mode_correlation.hpp).
+  bool has_test = false;
+  MeasuredModes test;
+  ModeCorrelation correlation;
 };
 
 /// The report of `model` (a file's LoadedModel: its parameters, seeding and re-solves). Throws

@@ -22,11 +22,15 @@ int main(int argc, char** argv) {
   app.Add("--fmax", fmax, "highest frequency (Hz)").Positive();
   app.Add("--sigma", sigma, "frequency measurement standard deviation, relative (seed 001: 1 %)")
       .Positive();
+  std::string test;
+  app.Add("--test", test,
+          "measured modes to correlate (CSV: hz,NODE.DOF,...; core/io/measured_modes.hpp)");
   if (const int code = app.Parse(argc, argv, std::cout, std::cerr); code >= 0) return code;
   try {
     SensitivityReportOptions options;
     options.request.max_omega = 2.0 * M_PI * fmax;
     options.sensitivity.sigma = sigma;
+    options.test_path = test;
     options.source = "built-in MiniMastNetwork() (= studies/models/minimast.yaml)";
     const SensitivityReport report =
         BuildSensitivityReport(LoadedModel(MiniMastNetwork()), options);

@@ -209,3 +209,117 @@ TEST(SensitivityCommand, BadInputIsExitTwoWithAMessage) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+/// The modes (columns) of a network at sensors NODE.DOF, as a measured modes CSV with the given
+/// frequencies, written to a temporary file.
+std::string WriteMeasured(const std::string& file, const std::vector<std::string>& sensors,
+                          const std::vector<double>& hz, const Eigen::MatrixXd& shapes) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("holzer_" + std::to_string(::getpid()) + "_" + file))
+                               .string();
+  std::ofstream out(path);
+  out << "# synthetic test\nhz";
+  for (const std::string& s : sensors) out << "," << s;
+  out << "\n";
+  for (size_t m = 0; m < hz.size(); ++m) {
+    out << fmt::format("{:.17g}", hz[m]);
+    for (Eigen::Index k = 0; k < shapes.rows(); ++k) out << fmt::format(",{:.17g}", shapes(k, m));
+    out << "\n";
+  }
+  return path;
+}
+
+TEST(SensitivityCommand, TestCorrelationPairsAStiffenedModelsModes) {
+  // "Measured": the clamped Mini-MAST with both beams' torsional and axial stiffness 4 % higher,
+  // its first two torsion and two axial modes at four sensors, scaled and sign-flipped as a
+  // test would give them. The report pairs each with the model's same mode (MAC > 0.99), its error
+  // is minus the stiffness's share (elasticity e: f_model / f_test - 1 ~ -e 4 %), and the change of
+  // the parameters that would close it alone is the error over their elasticity.
+  const std::string model = ModelPath("minimast_clamped.yaml");
+  Network<double> stiff = LoadNetworkFile(model);
+  for (const char* p : {"beam1.GJ", "beam2.GJ", "beam1.EA", "beam2.EA"}) stiff.Parameter(p) *= 1.04;
+  FrequencyRequest request;
+  request.max_omega = 2.0 * M_PI * 100.0;
+  const NetworkModes measured = ComputeNetworkModes(stiff, request);
+  const std::vector<std::string> sensors = {"bay18.uz", "bay18.rz", "bay10.uz", "bay10.rz"};
+  std::vector<double> hz;
+  std::vector<Eigen::VectorXd> columns;
+  int torsion = 0, axial = 0;  // two of each: four sensors see them independently
+  for (const NetworkMode& m : measured.modes) {
+    if (m.multiplicity != 1) continue;
+    if (!(m.kind == ModeKind::kTorsion && ++torsion <= 2) &&
+        !(m.kind == ModeKind::kAxial && ++axial <= 2))
+      continue;
+    hz.push_back(m.omega / (2.0 * M_PI));
+    Eigen::VectorXd v(sensors.size());
+    for (size_t k = 0; k < sensors.size(); ++k) {
+      const size_t dot = sensors[k].rfind('.');
+      const int node = stiff.FindNode(sensors[k].substr(0, dot));
+      ASSERT_GE(node, 0) << sensors[k];
+      const std::string dof = sensors[k].substr(dot + 1);
+      int c = 0;
+      while (dof != kNodeDofNames[c]) ++c;
+      v(k) = m.node_displacements(node, c);
+    }
+    columns.push_back((hz.size() % 2 ? -3.7 : 0.2) * v);
+  }
+  ASSERT_EQ(hz.size(), 4u);
+  Eigen::MatrixXd shapes(sensors.size(), hz.size());
+  for (size_t m = 0; m < hz.size(); ++m) shapes.col(m) = columns[m];
+  const std::string path = WriteMeasured("stiff.csv", sensors, hz, shapes);
+  const RunResult r =
+      RunDriver({"sensitivity", model, "--fmax", "100", "--wrt",
+                 "beam*.GJ,beam*.EA,beam*.Ip,beam*.m", "--test", path, "--format", "json"});
+  std::filesystem::remove(path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  const nlohmann::json& pairs = doc.at("test").at("pairs");
+  ASSERT_EQ(pairs.size(), hz.size());
+  for (const nlohmann::json& p : pairs) {
+    const int j = p.at("model").get<int>() - 1;
+    const nlohmann::json& mode = doc.at("modes")[j];
+    EXPECT_GT(p.at("mac").get<double>(), 0.99);
+    EXPECT_NEAR(p.at("model_hz").get<double>(), mode.at("hz").get<double>(), 0.0);
+    // First order: f_model / f_test - 1 = -(sum of the stiffnesses' elasticities) * 4 %.
+    double share = 0.0;
+    for (const char* q : {"beam1.GJ", "beam2.GJ", "beam1.EA", "beam2.EA"})
+      share += mode.at("elasticity").at(q).get<double>();
+    EXPECT_NEAR(p.at("error_percent").get<double>() / 100.0, 1.0 / std::pow(1.04, share) - 1.0,
+                2e-3 * share)
+        << p;
+  }
+  for (const auto& [sensor, comac] : doc.at("test").at("comac").items())
+    EXPECT_GT(comac.get<double>(), 0.95) << sensor;
+  const nlohmann::json& x = doc.at("test").at("cross_orthogonality");
+  ASSERT_EQ(x.size(), hz.size());
+  for (size_t a = 0; a < x.size(); ++a) EXPECT_GT(x[a][a].get<double>(), 0.97);
+}
+
+TEST(SensitivityCommand, AMeasuredModesFileWithAnErrorIsExitTwoNamingLineAndColumn) {
+  const std::string model = ModelPath("minimast.yaml");
+  const struct {
+    std::string text, message;
+  } cases[] = {
+      {"freq,bay18.ux\n1,2\n", "header"},           {"hz,bay18.uq\n1,2\n", "DOF one of ux"},
+      {"hz,bay18.ux\n1,2,3\n", "expected 2 cells"}, {"hz,bay18.ux\n-1,2\n", "frequency in Hz > 0"},
+      {"hz,bay18.ux\n1,abc\n", "finite number"},    {"hz,nowhere.ux\n1,2\n", "no node 'nowhere'"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("holzer_" + std::to_string(::getpid()) + "_bad.csv"))
+                                 .string();
+    std::ofstream(path) << c.text;
+    const RunResult r =
+        RunDriver({"sensitivity", model, "--count", "8", "--no-fd", "--test", path});
+    std::filesystem::remove(path);
+    EXPECT_EQ(r.code, 2) << c.text;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--test"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace holzer

@@ -1,0 +1,99 @@
+#include "core/io/measured_modes.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/io/model_file.hpp"
+
+namespace holzer {
+
+namespace {
+
+std::vector<std::string> SplitCells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::stringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const size_t a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
+    cells.push_back(a == std::string::npos ? std::string() : cell.substr(a, b - a + 1));
+  }
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+}  // namespace
+
+MeasuredModes ParseMeasuredModesCsv(const std::string& text, const std::string& source) {
+  MeasuredModes out;
+  out.source = source;
+  std::stringstream in(text);
+  std::string line;
+  int number = 0;
+  bool header = false;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
+      continue;
+    const std::vector<std::string> cells = SplitCells(line);
+    if (!header) {
+      if (cells.empty() || cells[0] != "hz")
+        throw ModelFileError(source, number, 1, "hz",
+                             "expected the header 'hz,NODE.DOF,...' (first column hz)");
+      for (size_t c = 1; c < cells.size(); ++c) {
+        const size_t dot = cells[c].rfind('.');
+        const std::string dof = dot == std::string::npos ? "" : cells[c].substr(dot + 1);
+        if (dot == std::string::npos || dot == 0 ||
+            (dof != "ux" && dof != "uy" && dof != "uz" && dof != "rx" && dof != "ry" &&
+             dof != "rz"))
+          throw ModelFileError(source, number, static_cast<int>(c) + 1, cells[c],
+                               "expected a sensor NODE.DOF with DOF one of ux, uy, uz, rx, ry, "
+                               "rz");
+        out.sensors.push_back(cells[c]);
+      }
+      if (out.sensors.empty())
+        throw ModelFileError(source, number, 2, "", "expected at least one sensor column");
+      header = true;
+      continue;
+    }
+    if (cells.size() != out.sensors.size() + 1)
+      throw ModelFileError(source, number, 1, "",
+                           "expected " + std::to_string(out.sensors.size() + 1) +
+                               " cells (hz and one per sensor), got " +
+                               std::to_string(cells.size()));
+    std::vector<double> row;
+    for (size_t c = 0; c < cells.size(); ++c) {
+      char* end = nullptr;
+      const double v = std::strtod(cells[c].c_str(), &end);
+      if (cells[c].empty() || *end != '\0' || !std::isfinite(v) || (c == 0 && !(v > 0.0)))
+        throw ModelFileError(source, number, static_cast<int>(c) + 1,
+                             c == 0 ? std::string("hz") : out.sensors[c - 1],
+                             c == 0 ? "expected a frequency in Hz > 0, got '" + cells[c] + "'"
+                                    : "expected a finite number, got '" + cells[c] + "'");
+      row.push_back(v);
+    }
+    rows.push_back(row);
+  }
+  if (!header) throw ModelFileError(source, number, 1, "", "expected a header line 'hz,...'");
+  if (rows.empty()) throw ModelFileError(source, number, 1, "", "expected at least one mode row");
+  out.shapes.resize(static_cast<Eigen::Index>(out.sensors.size()),
+                    static_cast<Eigen::Index>(rows.size()));
+  for (size_t m = 0; m < rows.size(); ++m) {
+    out.hz.push_back(rows[m][0]);
+    for (size_t k = 0; k < out.sensors.size(); ++k) out.shapes(k, m) = rows[m][k + 1];
+  }
+  return out;
+}
+
+MeasuredModes ReadMeasuredModesCsv(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ModelFileError(path, 0, 0, "", "cannot open the measured modes file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return ParseMeasuredModesCsv(text.str(), path);
+}
+
+}  // namespace holzer
