@@ -260,9 +260,11 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
     report.rigid_mass = NetworkRigidMasses(report.network);
     for (const NetworkMode& mode : report.s.modes.modes) {
       const Eigen::Matrix<double, 6, 1> gamma = NetworkParticipationFactors(report.network, mode);
+      report.participation.push_back(gamma);
       report.effective_mass.push_back(gamma.cwiseProduct(gamma));
     }
   } catch (const std::invalid_argument& e) {
+    report.participation.clear();
     report.effective_mass.clear();
     report.effective_mass_note = e.what();
   }
@@ -322,15 +324,20 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
   doc["mac"] = mac;
   constexpr const char* kMotions[6] = {"x", "y", "z", "rx", "ry", "rz"};
   if (!r.effective_mass.empty()) {
-    Json masses = Json::array();
-    for (const auto& m : r.effective_mass) {
-      Json one = Json::object();
-      for (int k = 0; k < 6; ++k) one[kMotions[k]] = m(k);
+    Json masses = Json::array(), factors = Json::array();
+    for (size_t i = 0; i < r.effective_mass.size(); ++i) {
+      Json one = Json::object(), gamma = Json::object();
+      for (int k = 0; k < 6; ++k)
+        one[kMotions[k]] = r.effective_mass[i](k), gamma[kMotions[k]] = r.participation[i](k);
       masses.push_back(one);
+      factors.push_back(gamma);
     }
     Json total = Json::object();
     for (int k = 0; k < 6; ++k) total[kMotions[k]] = r.rigid_mass(k);
-    doc["effective_mass"] = {{"per_mode", masses}, {"rigid", total}, {"about", {0.0, 0.0, 0.0}}};
+    doc["effective_mass"] = {{"per_mode", masses},
+                             {"participation", factors},
+                             {"rigid", total},
+                             {"about", {0.0, 0.0, 0.0}}};
   } else {
     doc["effective_mass"] = {{"note", r.effective_mass_note}};
   }
@@ -379,6 +386,17 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
                             {"condition", Number(f.condition)},
                             {"singular_values", singular},
                             {"relative_std", std_dev}};
+  Json correlation = Json::array();
+  for (Eigen::Index a = 0; a < f.correlation.rows(); ++a) {
+    Json row = Json::array();
+    for (Eigen::Index b = 0; b < f.correlation.cols(); ++b)
+      row.push_back(Number(f.correlation(a, b)));
+    correlation.push_back(row);
+  }
+  Json order = Json::array();
+  for (int c : f.parameters) order.push_back(s.names[c]);
+  doc["identifiability"]["correlation"] = correlation;
+  doc["identifiability"]["correlation_order"] = order;
   out << doc.dump(2) << "\n";
 }
 
@@ -552,6 +570,15 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
                        std::isfinite(f.relative_std(c)) ? fmt::format("{:.3g}", f.relative_std(c))
                                                         : std::string("not identifiable"));
   out << "</table>\n";
+  if (f.rank > 0) {
+    std::vector<std::string> labels;
+    for (int c : f.parameters) labels.push_back(s.names[c]);
+    out << "<h3>Posterior correlations of the identifiable parameters</h3>\n<p>Red +1, blue -1, "
+           "grey: not identifiable.</p>\n";
+    out << HeatMap(
+        f.correlation, labels, labels, [](double v) { return Diverging(v); },
+        "posterior correlations");
+  }
   // The full table, per mode.
   out << "<h2>Every derivative, with its finite-difference check</h2>\n";
   for (int i = 0; i < nm; ++i) {

@@ -42,10 +42,11 @@ struct SensitivityReport {
   /// Largest fd_agreement over the entries compared, and how many were compared.
   double worst_agreement = 0.0;
   int compared = 0;
-  /// Per mode, its effective masses Gamma^2 in the six rigid motions (x, y, z translations,
-  /// rotations about the global axes through the origin: NetworkParticipationFactors), and
-  /// those motions' masses (NetworkRigidMasses); empty when the network has appendages.
-  std::vector<Eigen::Matrix<double, 6, 1>> effective_mass;
+  /// Per mode, its participation factors Gamma and effective masses Gamma^2 in the six rigid
+  /// motions (x, y, z translations, rotations about the global axes through the origin:
+  /// NetworkParticipationFactors), and those motions' masses (NetworkRigidMasses); empty when the
+  /// network has appendages.
+  std::vector<Eigen::Matrix<double, 6, 1>> participation, effective_mass;
   Eigen::Matrix<double, 6, 1> rigid_mass = Eigen::Matrix<double, 6, 1>::Zero();
   std::string effective_mass_note;  ///< why there are none, if so
   /// Test correlation, when a test was given: the measured modes, their correlation with the

@@ -120,8 +120,8 @@ TEST(SensitivityCommand, OutputWritesASelfContainedPageAndTheTables) {
   EXPECT_EQ(parameters, 81u);
   // CSV: a header and one row per mode and parameter.
   EXPECT_EQ(static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n')), 1 + modes * parameters);
-  // HTML: every figure inline (a heat map, the MAC, a drawing per mode and a tornado per mode
-  // with elasticities), nothing
+  // HTML: every figure inline (a heat map, the MAC, a drawing per mode, a tornado per mode
+  // with elasticities, the posterior correlations), nothing
   // fetched: no script, no external reference.
   size_t svgs = 0;
   for (size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
@@ -129,7 +129,8 @@ TEST(SensitivityCommand, OutputWritesASelfContainedPageAndTheTables) {
   size_t ranked = 0;
   for (const nlohmann::json& mode : doc.at("modes")) ranked += !mode.at("rank").empty();
   EXPECT_GT(ranked, 5u);
-  EXPECT_EQ(svgs, 2 + modes + ranked);
+  const size_t correlations = doc.at("identifiability").at("rank").get<int>() > 0 ? 1 : 0;
+  EXPECT_EQ(svgs, 2 + modes + ranked + correlations);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("src="), std::string::npos);
   EXPECT_EQ(html.find("href="), std::string::npos);
