@@ -44,29 +44,13 @@ bool IsNodeCoordinate(const Network<double>& net, const std::string& name) {
                      [&](const NetworkNode<double>& n) { return n.name == owner; });
 }
 
-/// The largest coordinate difference between two nodes (at least 1 in the file's length unit
-/// when the network has one node).
-double Extent(const Network<double>& net) {
-  if (net.nodes.empty()) return 1.0;
-  Eigen::Vector3d lo = net.nodes[0].x, hi = net.nodes[0].x;
-  for (const NetworkNode<double>& n : net.nodes) lo = lo.cwiseMin(n.x), hi = hi.cwiseMax(n.x);
-  const double extent = (hi - lo).maxCoeff();
-  return extent > 0.0 ? extent : 1.0;
-}
-
-Eigen::MatrixXd ModalAssurance(const std::vector<NetworkMode>& modes) {
+Eigen::MatrixXd ModalAssurance(const std::vector<NetworkMode>& modes, double length) {
   const int n = static_cast<int>(modes.size());
   Eigen::MatrixXd mac = Eigen::MatrixXd::Zero(n, n);
   std::vector<Eigen::VectorXd> phi(n);
-  for (int i = 0; i < n; ++i) {
-    const Eigen::MatrixXd t = modes[i].node_displacements.leftCols(3);
-    phi[i] = Eigen::Map<const Eigen::VectorXd>(t.data(), t.size());
-  }
+  for (int i = 0; i < n; ++i) phi[i] = MacVector(modes[i], length);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double d = phi[i].squaredNorm() * phi[j].squaredNorm();
-      mac(i, j) = d > 0.0 ? std::pow(phi[i].dot(phi[j]), 2) / d : kNaN;
-    }
+    for (int j = 0; j < n; ++j) mac(i, j) = Mac(phi[i], phi[j]);
   return mac;
 }
 
@@ -107,7 +91,7 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
       NetworkFrequencyDerivatives(net, s.modes, s.names, parameters.seed);
   s.d_omega = g.d_omega;
   s.directional = g.directional;
-  s.mac = ModalAssurance(s.modes.modes);
+  s.mac = ModalAssurance(s.modes.modes, NetworkExtent(net));
   // Elasticities and ranks.
   s.elasticity = Eigen::MatrixXd::Constant(nm, np, kNaN);
   s.rank.assign(nm, {});
@@ -131,7 +115,7 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
   if (!variant) throw std::invalid_argument("sensitivity: finite differences need a variant");
   FrequencyRequest again = request;
   again.count = nm, again.max_omega = 0.0, again.min_omega = 0.0;
-  const double extent = Extent(net);
+  const double extent = NetworkExtent(net);
   for (int j = 0; j < np; ++j) {
     const double p = s.values(j);
     const bool coordinate = IsNodeCoordinate(net, s.names[j]);

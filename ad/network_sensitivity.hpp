@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ad/network_gradients.hpp"
+#include "core/network/mode_correlation.hpp"
 #include "core/network/network_modes.hpp"
 
 namespace holzer {
@@ -76,7 +77,8 @@ struct FrequencySensitivities {
   /// unit of p for a coordinate at 0, times the network's extent); NaN where not computed.
   Eigen::MatrixXd fd_agreement;
   int fd_solves = 0;  ///< re-solved frequency problems
-  /// MAC_ij = (phi_i . phi_j)^2 / (|phi_i|^2 |phi_j|^2) of the modes' node translations.
+  /// MAC_ij = (phi_i . phi_j)^2 / (|phi_i|^2 |phi_j|^2) of the modes' node motions (MacVector
+  /// with the network's extent).
   Eigen::MatrixXd mac;
 };
 

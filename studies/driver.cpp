@@ -1043,6 +1043,7 @@ struct SensitivityCommandOptions {
   bool no_fd = false;
   std::string output;
   std::string test;
+  std::string compare;
 };
 
 /// holzer sensitivity: the report of studies/sensitivity_report.hpp on a model file of either
@@ -1064,18 +1065,32 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
   report_options.sensitivity.finite_differences = !command.no_fd;
   report_options.source = options.model_path;
   report_options.test_path = command.test;
+  report_options.compare_path = command.compare;
   try {
     MatchParameters(model.ParameterNames(), report_options.wrt);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--wrt: ") + e.what());
   }
+  // The two other files' own errors name their line and column; say which option read them.
+  const auto checked = [](const std::string& option, const std::string& path, auto read) {
+    if (path.empty()) return;
+    try {
+      read(path);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(option + " " + path + ": " + e.what());
+    }
+  };
+  checked("--compare", command.compare, [](const std::string& p) { LoadAnyModelFile(p); });
+  checked("--test", command.test, [](const std::string& p) { ReadMeasuredModesCsv(p); });
   SensitivityReport report;
   try {
     report = BuildSensitivityReport(model, report_options);
   } catch (const std::invalid_argument& e) {
-    // What is left to be wrong is the measured modes' file (its reader names line and column).
-    if (command.test.empty()) throw;
-    throw std::invalid_argument("--test " + command.test + ": " + e.what());
+    // Left to be wrong: a sensor on a node the model does not have, a second model without
+    // a common node.
+    if (command.test.empty() && command.compare.empty()) throw;
+    throw std::invalid_argument(
+        std::string(command.test.empty() ? "--compare: " : "--test / --compare: ") + e.what());
   }
   const bool success = report.s.modes.status == ComputationStatus::kSuccess;
   if (!success)
@@ -1249,6 +1264,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "--test", sensitivity.test,
       "measured modes (CSV: hz,NODE.DOF,... one row per mode; core/io/measured_modes.hpp) to "
       "correlate with the model's: MAC pairs, frequency errors, COMAC, cross-orthogonality");
+  sensitivity_command->add_option(
+      "--compare", sensitivity.compare,
+      "a second model file (e.g. after estimation): the MAC of the modes against its modes");
   sensitivity_command->add_option(
       "--output", sensitivity.output,
       "directory: write report.html, report.json and report.csv there (and a summary here)");

@@ -250,6 +250,28 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
   };
   report.s = NetworkFrequencySensitivities(report.network, options.request, p, options.sensitivity);
   report.identifiability = FrequencyFisherInformation(report.s, options.sensitivity.sigma);
+  if (!options.compare_path.empty()) {
+    const Network<double> other = LoadAnyModelFile(options.compare_path).network();
+    report.compare_model = other.name;
+    report.compare_modes = ComputeNetworkModes(other, options.request);
+    std::vector<int> here, there;  // the nodes both have, by name
+    for (size_t n = 0; n < report.network.nodes.size(); ++n) {
+      const int j = other.FindNode(report.network.nodes[n].name);
+      if (j >= 0) here.push_back(static_cast<int>(n)), there.push_back(j);
+    }
+    report.common_nodes = static_cast<int>(here.size());
+    if (here.empty())
+      throw std::invalid_argument("model " + options.compare_path + " has no node of model '" +
+                                  report.model + "' (nodes are compared by name)");
+    const double length = NetworkExtent(report.network);
+    const auto& a = report.s.modes.modes;
+    const auto& b = report.compare_modes.modes;
+    report.compare_mac.resize(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i)
+      for (size_t j = 0; j < b.size(); ++j)
+        report.compare_mac(i, j) =
+            Mac(MacVector(a[i], length, here), MacVector(b[j], length, there));
+  }
   if (!options.test_path.empty()) {
     report.test = ReadMeasuredModesCsv(options.test_path);
     report.correlation = CorrelateModes(report.network, report.s.modes.modes, report.test.sensors,
@@ -369,6 +391,17 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
       }
       doc["test"]["cross_orthogonality"] = xor_rows;
     }
+  }
+  if (!r.compare_model.empty()) {
+    Json hz = Json::array(), mac = Json::array();
+    for (const NetworkMode& m : r.compare_modes.modes) hz.push_back(m.omega / kTwoPi);
+    for (Eigen::Index i = 0; i < r.compare_mac.rows(); ++i) {
+      Json row = Json::array();
+      for (Eigen::Index j = 0; j < r.compare_mac.cols(); ++j) row.push_back(r.compare_mac(i, j));
+      mac.push_back(row);
+    }
+    doc["compare"] = {
+        {"model", r.compare_model}, {"hz", hz}, {"common_nodes", r.common_nodes}, {"mac", mac}};
   }
   doc["finite_differences"] = {
       {"compared", r.compared}, {"worst_agreement", r.worst_agreement}, {"solves", s.fd_solves}};
@@ -549,9 +582,22 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
     out << "</tr>\n</table>\n";
   }
   if (r.has_test) WriteTestCorrelationHtml(r, out);
+  if (!r.compare_model.empty()) {
+    out << "<h2>Against model " << EscapeXml(r.compare_model) << "</h2>\n<p>MAC of these modes "
+        << "(rows) against its modes (columns), translations and rotations (times the model's "
+           "extent) at the "
+        << r.common_nodes << " nodes both models have (by name); white 0, black 1.</p>\n";
+    std::vector<std::string> there;
+    for (size_t j = 0; j < r.compare_modes.modes.size(); ++j)
+      there.push_back(
+          fmt::format("{} ({:.4g} Hz)", j + 1, r.compare_modes.modes[j].omega / kTwoPi));
+    out << HeatMap(
+        r.compare_mac, rows, there, [](double v) { return Grey(v); },
+        "MAC against the second model");
+  }
   // MAC.
   out << "<h2>Modal assurance criterion between the modes</h2>\n<p>MAC of the node "
-         "translations, white 0, black 1.</p>\n";
+         "translations and rotations (times the model's extent), white 0, black 1.</p>\n";
   out << HeatMap(
       s.mac, rows, rows, [](double v) { return Grey(v); }, "MAC");
   // Identifiability.

@@ -32,6 +32,9 @@ struct SensitivityReportOptions {
   std::string source;  ///< the model file's path ("" for a built-in model)
   /// Measured modes for test correlation (core/io/measured_modes.hpp); empty: none.
   std::string test_path;
+  /// A second model file (e.g. the model after estimation) whose modes are compared with these
+  /// by the MAC of the translations at the nodes both have (by name); empty: none.
+  std::string compare_path;
 };
 
 struct SensitivityReport {
@@ -54,6 +57,12 @@ struct SensitivityReport {
   bool has_test = false;
   MeasuredModes test;
   ModeCorrelation correlation;
+  /// The second model, when given: its name, modes (the same request) and the MAC of these
+  /// modes (rows) against its modes (columns) at the common nodes' translations.
+  std::string compare_model;
+  NetworkModes compare_modes;
+  Eigen::MatrixXd compare_mac;
+  int common_nodes = 0;
 };
 
 /// The report of `model` (a file's LoadedModel: its parameters, seeding and re-solves). Throws

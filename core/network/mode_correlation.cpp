@@ -8,14 +8,30 @@
 
 namespace holzer {
 
-namespace {
+double NetworkExtent(const Network<double>& net) {
+  if (net.nodes.empty()) return 1.0;
+  Eigen::Vector3d lo = net.nodes[0].x, hi = net.nodes[0].x;
+  for (const NetworkNode<double>& n : net.nodes) lo = lo.cwiseMin(n.x), hi = hi.cwiseMax(n.x);
+  const double extent = (hi - lo).maxCoeff();
+  return extent > 0.0 ? extent : 1.0;
+}
+
+Eigen::VectorXd MacVector(const NetworkMode& mode, double length, const std::vector<int>& nodes) {
+  const Eigen::MatrixXd& u = mode.node_displacements;
+  const int n = nodes.empty() ? static_cast<int>(u.rows()) : static_cast<int>(nodes.size());
+  Eigen::VectorXd v(6 * n);
+  for (int k = 0; k < n; ++k) {
+    const int node = nodes.empty() ? k : nodes[k];
+    v.segment<3>(6 * k) = u.row(node).head<3>();
+    v.segment<3>(6 * k + 3) = length * u.row(node).segment<3>(3);
+  }
+  return v;
+}
 
 double Mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const double d = a.squaredNorm() * b.squaredNorm();
-  return d > 0.0 ? std::pow(a.dot(b), 2) / d : 0.0;
+  return d > 0.0 ? std::pow(a.dot(b), 2) / d : std::numeric_limits<double>::quiet_NaN();
 }
-
-}  // namespace
 
 ModeCorrelation CorrelateModes(const Network<double>& net, const std::vector<NetworkMode>& modes,
                                const std::vector<std::string>& sensors,
@@ -43,7 +59,8 @@ ModeCorrelation CorrelateModes(const Network<double>& net, const std::vector<Net
   for (int i = 0; i < nt; ++i)
     for (int j = 0; j < na; ++j) {
       if (!(modes[j].omega > 0.0)) continue;
-      out.mac(i, j) = Mac(measured.col(i), out.model_at_sensors.col(j));
+      const double mac = Mac(measured.col(i), out.model_at_sensors.col(j));
+      out.mac(i, j) = std::isnan(mac) ? 0.0 : mac;
       candidates.emplace_back(out.mac(i, j), i, j);
     }
   std::sort(candidates.begin(), candidates.end(),

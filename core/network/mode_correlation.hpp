@@ -13,6 +13,18 @@
 
 namespace holzer {
 
+/// The largest coordinate range of the network's nodes (1 for a single node): a length scale.
+double NetworkExtent(const Network<double>& net);
+
+/// A mode's motion at `nodes` (all when empty) as one vector for the MAC: each node's
+/// translations, then its rotations times `length` (e.g. NetworkExtent), so that every entry is
+/// a length and torsion modes, which move nodes on their axis by rotation only, are seen.
+Eigen::VectorXd MacVector(const NetworkMode& mode, double length,
+                          const std::vector<int>& nodes = {});
+
+/// (a . b)^2 / (|a|^2 |b|^2); NaN when either is zero.
+double Mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+
 struct ModeCorrelation {
   /// Model modes (columns) at the sensors (rows).
   Eigen::MatrixXd model_at_sensors;

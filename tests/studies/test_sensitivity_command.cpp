@@ -324,3 +324,41 @@ TEST(SensitivityCommand, AMeasuredModesFileWithAnErrorIsExitTwoNamingLineAndColu
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(SensitivityCommand, CompareMatchesTheFreeModelsModesWithTheClampedOnes) {
+  // The free Mini-MAST on its 1e9-slug base and the clamped one have the same elastic modes:
+  // each simple elastic mode of the first has MAC > 0.9999 with the second's mode of the same
+  // frequency (to 1e-4), at the three nodes both have.
+  const RunResult r =
+      RunDriver({"sensitivity", ModelPath("minimast.yaml"), "--fmax", "60", "--no-fd", "--compare",
+                 ModelPath("minimast_clamped.yaml"), "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  const nlohmann::json& c = doc.at("compare");
+  EXPECT_EQ(c.at("model").get<std::string>(), "minimast_clamped");
+  EXPECT_EQ(c.at("common_nodes").get<int>(), 3);
+  int checked = 0;
+  for (size_t i = 0; i < doc.at("modes").size(); ++i) {
+    const nlohmann::json& mode = doc.at("modes")[i];
+    if (mode.at("multiplicity").get<int>() != 1 || mode.at("hz").get<double>() == 0.0) continue;
+    const nlohmann::json& row = c.at("mac")[i];
+    size_t best = 0;
+    for (size_t j = 1; j < row.size(); ++j)
+      if (row[j].get<double>() > row[best].get<double>()) best = j;
+    EXPECT_GT(row[best].get<double>(), 0.9999) << i;
+    EXPECT_NEAR(c.at("hz")[best].get<double>() / mode.at("hz").get<double>(), 1.0, 1e-4) << i;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+  const RunResult bad = RunDriver({"sensitivity", ModelPath("minimast.yaml"), "--count", "8",
+                                   "--no-fd", "--compare", ModelPath("cantilever.yaml")});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--compare"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("no node of model 'minimast'"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace holzer
