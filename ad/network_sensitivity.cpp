@@ -110,34 +110,93 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
   s.fd_d_omega = Eigen::MatrixXd::Constant(nm, np, kNaN);
   s.fd_agreement = Eigen::MatrixXd::Constant(nm, np, kNaN);
   s.fd_step = Eigen::VectorXd::Constant(np, kNaN);
+  const std::vector<NetworkMemberPoint>& points = options.shape_points;
+  const int nq = 6 * static_cast<int>(points.size());
+  if (!points.empty()) {
+    for (int i = 0; i < nm; ++i) {
+      const NetworkMode& mode = s.modes.modes[i];
+      if (mode.omega > 0.0 && mode.multiplicity == 1) {
+        s.shapes.push_back(
+            NetworkModePointDerivatives(net, mode, points, s.names, parameters.seed));
+      } else {
+        NetworkModePointGradients none;
+        none.status = ComputationStatus::kNumericalIssue;
+        none.message = mode.omega > 0.0 ? "a repeated root: no shape derivative of its own"
+                                        : "a rigid mode: no shape derivative";
+        none.omega = mode.omega;
+        none.values = NetworkModeAtPoints(net, mode, points);
+        s.shapes.push_back(none);
+      }
+      s.fd_shapes.push_back(Eigen::MatrixXd::Constant(nq, np, kNaN));
+    }
+  }
   if (!options.finite_differences || nm == 0) return s;
   const NetworkVariant variant = parameters.variant;
   if (!variant) throw std::invalid_argument("sensitivity: finite differences need a variant");
   FrequencyRequest again = request;
   again.count = nm, again.max_omega = 0.0, again.min_omega = 0.0;
   const double extent = NetworkExtent(net);
+  // One re-solve at p + offset: the roots, and the shapes at the points (sign-aligned with the
+  // mode's) as columns; false when the model refuses the value or the roots are not all there.
+  struct Sample {
+    Eigen::VectorXd omega;
+    Eigen::MatrixXd shapes;  // nq x nm
+  };
+  const auto sample = [&](int j, double value, Sample* out) {
+    try {
+      const Network<double> at = variant(s.names[j], value);
+      ++s.fd_solves;
+      if (points.empty()) {
+        const FrequencyResult f = NetworkNaturalFrequencies(at, again);
+        if (f.omega.size() != static_cast<size_t>(nm)) return false;
+        out->omega = Eigen::Map<const Eigen::VectorXd>(f.omega.data(), nm);
+        return true;
+      }
+      const NetworkModes m = ComputeNetworkModes(at, again);
+      if (m.modes.size() != static_cast<size_t>(nm)) return false;
+      out->omega.resize(nm);
+      out->shapes = Eigen::MatrixXd::Constant(nq, nm, kNaN);
+      for (int i = 0; i < nm; ++i) {
+        out->omega(i) = m.modes[i].omega;
+        if (s.shapes[i].status != ComputationStatus::kSuccess) continue;
+        const Eigen::MatrixXd& base = s.modes.modes[i].node_displacements;
+        const double sign =
+            (m.modes[i].node_displacements.array() * base.array()).sum() < 0 ? -1.0 : 1.0;
+        const Eigen::MatrixXd q = sign * NetworkModeAtPoints(at, m.modes[i], points);
+        for (size_t k = 0; k < points.size(); ++k)
+          out->shapes.col(i).segment<6>(6 * k) = q.row(k).head<6>();
+      }
+      return true;
+    } catch (const std::invalid_argument&) {
+      return false;  // p + offset is outside the parameter's range: no difference (NaN stays)
+    }
+  };
   for (int j = 0; j < np; ++j) {
     const double p = s.values(j);
     const bool coordinate = IsNodeCoordinate(net, s.names[j]);
     if (p == 0.0 && !coordinate) continue;
     const double scale = p != 0.0 ? std::abs(p) : extent;
     const double h = options.fd_step * scale;
-    s.fd_step(j) = h;
-    FrequencyResult hi, lo;
-    try {
-      hi = NetworkNaturalFrequencies(variant(s.names[j], p + h), again);
-      lo = NetworkNaturalFrequencies(variant(s.names[j], p - h), again);
-    } catch (const std::invalid_argument&) {
-      continue;  // p -+ h is outside the parameter's range: no difference (NaN stays)
-    }
-    s.fd_solves += 2;
-    if (hi.omega.size() != static_cast<size_t>(nm) || lo.omega.size() != static_cast<size_t>(nm))
+    // The five-point stencil (8 (f(h) - f(-h)) - (f(2h) - f(-2h))) / 12h: error h^4 f^(5) / 30,
+    // so that h can stay well above the re-solved roots' and shapes' rounding.
+    Sample up, down, up2, down2;
+    if (!sample(j, p + h, &up) || !sample(j, p - h, &down) || !sample(j, p + 2.0 * h, &up2) ||
+        !sample(j, p - 2.0 * h, &down2))
       continue;
+    s.fd_step(j) = h;
+    const auto stencil = [h](const auto& a, const auto& b, const auto& a2, const auto& b2) {
+      return (8.0 * (a - b) - (a2 - b2)) / (12.0 * h);
+    };
+    const Eigen::VectorXd d = stencil(up.omega, down.omega, up2.omega, down2.omega);
     for (int i = 0; i < nm; ++i) {
       const double w = s.modes.modes[i].omega;
       if (s.directional[i] || !(w > 0.0)) continue;
-      s.fd_d_omega(i, j) = (hi.omega[i] - lo.omega[i]) / (2.0 * h);
+      s.fd_d_omega(i, j) = d(i);
       s.fd_agreement(i, j) = std::abs(s.d_omega(i, j) - s.fd_d_omega(i, j)) * scale / w;
+    }
+    if (!points.empty()) {
+      const Eigen::MatrixXd ds = stencil(up.shapes, down.shapes, up2.shapes, down2.shapes);
+      for (int i = 0; i < nm; ++i) s.fd_shapes[i].col(j) = ds.col(i);
     }
   }
   return s;

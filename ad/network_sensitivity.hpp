@@ -48,12 +48,17 @@ struct ParameterSet {
 ParameterSet NetworkParameterSet(const Network<double>& net, const std::vector<std::string>& names);
 
 struct SensitivityOptions {
-  /// Central differences of re-solved frequencies at a relative step fd_step (of |p|; of the
-  /// network's extent for a node coordinate at 0); false: none.
+  /// Finite differences of re-solved frequencies (and shapes), five-point stencil
+  /// (8 (f(h) - f(-h)) - (f(2h) - f(-2h))) / 12h at a relative step fd_step (of |p|; of the
+  /// network's extent for a node coordinate at 0): error h^4 f^(5) / 30 against the re-solved
+  /// roots' rounding / h; false: none.
   bool finite_differences = true;
-  double fd_step = 1e-6;
+  double fd_step = 1e-5;
   /// The frequencies' measurement standard deviation, relative (seed 001: 1 %).
   double sigma = 0.01;
+  /// Points on members whose six displacements per mode (unit generalised mass) are studied
+  /// too (NetworkModePointDerivatives), with their differences; empty: none.
+  std::vector<NetworkMemberPoint> shape_points;
 };
 
 /// One mode's entries, per parameter (columns of the matrices below).
@@ -68,15 +73,21 @@ struct FrequencySensitivities {
   Eigen::MatrixXd elasticity;
   /// Per mode, the parameters' indices by decreasing |elasticity| (those with an elasticity).
   std::vector<std::vector<int>> rank;
-  /// Central differences (omega(p + h) - omega(p - h)) / 2h of the re-solved roots, rad/s per
-  /// unit; NaN where not computed (a repeated root, a rigid mode, a parameter at 0 that is not
+  /// Finite differences (five-point stencil) of the re-solved roots, rad/s per unit; NaN where
+  /// not computed (a repeated root, a rigid mode, a parameter at 0 that is not
   /// a node coordinate: 0 there is a switch or a bound). fd_step: the h used per parameter.
   Eigen::MatrixXd fd_d_omega;
   Eigen::VectorXd fd_step;
   /// |exact - difference| in elasticity units (|p| / omega times the rad/s difference; per
   /// unit of p for a coordinate at 0, times the network's extent); NaN where not computed.
   Eigen::MatrixXd fd_agreement;
-  int fd_solves = 0;  ///< re-solved frequency problems
+  int fd_solves = 0;  ///< re-solved frequency problems (four per parameter)
+  /// With shape points: per mode the displacements at them and their exact derivatives
+  /// (status and message for a rigid or repeated mode, which has no shape derivative), and per
+  /// mode the finite differences of the re-solved shapes (rows point * 6 + dof, columns the
+  /// parameters; the re-solved shape's sign taken as the mode's), NaN where not computed.
+  std::vector<NetworkModePointGradients> shapes;
+  std::vector<Eigen::MatrixXd> fd_shapes;
   /// MAC_ij = (phi_i . phi_j)^2 / (|phi_i|^2 |phi_j|^2) of the modes' node motions (MacVector
   /// with the network's extent).
   Eigen::MatrixXd mac;

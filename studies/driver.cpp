@@ -1039,7 +1039,7 @@ int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostrea
 
 struct SensitivityCommandOptions {
   double sigma = 0.01;
-  double fd_step = 1e-6;
+  double fd_step = 1e-5;
   bool no_fd = false;
   std::string output;
   std::string test;
@@ -1234,7 +1234,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* sensitivity_command = app.add_subcommand(
       "sensitivity",
       "Sensitivity report of the natural frequencies: exact derivatives, elasticities\n"
-      "(p / f) df/dp ranked per mode, a central difference of re-solved frequencies beside\n"
+      "(p / f) df/dp ranked per mode, a finite difference of re-solved frequencies beside\n"
       "each, the MAC of the modes, mode-shape drawings and the Fisher information of a\n"
       "frequency test (HTML with inline SVG, JSON, CSV).");
   AddModelOptions(*sensitivity_command, sensitivity_model, {"table", "json", "csv", "html"});
@@ -1256,8 +1256,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   sensitivity_command->add_option(
       "--sigma", sensitivity.sigma,
       "frequency measurement standard deviation, relative (default 0.01, seed 001's 1 %)");
-  sensitivity_command->add_option("--fd-step", sensitivity.fd_step,
-                                  "relative step of the finite-difference check (default 1e-6)");
+  sensitivity_command->add_option(
+      "--fd-step", sensitivity.fd_step,
+      "relative step of the five-point finite-difference check (default 1e-5)");
   sensitivity_command->add_flag("--no-fd", sensitivity.no_fd,
                                 "no finite-difference check (exact derivatives only)");
   sensitivity_command->add_option(

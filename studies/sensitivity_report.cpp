@@ -498,7 +498,7 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
       << (r.source.empty() ? "" : ". Model file: " + EscapeXml(r.source)) << ". " << nm
       << " modes, " << s.names.size() << " parameters. Status: " << ToString(s.modes.status)
       << ". Exact derivatives by implicit differentiation at each root; elasticity e = (p / f) "
-         "df/dp (a 1 % change of p moves f by e %). Beside each, a central difference of "
+         "df/dp (a 1 % change of p moves f by e %). Beside each, a five-point finite difference of "
          "re-solved frequencies: "
       << r.compared << " entries compared, worst |exact - difference| "
       << fmt::format("{:.1e}", r.worst_agreement) << " in elasticity units.</p>\n";

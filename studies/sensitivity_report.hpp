@@ -1,7 +1,7 @@
 // The sensitivity report of a model's natural frequencies (issue 14), as a structural engineer
 // reads it: one self-contained HTML page (inline SVG, nothing fetched), and the same tables as
 // JSON and CSV. Built on ad/network_sensitivity.hpp: per mode and parameter the exact
-// derivative, the elasticity (p / f) df/dp, its rank (tornado chart), the central difference
+// derivative, the elasticity (p / f) df/dp, its rank (tornado chart), the finite difference
 // of re-solved frequencies beside it (step and agreement); a heat map of elasticities over
 // modes and parameters; the MAC between the modes; a drawing of each mode shape (an oblique
 // projection of the network, undeformed and deformed); the effective modal masses; the Fisher

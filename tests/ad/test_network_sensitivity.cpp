@@ -69,7 +69,7 @@ TEST(NetworkSensitivity, CantileverElasticitiesAreTheDimensionalExponents) {
   EXPECT_GT(kinds[0], 0);
   EXPECT_GT(kinds[1], 0);
   EXPECT_GT(kinds[2] + kinds[3], 0);
-  EXPECT_EQ(s.fd_solves, 14);
+  EXPECT_EQ(s.fd_solves, 28);  // four per parameter (five-point stencil)
   // The MAC: 1 on the diagonal, symmetric, 0 between modes of different planes (no common
   // translation component).
   for (int i = 0; i < 12; ++i) {
@@ -168,6 +168,48 @@ TEST(NetworkSensitivity, PatternsSelectParametersAndAnUnmatchedPatternIsAnError)
     EXPECT_NE(std::string(e.what()).find("'beam.GJ*' matches no parameter"), std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(NetworkSensitivity, ShapeDerivativesAtPointsAgreeWithDifferencesOnASpaceTruss) {
+  // The six displacements of each simple mode at two member points, unit generalised mass: the
+  // exact derivatives against five-point differences of re-solved, sign-aligned shapes, in
+  // units of (|p| / max |shape at the points|): within 1e-6 (2.3e-7 measured).
+  Network<double> tower = SpaceTrussTower(2, 1.0);
+  tower.Parameter("m3.EIx") *= 1.3;
+  tower.Parameter("m7.m") *= 1.2;
+  const std::vector<std::string> names =
+      MatchParameters(tower.ParameterNames(), {"m3.EIx", "m7.m", "m2.EA", "n1_2.x"});
+  SensitivityOptions options;
+  options.shape_points = {{tower.FindMember("m17"), 0.3, -1}, {tower.FindMember("m2"), 0.7, -1}};
+  FrequencyRequest request;
+  request.count = 4;
+  const FrequencySensitivities s =
+      NetworkFrequencySensitivities(tower, request, NetworkParameterSet(tower, names), options);
+  ASSERT_EQ(s.shapes.size(), 4u);
+  double worst = 0.0;
+  int compared = 0;
+  for (size_t i = 0; i < s.shapes.size(); ++i) {
+    ASSERT_EQ(s.shapes[i].status, ComputationStatus::kSuccess) << s.shapes[i].message;
+    const double top = s.shapes[i].values.leftCols(6).cwiseAbs().maxCoeff();
+    for (size_t k = 0; k < 2; ++k)
+      for (int q = 0; q < 6; ++q)
+        for (size_t j = 0; j < names.size(); ++j) {
+          const double exact = s.shapes[i].d_values[k](q, j), fd = s.fd_shapes[i](6 * k + q, j);
+          ASSERT_TRUE(std::isfinite(fd)) << i << " " << k << " " << q << " " << names[j];
+          const double scale = s.values(j) != 0.0 ? std::abs(s.values(j)) : 1.0;
+          worst = std::max(worst, std::abs(exact - fd) * scale / top);
+          ++compared;
+        }
+  }
+  EXPECT_EQ(compared, 4 * 2 * 6 * 4);
+  EXPECT_LT(worst, 1e-6);
+  std::printf("%d shape entries compared, worst %.2e (normalised)\n", compared, worst);
 }
 
 }  // namespace
