@@ -1044,6 +1044,7 @@ struct SensitivityCommandOptions {
   std::string output;
   std::string test;
   std::string compare;
+  std::vector<std::string> shape_at;
 };
 
 /// holzer sensitivity: the report of studies/sensitivity_report.hpp on a model file of either
@@ -1066,6 +1067,15 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
   report_options.source = options.model_path;
   report_options.test_path = command.test;
   report_options.compare_path = command.compare;
+  const Network<double> net = model.network();
+  for (const std::string& text : command.shape_at) {
+    const NetworkPlace place = ParseNetworkPlace(net, text, "--shape-at");
+    if (place.point.member < 0)
+      throw std::invalid_argument("--shape-at " + text +
+                                  ": expected a point on a member, MEMBER@S (S from its end a)");
+    report_options.sensitivity.shape_points.push_back(place.point);
+    report_options.shape_labels.push_back(Trim(text));
+  }
   try {
     MatchParameters(model.ParameterNames(), report_options.wrt);
   } catch (const std::invalid_argument& e) {
@@ -1265,6 +1275,11 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "--test", sensitivity.test,
       "measured modes (CSV: hz,NODE.DOF,... one row per mode; core/io/measured_modes.hpp) to "
       "correlate with the model's: MAC pairs, frequency errors, COMAC, cross-orthogonality");
+  sensitivity_command
+      ->add_option("--shape-at", sensitivity.shape_at,
+                   "MEMBER@S: the modes' six displacements there, with their sensitivities; "
+                   "repeatable")
+      ->allow_extra_args(false);
   sensitivity_command->add_option(
       "--compare", sensitivity.compare,
       "a second model file (e.g. after estimation): the MAC of the modes against its modes");

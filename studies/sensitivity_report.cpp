@@ -235,6 +235,7 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
   report.model = model.name();
   report.units = model.units();
   report.source = options.source;
+  report.shape_labels = options.shape_labels;
   report.network = model.network();
   const std::vector<std::string> all = model.ParameterNames();
   ParameterSet p;
@@ -324,6 +325,28 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     }
     Json rank = Json::array();
     for (int j : s.rank[i]) rank.push_back(s.names[j]);
+    Json shape = Json::array();
+    if (!s.shapes.empty()) {
+      const NetworkModePointGradients& g = s.shapes[i];
+      for (size_t k = 0; k < r.shape_labels.size(); ++k)
+        for (int q = 0; q < 6; ++q) {
+          Json entry = {{"at", r.shape_labels[k]},
+                        {"dof", kNodeDofNames[q]},
+                        {"value", Number(g.values(k, q))}};
+          if (g.status == ComputationStatus::kSuccess) {
+            Json d = Json::object(), fd = Json::object();
+            for (size_t j = 0; j < s.names.size(); ++j) {
+              d[s.names[j]] = Number(g.d_values[k](q, j));
+              fd[s.names[j]] = Number(s.fd_shapes[i](6 * k + q, j));
+            }
+            entry["d"] = d;
+            entry["fd"] = fd;
+          } else {
+            entry["note"] = g.message;
+          }
+          shape.push_back(entry);
+        }
+    }
     modes.push_back({{"n", i + 1},
                      {"hz", m.omega / kTwoPi},
                      {"kind", ToString(m.kind)},
@@ -334,7 +357,8 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
                      {"elasticity", e},
                      {"rank", rank},
                      {"fd_d_hz", fd},
-                     {"fd_agreement", agree}});
+                     {"fd_agreement", agree},
+                     {"shape", shape}});
   }
   doc["modes"] = modes;
   Json mac = Json::array();
@@ -641,6 +665,47 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
           Cell(s.elasticity(i, j), "{:.5g}"), Cell(s.fd_d_omega(i, j) / kTwoPi, "{:.8g}"),
           Cell(s.fd_step(j), "{:.2g}"), Cell(s.fd_agreement(i, j), "{:.1e}"));
     out << "</table></details>\n";
+  }
+  if (!s.shapes.empty()) {
+    out << "<h2>Mode shapes at points, with their sensitivities</h2>\n<p>Displacements at unit "
+           "generalised mass (global axes) and, for each, the three parameters with the largest "
+           "normalised sensitivity (p / max |shape at the points|) d/dp, with the largest "
+           "disagreement of the finite differences in the same units.</p>\n";
+    for (int i = 0; i < nm; ++i) {
+      const NetworkModePointGradients& g = s.shapes[i];
+      out << fmt::format("<details><summary>mode {} ({:.8g} Hz){}</summary>\n", i + 1,
+                         s.modes.modes[i].omega / kTwoPi,
+                         g.status == ComputationStatus::kSuccess ? "" : ": " + g.message);
+      const double top = std::max(g.values.leftCols(6).cwiseAbs().maxCoeff(), 1e-300);
+      out << "<table><tr><th class=\"l\">at</th><th>dof</th><th>value</th>"
+             "<th class=\"l\">largest sensitivities</th><th>worst check</th></tr>\n";
+      for (size_t k = 0; k < r.shape_labels.size(); ++k)
+        for (int q = 0; q < 6; ++q) {
+          std::string top3, check;
+          if (g.status == ComputationStatus::kSuccess) {
+            std::vector<std::pair<double, int>> e;
+            double worst = 0.0;
+            for (size_t j = 0; j < s.names.size(); ++j) {
+              const double scale = s.values(j) != 0.0 ? std::abs(s.values(j)) : 1.0;
+              e.emplace_back(scale / top * g.d_values[k](q, j), static_cast<int>(j));
+              const double fd = s.fd_shapes[i](6 * k + q, j);
+              if (std::isfinite(fd))
+                worst = std::max(worst, std::abs(g.d_values[k](q, j) - fd) * scale / top);
+            }
+            std::sort(e.begin(), e.end(), [](const auto& a, const auto& b) {
+              return std::abs(a.first) > std::abs(b.first);
+            });
+            for (size_t t = 0; t < std::min<size_t>(3, e.size()); ++t)
+              top3 += fmt::format("{} {:+.3g}; ", EscapeXml(s.names[e[t].second]), e[t].first);
+            check = fmt::format("{:.1e}", worst);
+          }
+          out << fmt::format(
+              "<tr><td class=\"l\">{}</td><td>{}</td><td>{:.6g}</td><td class=\"l\">{}</td>"
+              "<td>{}</td></tr>\n",
+              EscapeXml(r.shape_labels[k]), kNodeDofNames[q], g.values(k, q), top3, check);
+        }
+      out << "</table></details>\n";
+    }
   }
   out << "<p>Produced by holzer (studies/sensitivity_report.cpp).</p>\n</body>\n</html>\n";
 }

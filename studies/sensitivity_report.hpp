@@ -26,9 +26,10 @@
 namespace holzer {
 
 struct SensitivityReportOptions {
-  std::vector<std::string> wrt;  ///< glob patterns (empty: every parameter)
-  FrequencyRequest request;      ///< which roots
-  SensitivityOptions sensitivity;
+  std::vector<std::string> wrt;    ///< glob patterns (empty: every parameter)
+  FrequencyRequest request;        ///< which roots
+  SensitivityOptions sensitivity;  ///< its shape_points with shape_labels (MEMBER@S)
+  std::vector<std::string> shape_labels;
   std::string source;  ///< the model file's path ("" for a built-in model)
   /// Measured modes for test correlation (core/io/measured_modes.hpp); empty: none.
   std::string test_path;
@@ -39,7 +40,8 @@ struct SensitivityReportOptions {
 
 struct SensitivityReport {
   std::string model, units, source;
-  Network<double> network;  ///< the network solved (for the drawings)
+  std::vector<std::string> shape_labels;  ///< of SensitivityOptions::shape_points
+  Network<double> network;                ///< the network solved (for the drawings)
   FrequencySensitivities s;
   FrequencyIdentifiability identifiability;
   /// Largest fd_agreement over the entries compared, and how many were compared.

@@ -362,3 +362,38 @@ TEST(SensitivityCommand, CompareMatchesTheFreeModelsModesWithTheClampedOnes) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(SensitivityCommand, ShapeAtThePlanarCantileversTipIsTwoOverRootML) {
+  // The unit-mass cantilever's tip deflection is 2 / sqrt(m L) for every mode (phi(L) = 2 of
+  // the shape normalised to int phi^2 = L): independent of EI, d/dm = -1 / (2 m) of it.
+  const RunResult r =
+      RunDriver({"sensitivity", ModelPath("cantilever.yaml"), "--count", "4", "--wrt",
+                 "beam.EI,beam.m", "--shape-at", "beam@1", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  for (const nlohmann::json& mode : doc.at("modes")) {
+    bool seen = false;
+    for (const nlohmann::json& e : mode.at("shape")) {
+      if (e.at("dof").get<std::string>() != "uy") continue;
+      seen = true;
+      EXPECT_NEAR(std::abs(e.at("value").get<double>()), 2.0, 1e-12);
+      const double w = e.at("value").get<double>();
+      EXPECT_NEAR(e.at("d").at("beam.EI").get<double>(), 0.0, 1e-12);
+      EXPECT_NEAR(e.at("d").at("beam.m").get<double>(), -w / 2.0, 1e-12);
+      EXPECT_NEAR(e.at("fd").at("beam.m").get<double>(), -w / 2.0, 1e-9);
+    }
+    EXPECT_TRUE(seen);
+  }
+  for (const char* bad : {"nosuch@1", "tip"}) {
+    const RunResult b =
+        RunDriver({"sensitivity", ModelPath("cantilever.yaml"), "--count", "2", "--shape-at", bad});
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_NE(b.err.find("--shape-at"), std::string::npos) << b.err;
+  }
+}
+
+}  // namespace
+}  // namespace holzer
