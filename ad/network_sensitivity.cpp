@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 
 #include "core/network/network_operator.hpp"
@@ -105,7 +104,7 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
       return std::abs(s.elasticity(i, a)) > std::abs(s.elasticity(i, b));
     });
   }
-  // The trust column: central differences of re-solved roots, the same count of roots so that
+  // The trust column: finite differences of re-solved roots, the same count of roots so that
   // the indices correspond (roots that cross within 2 h show as disagreement, not silence).
   s.fd_d_omega = Eigen::MatrixXd::Constant(nm, np, kNaN);
   s.fd_agreement = Eigen::MatrixXd::Constant(nm, np, kNaN);
