@@ -1045,6 +1045,7 @@ struct SensitivityCommandOptions {
   std::string test;
   std::string compare;
   std::vector<std::string> shape_at;
+  std::vector<std::string> static_loads, deflections;
 };
 
 /// holzer sensitivity: the report of studies/sensitivity_report.hpp on a model file of either
@@ -1076,6 +1077,31 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
     report_options.sensitivity.shape_points.push_back(place.point);
     report_options.shape_labels.push_back(Trim(text));
   }
+  for (const std::string& text : command.static_loads) {
+    const auto [place, force] = ParsePlaceVector(net, text, "--static-force");
+    if (place.node < 0)
+      throw std::invalid_argument("--static-force " + text +
+                                  ": expected a node NODE=FX,FY,FZ (global axes)");
+    NodeLoad load;
+    load.node = place.node;
+    load.load.head<3>() = force;
+    report_options.static_loads.push_back(load);
+  }
+  for (const std::string& raw : command.deflections) {
+    const std::string text = Trim(raw);
+    const size_t dot = text.rfind('.');
+    const int node = dot == std::string::npos ? -1 : net.FindNode(text.substr(0, dot));
+    int dof = 0;
+    while (dof < 6 && dot != std::string::npos && text.substr(dot + 1) != kNodeDofNames[dof]) ++dof;
+    if (node < 0 || dof == 6)
+      throw std::invalid_argument("--deflection " + text +
+                                  ": expected NODE.DOF, a node of the model and DOF one of ux, "
+                                  "uy, uz, rx, ry, rz");
+    report_options.deflections.push_back({node, dof});
+    report_options.deflection_labels.push_back(text);
+  }
+  if (!report_options.deflections.empty() && report_options.static_loads.empty())
+    throw std::invalid_argument("--deflection: expected at least one --static-force");
   try {
     MatchParameters(model.ParameterNames(), report_options.wrt);
   } catch (const std::invalid_argument& e) {
@@ -1279,6 +1305,15 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->add_option("--shape-at", sensitivity.shape_at,
                    "MEMBER@S: the modes' six displacements there, with their sensitivities; "
                    "repeatable")
+      ->allow_extra_args(false);
+  sensitivity_command
+      ->add_option("--static-force", sensitivity.static_loads,
+                   "NODE=FX,FY,FZ: a static load (global axes) for --deflection; repeatable")
+      ->allow_extra_args(false);
+  sensitivity_command
+      ->add_option("--deflection", sensitivity.deflections,
+                   "NODE.DOF: a static deflection under the --static-force loads, with its "
+                   "sensitivities; repeatable")
       ->allow_extra_args(false);
   sensitivity_command->add_option(
       "--compare", sensitivity.compare,

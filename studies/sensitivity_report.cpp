@@ -273,6 +273,31 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
         report.compare_mac(i, j) =
             Mac(MacVector(a[i], length, here), MacVector(b[j], length, there));
   }
+  if (!options.deflections.empty()) {
+    report.deflection_labels = options.deflection_labels;
+    report.statics = NetworkResponseDerivatives(report.network, 0.0, options.static_loads,
+                                                options.deflections, p.names, p.seed);
+    const int no = static_cast<int>(options.deflections.size());
+    const int np = static_cast<int>(p.names.size());
+    report.fd_statics = Eigen::MatrixXd::Constant(no, np, std::numeric_limits<double>::quiet_NaN());
+    const auto at = [&](int j, double value) {
+      return NetworkResponseDerivatives(p.variant(p.names[j], value), 0.0, options.static_loads,
+                                        options.deflections, {})
+          .values;
+    };
+    for (int j = 0; j < np; ++j) {
+      const double h = report.s.fd_step(j);
+      if (!std::isfinite(h)) continue;
+      try {
+        const double v = p.values(j);
+        report.fd_statics.col(j) =
+            (8.0 * (at(j, v + h) - at(j, v - h)) - (at(j, v + 2.0 * h) - at(j, v - 2.0 * h))) /
+            (12.0 * h);
+      } catch (const std::invalid_argument&) {
+        // outside the parameter's range: no difference
+      }
+    }
+  }
   if (!options.test_path.empty()) {
     report.test = ReadMeasuredModesCsv(options.test_path);
     report.correlation = CorrelateModes(report.network, report.s.modes.modes, report.test.sensors,
@@ -426,6 +451,23 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     }
     doc["compare"] = {
         {"model", r.compare_model}, {"hz", hz}, {"common_nodes", r.common_nodes}, {"mac", mac}};
+  }
+  if (!r.deflection_labels.empty()) {
+    Json statics = Json::array();
+    for (size_t o = 0; o < r.deflection_labels.size(); ++o) {
+      const double y = r.statics.values(o);
+      Json d = Json::object(), fd = Json::object(), e = Json::object();
+      for (size_t j = 0; j < s.names.size(); ++j) {
+        d[s.names[j]] = Number(r.statics.d_values(o, j));
+        fd[s.names[j]] = Number(r.fd_statics(o, j));
+        e[s.names[j]] =
+            Number(y != 0.0 && s.values(j) != 0.0 ? s.values(j) / y * r.statics.d_values(o, j)
+                                                  : std::numeric_limits<double>::quiet_NaN());
+      }
+      statics.push_back(
+          {{"at", r.deflection_labels[o]}, {"value", y}, {"d", d}, {"fd", fd}, {"elasticity", e}});
+    }
+    doc["static"] = {{"status", ToString(r.statics.status)}, {"outputs", statics}};
   }
   doc["finite_differences"] = {
       {"compared", r.compared}, {"worst_agreement", r.worst_agreement}, {"solves", s.fd_solves}};
@@ -604,6 +646,34 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
     out << "<tr><th class=\"l\" colspan=\"2\">the model's</th>";
     for (int k = 0; k < 6; ++k) out << fmt::format("<td>{:.4g}</td><td>100</td>", r.rigid_mass(k));
     out << "</tr>\n</table>\n";
+  }
+  if (!r.deflection_labels.empty()) {
+    out << "<h2>Static deflections</h2>\n<p>Under the given node loads: each deflection, its "
+           "three largest elasticities (p / y) dy/dp, and the worst disagreement of the "
+           "finite differences in those units.</p>\n<table><tr><th class=\"l\">at</th>"
+           "<th>value</th><th class=\"l\">largest elasticities</th><th>worst check</th></tr>\n";
+    for (size_t o = 0; o < r.deflection_labels.size(); ++o) {
+      const double y = r.statics.values(o);
+      std::vector<std::pair<double, int>> e;
+      double worst = 0.0;
+      for (size_t j = 0; j < s.names.size(); ++j) {
+        if (s.values(j) == 0.0 || y == 0.0) continue;
+        const double scale = std::abs(s.values(j) / y);
+        e.emplace_back(s.values(j) / y * r.statics.d_values(o, j), static_cast<int>(j));
+        if (std::isfinite(r.fd_statics(o, j)))
+          worst = std::max(worst, std::abs(r.statics.d_values(o, j) - r.fd_statics(o, j)) * scale);
+      }
+      std::sort(e.begin(), e.end(),
+                [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+      std::string top;
+      for (size_t t = 0; t < std::min<size_t>(3, e.size()); ++t)
+        top += fmt::format("{} {:+.3f}; ", EscapeXml(s.names[e[t].second]), e[t].first);
+      out << fmt::format(
+          "<tr><td class=\"l\">{}</td><td>{:.6g}</td><td class=\"l\">{}</td>"
+          "<td>{:.1e}</td></tr>\n",
+          EscapeXml(r.deflection_labels[o]), y, top, worst);
+    }
+    out << "</table>\n";
   }
   if (r.has_test) WriteTestCorrelationHtml(r, out);
   if (!r.compare_model.empty()) {

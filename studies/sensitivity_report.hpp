@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "ad/network_response_gradients.hpp"
 #include "ad/network_sensitivity.hpp"
 #include "core/io/loaded_model.hpp"
 #include "core/io/measured_modes.hpp"
@@ -36,6 +37,11 @@ struct SensitivityReportOptions {
   /// A second model file (e.g. the model after estimation) whose modes are compared with these
   /// by the MAC of the translations at the nodes both have (by name); empty: none.
   std::string compare_path;
+  /// Static deflections studied too: node loads (global axes) and the outputs NODE.DOF (with
+  /// their labels); none when outputs is empty.
+  std::vector<NodeLoad> static_loads;
+  std::vector<NodeDof> deflections;
+  std::vector<std::string> deflection_labels;
 };
 
 struct SensitivityReport {
@@ -65,6 +71,12 @@ struct SensitivityReport {
   NetworkModes compare_modes;
   Eigen::MatrixXd compare_mac;
   int common_nodes = 0;
+  /// The static deflections, when asked: values and exact derivatives
+  /// (NetworkResponseDerivatives at omega = 0), five-point differences of re-solved responses
+  /// (outputs x parameters, the frequencies' steps; NaN where not computed), and labels.
+  NetworkResponseGradients statics;
+  Eigen::MatrixXd fd_statics;
+  std::vector<std::string> deflection_labels;
 };
 
 /// The report of `model` (a file's LoadedModel: its parameters, seeding and re-solves). Throws

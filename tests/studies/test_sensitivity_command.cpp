@@ -397,3 +397,36 @@ TEST(SensitivityCommand, ShapeAtThePlanarCantileversTipIsTwoOverRootML) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(SensitivityCommand, StaticTipDeflectionIsPLCubedOverThreeEI) {
+  // w = P L^3 / (3 EI): elasticities EI -1, L +3, m 0, the differences beside them.
+  const RunResult r = RunDriver({"sensitivity", ModelPath("cantilever.yaml"), "--count", "2",
+                                 "--wrt", "beam.EI,beam.L,beam.m", "--static-force", "tip=0,2,0",
+                                 "--deflection", "tip.uy", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json out = nlohmann::json::parse(r.out).at("static").at("outputs")[0];
+  EXPECT_NEAR(out.at("value").get<double>(), 2.0 / 3.0, 1e-14);
+  EXPECT_NEAR(out.at("elasticity").at("beam.EI").get<double>(), -1.0, 1e-12);
+  EXPECT_NEAR(out.at("elasticity").at("beam.L").get<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(out.at("elasticity").at("beam.m").get<double>(), 0.0, 1e-14);
+  for (const char* p : {"beam.EI", "beam.L"})
+    EXPECT_NEAR(out.at("fd").at(p).get<double>() / out.at("d").at(p).get<double>(), 1.0, 1e-9) << p;
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--deflection", "tip.uy"},
+        std::vector<std::string>{"--static-force", "tip=0,1,0", "--deflection", "tip.uq"},
+        std::vector<std::string>{"--static-force", "beam@0.5=0,1,0", "--deflection", "tip.uy"}}) {
+    std::vector<std::string> args = {"sensitivity", ModelPath("cantilever.yaml"), "--count", "2"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const RunResult b = RunDriver(args);
+    EXPECT_EQ(b.code, 2) << bad.back();
+    EXPECT_TRUE(b.err.find("--deflection") != std::string::npos ||
+                b.err.find("--static-force") != std::string::npos)
+        << b.err;
+  }
+}
+
+}  // namespace
+}  // namespace holzer
