@@ -170,10 +170,31 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
       return false;  // p + offset is outside the parameter's range: no difference (NaN stays)
     }
   };
+  // The parameters differenced: every one with a value (or a node coordinate), or a stated
+  // sample of them, those with the largest elasticity (|p| or the extent times |d omega / d p|
+  // over omega) on any mode.
+  std::vector<std::pair<double, int>> candidates;
   for (int j = 0; j < np; ++j) {
     const double p = s.values(j);
-    const bool coordinate = IsNodeCoordinate(net, s.names[j]);
-    if (p == 0.0 && !coordinate) continue;
+    if (p == 0.0 && !IsNodeCoordinate(net, s.names[j])) continue;
+    const double scale = p != 0.0 ? std::abs(p) : extent;
+    double largest = 0.0;
+    for (int i = 0; i < nm; ++i)
+      if (s.modes.modes[i].omega > 0.0)
+        largest = std::max(largest, scale * std::abs(s.d_omega(i, j)) / s.modes.modes[i].omega);
+    candidates.emplace_back(largest, j);
+  }
+  if (options.fd_sample > 0 && static_cast<int>(candidates.size()) > options.fd_sample) {
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    candidates.resize(options.fd_sample);
+  }
+  std::vector<bool> differenced(np, false);
+  for (const auto& c : candidates) differenced[c.second] = true;
+  s.fd_parameters = static_cast<int>(candidates.size());
+  for (int j = 0; j < np; ++j) {
+    const double p = s.values(j);
+    if (!differenced[j]) continue;
     const double scale = p != 0.0 ? std::abs(p) : extent;
     const double h = options.fd_step * scale;
     // The five-point stencil (8 (f(h) - f(-h)) - (f(2h) - f(-2h))) / 12h: error h^4 f^(5) / 30,

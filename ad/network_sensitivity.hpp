@@ -54,6 +54,9 @@ struct SensitivityOptions {
   /// roots' rounding / h; false: none.
   bool finite_differences = true;
   double fd_step = 1e-5;
+  /// > 0: difference only this many parameters, those with the largest elasticity on any mode
+  /// (a stated sample, for models with many parameters); 0: all.
+  int fd_sample = 0;
   /// The frequencies' measurement standard deviation, relative (seed 001: 1 %).
   double sigma = 0.01;
   /// Points on members whose six displacements per mode (unit generalised mass) are studied
@@ -81,7 +84,8 @@ struct FrequencySensitivities {
   /// |exact - difference| in elasticity units (|p| / omega times the rad/s difference; per
   /// unit of p for a coordinate at 0, times the network's extent); NaN where not computed.
   Eigen::MatrixXd fd_agreement;
-  int fd_solves = 0;  ///< re-solved frequency problems (four per parameter)
+  int fd_solves = 0;      ///< re-solved frequency problems (four per parameter)
+  int fd_parameters = 0;  ///< parameters differenced (all with a value, or the sample)
   /// With shape points: per mode the displacements at them and their exact derivatives
   /// (status and message for a rigid or repeated mode, which has no shape derivative), and per
   /// mode the finite differences of the re-solved shapes (rows point * 6 + dof, columns the

@@ -1040,6 +1040,7 @@ int RunModes(const ModelOptions& options, const ModesOptions& modes, std::ostrea
 struct SensitivityCommandOptions {
   double sigma = 0.01;
   double fd_step = 1e-5;
+  int fd_sample = 0;
   bool no_fd = false;
   std::string output;
   std::string test;
@@ -1065,6 +1066,7 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
   report_options.sensitivity.sigma = command.sigma;
   report_options.sensitivity.fd_step = command.fd_step;
   report_options.sensitivity.finite_differences = !command.no_fd;
+  report_options.sensitivity.fd_sample = command.fd_sample;
   report_options.source = options.model_path;
   report_options.test_path = command.test;
   report_options.compare_path = command.compare;
@@ -1295,6 +1297,10 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   sensitivity_command->add_option(
       "--fd-step", sensitivity.fd_step,
       "relative step of the five-point finite-difference check (default 1e-5)");
+  sensitivity_command
+      ->add_option("--fd-sample", sensitivity.fd_sample,
+                   "difference only the N parameters with the largest elasticities (default: all)")
+      ->check(CLI::Range(1, kMaxCount));
   sensitivity_command->add_flag("--no-fd", sensitivity.no_fd,
                                 "no finite-difference check (exact derivatives only)");
   sensitivity_command->add_option(

@@ -469,8 +469,10 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     }
     doc["static"] = {{"status", ToString(r.statics.status)}, {"outputs", statics}};
   }
-  doc["finite_differences"] = {
-      {"compared", r.compared}, {"worst_agreement", r.worst_agreement}, {"solves", s.fd_solves}};
+  doc["finite_differences"] = {{"compared", r.compared},
+                               {"worst_agreement", r.worst_agreement},
+                               {"solves", s.fd_solves},
+                               {"parameters", s.fd_parameters}};
   const FrequencyIdentifiability& f = r.identifiability;
   Json std_dev = Json::object();
   for (size_t c = 0; c < f.parameters.size(); ++c)
@@ -535,9 +537,9 @@ void WriteSensitivityTable(const SensitivityReport& r, std::ostream& out) {
   }
   const FrequencyIdentifiability& f = r.identifiability;
   out << fmt::format(
-      "finite differences: {} entries compared, worst |exact - difference| {:.1e} (elasticity "
-      "units), {} re-solves\n",
-      r.compared, r.worst_agreement, s.fd_solves);
+      "finite differences: {} parameters differenced, {} entries compared, worst |exact - "
+      "difference| {:.1e} (elasticity units), {} re-solves\n",
+      s.fd_parameters, r.compared, r.worst_agreement, s.fd_solves);
   out << fmt::format(
       "frequency test (sigma {:.3g} relative): Fisher information of {} modes in {} parameters, "
       "rank {}, condition {:.3g}\n",
@@ -566,7 +568,11 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
       << ". Exact derivatives by implicit differentiation at each root; elasticity e = (p / f) "
          "df/dp (a 1 % change of p moves f by e %). Beside each, a five-point finite difference of "
          "re-solved frequencies: "
-      << r.compared << " entries compared, worst |exact - difference| "
+      << s.fd_parameters << " parameters differenced (those with a value"
+      << (s.fd_parameters < static_cast<int>(RatedParameters(s).size())
+              ? ", a sample: the largest elasticities"
+              : "")
+      << "), " << r.compared << " entries compared, worst |exact - difference| "
       << fmt::format("{:.1e}", r.worst_agreement) << " in elasticity units.</p>\n";
   // Modes.
   out << "<h2>Modes</h2>\n<table><tr><th>n</th><th>Hz</th><th class=\"l\">kind</th>"

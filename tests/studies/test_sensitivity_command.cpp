@@ -208,12 +208,6 @@ TEST(SensitivityCommand, BadInputIsExitTwoWithAMessage) {
   }
 }
 
-}  // namespace
-}  // namespace holzer
-
-namespace holzer {
-namespace {
-
 /// The modes (columns) of a network at sensors NODE.DOF, as a measured modes CSV with the given
 /// frequencies, written to a temporary file.
 std::string WriteMeasured(const std::string& file, const std::vector<std::string>& sensors,
@@ -322,12 +316,6 @@ TEST(SensitivityCommand, AMeasuredModesFileWithAnErrorIsExitTwoNamingLineAndColu
   }
 }
 
-}  // namespace
-}  // namespace holzer
-
-namespace holzer {
-namespace {
-
 TEST(SensitivityCommand, CompareMatchesTheFreeModelsModesWithTheClampedOnes) {
   // The free Mini-MAST on its 1e9-slug base and the clamped one have the same elastic modes:
   // each simple elastic mode of the first has MAC > 0.9999 with the second's mode of the same
@@ -360,12 +348,6 @@ TEST(SensitivityCommand, CompareMatchesTheFreeModelsModesWithTheClampedOnes) {
   EXPECT_NE(bad.err.find("no node of model 'minimast'"), std::string::npos) << bad.err;
 }
 
-}  // namespace
-}  // namespace holzer
-
-namespace holzer {
-namespace {
-
 TEST(SensitivityCommand, ShapeAtThePlanarCantileversTipIsTwoOverRootML) {
   // The unit-mass cantilever's tip deflection is 2 / sqrt(m L) for every mode (phi(L) = 2 of
   // the shape normalised to int phi^2 = L): independent of EI, d/dm = -1 / (2 m) of it.
@@ -395,12 +377,6 @@ TEST(SensitivityCommand, ShapeAtThePlanarCantileversTipIsTwoOverRootML) {
   }
 }
 
-}  // namespace
-}  // namespace holzer
-
-namespace holzer {
-namespace {
-
 TEST(SensitivityCommand, StaticTipDeflectionIsPLCubedOverThreeEI) {
   // w = P L^3 / (3 EI): elasticities EI -1, L +3, m 0, the differences beside them.
   const RunResult r = RunDriver({"sensitivity", ModelPath("cantilever.yaml"), "--count", "2",
@@ -426,6 +402,30 @@ TEST(SensitivityCommand, StaticTipDeflectionIsPLCubedOverThreeEI) {
                 b.err.find("--static-force") != std::string::npos)
         << b.err;
   }
+}
+
+TEST(SensitivityCommand, FiniteDifferencesOnAStatedSample) {
+  // --fd-sample 2: the two parameters with the largest elasticities (beam.L, then one of
+  // beam.EI and beam.m, all 1/2 in size) are differenced, four re-solves each; the rest stay
+  // exact only.
+  const nlohmann::json doc =
+      test::RunJson({"sensitivity", ModelPath("cantilever.yaml"), "--count", "3", "--wrt",
+                     "beam.L,beam.EI,beam.m", "--fd-sample", "2"});
+  ASSERT_FALSE(doc.empty());
+  const nlohmann::json& fd = doc.at("finite_differences");
+  EXPECT_EQ(fd.at("parameters").get<int>(), 2);
+  EXPECT_EQ(fd.at("solves").get<int>(), 8);
+  EXPECT_EQ(fd.at("compared").get<int>(), 6);
+  for (const nlohmann::json& mode : doc.at("modes")) {
+    EXPECT_FALSE(mode.at("fd_agreement").at("beam.L").is_null());
+    int null = 0;
+    for (const char* p : {"beam.EI", "beam.m"}) null += mode.at("fd_agreement").at(p).is_null();
+    EXPECT_EQ(null, 1);
+  }
+  const RunResult bad =
+      RunDriver({"sensitivity", ModelPath("cantilever.yaml"), "--fd-sample", "0"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--fd-sample"), std::string::npos) << bad.err;
 }
 
 }  // namespace
