@@ -41,10 +41,8 @@ int NodeIndex(const Source& source, const MapView& item, const std::string& key,
 
 /// The DOF named under "dof": 0..5 for ux, uy, uz, rx, ry, rz.
 int Dof(const Source& source, const MapView& item) {
-  const char* names[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
   const std::string dof = item.String("dof", "ux, uy, uz, rx, ry or rz");
-  for (int k = 0; k < 6; ++k)
-    if (dof == names[k]) return k;
+  if (const int k = NodeDofIndex(dof); k >= 0) return k;
   source.Fail(item.ValueWhere("dof"), "expected ux, uy, uz, rx, ry or rz, got '" + dof + "'");
 }
 

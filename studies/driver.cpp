@@ -436,7 +436,7 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     ++p;
   }
   const bool complex = r.complex;
-  const char* const dofs[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  const auto& dofs = kNodeDofNames;
   const char* const resultants[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   // A quantity as JSON keys: q, or q_amplitude and q_phase_rad of a complex response.
   auto put = [complex](Json& json, const std::string& key, std::complex<double> v) {
@@ -1093,9 +1093,8 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
     const std::string text = Trim(raw);
     const size_t dot = text.rfind('.');
     const int node = dot == std::string::npos ? -1 : net.FindNode(text.substr(0, dot));
-    int dof = 0;
-    while (dof < 6 && dot != std::string::npos && text.substr(dot + 1) != kNodeDofNames[dof]) ++dof;
-    if (node < 0 || dof == 6)
+    const int dof = dot == std::string::npos ? -1 : NodeDofIndex(text.substr(dot + 1));
+    if (node < 0 || dof < 0)
       throw std::invalid_argument("--deflection " + text +
                                   ": expected NODE.DOF, a node of the model and DOF one of ux, "
                                   "uy, uz, rx, ry, rz");

@@ -21,7 +21,6 @@ namespace holzer {
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr const char* kDofNames[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
 
 optim::Estimate Solve(const optim::NetworkEstimationProblem& problem,
                       const EstimateOptions& options, std::string* note) {
@@ -131,7 +130,7 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
     j["statics"] = Json::array();
     for (size_t s = 0; s < data.statics.size(); ++s)
       j["statics"].push_back({{"name", data.statics[s].label},
-                              {"dof", kDofNames[data.statics[s].dof]},
+                              {"dof", kNodeDofNames[data.statics[s].dof]},
                               {"measured", data.statics[s].measured},
                               {"a_priori_model", at_prior.static_values[s]},
                               {"model", at_estimate.static_values[s]}});
@@ -174,7 +173,7 @@ int RunEstimate(const EstimateOptions& options, std::ostream& out, std::ostream&
   }
   for (size_t s = 0; s < data.statics.size(); ++s)
     out << fmt::format("   {} ({}): measured {:.6g}, a priori {:.6g}, model {:.6g}\n",
-                       data.statics[s].label, kDofNames[data.statics[s].dof],
+                       data.statics[s].label, kNodeDofNames[data.statics[s].dof],
                        data.statics[s].measured, at_prior.static_values[s],
                        at_estimate.static_values[s]);
   out << "   correlation of the estimate:\n";

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/io/model_file.hpp"
+#include "core/network/network.hpp"
 
 namespace holzer {
 
@@ -45,10 +46,7 @@ MeasuredModes ParseMeasuredModesCsv(const std::string& text, const std::string& 
                              "expected the header 'hz,NODE.DOF,...' (first column hz)");
       for (size_t c = 1; c < cells.size(); ++c) {
         const size_t dot = cells[c].rfind('.');
-        const std::string dof = dot == std::string::npos ? "" : cells[c].substr(dot + 1);
-        if (dot == std::string::npos || dot == 0 ||
-            (dof != "ux" && dof != "uy" && dof != "uz" && dof != "rx" && dof != "ry" &&
-             dof != "rz"))
+        if (dot == std::string::npos || dot == 0 || NodeDofIndex(cells[c].substr(dot + 1)) < 0)
           throw ModelFileError(source, number, static_cast<int>(c) + 1, cells[c],
                                "expected a sensor NODE.DOF with DOF one of ux, uy, uz, rx, ry, "
                                "rz");

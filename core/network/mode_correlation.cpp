@@ -49,9 +49,8 @@ ModeCorrelation CorrelateModes(const Network<double>& net, const std::vector<Net
     if (n < 0)
       throw std::invalid_argument("sensor '" + sensors[k] + "': no node '" + node +
                                   "' in network '" + net.name + "'");
-    int c = 0;
-    while (c < 6 && dof != kNodeDofNames[c]) ++c;
-    if (c == 6) throw std::invalid_argument("sensor '" + sensors[k] + "': unknown DOF " + dof);
+    const int c = NodeDofIndex(dof);
+    if (c < 0) throw std::invalid_argument("sensor '" + sensors[k] + "': unknown DOF " + dof);
     for (int j = 0; j < na; ++j) out.model_at_sensors(k, j) = modes[j].node_displacements(n, c);
   }
   out.mac = Eigen::MatrixXd::Zero(nt, na);

@@ -87,6 +87,12 @@ struct NetworkSupport {
 
 /// The six node DOFs by name: "ux", "uy", "uz", "rx", "ry", "rz".
 inline constexpr const char* kNodeDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+/// The index 0..5 of a node DOF's name in kNodeDofNames; -1 for any other text.
+inline int NodeDofIndex(const std::string& name) {
+  for (int k = 0; k < 6; ++k)
+    if (name == kNodeDofNames[k]) return k;
+  return -1;
+}
 
 /// The node DOFs of a network in 3-D: all six solved.
 inline constexpr std::array<bool, 6> kAllNodeDofs{true, true, true, true, true, true};

@@ -254,9 +254,8 @@ TEST(SensitivityCommand, TestCorrelationPairsAStiffenedModelsModes) {
       const size_t dot = sensors[k].rfind('.');
       const int node = stiff.FindNode(sensors[k].substr(0, dot));
       ASSERT_GE(node, 0) << sensors[k];
-      const std::string dof = sensors[k].substr(dot + 1);
-      int c = 0;
-      while (dof != kNodeDofNames[c]) ++c;
+      const int c = NodeDofIndex(sensors[k].substr(dot + 1));
+      ASSERT_GE(c, 0) << sensors[k];
       v(k) = m.node_displacements(node, c);
     }
     columns.push_back((hz.size() % 2 ? -3.7 : 0.2) * v);
