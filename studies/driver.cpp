@@ -1068,8 +1068,6 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
   report_options.sensitivity.finite_differences = !command.no_fd;
   report_options.sensitivity.fd_sample = command.fd_sample;
   report_options.source = options.model_path;
-  report_options.test_path = command.test;
-  report_options.compare_path = command.compare;
   const Network<double> net = model.network();
   for (const std::string& text : command.shape_at) {
     const NetworkPlace place = ParseNetworkPlace(net, text, "--shape-at");
@@ -1108,17 +1106,21 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--wrt: ") + e.what());
   }
-  // The two other files' own errors name their line and column; say which option read them.
-  const auto checked = [](const std::string& option, const std::string& path, auto read) {
-    if (path.empty()) return;
+  // The two other files, read once; their own errors name line and column, prefixed by the
+  // option that read them.
+  const auto read = [](const std::string& option, const std::string& path, auto load) {
     try {
-      read(path);
+      return load(path);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(option + " " + path + ": " + e.what());
     }
   };
-  checked("--compare", command.compare, [](const std::string& p) { LoadAnyModelFile(p); });
-  checked("--test", command.test, [](const std::string& p) { ReadMeasuredModesCsv(p); });
+  if (!command.compare.empty())
+    report_options.compare = read("--compare", command.compare, [](const std::string& p) {
+      return LoadAnyModelFile(p).network();
+    });
+  if (!command.test.empty())
+    report_options.test = read("--test", command.test, ReadMeasuredModesCsv);
   SensitivityReport report;
   try {
     report = BuildSensitivityReport(model, report_options);

@@ -251,8 +251,8 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
   };
   report.s = NetworkFrequencySensitivities(report.network, options.request, p, options.sensitivity);
   report.identifiability = FrequencyFisherInformation(report.s, options.sensitivity.sigma);
-  if (!options.compare_path.empty()) {
-    const Network<double> other = LoadAnyModelFile(options.compare_path).network();
+  if (options.compare) {
+    const Network<double>& other = *options.compare;
     report.compare_model = other.name;
     report.compare_modes = ComputeNetworkModes(other, options.request);
     std::vector<int> here, there;  // the nodes both have, by name
@@ -262,7 +262,7 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
     }
     report.common_nodes = static_cast<int>(here.size());
     if (here.empty())
-      throw std::invalid_argument("model " + options.compare_path + " has no node of model '" +
+      throw std::invalid_argument("model '" + other.name + "' has no node of model '" +
                                   report.model + "' (nodes are compared by name)");
     const double length = NetworkExtent(report.network);
     const auto& a = report.s.modes.modes;
@@ -298,8 +298,8 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
       }
     }
   }
-  if (!options.test_path.empty()) {
-    report.test = ReadMeasuredModesCsv(options.test_path);
+  if (options.test) {
+    report.test = *options.test;
     report.correlation = CorrelateModes(report.network, report.s.modes.modes, report.test.sensors,
                                         report.test.shapes);
     report.has_test = true;

@@ -14,6 +14,7 @@
 // Used by `holzer sensitivity` (studies/driver.cpp) and the study sensitivity_report.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -32,11 +33,11 @@ struct SensitivityReportOptions {
   SensitivityOptions sensitivity;  ///< its shape_points with shape_labels (MEMBER@S)
   std::vector<std::string> shape_labels;
   std::string source;  ///< the model file's path ("" for a built-in model)
-  /// Measured modes for test correlation (core/io/measured_modes.hpp); empty: none.
-  std::string test_path;
-  /// A second model file (e.g. the model after estimation) whose modes are compared with these
-  /// by the MAC of the translations at the nodes both have (by name); empty: none.
-  std::string compare_path;
+  /// Measured modes for test correlation (ReadMeasuredModesCsv); none: no correlation.
+  std::optional<MeasuredModes> test;
+  /// A second model's network (e.g. the model after estimation) whose modes are compared with
+  /// these by the MAC (MacVector) at the nodes both have (by name); none: no comparison.
+  std::optional<Network<double>> compare;
   /// Static deflections studied too: node loads (global axes) and the outputs NODE.DOF (with
   /// their labels); none when outputs is empty.
   std::vector<NodeLoad> static_loads;

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     SensitivityReportOptions options;
     options.request.max_omega = 2.0 * M_PI * fmax;
     options.sensitivity.sigma = sigma;
-    options.test_path = test;
+    if (!test.empty()) options.test = ReadMeasuredModesCsv(test);
     options.source = "built-in MiniMastNetwork() (= studies/models/minimast.yaml)";
     const SensitivityReport report =
         BuildSensitivityReport(LoadedModel(MiniMastNetwork()), options);
