@@ -168,23 +168,15 @@ T NetworkKineticMass(const Network<T>& structure, const NetworkDofMap& dofs, con
         NodeDisplacements(dofs, structure.members[m].node_b, u);
     MakeCoherent(nodal, zero);
     const Vector12<T> d = Tm * nodal;
-    // The rods are not subdivided: split the integral where their wave is long.
-    double x_rod = 0.0;
-    for (const auto& [S, mu, k] :
-         {std::make_tuple(s.EA, s.m, s.kz), std::make_tuple(s.GJ, s.Ip, s.krz)})
-      if (Value(S) > 0.0)
-        x_rod = std::max(x_rod,
-                         std::sqrt(std::abs(Value(RodFrequencyParameter(S, mu, k, g.L, omega)))));
-    const int n = std::max(1, static_cast<int>(std::ceil(x_rod / 2.5)));
+    const int n = ModalQuadratureIntervals(
+        MapSection<double>(s, [](const T& v) { return Value(v); }), Value(g.L), Value(omega));
     const Vector3<T> no_load(zero, zero, zero);
     for (int j = 0; j < n; ++j)
       for (int q = 0; q < kGaussPoints; ++q) {
         const T z = g.L * ((j + 0.5 * (1.0 + kGaussX[q])) / n);
         Vector6<T> w, R;
         PieceStateAt(s, g.L, omega, motions, d, no_load, z, &w, &R);
-        const T density = s.m * (w(0) * w(0) + w(1) * w(1) + w(2) * w(2)) + s.Ip * w(5) * w(5) +
-                          s.rIx * w(4) * w(4) + s.rIy * w(3) * w(3);
-        mass += (0.5 * kGaussW[q] / n) * g.L * density;
+        mass += (0.5 * kGaussW[q] / n) * g.L * SectionMassDensity(s, w, w);
       }
   }
   for (const NetworkBody<T>& b : structure.bodies) {

@@ -297,14 +297,6 @@ Eigen::Matrix<double, 6, 1> RigidMotion(int k, const Eigen::Vector3d& p,
   return r;
 }
 
-/// The mass inner product density of two local six-vectors (displacements, rotations) of a
-/// section: m on the translations, Ip on the torsional rotation, rIx on the x-z bending
-/// rotation (ry), rIy on the y-z one (rx), as NetworkKineticMass.
-double MassDensity(const Section<double>& s, const Vector6<double>& w, const Vector6<double>& v) {
-  return s.m * w.head<3>().dot(v.head<3>()) + s.Ip * w(5) * v(5) + s.rIx * w(4) * v(4) +
-         s.rIy * w(3) * v(3);
-}
-
 /// Sum over the members of `structure`, each split into n Gauss intervals, of the Gauss points'
 /// f(member, geometry, z, position), times the weight and length.
 template <class F>
@@ -336,6 +328,14 @@ Vector6<double> Local(const MemberGeometry<double>& g, const Eigen::Matrix<doubl
 
 }  // namespace
 
+int ModalQuadratureIntervals(const Section<double>& s, double L, double omega) {
+  double x = 0.0;
+  for (const auto& [S, mu, k] :
+       {std::make_tuple(s.EA, s.m, s.kz), std::make_tuple(s.GJ, s.Ip, s.krz)})
+    if (S > 0.0) x = std::max(x, std::sqrt(std::abs(RodFrequencyParameter(S, mu, k, L, omega))));
+  return std::max(1, static_cast<int>(std::ceil(x / 2.5)));
+}
+
 Eigen::Matrix<double, 6, 1> NetworkParticipationFactors(const Network<double>& net,
                                                         const NetworkMode& mode,
                                                         const Eigen::Vector3d& about) {
@@ -350,17 +350,9 @@ Eigen::Matrix<double, 6, 1> NetworkParticipationFactors(const Network<double>& n
     motions[m] = SolvedMotions(structure, Tm);
     ends[m] = Tm * MemberNodeDisplacements(structure, dofs, i, mode.u);
   }
-  // The rods are not subdivided: split the integral where their wave is long (as
-  // NetworkKineticMass).
   const auto intervals = [&](int m) {
-    const Section<double>& s = structure.members[m].section;
-    const double L = Geometry(structure, m).L;
-    double x = 0.0;
-    for (const auto& [S, mu, k] :
-         {std::make_tuple(s.EA, s.m, s.kz), std::make_tuple(s.GJ, s.Ip, s.krz)})
-      if (S > 0.0)
-        x = std::max(x, std::sqrt(std::abs(RodFrequencyParameter(S, mu, k, L, mode.omega))));
-    return std::max(1, static_cast<int>(std::ceil(x / 2.5)));
+    return ModalQuadratureIntervals(structure.members[m].section, Geometry(structure, m).L,
+                                    mode.omega);
   };
   AlongMembers(structure, intervals,
                [&](int m, const MemberGeometry<double>& g, double z, const Eigen::Vector3d& p,
@@ -370,7 +362,8 @@ Eigen::Matrix<double, 6, 1> NetworkParticipationFactors(const Network<double>& n
                  PieceStateAt(s, g.L, mode.omega, motions[m], ends[m],
                               Vector3<double>(Vector3<double>::Zero()), z, &w, &resultant);
                  for (int k = 0; k < 6; ++k)
-                   gamma(k) += weight * MassDensity(s, w, Local(g, RigidMotion(k, p, about)));
+                   gamma(k) +=
+                       weight * SectionMassDensity(s, w, Local(g, RigidMotion(k, p, about)));
                });
   for (const NetworkBody<double>& b : structure.bodies) {
     const Vector6<double> x = NodeDisplacements(dofs, b.node, mode.u);
@@ -389,7 +382,7 @@ Eigen::Matrix<double, 6, 1> NetworkRigidMasses(const Network<double>& net,
       [&](int m, const MemberGeometry<double>& g, double, const Eigen::Vector3d& p, double weight) {
         for (int k = 0; k < 6; ++k) {
           const Vector6<double> r = Local(g, RigidMotion(k, p, about));
-          mass(k) += weight * MassDensity(net.members[m].section, r, r);
+          mass(k) += weight * SectionMassDensity(net.members[m].section, r, r);
         }
       });
   for (const NetworkBody<double>& b : net.bodies) {

@@ -59,6 +59,19 @@ NetworkModes ComputeNetworkModes(const Network<double>& net, const FrequencyRequ
 /// one). Throws std::invalid_argument for omega <= 0 or not finite.
 NetworkMode NetworkModeAt(NetworkOperator& op, double omega, double* relative_residual = nullptr);
 
+/// The mass inner product density of two local six-vectors (displacements, rotations) of a
+/// section: m on the translations, Ip on the torsional rotation, rIx on the x-z bending
+/// rotation (ry), rIy on the y-z one (rx): the integrand of modal masses along a member.
+template <class T>
+T SectionMassDensity(const Section<T>& s, const Vector6<T>& w, const Vector6<T>& v) {
+  return s.m * (w(0) * v(0) + w(1) * v(1) + w(2) * v(2)) + s.Ip * w(5) * v(5) +
+         s.rIx * w(4) * v(4) + s.rIy * w(3) * v(3);
+}
+
+/// The Gauss intervals of a modal integral along a piece at omega (10 points each): the rods
+/// are not subdivided, so one interval per 2.5 of their largest x (RodFrequencyParameter).
+int ModalQuadratureIntervals(const Section<double>& s, double L, double omega);
+
 /// The participation factors of a mode (unit generalised mass) in the six rigid motions r of
 /// the whole network: Gamma = phi^T M r for the translations along x, y, z and the rotations
 /// about the global axes through `about`, the members' mass integrated along the exact field of
