@@ -197,17 +197,12 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
     if (!differenced[j]) continue;
     const double scale = p != 0.0 ? std::abs(p) : extent;
     const double h = options.fd_step * scale;
-    // The five-point stencil (8 (f(h) - f(-h)) - (f(2h) - f(-2h))) / 12h: error h^4 f^(5) / 30,
-    // so that h can stay well above the re-solved roots' and shapes' rounding.
     Sample up, down, up2, down2;
     if (!sample(j, p + h, &up) || !sample(j, p - h, &down) || !sample(j, p + 2.0 * h, &up2) ||
         !sample(j, p - 2.0 * h, &down2))
       continue;
     s.fd_step(j) = h;
-    const auto stencil = [h](const auto& a, const auto& b, const auto& a2, const auto& b2) {
-      return (8.0 * (a - b) - (a2 - b2)) / (12.0 * h);
-    };
-    const Eigen::VectorXd d = stencil(up.omega, down.omega, up2.omega, down2.omega);
+    const Eigen::VectorXd d = FivePointDifference(up.omega, down.omega, up2.omega, down2.omega, h);
     for (int i = 0; i < nm; ++i) {
       const double w = s.modes.modes[i].omega;
       if (s.directional[i] || !(w > 0.0)) continue;
@@ -215,7 +210,8 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
       s.fd_agreement(i, j) = std::abs(s.d_omega(i, j) - s.fd_d_omega(i, j)) * scale / w;
     }
     if (!points.empty()) {
-      const Eigen::MatrixXd ds = stencil(up.shapes, down.shapes, up2.shapes, down2.shapes);
+      const Eigen::MatrixXd ds =
+          FivePointDifference(up.shapes, down.shapes, up2.shapes, down2.shapes, h);
       for (int i = 0; i < nm; ++i) s.fd_shapes[i].col(j) = ds.col(i);
     }
   }

@@ -47,6 +47,14 @@ struct ParameterSet {
 /// an unknown name.
 ParameterSet NetworkParameterSet(const Network<double>& net, const std::vector<std::string>& names);
 
+/// The five-point stencil (8 (f(h) - f(-h)) - (f(2h) - f(-2h))) / 12h from its four samples
+/// (numbers, vectors or matrices): error h^4 f^(5) / 30, so that h can stay well above the
+/// samples' rounding.
+template <class V>
+V FivePointDifference(const V& up, const V& down, const V& up2, const V& down2, double h) {
+  return V((8.0 * (up - down) - (up2 - down2)) / (12.0 * h));
+}
+
 struct SensitivityOptions {
   /// Finite differences of re-solved frequencies (and shapes), five-point stencil
   /// (8 (f(h) - f(-h)) - (f(2h) - f(-2h))) / 12h at a relative step fd_step (of |p|; of the

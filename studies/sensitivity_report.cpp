@@ -290,9 +290,8 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
       if (!std::isfinite(h)) continue;
       try {
         const double v = p.values(j);
-        report.fd_statics.col(j) =
-            (8.0 * (at(j, v + h) - at(j, v - h)) - (at(j, v + 2.0 * h) - at(j, v - 2.0 * h))) /
-            (12.0 * h);
+        report.fd_statics.col(j) = FivePointDifference<Eigen::VectorXd>(
+            at(j, v + h), at(j, v - h), at(j, v + 2.0 * h), at(j, v - 2.0 * h), h);
       } catch (const std::invalid_argument&) {
         // outside the parameter's range: no difference
       }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ad/network_gradients.hpp"
+#include "ad/network_sensitivity.hpp"
 #include "core/network/reference_networks.hpp"
 #include "tests/core/network/line_networks.hpp"
 #include "tests/support/beam_roots.hpp"
@@ -117,8 +118,8 @@ TEST(NetworkModeGradients, ShapesAtPointsAgainstCentralDifferences) {
         net.Parameter(names[j]) += by;
         return shape(net);
       };
-      const Eigen::MatrixXd fd =
-          (8.0 * (shifted(h) - shifted(-h)) - (shifted(2.0 * h) - shifted(-2.0 * h))) / (12.0 * h);
+      const Eigen::MatrixXd fd = FivePointDifference<Eigen::MatrixXd>(
+          shifted(h), shifted(-h), shifted(2.0 * h), shifted(-2.0 * h), h);
       for (size_t pt = 0; pt < points.size(); ++pt)
         for (int q = 0; q < 12; ++q)
           EXPECT_NEAR(g.d_values[pt](q, j), fd(pt, q),
