@@ -18,6 +18,8 @@ namespace holzer {
 namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
+/// The six rigid motions of the effective masses (NetworkParticipationFactors' order).
+constexpr const char* kMotions[6] = {"x", "y", "z", "rx", "ry", "rz"};
 using Json = nlohmann::json;
 
 Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
@@ -392,7 +394,6 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     mac.push_back(row);
   }
   doc["mac"] = mac;
-  constexpr const char* kMotions[6] = {"x", "y", "z", "rx", "ry", "rz"};
   if (!r.effective_mass.empty()) {
     Json masses = Json::array(), factors = Json::array();
     for (size_t i = 0; i < r.effective_mass.size(); ++i) {
@@ -636,7 +637,6 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
            "through the origin (moment of inertia), with the running sum as a percentage of the "
            "model's own (the masses at held DOFs never participate).</p>\n<table><tr><th>n</th>"
            "<th>Hz</th>";
-    constexpr const char* kMotions[6] = {"x", "y", "z", "rx", "ry", "rz"};
     for (const char* k : kMotions) out << "<th>" << k << "</th><th>sum %</th>";
     out << "</tr>\n";
     Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
