@@ -19,6 +19,7 @@
 #include "core/io/loaded_model.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/network_file.hpp"
+#include "core/io/universal_file.hpp"
 #include "core/network/network_response.hpp"
 #include "core/network/planar_network.hpp"
 #include "core/response.hpp"
@@ -1119,8 +1120,7 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
     report_options.compare = read("--compare", command.compare, [](const std::string& p) {
       return LoadAnyModelFile(p).network();
     });
-  if (!command.test.empty())
-    report_options.test = read("--test", command.test, ReadMeasuredModesCsv);
+  if (!command.test.empty()) report_options.test = read("--test", command.test, ReadMeasuredModes);
   SensitivityReport report;
   try {
     report = BuildSensitivityReport(model, report_options);
@@ -1306,8 +1306,11 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                                 "no finite-difference check (exact derivatives only)");
   sensitivity_command->add_option(
       "--test", sensitivity.test,
-      "measured modes (CSV: hz,NODE.DOF,... one row per mode; core/io/measured_modes.hpp) to "
-      "correlate with the model's: MAC pairs, frequency errors, COMAC, cross-orthogonality");
+      "measured modes to correlate with the model's (MAC pairs, frequency errors, COMAC, "
+      "cross-orthogonality): a CSV hz,NODE.DOF,... one row per mode "
+      "(core/io/measured_modes.hpp), or a Universal File: shapes (dataset 55) or FRFs (58, "
+      "modes by peak picking), test nodes matched by coordinates (15 / 2411) or by name "
+      "(core/io/universal_file.hpp)");
   sensitivity_command
       ->add_option("--shape-at", sensitivity.shape_at,
                    "MEMBER@S: the modes' six displacements there, with their sensitivities; "

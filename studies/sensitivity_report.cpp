@@ -171,16 +171,20 @@ void WriteTestCorrelationHtml(const SensitivityReport& r, std::ostream& out) {
       << "), each paired with the model mode of largest MAC (each model mode once). Beside each "
          "frequency error, the parameters that move that frequency most, with the relative "
          "change of each that would close the error alone (error / elasticity).</p>\n";
-  out << "<table><tr><th>test</th><th>Hz</th><th>model</th><th>Hz</th><th>error %</th>"
-         "<th>MAC</th><th>XOR</th><th class=\"l\">would close it alone</th></tr>\n";
+  for (const std::string& note : r.test.notes) out << "<p>" << EscapeXml(note) << "</p>\n";
+  const bool damped = !r.test.damping.empty();
+  out << "<table><tr><th>test</th><th>Hz</th>" << (damped ? "<th>&zeta; %</th>" : "")
+      << "<th>model</th><th>Hz</th><th>error %</th><th>MAC</th><th>XOR</th><th "
+         "class=\"l\">would close it alone</th></tr>\n";
   int paired = 0;
   for (int i = 0; i < nt; ++i) {
     const int j = c.pair[i];
     if (j < 0) {
       out << fmt::format(
-          "<tr><td>{}</td><td>{:.6g}</td><td colspan=\"6\" class=\"l\">no model "
+          "<tr><td>{}</td><td>{:.6g}</td>{}<td colspan=\"6\" class=\"l\">no model "
           "mode left to pair</td></tr>\n",
-          i + 1, r.test.hz[i]);
+          i + 1, r.test.hz[i],
+          damped ? "<td>" + Cell(100.0 * r.test.damping[i], "{:.3g}") + "</td>" : "");
       continue;
     }
     const double model_hz = s.modes.modes[j].omega / kTwoPi;
@@ -196,10 +200,11 @@ void WriteTestCorrelationHtml(const SensitivityReport& r, std::ostream& out) {
                                 : std::numeric_limits<double>::quiet_NaN();
     ++paired;
     out << fmt::format(
-        "<tr><td>{}</td><td>{:.6g}</td><td>{}</td><td>{:.6g}</td><td>{:+.3f}</td><td>{:.4f}</td>"
+        "<tr><td>{}</td><td>{:.6g}</td>{}<td>{}</td><td>{:.6g}</td><td>{:+.3f}</td><td>{:.4f}</td>"
         "<td>{}</td><td class=\"l\">{}</td></tr>\n",
-        i + 1, r.test.hz[i], j + 1, model_hz, 100.0 * error, c.mac(i, j), Cell(xor_diag, "{:.4f}"),
-        fixes);
+        i + 1, r.test.hz[i],
+        damped ? "<td>" + Cell(100.0 * r.test.damping[i], "{:.3g}") + "</td>" : "", j + 1, model_hz,
+        100.0 * error, c.mac(i, j), Cell(xor_diag, "{:.4f}"), fixes);
   }
   out << "</table>\n<h3>COMAC per sensor</h3>\n<table><tr><th class=\"l\">sensor</th>"
          "<th>COMAC</th></tr>\n";
@@ -301,6 +306,7 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
   }
   if (options.test) {
     report.test = *options.test;
+    MatchTestNodes(report.network, &report.test);
     report.correlation = CorrelateModes(report.network, report.s.modes.modes, report.test.sensors,
                                         report.test.shapes);
     report.has_test = true;
@@ -418,6 +424,7 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     for (size_t i = 0; i < r.test.hz.size(); ++i) {
       const int j = c.pair[i];
       Json p = {{"measured", i + 1}, {"measured_hz", r.test.hz[i]}};
+      if (!r.test.damping.empty()) p["measured_damping"] = Number(r.test.damping[i]);
       if (j >= 0) {
         const double model_hz = s.modes.modes[j].omega / kTwoPi;
         p["model"] = j + 1;
@@ -429,7 +436,8 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     }
     Json comac = Json::object();
     for (size_t k = 0; k < r.test.sensors.size(); ++k) comac[r.test.sensors[k]] = c.comac(k);
-    doc["test"] = {{"source", r.test.source}, {"pairs", pairs}, {"comac", comac}};
+    doc["test"] = {
+        {"source", r.test.source}, {"notes", r.test.notes}, {"pairs", pairs}, {"comac", comac}};
     if (c.cross_orthogonality.size() > 0) {
       Json xor_rows = Json::array();
       for (Eigen::Index a = 0; a < c.cross_orthogonality.rows(); ++a) {

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
 #include <sstream>
 
 #include "core/io/model_file.hpp"
+#include "core/network/mode_correlation.hpp"
 #include "core/network/network.hpp"
 
 namespace holzer {
@@ -87,11 +90,58 @@ MeasuredModes ParseMeasuredModesCsv(const std::string& text, const std::string& 
 }
 
 MeasuredModes ReadMeasuredModesCsv(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ModelFileError(path, 0, 0, "", "cannot open the measured modes file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return ParseMeasuredModesCsv(text.str(), path);
+  return ParseMeasuredModesCsv(ReadModelText(path), path);
+}
+
+void MatchTestNodes(const Network<double>& net, MeasuredModes* test) {
+  std::map<std::string, std::string> model_node;  // test node -> model node
+  if (!test->node_positions.empty()) {
+    const double extent = NetworkExtent(net), tolerance = 0.01 * extent;
+    std::map<int, std::string> taken;
+    double worst = 0.0;
+    std::string worst_node;
+    for (const auto& [name, x] : test->node_positions) {
+      int best = -1;
+      double distance = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < net.nodes.size(); ++i) {
+        const double d = (net.nodes[i].x - x).norm();
+        if (d < distance) distance = d, best = static_cast<int>(i);
+      }
+      if (best < 0 || !(distance <= tolerance)) continue;  // a test node no sensor may use
+      if (taken.count(best))
+        throw std::invalid_argument(test->source + ": test nodes " + taken[best] + " and " + name +
+                                    " are both nearest to the model's node '" +
+                                    net.nodes[best].name + "'");
+      taken[best] = name;
+      model_node[name] = net.nodes[best].name;
+      if (distance >= worst) worst = distance, worst_node = name;
+    }
+    std::ostringstream note;
+    note << std::setprecision(3) << model_node.size()
+         << " test nodes matched to the model's nearest nodes by their coordinates; largest "
+            "distance "
+         << worst << " (test node " << worst_node << "), tolerance " << tolerance
+         << " (1 % of the extent)";
+    test->notes.push_back(note.str());
+  }
+  for (std::string& sensor : test->sensors) {
+    const size_t dot = sensor.rfind('.');
+    const std::string node = sensor.substr(0, dot), dof = sensor.substr(dot + 1);
+    if (test->node_positions.empty()) {
+      if (net.FindNode(node) < 0)
+        throw std::invalid_argument(test->source + ": sensor " + sensor +
+                                    ": the model has no node '" + node + "'");
+      continue;
+    }
+    const auto it = model_node.find(node);
+    if (it == model_node.end())
+      throw std::invalid_argument(
+          test->source + ": sensor " + sensor + ": test node " + node +
+          (test->node_positions.count(node)
+               ? " is farther than 1 % of the extent from every node of the model"
+               : " has no coordinates (datasets 15 / 2411)"));
+    sensor = it->second + "." + dof;
+  }
 }
 
 }  // namespace holzer

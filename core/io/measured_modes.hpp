@@ -12,8 +12,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "core/network/network.hpp"
 
 namespace holzer {
 
@@ -22,6 +25,14 @@ struct MeasuredModes {
   std::vector<std::string> sensors;  ///< NODE.DOF
   std::vector<double> hz;            ///< per measured mode
   Eigen::MatrixXd shapes;            ///< sensors x modes
+  /// Per measured mode its viscous damping ratio where the test gives one, else NaN (empty:
+  /// none given).
+  std::vector<double> damping;
+  /// Test node -> its coordinates (a Universal File's datasets 15 / 2411; empty for a CSV).
+  std::map<std::string, Eigen::Vector3d> node_positions;
+  /// What reading and matching did that a reader should know (skipped datasets, the
+  /// reference used, each test node's model node and distance).
+  std::vector<std::string> notes;
 };
 
 /// Parses CSV text (source names it in errors). Throws ModelFileError (core/io/model_file.hpp)
@@ -29,5 +40,11 @@ struct MeasuredModes {
 MeasuredModes ParseMeasuredModesCsv(const std::string& text, const std::string& source);
 /// Reads the CSV file at path; an unreadable file is a ModelFileError too.
 MeasuredModes ReadMeasuredModesCsv(const std::string& path);
+
+/// Renames the sensors' test nodes to the model's nodes: with node_positions, each test node
+/// to the model node nearest to it (within 1 % of the network's extent, no two test nodes on
+/// one model node; the largest distance is noted); without, by name. Throws
+/// std::invalid_argument naming the test node that matches none.
+void MatchTestNodes(const Network<double>& net, MeasuredModes* test);
 
 }  // namespace holzer
