@@ -270,9 +270,12 @@ NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net
     const Dual scale = 1.0 / sqrt(mass);
     for (int p = 0; p < n_points; ++p) {
       const ModePointPiece at = LocateModePoint(net, mode.counts, points[p]);
-      // The point stays at s from the member's end a while the pieces' length L / n moves.
+      // The point stays at s from the member's end a while the pieces' length L / n moves;
+      // a point at end b moves with it.
+      const Dual piece_length = Geometry(pieces, at.piece).L;
+      const bool end_b = AtMemberEndB(net, points[p]);
       const Dual z =
-          MakeConstant(at.z, width) + double(at.k) * (at.h - Geometry(pieces, at.piece).L);
+          end_b ? piece_length : MakeConstant(at.z, width) + double(at.k) * (at.h - piece_length);
       Vector6<Dual> w, R;
       StructurePointState(pieces, dofs, at.piece, omega_p, u_d,
                           Vector3<Dual>(omega_p * 0.0, omega_p * 0.0, omega_p * 0.0), z, &w, &R);

@@ -71,7 +71,9 @@ T NetworkKineticMass(const Network<T>& structure, const NetworkDofMap& dofs, con
 /// method with a bordered matrix: [K, M u; (M u)^T, 0] [u'; c] = [-(K_p + K_omega omega') u; 0]
 /// with omega' = -(u^T K_p u) / (u^T K_omega u) and M u = -K_omega u / (2 omega)), the
 /// normalisation differentiated through NetworkKineticMass on dual numbers, then the points'
-/// states on dual numbers from the exact fields. A rigid or repeated mode (no unique shape
+/// states on dual numbers from the exact fields (a point stays at its distance s from the
+/// member's end a as lengths change, except a point at end b, s = L, which moves with that
+/// end: the member's end node). A rigid or repeated mode (no unique shape
 /// derivative), or a network with appendages, gives a status and a message.
 NetworkModePointGradients NetworkModePointDerivatives(const Network<double>& net,
                                                       const NetworkMode& mode,

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/network/network_operator.hpp"
+#include "core/network/network_response.hpp"
 
 namespace holzer {
 
@@ -141,6 +142,14 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
     Eigen::VectorXd omega;
     Eigen::MatrixXd shapes;  // nq x nm
   };
+  // The points on a varied network: a point at a member's end b moves with it (as
+  // NetworkModePointDerivatives differentiates it), the others keep their s.
+  const auto moved = [&](const Network<double>& at) {
+    std::vector<NetworkMemberPoint> out = points;
+    for (NetworkMemberPoint& q : out)
+      if (AtMemberEndB(net, q)) q.s = Geometry(at, q.member).L;
+    return out;
+  };
   const auto sample = [&](int j, double value, Sample* out) {
     try {
       const Network<double> at = variant(s.names[j], value);
@@ -161,7 +170,7 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
         const Eigen::MatrixXd& base = s.modes.modes[i].node_displacements;
         const double sign =
             (m.modes[i].node_displacements.array() * base.array()).sum() < 0 ? -1.0 : 1.0;
-        const Eigen::MatrixXd q = sign * NetworkModeAtPoints(at, m.modes[i], points);
+        const Eigen::MatrixXd q = sign * NetworkModeAtPoints(at, m.modes[i], moved(at));
         for (size_t k = 0; k < points.size(); ++k)
           out->shapes.col(i).segment<6>(6 * k) = q.row(k).head<6>();
       }
@@ -216,6 +225,66 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
     }
   }
   return s;
+}
+
+TransferPeaks ModalTransferPeaks(const FrequencySensitivities& s,
+                                 const std::vector<TransferChannel>& channels, double zeta) {
+  if (!(zeta > 0.0 && zeta < 0.5))
+    throw std::invalid_argument("transfer peaks: expected a modal damping ratio in (0, 0.5), got " +
+                                std::to_string(zeta));
+  const int nm = static_cast<int>(s.modes.modes.size()), np = static_cast<int>(s.names.size());
+  const int nc = static_cast<int>(channels.size());
+  const int npoints = s.shapes.empty() ? 0 : static_cast<int>(s.shapes[0].values.rows());
+  for (const TransferChannel& c : channels)
+    if (c.input < 0 || c.input >= npoints || c.output < 0 || c.output >= npoints ||
+        c.input_dof < 0 || c.input_dof > 5 || c.output_dof < 0 || c.output_dof > 5)
+      throw std::invalid_argument("transfer peaks: a channel's point or DOF is out of range");
+  TransferPeaks t;
+  t.zeta = zeta;
+  t.residue = t.peak = t.peak_hz = t.driving_mass = Eigen::MatrixXd::Constant(nc, nm, kNaN);
+  const Eigen::MatrixXd none = Eigen::MatrixXd::Constant(nm, np, kNaN);
+  t.d_residue = t.fd_d_residue = t.peak_elasticity = t.d_driving_mass =
+      std::vector<Eigen::MatrixXd>(nc, none);
+  const double amplification = 1.0 / (2.0 * zeta * std::sqrt(1.0 - zeta * zeta));
+  const double shift = std::sqrt(1.0 - 2.0 * zeta * zeta);
+  for (int c = 0; c < nc; ++c) {
+    const TransferChannel& ch = channels[c];
+    for (int k = 0; k < nm;) {
+      const NetworkMode& mode = s.modes.modes[k];
+      const int group = std::max(1, mode.multiplicity);
+      if (!(mode.omega > 0.0) || mode.kind == ModeKind::kRigid) {
+        k += group;
+        continue;
+      }
+      double r = 0.0;
+      for (int g = k; g < std::min(nm, k + group); ++g)
+        r += s.shapes[g].values(ch.output, ch.output_dof) *
+             s.shapes[g].values(ch.input, ch.input_dof);
+      const double w = mode.omega;
+      t.residue(c, k) = r;
+      t.peak(c, k) = std::abs(r) * amplification / (w * w);
+      t.peak_hz(c, k) = w * shift / (2.0 * M_PI);
+      const NetworkModePointGradients& g = s.shapes[k];
+      const double phi_i = g.values(ch.input, ch.input_dof);
+      if (group == 1) t.driving_mass(c, k) = 1.0 / (phi_i * phi_i);
+      if (group == 1 && g.status == ComputationStatus::kSuccess) {
+        const double phi_o = g.values(ch.output, ch.output_dof);
+        const Eigen::RowVectorXd d_in = g.d_values[ch.input].row(ch.input_dof);
+        const Eigen::RowVectorXd d_out = g.d_values[ch.output].row(ch.output_dof);
+        t.d_residue[c].row(k) = phi_o * d_in + phi_i * d_out;
+        t.d_driving_mass[c].row(k) = -2.0 * t.driving_mass(c, k) / phi_i * d_in;
+        for (int j = 0; j < np; ++j) {
+          t.peak_elasticity[c](k, j) =
+              s.values(j) * (t.d_residue[c](k, j) / r - 2.0 * s.d_omega(k, j) / w);
+          const double fd_in = s.fd_shapes[k](6 * ch.input + ch.input_dof, j);
+          const double fd_out = s.fd_shapes[k](6 * ch.output + ch.output_dof, j);
+          t.fd_d_residue[c](k, j) = phi_o * fd_in + phi_i * fd_out;
+        }
+      }
+      k += group;
+    }
+  }
+  return t;
 }
 
 FrequencyIdentifiability FrequencyFisherInformation(const FrequencySensitivities& s, double sigma) {

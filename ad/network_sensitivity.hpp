@@ -114,6 +114,38 @@ FrequencySensitivities NetworkFrequencySensitivities(const Network<double>& net,
                                                      const ParameterSet& parameters,
                                                      const SensitivityOptions& options = {});
 
+/// A transfer function's channel: a force (dof 0..2) or moment (3..5, global axes) at shape
+/// point `input` of SensitivityOptions::shape_points to the displacement or rotation
+/// `output_dof` at shape point `output`.
+struct TransferChannel {
+  int input = 0, input_dof = 0;
+  int output = 0, output_dof = 0;
+};
+
+/// The peaks of a channel's receptance H(omega) = sum_k phi_k(o) phi_k(i) / (omega_k^2 -
+/// omega^2) (seed 000 eq. 4.8 with unit generalised masses), per mode k: its residue r_k =
+/// phi_k(o) phi_k(i), exact at the undamped model's root, and the peak that modal damping
+/// zeta gives it alone, |H| = |r_k| / (2 zeta sqrt(1 - zeta^2) omega_k^2) at omega_k sqrt(1 - 2
+/// zeta^2) (the single-mode estimate: the other modes' share is neglected, small for well
+/// separated, lightly damped modes); and the generalised mass of the mode normalised to 1 at
+/// the input, m_k = 1 / phi_k(i)^2 (the mass the driving point feels in mode k; infinite at a
+/// node of the mode). Derivatives: d r = phi_o d phi_i + phi_i d phi_o from the shapes' exact
+/// derivatives, peak elasticities p (d r / r - 2 d omega / omega) / dp (zeta held), d m = -2 m
+/// d phi_i / phi_i; the finite difference of r from the re-solved shapes beside them. A repeated
+/// root's residue is its group's sum (the projector on its subspace, which is unique) at its
+/// first mode, with no derivative (NaN), the group's other modes NaN; rigid modes NaN.
+struct TransferPeaks {
+  double zeta = 0.01;
+  /// channels x modes.
+  Eigen::MatrixXd residue, peak, peak_hz, driving_mass;
+  /// Per channel, modes x parameters (NaN where not defined).
+  std::vector<Eigen::MatrixXd> d_residue, fd_d_residue, peak_elasticity, d_driving_mass;
+};
+/// Throws std::invalid_argument on a channel's point or DOF out of range or zeta outside
+/// (0, 0.5).
+TransferPeaks ModalTransferPeaks(const FrequencySensitivities& s,
+                                 const std::vector<TransferChannel>& channels, double zeta);
+
 /// What a frequency test can determine: the Fisher information F = E^T E / sigma^2 of the
 /// elastic roots' frequencies in relative parameter units (E the elasticities, rows the roots,
 /// a repeated root once by the mean of its branches, which a test sees as one frequency;

@@ -1048,7 +1048,30 @@ struct SensitivityCommandOptions {
   std::string compare;
   std::vector<std::string> shape_at;
   std::vector<std::string> static_loads, deflections;
+  std::vector<std::string> frf;
+  double zeta = 0.01;
 };
+
+/// "PLACE.DOF" of --frf: a node or MEMBER@S and a DOF (ux .. rz) as a point on a member (a
+/// node: the end of a member attached there without an end offset) and the DOF's index.
+std::pair<NetworkMemberPoint, int> ParseChannelEnd(const Network<double>& net,
+                                                   const std::string& text) {
+  const size_t dot = text.rfind('.');
+  const int dof = dot == std::string::npos ? -1 : NodeDofIndex(text.substr(dot + 1));
+  if (dof < 0)
+    throw std::invalid_argument("--frf " + text +
+                                ": expected NODE.DOF or MEMBER@S.DOF with DOF one of ux, uy, uz, "
+                                "rx, ry, rz");
+  const NetworkPlace place = ParseNetworkPlace(net, text.substr(0, dot), "--frf");
+  if (place.point.tail >= 0)
+    throw std::invalid_argument("--frf " + text + ": expected a node or a point on a member");
+  if (place.point.member >= 0) return {place.point, dof};
+  try {
+    return {NodeMemberPoint(net, place.node), dof};
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("--frf " + text + ": " + e.what());
+  }
+}
 
 /// holzer sensitivity: the report of studies/sensitivity_report.hpp on a model file of either
 /// kind; --wrt takes glob patterns (every parameter without it).
@@ -1099,6 +1122,38 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
                                   "uy, uz, rx, ry, rz");
     report_options.deflections.push_back({node, dof});
     report_options.deflection_labels.push_back(text);
+  }
+  if (!(command.zeta > 0.0 && command.zeta < 0.5))
+    throw std::invalid_argument("--zeta: expected a modal damping ratio in (0, 0.5), got " +
+                                fmt::format("{}", command.zeta));
+  report_options.transfer_zeta = command.zeta;
+  for (const std::string& raw : command.frf) {
+    const std::string text = Trim(raw);
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos)
+      throw std::invalid_argument("--frf " + text +
+                                  ": expected IN,OUT (each NODE.DOF or "
+                                  "MEMBER@S.DOF)");
+    TransferChannel channel;
+    const auto point_of = [&](const std::string& end, int* point, int* dof) {
+      const auto [at, d] = ParseChannelEnd(net, Trim(end));
+      *dof = d;
+      std::vector<NetworkMemberPoint>& points = report_options.sensitivity.shape_points;
+      const std::string label = Trim(end).substr(0, Trim(end).rfind('.'));
+      for (size_t k = 0; k < points.size(); ++k)
+        if (points[k].member == at.member && points[k].s == at.s) {
+          *point = static_cast<int>(k);
+          return;
+        }
+      *point = static_cast<int>(points.size());
+      points.push_back(at);
+      report_options.shape_labels.push_back(label);
+    };
+    point_of(text.substr(0, comma), &channel.input, &channel.input_dof);
+    point_of(text.substr(comma + 1), &channel.output, &channel.output_dof);
+    report_options.transfers.push_back(channel);
+    report_options.transfer_labels.push_back(Trim(text.substr(0, comma)) + " -> " +
+                                             Trim(text.substr(comma + 1)));
   }
   if (!report_options.deflections.empty() && report_options.static_loads.empty())
     throw std::invalid_argument("--deflection: expected at least one --static-force");
@@ -1325,6 +1380,15 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                    "NODE.DOF: a static deflection under the --static-force loads, with its "
                    "sensitivities; repeatable")
       ->allow_extra_args(false);
+  sensitivity_command
+      ->add_option("--frf", sensitivity.frf,
+                   "IN,OUT (each NODE.DOF or MEMBER@S.DOF): the receptance from a force or "
+                   "moment at IN to OUT: its peaks per mode (residues, single-mode peaks at "
+                   "--zeta, the driving point's generalised mass) with their sensitivities; "
+                   "repeatable")
+      ->allow_extra_args(false);
+  sensitivity_command->add_option("--zeta", sensitivity.zeta,
+                                  "modal damping ratio of the --frf peak estimates (default 0.01)");
   sensitivity_command->add_option(
       "--compare", sensitivity.compare,
       "a second model file (e.g. after estimation): the MAC of the modes against its modes");

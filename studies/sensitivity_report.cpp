@@ -234,6 +234,67 @@ void WriteTestCorrelationHtml(const SensitivityReport& r, std::ostream& out) {
   }
 }
 
+/// True when mode i shows in channel c: a residue above 1e-10 of the channel's largest (the
+/// others are zero but for rounding: modes that the input or output does not see).
+bool Excited(const TransferPeaks& t, size_t c, size_t i) {
+  double largest = 0.0;
+  for (Eigen::Index k = 0; k < t.residue.cols(); ++k)
+    if (std::isfinite(t.residue(c, k))) largest = std::max(largest, std::abs(t.residue(c, k)));
+  return std::isfinite(t.residue(c, i)) && std::abs(t.residue(c, i)) > 1e-10 * largest;
+}
+
+/// The transfer-function peaks: per channel and mode the residue, the single-mode peak at the
+/// stated modal damping and its frequency, the driving point's generalised mass, the peak's
+/// three largest elasticities and the worst disagreement of the residue's finite differences
+/// (in elasticity units, p / r).
+void WriteTransferHtml(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  const TransferPeaks& t = r.transfers;
+  out << fmt::format(
+      "<h2>Transfer-function peaks</h2>\n<p>Receptances at unit generalised masses: per mode its "
+      "residue r = &phi;(out) &phi;(in) (exact), the peak it gives alone at modal damping "
+      "&zeta; = {:.3g}, |r| / (2 &zeta; &radic;(1 - &zeta;&sup2;) &omega;&sup2;) at &omega; "
+      "&radic;(1 - 2 &zeta;&sup2;) (other modes neglected), the generalised mass of the mode "
+      "normalised to 1 at the input, the peak's three largest elasticities (p / A) dA/dp "
+      "(&zeta; held) and the worst disagreement of the residue's finite differences in units of "
+      "p / r. A repeated root shows its group's residue (the subspace's) without "
+      "derivatives; modes the channel does not see (residue below 1e-10 of its largest) are "
+      "left out.</p>\n",
+      t.zeta);
+  for (size_t c = 0; c < r.transfer_labels.size(); ++c) {
+    out << "<h3>" << EscapeXml(r.transfer_labels[c]) << "</h3>\n"
+        << "<table><tr><th>mode</th><th>Hz</th><th>residue</th><th>peak</th><th>at Hz</th>"
+           "<th>generalised mass</th><th class=\"l\">largest peak elasticities</th><th>worst "
+           "check</th></tr>\n";
+    for (size_t i = 0; i < s.modes.modes.size(); ++i) {
+      const double res = t.residue(c, i);
+      if (!Excited(t, c, i)) continue;
+      std::vector<std::pair<double, int>> e;
+      double worst = std::numeric_limits<double>::quiet_NaN();
+      for (size_t j = 0; j < s.names.size(); ++j) {
+        if (std::isfinite(t.peak_elasticity[c](i, j)))
+          e.emplace_back(t.peak_elasticity[c](i, j), static_cast<int>(j));
+        const double fd = t.fd_d_residue[c](i, j);
+        if (std::isfinite(fd) && res != 0.0) {
+          const double gap = std::abs((t.d_residue[c](i, j) - fd) * s.values(j) / res);
+          worst = std::isfinite(worst) ? std::max(worst, gap) : gap;
+        }
+      }
+      std::sort(e.begin(), e.end(),
+                [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+      std::string top;
+      for (size_t k = 0; k < std::min<size_t>(3, e.size()); ++k)
+        top += fmt::format("{} {:+.3f}; ", EscapeXml(s.names[e[k].second]), e[k].first);
+      out << fmt::format(
+          "<tr><td>{}</td><td>{:.8g}</td><td>{:.6g}</td><td>{:.6g}</td><td>{:.6g}</td><td>{}</td>"
+          "<td class=\"l\">{}</td><td>{}</td></tr>\n",
+          i + 1, s.modes.modes[i].omega / kTwoPi, res, t.peak(c, i), t.peak_hz(c, i),
+          Cell(t.driving_mass(c, i), "{:.6g}"), top, Cell(worst, "{:.1e}"));
+    }
+    out << "</table>\n";
+  }
+}
+
 }  // namespace
 
 SensitivityReport BuildSensitivityReport(const LoadedModel& model,
@@ -303,6 +364,10 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
         // outside the parameter's range: no difference
       }
     }
+  }
+  if (!options.transfers.empty()) {
+    report.transfers = ModalTransferPeaks(report.s, options.transfers, options.transfer_zeta);
+    report.transfer_labels = options.transfer_labels;
   }
   if (options.test) {
     report.test = *options.test;
@@ -477,6 +542,34 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     }
     doc["static"] = {{"status", ToString(r.statics.status)}, {"outputs", statics}};
   }
+  if (!r.transfer_labels.empty()) {
+    const TransferPeaks& t = r.transfers;
+    Json channels = Json::array();
+    for (size_t c = 0; c < r.transfer_labels.size(); ++c) {
+      Json peaks = Json::array();
+      for (size_t i = 0; i < s.modes.modes.size(); ++i) {
+        if (!Excited(t, c, i)) continue;
+        Json d = Json::object(), fd = Json::object(), e = Json::object(), dm = Json::object();
+        for (size_t j = 0; j < s.names.size(); ++j) {
+          d[s.names[j]] = Number(t.d_residue[c](i, j));
+          fd[s.names[j]] = Number(t.fd_d_residue[c](i, j));
+          e[s.names[j]] = Number(t.peak_elasticity[c](i, j));
+          dm[s.names[j]] = Number(t.d_driving_mass[c](i, j));
+        }
+        peaks.push_back({{"mode", i + 1},
+                         {"residue", t.residue(c, i)},
+                         {"peak", t.peak(c, i)},
+                         {"peak_hz", t.peak_hz(c, i)},
+                         {"generalised_mass", Number(t.driving_mass(c, i))},
+                         {"d_residue", d},
+                         {"fd_d_residue", fd},
+                         {"peak_elasticity", e},
+                         {"d_generalised_mass", dm}});
+      }
+      channels.push_back({{"channel", r.transfer_labels[c]}, {"peaks", peaks}});
+    }
+    doc["transfers"] = {{"zeta", t.zeta}, {"channels", channels}};
+  }
   doc["finite_differences"] = {{"compared", r.compared},
                                {"worst_agreement", r.worst_agreement},
                                {"solves", s.fd_solves},
@@ -528,6 +621,24 @@ void WriteSensitivityCsv(const SensitivityReport& r, std::ostream& out) {
   }
 }
 
+void WriteTransferCsv(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  const TransferPeaks& t = r.transfers;
+  out << "channel,mode,hz,residue,peak,peak_hz,generalised_mass,parameter,d_residue,"
+         "fd_d_residue,peak_elasticity,d_generalised_mass\n";
+  for (size_t c = 0; c < r.transfer_labels.size(); ++c)
+    for (size_t i = 0; i < s.modes.modes.size(); ++i) {
+      if (!Excited(t, c, i)) continue;
+      for (size_t j = 0; j < s.names.size(); ++j)
+        out << fmt::format(
+            "{},{},{:.12g},{:.12g},{:.12g},{:.12g},{},{},{},{},{},{}\n", r.transfer_labels[c],
+            i + 1, s.modes.modes[i].omega / kTwoPi, t.residue(c, i), t.peak(c, i), t.peak_hz(c, i),
+            Cell(t.driving_mass(c, i), "{:.12g}"), s.names[j],
+            Cell(t.d_residue[c](i, j), "{:.10g}"), Cell(t.fd_d_residue[c](i, j), "{:.10g}"),
+            Cell(t.peak_elasticity[c](i, j)), Cell(t.d_driving_mass[c](i, j), "{:.10g}"));
+    }
+}
+
 void WriteSensitivityTable(const SensitivityReport& r, std::ostream& out) {
   const FrequencySensitivities& s = r.s;
   out << fmt::format("model {} ({}): {} modes, {} parameters\n", r.model,
@@ -552,6 +663,15 @@ void WriteSensitivityTable(const SensitivityReport& r, std::ostream& out) {
       "frequency test (sigma {:.3g} relative): Fisher information of {} modes in {} parameters, "
       "rank {}, condition {:.3g}\n",
       f.sigma, f.modes.size(), f.parameters.size(), f.rank, f.condition);
+  for (size_t c = 0; c < r.transfer_labels.size(); ++c) {
+    const TransferPeaks& t = r.transfers;
+    out << fmt::format("receptance {} (zeta {:.3g}): mode, residue, single-mode peak at Hz\n",
+                       r.transfer_labels[c], t.zeta);
+    for (size_t i = 0; i < s.modes.modes.size(); ++i)
+      if (Excited(t, c, i))
+        out << fmt::format("{:>4}  {:>14.6e}  {:>14.6e}  {:>12.6g}\n", i + 1, t.residue(c, i),
+                           t.peak(c, i), t.peak_hz(c, i));
+  }
   if (std::find(s.directional.begin(), s.directional.end(), true) != s.directional.end())
     out << "*: a repeated root: its entries are directional derivatives (the rates of the\n"
            "branches a change of that parameter alone splits off, ascending).\n";
@@ -688,6 +808,7 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
     }
     out << "</table>\n";
   }
+  if (!r.transfer_labels.empty()) WriteTransferHtml(r, out);
   if (r.has_test) WriteTestCorrelationHtml(r, out);
   if (!r.compare_model.empty()) {
     out << "<h2>Against model " << EscapeXml(r.compare_model) << "</h2>\n<p>MAC of these modes "
@@ -805,6 +926,7 @@ void WriteSensitivityFiles(const SensitivityReport& report, const std::string& d
   write("report.html", WriteSensitivityHtml);
   write("report.json", WriteSensitivityJson);
   write("report.csv", WriteSensitivityCsv);
+  if (!report.transfer_labels.empty()) write("transfers.csv", WriteTransferCsv);
   // ParaView: the undeformed network, and each mode shape on the same points.
   write("network.vtk", [](const SensitivityReport& r, std::ostream& out) {
     WriteNetworkVtk(out, r.network, "holzer " + r.model + ": network");

@@ -43,6 +43,11 @@ struct SensitivityReportOptions {
   std::vector<NodeLoad> static_loads;
   std::vector<NodeDof> deflections;
   std::vector<std::string> deflection_labels;
+  /// Transfer-function peaks of these channels (their points among sensitivity.shape_points),
+  /// with their labels, at modal damping ratio transfer_zeta (ModalTransferPeaks).
+  std::vector<TransferChannel> transfers;
+  std::vector<std::string> transfer_labels;
+  double transfer_zeta = 0.01;
 };
 
 struct SensitivityReport {
@@ -78,6 +83,9 @@ struct SensitivityReport {
   NetworkResponseGradients statics;
   Eigen::MatrixXd fd_statics;
   std::vector<std::string> deflection_labels;
+  /// The transfer-function peaks, when channels were given, and their labels.
+  TransferPeaks transfers;
+  std::vector<std::string> transfer_labels;
 };
 
 /// The report of `model` (a file's LoadedModel: its parameters, seeding and re-solves). Throws
@@ -93,7 +101,12 @@ void WriteSensitivityCsv(const SensitivityReport& report, std::ostream& out);
 void WriteSensitivityTable(const SensitivityReport& report, std::ostream& out);
 void WriteSensitivityHtml(const SensitivityReport& report, std::ostream& out);
 
-/// Writes report.html, report.json, report.csv, network.vtk and mode_NN.vtk per mode
+/// One row per channel, mode it sees and parameter: channel,mode,hz,residue,peak,peak_hz,
+/// generalised_mass,parameter,d_residue,fd_d_residue,peak_elasticity,d_generalised_mass.
+void WriteTransferCsv(const SensitivityReport& report, std::ostream& out);
+
+/// Writes report.html, report.json, report.csv (transfers.csv with channels), network.vtk
+/// and mode_NN.vtk per mode
 /// (studies/network_vtk.hpp) into directory dir (created if needed); throws
 /// std::runtime_error naming the file that cannot be written.
 void WriteSensitivityFiles(const SensitivityReport& report, const std::string& dir);

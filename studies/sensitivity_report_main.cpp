@@ -1,12 +1,15 @@
 // sensitivity_report: the sensitivity report of the 3-D Mini-MAST a-priori model (seed 001's
 // PDEMOD model, studies/models/minimast.yaml built in): every mode below 100 Hz, every
-// parameter, written as report.html, report.json and report.csv into --output (default
+// parameter, the tip's driving-point receptances in bending (x) and torsion (rz), written as
+// report.html, report.json, report.csv, transfers.csv and VTK files into --output (default
 // sensitivity_report/); runs with no arguments.
 #include <fmt/format.h>
 
 #include <iostream>
 #include <stdexcept>
 
+#include "core/io/universal_file.hpp"
+#include "core/network/network_response.hpp"
 #include "core/network/reference_networks.hpp"
 #include "studies/command_line.hpp"
 #include "studies/sensitivity_report.hpp"
@@ -24,20 +27,29 @@ int main(int argc, char** argv) {
       .Positive();
   std::string test;
   app.Add("--test", test,
-          "measured modes to correlate (CSV: hz,NODE.DOF,...; core/io/measured_modes.hpp)");
+          "measured modes to correlate (CSV hz,NODE.DOF,... of core/io/measured_modes.hpp or a "
+          "Universal File of core/io/universal_file.hpp)");
   if (const int code = app.Parse(argc, argv, std::cout, std::cerr); code >= 0) return code;
   try {
     SensitivityReportOptions options;
     options.request.max_omega = 2.0 * M_PI * fmax;
     options.sensitivity.sigma = sigma;
-    if (!test.empty()) options.test = ReadMeasuredModesCsv(test);
+    if (!test.empty()) options.test = ReadMeasuredModes(test);
     options.source = "built-in MiniMastNetwork() (= studies/models/minimast.yaml)";
-    const SensitivityReport report =
-        BuildSensitivityReport(LoadedModel(MiniMastNetwork()), options);
+    const Network<double> net = MiniMastNetwork();
+    // The tip's driving-point receptances: bending (its modes come in repeated pairs: group
+    // residues) and torsion (simple modes, with their derivatives).
+    options.sensitivity.shape_points = {NodeMemberPoint(net, net.FindNode("bay18"))};
+    options.shape_labels = {"bay18"};
+    options.transfers = {TransferChannel{0, 0, 0, 0}, TransferChannel{0, 5, 0, 5}};
+    options.transfer_labels = {"bay18.ux -> bay18.ux", "bay18.rz -> bay18.rz"};
+    const SensitivityReport report = BuildSensitivityReport(LoadedModel(net), options);
     WriteSensitivityFiles(report, output);
     WriteSensitivityTable(report, std::cout);
     std::cout << fmt::format(
-        "written: {0}/report.html, report.json, report.csv, network.vtk, mode_NN.vtk\n", output);
+        "written: {0}/report.html, report.json, report.csv, transfers.csv, network.vtk, "
+        "mode_NN.vtk\n",
+        output);
     return report.s.modes.status == ComputationStatus::kSuccess ? 0 : 1;
   } catch (const std::invalid_argument& e) {
     std::cerr << "sensitivity_report: " << e.what() << "\n";

@@ -514,6 +514,27 @@ void CheckMemberPoint(const Network<T>& net, const NetworkMemberPoint& q) {
                                 ", expected 0 <= s <= L = " + std::to_string(L));
 }
 
+bool AtMemberEndB(const Network<double>& net, const NetworkMemberPoint& point) {
+  if (point.member < 0) return false;
+  const double L = Geometry(net, point.member).L;
+  return point.s >= L * (1.0 - kEndTolerance);
+}
+
+NetworkMemberPoint NodeMemberPoint(const Network<double>& net, int node) {
+  for (size_t m = 0; m < net.members.size(); ++m) {
+    const NetworkMember<double>& member = net.members[m];
+    if (member.node_a == node && member.offset_a.isZero())
+      return NetworkMemberPoint{static_cast<int>(m), 0.0, -1};
+    if (member.node_b == node && member.offset_b.isZero())
+      return NetworkMemberPoint{static_cast<int>(m), Geometry(net, static_cast<int>(m)).L, -1};
+  }
+  throw std::invalid_argument(
+      "network '" + net.name + "': node '" +
+      (node >= 0 && node < static_cast<int>(net.nodes.size()) ? net.nodes[node].name
+                                                              : std::to_string(node)) +
+      "': no member ends at it without an end offset (give a point MEMBER@S instead)");
+}
+
 template <class T>
 NetworkWithPoints<T> InsertMemberPoints(const Network<T>& net,
                                         const std::vector<NetworkMemberPoint>& points,

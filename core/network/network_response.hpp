@@ -178,6 +178,16 @@ struct NetworkWithPoints {
 template <class T>
 void CheckMemberPoint(const Network<T>& net, const NetworkMemberPoint& point);
 
+/// True when the point is a member's end b (s within CheckMemberPoint's tolerance of L): the
+/// point that moves with that end when lengths are differentiated.
+bool AtMemberEndB(const Network<double>& net, const NetworkMemberPoint& point);
+
+/// The point on a member at node `node`: the end of the first member attached there without
+/// an end offset (end a, s = 0, preferred in member order as found; end b, s = L). Throws
+/// std::invalid_argument naming the node when every member there has an end offset (or none
+/// ends there).
+NetworkMemberPoint NodeMemberPoint(const Network<double>& net, int node);
+
 /// Throws as CheckMemberPoint for any of the points. On T, `positions` are the points' s (with
 /// their derivatives: a load position that is a parameter moves its node); the topology
 /// (which member, the order along it, the ends) is decided by the points' values.

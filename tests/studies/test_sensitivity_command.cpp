@@ -403,6 +403,65 @@ TEST(SensitivityCommand, StaticTipDeflectionIsPLCubedOverThreeEI) {
   }
 }
 
+TEST(SensitivityCommand, TipReceptancePeaksOfTheCantilever) {
+  // The unit cantilever's tip receptance: residue phi(L)^2 = 4 / (m L) in every mode, so the
+  // driving point's generalised mass is m L / 4; the single-mode peak 4 / (m L) / (2 zeta
+  // sqrt(1 - zeta^2) omega^2) with omega^2 ~ EI / (m L^4) has elasticities EI -1, L +3, m 0.
+  // The tip moves with L (a node is a member's end b): d r / dL = -4 / (m L^2), as the
+  // re-solved differences say. Maxwell: the residue from mid-span to the tip is the one from the
+  // tip to mid-span.
+  const double zeta = 0.02;
+  const RunResult r =
+      RunDriver({"sensitivity", ModelPath("cantilever.yaml"), "--count", "4", "--wrt",
+                 "beam.EI,beam.L,beam.m", "--frf", "tip.uy,tip.uy", "--frf", "beam@0.5.uy,tip.uy",
+                 "--frf", "tip.uy,beam@0.5.uy", "--zeta", "0.02", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  const nlohmann::json& channels = doc.at("transfers").at("channels");
+  ASSERT_EQ(channels.size(), 3u);
+  EXPECT_EQ(channels[0].at("channel").get<std::string>(), "tip.uy -> tip.uy");
+  ASSERT_EQ(channels[0].at("peaks").size(), 4u);
+  for (size_t i = 0; i < 4; ++i) {
+    const nlohmann::json& p = channels[0].at("peaks")[i];
+    const double w = 2.0 * M_PI * doc.at("modes")[i].at("hz").get<double>();
+    EXPECT_NEAR(p.at("residue").get<double>(), 4.0, 1e-12);
+    EXPECT_NEAR(p.at("generalised_mass").get<double>(), 0.25, 1e-12);
+    EXPECT_NEAR(p.at("peak").get<double>() * 2.0 * zeta * std::sqrt(1.0 - zeta * zeta) * w * w, 4.0,
+                1e-11);
+    EXPECT_NEAR(p.at("peak_hz").get<double>(), w * std::sqrt(1.0 - 2.0 * zeta * zeta) / (2 * M_PI),
+                1e-12 * w);
+    const nlohmann::json& e = p.at("peak_elasticity");
+    EXPECT_NEAR(e.at("beam.EI").get<double>(), -1.0, 1e-11);
+    EXPECT_NEAR(e.at("beam.L").get<double>(), 3.0, 1e-11);
+    EXPECT_NEAR(e.at("beam.m").get<double>(), 0.0, 1e-11);
+    for (const char* q : {"beam.L", "beam.m"}) {
+      EXPECT_NEAR(p.at("d_residue").at(q).get<double>(), -4.0, 1e-11) << q;
+      EXPECT_NEAR(p.at("fd_d_residue").at(q).get<double>(), -4.0, 1e-8) << q;
+    }
+    EXPECT_NEAR(p.at("d_generalised_mass").at("beam.m").get<double>(), 0.25, 1e-12);
+    const nlohmann::json& a = channels[1].at("peaks")[i];
+    const nlohmann::json& b = channels[2].at("peaks")[i];
+    EXPECT_NEAR(a.at("residue").get<double>(), b.at("residue").get<double>(), 1e-13);
+    EXPECT_NEAR(a.at("d_residue").at("beam.L").get<double>(),
+                b.at("d_residue").at("beam.L").get<double>(), 1e-12);
+    EXPECT_NEAR(a.at("fd_d_residue").at("beam.EI").get<double>(),
+                a.at("d_residue").at("beam.EI").get<double>(), 1e-8);
+  }
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--frf", "tip.uy"},
+        std::vector<std::string>{"--frf", "tip.uq,tip.uy"},
+        std::vector<std::string>{"--frf", "nowhere.uy,tip.uy"},
+        std::vector<std::string>{"--frf", "tip.uy,tip.uy", "--zeta", "0.7"}}) {
+    std::vector<std::string> args = {"sensitivity", ModelPath("cantilever.yaml"), "--count", "2"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const RunResult b = RunDriver(args);
+    EXPECT_EQ(b.code, 2) << bad.back();
+    EXPECT_TRUE(b.err.find("--frf") != std::string::npos ||
+                b.err.find("--zeta") != std::string::npos)
+        << b.err;
+  }
+}
+
 TEST(SensitivityCommand, FiniteDifferencesOnAStatedSample) {
   // --fd-sample 2: the two parameters with the largest elasticities (beam.L, then one of
   // beam.EI and beam.m, all 1/2 in size) are differenced, four re-solves each; the rest stay
