@@ -8,20 +8,27 @@
 
 namespace holzer {
 
+MemberSamples SampleMembers(const Network<double>& net, int per_member) {
+  MemberSamples out;
+  out.per_member = per_member;
+  const int k = per_member;
+  for (int m = 0; m < static_cast<int>(net.members.size()); ++m) {
+    const MemberGeometry<double> g = Geometry(net, m);
+    for (int i = 0; i < k; ++i) {
+      out.points.push_back({m, g.L * i / (k - 1), -1});
+      out.positions.push_back(g.end_a + (g.end_b - g.end_a) * (static_cast<double>(i) / (k - 1)));
+    }
+  }
+  return out;
+}
+
 void WriteNetworkVtk(std::ostream& out, const Network<double>& net, const std::string& title,
                      const NetworkMode* mode) {
   constexpr int k = kVtkMemberSamples;
   const int n_members = static_cast<int>(net.members.size());
-  std::vector<NetworkMemberPoint> points;
-  std::vector<Eigen::Vector3d> positions;
-  for (int m = 0; m < n_members; ++m) {
-    const MemberGeometry<double> g = Geometry(net, m);
-    for (int i = 0; i < k; ++i) {
-      const double s = g.L * i / (k - 1);
-      points.push_back({m, s, -1});
-      positions.push_back(g.end_a + (g.end_b - g.end_a) * (static_cast<double>(i) / (k - 1)));
-    }
-  }
+  const MemberSamples samples = SampleMembers(net);
+  const std::vector<NetworkMemberPoint>& points = samples.points;
+  const std::vector<Eigen::Vector3d>& positions = samples.positions;
   // The title line of the format holds at most 256 characters and no newline.
   std::string line = title.substr(0, 250);
   for (char& c : line)

@@ -5,15 +5,28 @@
 // mass) at each point from the member's exact field (NetworkModeAtPoints).
 #pragma once
 
+#include <Eigen/Core>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/network/network_modes.hpp"
+#include "core/network/network_response.hpp"
 
 namespace holzer {
 
-/// Points per member in the files (ends included).
+/// Points per member in the files and drawings (ends included).
 inline constexpr int kVtkMemberSamples = 9;
+
+/// Each member's points at s = L i / (k - 1), i = 0..k-1 (member m's at m k .. m k + k - 1),
+/// and their positions (between the ends, offsets included): where the files and the report's
+/// drawings (studies/sensitivity_report.cpp) show the exact field.
+struct MemberSamples {
+  std::vector<NetworkMemberPoint> points;
+  std::vector<Eigen::Vector3d> positions;
+  int per_member = kVtkMemberSamples;
+};
+MemberSamples SampleMembers(const Network<double>& net, int per_member = kVtkMemberSamples);
 
 /// The network's geometry; with mode (not null), its shape as point data.
 void WriteNetworkVtk(std::ostream& out, const Network<double>& net, const std::string& title,

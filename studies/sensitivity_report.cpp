@@ -114,46 +114,47 @@ std::string Tornado(const FrequencySensitivities& s, int mode, int bars) {
   return svg + "</svg>\n";
 }
 
-/// An oblique projection of the network: members as lines between their nodes, undeformed
-/// (grey) and displaced by the mode's node translations (scaled to 8 % of the extent).
+/// An oblique projection of the network: each member drawn through its samples
+/// (SampleMembers), undeformed (grey) and displaced by the mode's translations there from the
+/// member's exact field (scaled to 8 % of the extent), so that a member's own bending shows.
 std::string ModeDrawing(const Network<double>& net, const NetworkMode& mode, int index) {
   const int size = 180;
   const auto project = [](const Eigen::Vector3d& p) {
     return Eigen::Vector2d(p.x() - 0.5 * p.y(), -(p.z() + 0.35 * p.y()));
   };
-  const Eigen::MatrixXd& u = mode.node_displacements;
-  Eigen::Vector3d lo = net.nodes[0].x, hi = lo;
-  double umax = 0.0;
-  for (size_t n = 0; n < net.nodes.size(); ++n) {
-    lo = lo.cwiseMin(net.nodes[n].x), hi = hi.cwiseMax(net.nodes[n].x);
-    umax = std::max(umax, u.row(n).head<3>().cwiseAbs().maxCoeff());
-  }
+  const MemberSamples samples = SampleMembers(net);
+  const Eigen::MatrixXd u = NetworkModeAtPoints(net, mode, samples.points);
+  const size_t n = samples.positions.size();
+  Eigen::Vector3d lo = samples.positions[0], hi = lo;
+  for (const Eigen::Vector3d& x : samples.positions) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  const double umax = u.leftCols(3).cwiseAbs().maxCoeff();
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   const double a = umax > 0.0 ? 0.08 * extent / umax : 0.0;
-  std::vector<Eigen::Vector2d> base(net.nodes.size()), moved(net.nodes.size());
+  std::vector<Eigen::Vector2d> base(n), moved(n);
   Eigen::Vector2d plo(1e300, 1e300), phi(-1e300, -1e300);
-  for (size_t n = 0; n < net.nodes.size(); ++n) {
-    base[n] = project(net.nodes[n].x);
-    moved[n] = project(net.nodes[n].x + a * u.row(n).head<3>().transpose());
-    plo = plo.cwiseMin(base[n]).cwiseMin(moved[n]);
-    phi = phi.cwiseMax(base[n]).cwiseMax(moved[n]);
+  for (size_t i = 0; i < n; ++i) {
+    base[i] = project(samples.positions[i]);
+    moved[i] = project(samples.positions[i] + a * u.row(i).head<3>().transpose());
+    plo = plo.cwiseMin(base[i]).cwiseMin(moved[i]);
+    phi = phi.cwiseMax(base[i]).cwiseMax(moved[i]);
   }
   const double scale = (size - 10) / std::max((phi - plo).maxCoeff(), 1e-300);
-  const auto at = [&](const Eigen::Vector2d& p) {
-    return Eigen::Vector2d((scale * (p - plo)).array() + 5.0);
-  };
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{0}\" role=\"img\" "
       "aria-label=\"mode {1}\">\n",
       size, index + 1);
+  const int k = samples.per_member;
   for (const auto* points : {&base, &moved}) {
     const bool deformed = points == &moved;
-    for (const NetworkMember<double>& m : net.members) {
-      const Eigen::Vector2d p = at((*points)[m.node_a]), q = at((*points)[m.node_b]);
-      svg += fmt::format(
-          "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" "
-          "stroke-width=\"{}\"/>\n",
-          p.x(), p.y(), q.x(), q.y(), deformed ? "#d62728" : "#bbbbbb", deformed ? 1.2 : 0.8);
+    for (size_t m = 0; m < net.members.size(); ++m) {
+      std::string line;
+      for (int i = 0; i < k; ++i) {
+        const Eigen::Vector2d p = (scale * ((*points)[m * k + i] - plo)).array() + 5.0;
+        line += fmt::format("{}{:.1f},{:.1f}", i ? " " : "", p.x(), p.y());
+      }
+      svg +=
+          fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"/>\n",
+                      line, deformed ? "#d62728" : "#bbbbbb", deformed ? 1.2 : 0.8);
     }
   }
   return svg + "</svg>\n";
