@@ -298,6 +298,19 @@ void WriteTransferHtml(const SensitivityReport& r, std::ostream& out) {
 
 }  // namespace
 
+SensitivityReportOptions MiniMastReportOptions(const Network<double>& net, double fmax_hz,
+                                               double sigma) {
+  SensitivityReportOptions options;
+  options.request.max_omega = kTwoPi * fmax_hz;
+  options.sensitivity.sigma = sigma;
+  options.source = "built-in MiniMastNetwork() (= studies/models/minimast.yaml)";
+  options.sensitivity.shape_points = {NodeMemberPoint(net, net.FindNode("bay18"))};
+  options.shape_labels = {"bay18"};
+  options.transfers = {TransferChannel{0, 0, 0, 0}, TransferChannel{0, 5, 0, 5}};
+  options.transfer_labels = {"bay18.ux -> bay18.ux", "bay18.rz -> bay18.rz"};
+  return options;
+}
+
 SensitivityReport BuildSensitivityReport(const LoadedModel& model,
                                          const SensitivityReportOptions& options) {
   SensitivityReport report;

@@ -88,6 +88,13 @@ struct SensitivityReport {
   std::vector<std::string> transfer_labels;
 };
 
+/// The study sensitivity_report's options on the 3-D Mini-MAST network `net`
+/// (MiniMastNetwork()): every mode below fmax_hz, every parameter, frequencies known to sigma,
+/// and the tip's driving-point receptances in bending (ux: its modes come in repeated pairs,
+/// shown as group residues) and torsion (rz: simple modes, with their derivatives).
+SensitivityReportOptions MiniMastReportOptions(const Network<double>& net, double fmax_hz = 100.0,
+                                               double sigma = 0.01);
+
 /// The report of `model` (a file's LoadedModel: its parameters, seeding and re-solves). Throws
 /// std::invalid_argument on a pattern that matches nothing or a bad option.
 SensitivityReport BuildSensitivityReport(const LoadedModel& model,

@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "core/io/universal_file.hpp"
-#include "core/network/network_response.hpp"
 #include "core/network/reference_networks.hpp"
 #include "studies/command_line.hpp"
 #include "studies/sensitivity_report.hpp"
@@ -31,18 +30,9 @@ int main(int argc, char** argv) {
           "Universal File of core/io/universal_file.hpp)");
   if (const int code = app.Parse(argc, argv, std::cout, std::cerr); code >= 0) return code;
   try {
-    SensitivityReportOptions options;
-    options.request.max_omega = 2.0 * M_PI * fmax;
-    options.sensitivity.sigma = sigma;
-    if (!test.empty()) options.test = ReadMeasuredModes(test);
-    options.source = "built-in MiniMastNetwork() (= studies/models/minimast.yaml)";
     const Network<double> net = MiniMastNetwork();
-    // The tip's driving-point receptances: bending (its modes come in repeated pairs: group
-    // residues) and torsion (simple modes, with their derivatives).
-    options.sensitivity.shape_points = {NodeMemberPoint(net, net.FindNode("bay18"))};
-    options.shape_labels = {"bay18"};
-    options.transfers = {TransferChannel{0, 0, 0, 0}, TransferChannel{0, 5, 0, 5}};
-    options.transfer_labels = {"bay18.ux -> bay18.ux", "bay18.rz -> bay18.rz"};
+    SensitivityReportOptions options = MiniMastReportOptions(net, fmax, sigma);
+    if (!test.empty()) options.test = ReadMeasuredModes(test);
     const SensitivityReport report = BuildSensitivityReport(LoadedModel(net), options);
     WriteSensitivityFiles(report, output);
     WriteSensitivityTable(report, std::cout);

@@ -6,8 +6,9 @@
 //                               (repeated roots: directional derivatives)
 //   BM_SensitivityReport        issue 14's whole report of the 3-D Mini-MAST: every mode below
 //                               100 Hz and all 81 parameters, five-point differences re-solved
-//                               (132 solves), the HTML, JSON, CSV and VTK text built in memory
-//                               (goal: under 2 s; 314 ms measured)
+//                               (132 solves), the tip's two receptances, the HTML, JSON, CSV
+//                               and VTK text built in memory (the study's options; goal: under
+//                               2 s)
 //   BM_TrussFrequencies/BAYS    first 10 roots of SpaceTrussTower(BAYS) (12 members per bay);
 //                               counter per_root (CPU seconds per root)
 //   BM_TrussGradients/BAYS      the same with modes and gradients in 10 parameters
@@ -71,14 +72,14 @@ BENCHMARK(BM_MiniMast3DGradients)->Unit(benchmark::kMillisecond);
 
 void BM_SensitivityReport(benchmark::State& state) {
   const LoadedModel model(MiniMastNetwork());
-  SensitivityReportOptions options;
-  options.request = Below100Hz();
+  const SensitivityReportOptions options = MiniMastReportOptions(MiniMastNetwork());
   for (auto _ : state) {
     const SensitivityReport report = BuildSensitivityReport(model, options);
     std::ostringstream text;
     WriteSensitivityHtml(report, text);
     WriteSensitivityJson(report, text);
     WriteSensitivityCsv(report, text);
+    WriteTransferCsv(report, text);
     for (const NetworkMode& mode : report.s.modes.modes)
       WriteNetworkVtk(text, report.network, "mode", &mode);
     benchmark::DoNotOptimize(text.str().size());
