@@ -30,7 +30,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
                              const std::string& source_name) {
   const MapView top(source, root, Where{}, "a mapping of model keys");
   top.CheckKeys({"holzer", "kind", "name", "units", "solve", "nodes", "members", "bodies",
-                 "springs", "tails", "supports"},
+                 "springs", "dampers", "tails", "supports"},
                 "at the top of a network file");
   CheckVersionAndKind(source, top, "network");
   Network<double> net;
@@ -115,7 +115,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
         {"rIx", &s.rIx},         {"rIy", &s.rIy},     {"phi_a", &s.phi_a},
         {"omega_a", &s.omega_a}, {"phi_t", &s.phi_t}, {"omega_t", &s.omega_t},
         {"kx", &s.kx},           {"ky", &s.ky},       {"kz", &s.kz},
-        {"krz", &s.krz},         {"Gx", &s.Gx},       {"Gy", &s.Gy}};
+        {"krz", &s.krz},         {"Gx", &s.Gx},       {"Gy", &s.Gy},
+        {"cx", &s.cx},           {"cy", &s.cy},       {"cz", &s.cz},
+        {"crz", &s.crz},         {"eta", &s.eta}};
     for (const auto& [key, field] : keys) *field = Optional(item, key, 0.0);
     return s;
   };
@@ -138,7 +140,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     allowed.insert(allowed.end(), section.begin(), section.end());
     for (const char* k :
          {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy", "phi_a", "omega_a",
-          "phi_t", "omega_t", "kx", "ky", "kz", "krz", "Gx", "Gy"})
+          "phi_t", "omega_t", "kx", "ky", "kz", "krz", "Gx", "Gy", "cx", "cy", "cz", "crz", "eta"})
       allowed.push_back(k);
     item.CheckKeys(allowed, "for a network member");
     for (const std::string& k : required)
@@ -180,17 +182,38 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     const Where list = top.ValueWhere("springs");
     const std::vector<YAML::Node> items = ListOf(source, top, "springs", "springs");
     const char* keys[] = {"kx", "ky", "kz", "krx", "kry", "krz"};
+    const char* dashpots[] = {"cx", "cy", "cz", "crx", "cry", "crz"};
     for (size_t i = 0; i < items.size(); ++i) {
       const MapView item(source, items[i], ItemWhere(list, items[i], i, "springs"),
                          "a spring (a mapping)");
-      item.CheckKeys({"name", "at", "kx", "ky", "kz", "krx", "kry", "krz"}, "for a spring");
+      item.CheckKeys({"name", "at", "kx", "ky", "kz", "krx", "kry", "krz", "cx", "cy", "cz", "crx",
+                      "cry", "crz"},
+                     "for a spring (stiffnesses k.., dashpots c..)");
       for (const char* k : {"name", "at"})
         if (!item.Has(k)) item.Missing(k, "every spring has name and at");
       NetworkSpring<double> s;
       s.name = claim(item, "spring");
       s.node = node_index(item, "at");
       for (int k = 0; k < 6; ++k) s.k(k) = Optional(item, keys[k], 0.0);
+      for (int k = 0; k < 6; ++k) s.c(k) = Optional(item, dashpots[k], 0.0);
       net.springs.push_back(s);
+    }
+  }
+  if (top.Has("dampers")) {
+    const Where list = top.ValueWhere("dampers");
+    const std::vector<YAML::Node> items = ListOf(source, top, "dampers", "dampers");
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "dampers"),
+                         "a damper (a mapping with name, from, to and c)");
+      item.CheckKeys({"name", "from", "to", "c"}, "for a damper (a dashpot between two nodes)");
+      for (const char* k : {"name", "from", "to", "c"})
+        if (!item.Has(k)) item.Missing(k, "every damper has name, from, to and c");
+      NetworkDamper<double> d;
+      d.name = claim(item, "damper");
+      d.node_a = node_index(item, "from");
+      d.node_b = node_index(item, "to");
+      d.c = item.Number("c");
+      net.dampers.push_back(d);
     }
   }
   if (top.Has("tails")) {

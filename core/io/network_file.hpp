@@ -27,6 +27,10 @@
 //                              #   (default: global x, or global y for a member along x)
 //       offset_from: [0, 0, 0] # optional rigid end offsets from the nodes (global)
 //       offset_to: [0, 0, 0]
+//       cx: 0, cy: 0           # optional viscous damping per length of the deflections along
+//       cz: 0, crz: 0          #   x, y, of the axial and the torsional motion (>= 0)
+//       eta: 0                 # optional Kelvin-Voigt retardation time of every stiffness
+//                              #   (EI -> EI (1 + eta s); >= 0). Damped: `holzer roots`
 //   bodies:                    # optional rigid bodies and lumped masses
 //     - name: tip
 //       at: bay18              # a node
@@ -37,6 +41,9 @@
 //       c: [0, 0, 0]           # optional c.g. offset from the node (global)
 //   springs:                   # optional point springs to the ground (global axes, >= 0)
 //     - {name: mount, at: base, kx: 0, ky: 0, kz: 0, krx: 0, kry: 0, krz: 0}
+//                              # and dashpots beside them: cx, cy, cz, crx, cry, crz (>= 0)
+//   dampers:                   # optional dashpots between two nodes, along the line joining
+//     - {name: strut, from: a, to: b, c: 10}   #   them (c >= 0, force per velocity)
 //   tails:                     # optional semi-infinite members (NetworkTail): a model with
 //     - name: right            #   tails has no natural frequencies, only responses
 //       at: bay18              # the node it starts at (plus offset: [x, y, z], optional)
@@ -50,8 +57,8 @@
 //     - at: other
 //       fix: [ux, uy, rz]      # or: the held DOFs among ux, uy, uz, rx, ry, rz
 // Numbers may be arithmetic ("66.24*10/18"), as in planar files. Parameters for --set/--wrt:
-// NODE.x|y|z, MEMBER.EA|GJ|EIx|EIy|m|Ip, BODY.m|Jxx|...|cx|cy|cz, SPRING.kx|...|krz,
-// TAIL.EA|...|krz (the member's names).
+// NODE.x|y|z, MEMBER.EA|GJ|EIx|EIy|m|Ip|...|cx|cy|cz|crz|eta, BODY.m|Jxx|...|cx|cy|cz,
+// SPRING.kx|...|krz|cx|...|crz, DAMPER.c, TAIL.EA|...|krz (the member's names).
 #pragma once
 
 #include <string>

@@ -68,6 +68,18 @@ struct Section {
   T krz = T(0.0);
   T Gx = T(0.0);
   T Gy = T(0.0);
+  /// Damping (roots complex: core/network/damped_network.hpp; ignored by the undamped solver,
+  /// which refuses a damped network). Viscous damping per length of the deflections along e_x,
+  /// e_y (cx, cy: force per length per velocity), of the axial displacement (cz) and of the
+  /// torsional rotation (crz: moment per length per angular velocity), each >= 0; and the
+  /// Kelvin-Voigt retardation time eta >= 0 of every stiffness (EI -> EI (1 + eta s), likewise
+  /// GJ, EA, kGA: strain-rate damping, a member mode of frequency omega loses the fraction
+  /// eta omega / 2 of critical damping).
+  T cx = T(0.0);
+  T cy = T(0.0);
+  T cz = T(0.0);
+  T crz = T(0.0);
+  T eta = T(0.0);
 };
 
 /// The section on scalar U, every property converted by f (e.g. ScalarCast<U>, or to Dual
@@ -76,7 +88,8 @@ template <class U, class T, class F>
 Section<U> MapSection(const Section<T>& s, F&& f) {
   return {f(s.EA),      f(s.GJ),   f(s.EIx), f(s.EIy), f(s.m),     f(s.Ip),      f(s.F0),
           f(s.kGAx),    f(s.kGAy), f(s.rIx), f(s.rIy), f(s.phi_a), f(s.omega_a), f(s.phi_t),
-          f(s.omega_t), f(s.kx),   f(s.ky),  f(s.kz),  f(s.krz),   f(s.Gx),      f(s.Gy)};
+          f(s.omega_t), f(s.kx),   f(s.ky),  f(s.kz),  f(s.krz),   f(s.Gx),      f(s.Gy),
+          f(s.cx),      f(s.cy),   f(s.cz),  f(s.crz), f(s.eta)};
 }
 
 /// True when no property of the section carries a derivative (IsConstant, core/scalars.hpp).

@@ -14,7 +14,7 @@ namespace {
 
 struct NamedScalar {
   std::string name;
-  int kind;  // 0 node, 1 member, 2 body, 3 spring, 4 tail
+  int kind;  // 0 node, 1 member, 2 body, 3 spring, 4 tail, 5 damper
   int index;
   int field;
 };
@@ -22,10 +22,12 @@ struct NamedScalar {
 const char* const kNodeFields[] = {"x", "y", "z"};
 const char* const kMemberFields[] = {"EA",      "GJ",   "EIx", "EIy", "m",     "Ip",      "F0",
                                      "kGAx",    "kGAy", "rIx", "rIy", "phi_a", "omega_a", "phi_t",
-                                     "omega_t", "kx",   "ky",  "kz",  "krz",   "Gx",      "Gy"};
+                                     "omega_t", "kx",   "ky",  "kz",  "krz",   "Gx",      "Gy",
+                                     "cx",      "cy",   "cz",  "crz", "eta"};
 constexpr int kMemberFieldCount = sizeof(kMemberFields) / sizeof(kMemberFields[0]);
 const char* const kBodyFields[] = {"m", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz", "cx", "cy", "cz"};
-const char* const kSpringFields[] = {"kx", "ky", "kz", "krx", "kry", "krz"};
+const char* const kSpringFields[] = {"kx", "ky", "kz", "krx", "kry", "krz",
+                                     "cx", "cy", "cz", "crx", "cry", "crz"};
 
 template <class T>
 T* Field(Network<T>& net, int kind, int index, int field) {
@@ -37,7 +39,8 @@ T* Field(Network<T>& net, int kind, int index, int field) {
       Section<T>& s = kind == 1 ? net.members[index].section : net.tails[index].section;
       T* f[] = {&s.EA,      &s.GJ,   &s.EIx, &s.EIy, &s.m,     &s.Ip,      &s.F0,
                 &s.kGAx,    &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t,
-                &s.omega_t, &s.kx,   &s.ky,  &s.kz,  &s.krz,   &s.Gx,      &s.Gy};
+                &s.omega_t, &s.kx,   &s.ky,  &s.kz,  &s.krz,   &s.Gx,      &s.Gy,
+                &s.cx,      &s.cy,   &s.cz,  &s.crz, &s.eta};
       static_assert(sizeof(f) / sizeof(f[0]) == kMemberFieldCount);
       return f[field];
     }
@@ -46,8 +49,10 @@ T* Field(Network<T>& net, int kind, int index, int field) {
       T* f[] = {&b.m, &b.Jxx, &b.Jyy, &b.Jzz, &b.Jxy, &b.Jxz, &b.Jyz, &b.c(0), &b.c(1), &b.c(2)};
       return f[field];
     }
-    default:  // 3
-      return &net.springs[index].k(field);
+    case 3:
+      return field < 6 ? &net.springs[index].k(field) : &net.springs[index].c(field - 6);
+    default:  // 5
+      return &net.dampers[index].c;
   }
 }
 
@@ -64,8 +69,10 @@ std::vector<NamedScalar> AllParameters(const Network<T>& net) {
     for (int f = 0; f < 10; ++f)
       out.push_back({net.bodies[i].name + "." + kBodyFields[f], 2, static_cast<int>(i), f});
   for (size_t i = 0; i < net.springs.size(); ++i)
-    for (int f = 0; f < 6; ++f)
+    for (int f = 0; f < 12; ++f)
       out.push_back({net.springs[i].name + "." + kSpringFields[f], 3, static_cast<int>(i), f});
+  for (size_t i = 0; i < net.dampers.size(); ++i)
+    out.push_back({net.dampers[i].name + ".c", 5, static_cast<int>(i), 0});
   for (size_t i = 0; i < net.tails.size(); ++i)
     for (int f = 0; f < kMemberFieldCount; ++f)
       out.push_back({net.tails[i].name + "." + kMemberFields[f], 4, static_cast<int>(i), f});
@@ -230,9 +237,10 @@ void Network<T>::Validate() const {
     }
     // m = 0 or Ip = 0: a massless member, exact as its static stiffness in those motions.
     const std::pair<const char*, T> non_negative[] = {
-        {"m", s.m},     {"Ip", s.Ip},   {"kGAx", s.kGAx}, {"kGAy", s.kGAy},
-        {"rIx", s.rIx}, {"rIy", s.rIy}, {"kx", s.kx},     {"ky", s.ky},
-        {"kz", s.kz},   {"krz", s.krz}, {"Gx", s.Gx},     {"Gy", s.Gy}};
+        {"m", s.m},     {"Ip", s.Ip},   {"kGAx", s.kGAx}, {"kGAy", s.kGAy}, {"rIx", s.rIx},
+        {"rIy", s.rIy}, {"kx", s.kx},   {"ky", s.ky},     {"kz", s.kz},     {"krz", s.krz},
+        {"Gx", s.Gx},   {"Gy", s.Gy},   {"cx", s.cx},     {"cy", s.cy},     {"cz", s.cz},
+        {"crz", s.crz}, {"eta", s.eta}};
     for (const auto& [key, v] : non_negative)
       if (!(Value(v) >= 0.0) || !finite(v))
         fail(where + ": expected " + key + " >= 0 (finite), got " + std::to_string(Value(v)));
@@ -299,7 +307,23 @@ void Network<T>::Validate() const {
       if (!solved[i] && Value(s.k(i)) != 0.0)
         fail("spring '" + s.name + "': a stiffness on " + kNodeDofNames[i] +
              ", which the network does not solve (it solves " + SolvedDofNames(solved) + ")");
+      if (!(Value(s.c(i)) >= 0.0) || !finite(s.c(i)))
+        fail("spring '" + s.name + "': expected dashpots c >= 0 (finite)");
+      if (!solved[i] && Value(s.c(i)) != 0.0)
+        fail("spring '" + s.name + "': a dashpot on " + kNodeDofNames[i] +
+             ", which the network does not solve (it solves " + SolvedDofNames(solved) + ")");
     }
+  }
+  for (const auto& d : dampers) {
+    unique(d.name, "damper");
+    const std::string where = "damper '" + d.name + "'";
+    if (d.node_a < 0 || d.node_a >= n_nodes || d.node_b < 0 || d.node_b >= n_nodes)
+      fail(where + ": node index out of range");
+    if (!(Value(d.c) >= 0.0) || !finite(d.c)) fail(where + ": expected c >= 0 (finite)");
+    const Vector3<T> e = nodes[d.node_b].x - nodes[d.node_a].x;
+    if (!(std::sqrt(Value(e.dot(e))) > 0.0))
+      fail(where + ": expected its two nodes at distinct positions (it acts along the line "
+                   "between them)");
   }
   for (size_t i = 0; i < tails.size(); ++i) {
     const NetworkTail<T>& t = tails[i];
@@ -350,11 +374,16 @@ void Network<T>::Validate() const {
                                  {"phi_t", s.phi_t},
                                  {"omega_t", s.omega_t},
                                  {"Gx", s.Gx},
-                                 {"Gy", s.Gy}})
+                                 {"Gy", s.Gy},
+                                 {"cx", s.cx},
+                                 {"cy", s.cy},
+                                 {"cz", s.cz},
+                                 {"crz", s.crz},
+                                 {"eta", s.eta}})
       if (Value(v) != 0.0)
         fail(where + ": " + key +
              " is not provided on a tail (an Euler-Bernoulli member on Winkler foundations "
-             "without preload or appendage)");
+             "without preload, appendage or damping)");
   }
   std::vector<int> supported(nodes.size(), 0);
   for (const auto& s : supports) {
@@ -386,6 +415,32 @@ Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::
         v->derivatives() = DualVector::Zero(n_directions);
   for (size_t i = 0; i < names.size(); ++i)
     out.Parameter(names[i]).derivatives()(first_direction + static_cast<int>(i)) = 1.0;
+  return out;
+}
+
+std::string FirstDamping(const Network<double>& net) {
+  for (const NetworkMember<double>& m : net.members) {
+    const Section<double>& s = m.section;
+    const std::pair<const char*, double> fields[] = {
+        {"cx", s.cx}, {"cy", s.cy}, {"cz", s.cz}, {"crz", s.crz}, {"eta", s.eta}};
+    for (const auto& [key, v] : fields)
+      if (v != 0.0) return "member '" + m.name + "' (" + key + ")";
+  }
+  for (const NetworkSpring<double>& s : net.springs)
+    for (int k = 0; k < 6; ++k)
+      if (s.c(k) != 0.0) return "spring '" + s.name + "' (" + kSpringFields[6 + k] + ")";
+  for (const NetworkDamper<double>& d : net.dampers)
+    if (d.c != 0.0) return "damper '" + d.name + "'";
+  return "";
+}
+
+Network<double> ScaledDamping(const Network<double>& net, double t) {
+  Network<double> out = net;
+  for (NetworkMember<double>& m : out.members)
+    for (double* v : {&m.section.cx, &m.section.cy, &m.section.cz, &m.section.crz, &m.section.eta})
+      *v *= t;
+  for (NetworkSpring<double>& s : out.springs) s.c *= t;
+  for (NetworkDamper<double>& d : out.dampers) d.c *= t;
   return out;
 }
 

@@ -55,12 +55,24 @@ struct NetworkBody {
   Vector3<T> c;  ///< c.g. offset from the node (global)
 };
 
-/// A point spring from a node to the ground: stiffness on each of its six DOFs (global axes).
+/// A point spring from a node to the ground: stiffness on each of its six DOFs (global axes),
+/// and a dashpot beside it on each (c: force per velocity; the damped roots'
+/// core/network/damped_network.hpp).
 template <class T>
 struct NetworkSpring {
   std::string name;
   int node = -1;
-  Vector6<T> k;  ///< (kx, ky, kz, krx, kry, krz)
+  Vector6<T> k;                          ///< (kx, ky, kz, krx, kry, krz)
+  Vector6<T> c = Vector6<T>::Constant(T(0.0));  ///< (cx, cy, cz, crx, cry, crz)
+};
+
+/// A dashpot between two nodes along the line from node a to node b (at distinct positions):
+/// the force c (v_b - v_a) . e on node a along e, its opposite on node b (parameter NAME.c).
+template <class T>
+struct NetworkDamper {
+  std::string name;
+  int node_a = -1, node_b = -1;
+  T c = T(0.0);
 };
 
 /// A semi-infinite member (a tail, seed 002's infinite rail beyond a model) from a node along
@@ -105,6 +117,7 @@ struct Network {
   std::vector<NetworkMember<T>> members;
   std::vector<NetworkBody<T>> bodies;
   std::vector<NetworkSpring<T>> springs;
+  std::vector<NetworkDamper<T>> dampers;
   std::vector<NetworkSupport> supports;
   /// Semi-infinite members: a network with tails has a continuous spectrum (no natural
   /// frequencies); its responses are real below the tails' cut-offs and complex above.
@@ -121,8 +134,9 @@ struct Network {
   /// Index of the member called member_name, or -1.
   int FindMember(const std::string& member_name) const;
   /// All parameter names in model order: node x, y, z; member EA, GJ, EIx, EIy, m, Ip, F0,
-  /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t, kx, ky, kz, krz, Gx, Gy; body m, Jxx,
-  /// Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry, krz; tail: the member's.
+  /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t, kx, ky, kz, krz, Gx, Gy, cx, cy, cz,
+  /// crz, eta; body m, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry,
+  /// krz, cx, cy, cz, crx, cry, crz; damper c; tail: the member's.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
   T& Parameter(const std::string& parameter_name);
@@ -372,11 +386,22 @@ Network<T> WithoutMembers(const Network<T>& net) {
   out.nodes = net.nodes;
   out.bodies = net.bodies;
   out.springs = net.springs;
+  out.dampers = net.dampers;
   out.supports = net.supports;
   out.tails = net.tails;
   out.solved = net.solved;
   return out;
 }
+
+/// The first damping element of the network ("member 'beam' (cx)", "spring 'mount' (cz)",
+/// "damper 'strut'"), or "" when it has none: a damped network's roots are complex
+/// (core/network/damped_network.hpp), the undamped solver refuses it.
+std::string FirstDamping(const Network<double>& net);
+
+/// The network with every damping property times t: 0 gives its undamped counterpart (the
+/// continuation of core/network/damped_network.hpp ramps t from 0 to 1).
+Network<double> ScaledDamping(const Network<double>& net, double t);
+inline Network<double> WithoutDamping(const Network<double>& net) { return ScaledDamping(net, 0.0); }
 
 /// SeedParameters on net as a NetworkSeeder.
 NetworkSeeder OwnParameters(const Network<double>& net);
@@ -413,10 +438,12 @@ Network<U> Network<T>::Cast() const {
                           ScalarCast<U>(b.Jyy), ScalarCast<U>(b.Jzz), ScalarCast<U>(b.Jxy),
                           ScalarCast<U>(b.Jxz), ScalarCast<U>(b.Jyz), v3(b.c)});
   for (const auto& s : springs) {
-    Vector6<U> k;
-    for (int i = 0; i < 6; ++i) k(i) = ScalarCast<U>(s.k(i));
-    out.springs.push_back({s.name, s.node, k});
+    Vector6<U> k, c;
+    for (int i = 0; i < 6; ++i) k(i) = ScalarCast<U>(s.k(i)), c(i) = ScalarCast<U>(s.c(i));
+    out.springs.push_back({s.name, s.node, k, c});
   }
+  for (const auto& d : dampers)
+    out.dampers.push_back({d.name, d.node_a, d.node_b, ScalarCast<U>(d.c)});
   for (const auto& t : tails)
     out.tails.push_back({t.name, t.node, v3(t.direction),
                          MapSection<U>(t.section, [](const T& v) { return ScalarCast<U>(v); }),

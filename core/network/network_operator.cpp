@@ -899,6 +899,11 @@ int CountBelow(NetworkOperator& op, double omega) {
 }
 
 FrequencyResult NetworkNaturalFrequencies(NetworkOperator& op, const FrequencyRequest& request) {
+  if (const std::string damping = FirstDamping(op.network()); !damping.empty())
+    throw std::invalid_argument("model '" + op.network().name + "' is damped (" + damping +
+                                "): its roots are complex, s = sigma + i omega; compute them "
+                                "with `holzer roots` (DampedNetworkRoots), not as natural "
+                                "frequencies");
   if (!op.network().tails.empty())
     throw std::invalid_argument(
         "model '" + op.network().name + "' has semi-infinite members (tails, e.g. '" +
