@@ -9,7 +9,7 @@ holzer_add_test(test_network
   SOURCES network/test_network_frequencies.cpp network/test_network_modes.cpp
           network/test_network_foundation.cpp network/test_network_response.cpp
           network/test_plane_network.cpp network/test_network_tails.cpp
-          network/test_network_chains.cpp
+          network/test_network_chains.cpp network/test_damped_roots.cpp
   LIBS holzer::ad holzer_test_fe)
 holzer_add_test(test_planar_model_network SOURCES network/test_planar_model_network.cpp
   LIBS holzer::ad holzer::io)

@@ -1,0 +1,205 @@
+#include "core/network/damped_member.hpp"
+
+#include <Eigen/LU>
+#include <stdexcept>
+#include <string>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace holzer {
+
+namespace {
+
+/// A complex number with its derivative in one direction.
+struct Jet {
+  Complex v = 0.0, d = 0.0;
+};
+Jet operator+(Jet a, Jet b) { return {a.v + b.v, a.d + b.d}; }
+Jet operator*(Jet a, Jet b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
+Jet operator/(Jet a, Jet b) { return {a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
+Jet Real(double v, double d) { return {Complex(v), Complex(d)}; }
+
+/// A matrix with its derivative.
+template <int N>
+struct MatrixJet {
+  Eigen::Matrix<Complex, N, N> v, d;
+};
+
+/// exp(A) and its Frechet derivative L(A, dA) (the block-triangular identity); only the value
+/// when the direction is zero.
+template <int N>
+MatrixJet<N> Exponential(const MatrixJet<N>& A, bool derivative) {
+  MatrixJet<N> out;
+  if (!derivative) {
+    out.v = A.v.exp();
+    out.d.setZero();
+    return out;
+  }
+  Eigen::Matrix<Complex, 2 * N, 2 * N> B = Eigen::Matrix<Complex, 2 * N, 2 * N>::Zero();
+  B.template topLeftCorner<N, N>() = A.v;
+  B.template bottomRightCorner<N, N>() = A.v;
+  B.template topRightCorner<N, N>() = A.d;
+  const Eigen::Matrix<Complex, 2 * N, 2 * N> E = B.exp();
+  out.v = E.template topLeftCorner<N, N>();
+  out.d = E.template topRightCorner<N, N>();
+  return out;
+}
+
+/// K = Q P^-1 and its derivative (Q P^-1)' = (Q' - K P') P^-1.
+template <int N>
+MatrixJet<N> Stiffness(const MatrixJet<N>& P, const MatrixJet<N>& Q) {
+  const Eigen::PartialPivLU<Eigen::Matrix<Complex, N, N>> lu(P.v.transpose());
+  MatrixJet<N> K;
+  K.v = lu.solve(Q.v.transpose()).transpose();  // K P = Q
+  K.d = lu.solve((Q.d - K.v * P.d).transpose()).transpose();
+  return K;
+}
+
+/// The section's fields that a motion sees, with their derivatives in the direction.
+struct MotionJets {
+  Jet S;        // EI or EA, GJ
+  Jet inertia;  // m or Ip
+  Jet k, N, c, eta;
+};
+MotionJets JetsOf(const Section<double>& s, const Section<double>& ds, MemberMotion motion) {
+  switch (motion) {
+    case MemberMotion::kBendingX:
+      return {Real(s.EIx, ds.EIx), Real(s.m, ds.m),
+              Real(s.kx, ds.kx),   Real(s.F0 + s.Gx, ds.F0 + ds.Gx),
+              Real(s.cx, ds.cx),   Real(s.eta, ds.eta)};
+    case MemberMotion::kBendingY:
+      return {Real(s.EIy, ds.EIy), Real(s.m, ds.m),
+              Real(s.ky, ds.ky),   Real(s.F0 + s.Gy, ds.F0 + ds.Gy),
+              Real(s.cy, ds.cy),   Real(s.eta, ds.eta)};
+    case MemberMotion::kAxial:
+      return {Real(s.EA, ds.EA), Real(s.m, ds.m),   Real(s.kz, ds.kz),
+              Real(0.0, 0.0),    Real(s.cz, ds.cz), Real(s.eta, ds.eta)};
+    case MemberMotion::kTorsion:
+      return {Real(s.GJ, ds.GJ), Real(s.Ip, ds.Ip),   Real(s.krz, ds.krz),
+              Real(0.0, 0.0),    Real(s.crz, ds.crz), Real(s.eta, ds.eta)};
+  }
+  return {};
+}
+
+/// The motion's stiffness with its damping, S (1 + eta s), and its inertia and damping
+/// term k + mu s^2 + c s.
+void MotionCoefficients(const MotionJets& j, Jet s, Jet* S_s, Jet* load) {
+  *S_s = j.S * (Real(1.0, 0.0) + j.eta * s);
+  *load = j.k + j.inertia * s * s + j.c * s;
+}
+
+/// The bending block (4x4: w_a, theta_a, w_b, theta_b) of the header's state.
+MatrixJet<4> BendingBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
+  Jet EI_s, load;
+  MotionCoefficients(j, s, &EI_s, &load);
+  const Jet L2 = L * L, L3 = L2 * L, L4 = L2 * L2;
+  const Jet q = load * L4 / EI_s, n = j.N * L2 / EI_s;
+  MatrixJet<4> A;
+  A.v.setZero(), A.d.setZero();
+  A.v(0, 1) = A.v(1, 2) = A.v(2, 3) = 1.0;
+  A.v(2, 1) = n.v, A.d(2, 1) = n.d;
+  A.v(3, 0) = -q.v, A.d(3, 0) = -q.d;
+  const MatrixJet<4> Phi = Exponential(A, derivative);
+  const Jet one_over_L = Real(1.0, 0.0) / L;
+  const Jet f3 = EI_s / L3, f2 = EI_s / L2;
+  MatrixJet<4> P, Q;
+  P.v.setZero(), P.d.setZero(), Q.v.setZero(), Q.d.setZero();
+  P.v(0, 0) = 1.0;
+  P.v(1, 1) = one_over_L.v, P.d(1, 1) = one_over_L.d;
+  P.v.row(2) = Phi.v.row(0), P.d.row(2) = Phi.d.row(0);
+  P.v.row(3) = Phi.v.row(1) * one_over_L.v;
+  P.d.row(3) = Phi.d.row(1) * one_over_L.v + Phi.v.row(1) * one_over_L.d;
+  Q.v(0, 3) = f3.v, Q.d(0, 3) = f3.d;
+  Q.v(1, 2) = -f2.v, Q.d(1, 2) = -f2.d;
+  Q.v.row(2) = -f3.v * Phi.v.row(3), Q.d.row(2) = -(f3.d * Phi.v.row(3) + f3.v * Phi.d.row(3));
+  Q.v.row(3) = f2.v * Phi.v.row(2), Q.d.row(3) = f2.d * Phi.v.row(2) + f2.v * Phi.d.row(2);
+  return Stiffness(P, Q);
+}
+
+/// The rod block (2x2: u_a, u_b).
+MatrixJet<2> RodBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
+  Jet S_s, load;
+  MotionCoefficients(j, s, &S_s, &load);
+  const Jet x2 = load * L * L / S_s;
+  MatrixJet<2> A;
+  A.v << 0.0, 1.0, x2.v, 0.0;
+  A.d << 0.0, 0.0, x2.d, 0.0;
+  const MatrixJet<2> Phi = Exponential(A, derivative);
+  const Jet e = S_s / L;
+  MatrixJet<2> P, Q;
+  P.v << 1.0, 0.0, Phi.v(0, 0), Phi.v(0, 1);
+  P.d << 0.0, 0.0, Phi.d(0, 0), Phi.d(0, 1);
+  Q.v << 0.0, -e.v, e.v * Phi.v(1, 0), e.v * Phi.v(1, 1);
+  Q.d << 0.0, -e.d, e.d * Phi.v(1, 0) + e.v * Phi.d(1, 0), e.d * Phi.v(1, 1) + e.v * Phi.d(1, 1);
+  return Stiffness(P, Q);
+}
+
+void CheckProvided(const Section<double>& s, const MotionSet& motions) {
+  const bool bending_x = motions[static_cast<int>(MemberMotion::kBendingX)];
+  const bool bending_y = motions[static_cast<int>(MemberMotion::kBendingY)];
+  if ((bending_x && s.kGAx > 0.0) || (bending_y && s.kGAy > 0.0))
+    throw std::invalid_argument(
+        "complex roots of a Timoshenko member (kGAx / kGAy > 0) are not provided yet: the damped "
+        "member is Euler-Bernoulli");
+  if (s.omega_a > 0.0 || s.omega_t > 0.0)
+    throw std::invalid_argument(
+        "complex roots of a member with an appendage (omega_a / omega_t > 0) are not provided "
+        "yet: its absorbers' poles lie on the imaginary axis, where the roots accumulate");
+}
+
+}  // namespace
+
+Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex s,
+                               const MotionSet& motions, const PieceDirection* direction,
+                               Matrix12c* derivative) {
+  CheckProvided(section, motions);
+  const bool with = direction != nullptr && derivative != nullptr;
+  const Section<double> none{};
+  const Section<double>& ds = with ? direction->section : none;
+  const Jet Lj = Real(L, with ? direction->L : 0.0);
+  const Jet sj{s, with ? direction->s : Complex(0.0)};
+  Matrix12c K = Matrix12c::Zero();
+  if (with) derivative->setZero();
+  for (int p = 0; p < kMemberMotions; ++p) {
+    if (!motions[p]) continue;
+    const auto motion = static_cast<MemberMotion>(p);
+    const MotionDofs sel = MotionSelection(motion);
+    const MotionJets j = JetsOf(section, ds, motion);
+    Eigen::Matrix<Complex, 4, 4> v = Eigen::Matrix<Complex, 4, 4>::Zero(), d = v;
+    if (IsRodMotion(motion)) {
+      const MatrixJet<2> b = RodBlock(j, Lj, sj, with);
+      v.topLeftCorner<2, 2>() = b.v, d.topLeftCorner<2, 2>() = b.d;
+    } else {
+      const MatrixJet<4> b = BendingBlock(j, Lj, sj, with);
+      v = b.v, d = b.d;
+    }
+    for (int r = 0; r < sel.size; ++r)
+      for (int c = 0; c < sel.size; ++c) {
+        const double sign = sel.sign[r] * sel.sign[c];
+        K(sel.index[r], sel.index[c]) += sign * v(r, c);
+        if (with) (*derivative)(sel.index[r], sel.index[c]) += sign * d(r, c);
+      }
+  }
+  return K;
+}
+
+double DampedWaveSize(const Section<double>& section, double L, Complex s,
+                      const MotionSet& motions) {
+  double size = 0.0;
+  const Section<double> none{};
+  for (int p = 0; p < kMemberMotions; ++p) {
+    if (!motions[p]) continue;
+    const auto motion = static_cast<MemberMotion>(p);
+    Jet S_s, load;
+    MotionCoefficients(JetsOf(section, none, motion), Jet{s, 0.0}, &S_s, &load);
+    if (IsRodMotion(motion)) {
+      size = std::max(size, std::sqrt(std::abs(load.v * L * L / S_s.v)));
+    } else {
+      const double q = std::abs(load.v * std::pow(L, 4) / S_s.v);
+      const double n = std::abs(JetsOf(section, none, motion).N.v * L * L / S_s.v);
+      size = std::max(size, std::sqrt(0.5 * (n + std::sqrt(n * n + 4.0 * q))));
+    }
+  }
+  return size;
+}
+
+}  // namespace holzer

@@ -1,0 +1,746 @@
+#include "core/network/damped_network.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "core/network/network_operator.hpp"
+
+namespace holzer {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Pieces are cut until their wave size on the region's boundary is at most this.
+constexpr double kDampedPieceSize = 2.0;
+constexpr int kDampedMaxPieces = 512;
+
+}  // namespace
+
+/// D(s) factorised by a sparse LU whose ordering and symbolic analysis are done once (D has
+/// the same pattern at every s), with the log of its determinant (the diagonal of U sits in
+/// the supernodal L).
+class DampedOperator::Factorisation
+    : public Eigen::SparseLU<Eigen::SparseMatrix<Complex>, Eigen::COLAMDOrdering<int>> {
+ public:
+  explicit Factorisation(const Eigen::SparseMatrix<Complex>& pattern) { analyzePattern(pattern); }
+  /// False when D is singular to working precision.
+  bool Factor(const Eigen::SparseMatrix<Complex>& D) {
+    factorize(D);
+    return info() == Eigen::Success;
+  }
+  Complex LogDet() const {
+    Complex sum = 0.0;
+    for (Eigen::Index j = 0; j < this->cols(); ++j)
+      for (SCMatrix::InnerIterator it(this->m_Lstore, j); it; ++it)
+        if (it.index() == j) {
+          sum += std::log(it.value());
+          break;
+        }
+    if (this->m_detPermR * this->m_detPermC < 0) sum += Complex(0.0, kPi);
+    return sum;
+  }
+};
+
+namespace {
+
+double Wrap(double phase) {
+  while (phase > kPi) phase -= 2.0 * kPi;
+  while (phase <= -kPi) phase += 2.0 * kPi;
+  return phase;
+}
+
+/// Points on the region's boundary (corners and 8 per edge).
+std::vector<Complex> BoundarySamples(const DampedRegion& r) {
+  std::vector<Complex> out;
+  for (int i = 0; i <= 8; ++i) {
+    const double t = i / 8.0;
+    const double sig = r.sigma_min + t * (r.sigma_max - r.sigma_min);
+    const double om = -r.omega_max + t * 2.0 * r.omega_max;
+    out.emplace_back(sig, r.omega_max), out.emplace_back(sig, -r.omega_max);
+    out.emplace_back(r.sigma_min, om), out.emplace_back(r.sigma_max, om);
+  }
+  return out;
+}
+
+/// The element matrices of D(s) on the network's pieces, with their derivative in one
+/// direction: s (seeded null, ds = 1) or a parameter (seeded: the network on dual numbers of
+/// one direction). A member's pieces are equal (SubdivideNetwork): each has the member's frame
+/// and length L / n, so its matrices are computed once per member and repeated for its
+/// interior pieces (the ends differ only by their offsets). `add(value, derivative, piece)`
+/// receives each piece's matrices on its nodes' 12 global DOFs (MemberDofIndices of the
+/// structure).
+template <class Add>
+void ForEachElement(const Network<double>& net, const Network<double>& structure,
+                    const std::vector<int>& counts, const Network<Dual>* seeded, Complex s,
+                    Complex ds, bool derivative, Add add) {
+  const auto d0 = [](const Dual& v) {
+    return v.derivatives().size() > 0 ? v.derivatives()(0) : 0.0;
+  };
+  int piece = 0;
+  for (size_t j = 0; j < net.members.size(); ++j) {
+    const int member = static_cast<int>(j), n = std::max(1, counts[j]);
+    const MemberGeometry<double> g = Geometry(net, member);
+    const MotionSet motions = SolvedMotions(net, member);
+    const Section<double>& section = net.members[j].section;
+    PieceDirection dir;
+    MemberGeometry<double> dg{};  // the frame's derivative (R), and of the length
+    if (seeded != nullptr) {
+      const NetworkMember<Dual>& mem = seeded->members[j];
+      bool moves = false;
+      for (int k = 0; k < 3; ++k)
+        moves = moves || !IsConstant(seeded->nodes[mem.node_a].x(k)) ||
+                !IsConstant(seeded->nodes[mem.node_b].x(k));
+      if (IsConstantSection(mem.section) && !moves) {
+        piece += n;
+        continue;
+      }
+      dir.section = MapSection<double>(mem.section, d0);
+      const MemberGeometry<Dual> gd = Geometry(*seeded, member);
+      dir.L = d0(gd.L) / n;
+      for (int k = 0; k < 9; ++k) dg.R(k) = d0(gd.R(k));
+    } else {
+      dir.s = ds;
+    }
+    Matrix12c dK = Matrix12c::Zero();
+    const Matrix12c K = DampedLocalStiffness(
+        section, g.L / n, s, motions, derivative ? &dir : nullptr, derivative ? &dK : nullptr);
+    // Each piece's transformation: the member's frame, its offsets at the member's ends only.
+    Eigen::Matrix<Complex, 12, 12> value, change;
+    int last_kind = -1;
+    for (int k = 0; k < n; ++k, ++piece) {
+      const int kind = n == 1 ? 3 : (k == 0 ? 1 : 0) + (k == n - 1 ? 2 : 0);
+      if (kind != last_kind) {
+        const NetworkMember<double>& pm = structure.members[piece];
+        Matrix12<double> Tm = Matrix12<double>::Zero(), dT = Matrix12<double>::Zero();
+        Tm.topLeftCorner<6, 6>() = EndTransformation(g.R, pm.offset_a, 0.0);
+        Tm.bottomRightCorner<6, 6>() = EndTransformation(g.R, pm.offset_b, 0.0);
+        if (seeded != nullptr) {  // the transformation is linear in R (offsets fixed)
+          dT.topLeftCorner<6, 6>() = EndTransformation(dg.R, pm.offset_a, 0.0);
+          dT.bottomRightCorner<6, 6>() = EndTransformation(dg.R, pm.offset_b, 0.0);
+        }
+        const Eigen::Matrix<Complex, 12, 12> Tc = Tm.cast<Complex>();
+        value = Tc.transpose() * K * Tc;
+        if (derivative) {
+          const Eigen::Matrix<Complex, 12, 12> dTc = dT.cast<Complex>();
+          change = Tc.transpose() * dK * Tc + dTc.transpose() * K * Tc + Tc.transpose() * K * dTc;
+        } else {
+          change.setZero();
+        }
+        last_kind = kind;
+      }
+      add(value, change, piece);
+    }
+  }
+}
+
+}  // namespace
+
+DampedRegion DefaultDampedRegion(double omega_max) {
+  return {-omega_max, omega_max / 20.0, omega_max};
+}
+
+DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& region) : net_(net) {
+  net.Validate();
+  if (!net.tails.empty())
+    throw std::invalid_argument(
+        "model '" + net.name + "' has semi-infinite members (tails, e.g. '" +
+        net.tails.front().name +
+        "'): its spectrum is continuous, so it has no roots to count; compute its responses");
+  if (!(region.omega_max > 0.0) || !(region.sigma_max > region.sigma_min) ||
+      !std::isfinite(region.omega_max) || !std::isfinite(region.sigma_min) ||
+      !std::isfinite(region.sigma_max))
+    throw std::invalid_argument(
+        "damped roots: expected a region sigma_min < sigma_max, 0 < omega_max (finite), got " +
+        std::to_string(region.sigma_min) + ", " + std::to_string(region.sigma_max) + ", " +
+        std::to_string(region.omega_max));
+  for (const NetworkMember<double>& m : net.members)
+    if (m.section.eta > 0.0 && region.sigma_min <= -1.0 / m.section.eta)
+      throw std::invalid_argument(
+          "damped roots: the region reaches the Kelvin-Voigt "
+          "singularity s = -1 / eta = " +
+          std::to_string(-1.0 / m.section.eta) + " of member '" + m.name +
+          "': keep sigma_min to its right");
+  scale_ = std::max(region.omega_max, region.sigma_max - region.sigma_min);
+  const std::vector<Complex> samples = BoundarySamples(region);
+  counts_.assign(net.members.size(), 1);
+  for (size_t m = 0; m < net.members.size(); ++m) {
+    const MemberGeometry<double> g = Geometry(net, static_cast<int>(m));
+    const MotionSet motions = SolvedMotions(net, static_cast<int>(m));
+    double size = 0.0;
+    for (const Complex& s : samples)
+      size = std::max(size, DampedWaveSize(net.members[m].section, g.L, s, motions));
+    const int n = static_cast<int>(std::ceil(size / kDampedPieceSize));
+    if (n > kDampedMaxPieces)
+      throw std::invalid_argument("damped roots: member '" + net.members[m].name + "' needs " +
+                                  std::to_string(n) + " pieces for this region (at most " +
+                                  std::to_string(kDampedMaxPieces) + "): reduce omega_max");
+    counts_[m] = std::max(1, n);
+  }
+  structure_ = SubdivideNetwork(net, counts_);
+  dofs_ = NumberNetworkDofs(structure_);
+  // Fail early on what the damped member does not provide.
+  for (size_t m = 0; m < structure_.members.size(); ++m)
+    DampedLocalStiffness(structure_.members[m].section, Geometry(structure_, static_cast<int>(m)).L,
+                         Complex(0.0, region.omega_max),
+                         SolvedMotions(structure_, static_cast<int>(m)));
+}
+
+Eigen::SparseMatrix<Complex> DampedOperator::Assemble(Complex s,
+                                                      Eigen::SparseMatrix<Complex>* d_ds) const {
+  const bool derivative = d_ds != nullptr;
+  std::vector<Eigen::Triplet<Complex>> t, dt;
+  t.reserve(144 * structure_.members.size() +
+            36 *
+                (structure_.bodies.size() + structure_.springs.size() + structure_.dampers.size()));
+  if (derivative) dt.reserve(t.capacity());
+  const auto scatter = [&](const auto& idx, const auto& value, const auto& change, int) {
+    for (size_t a = 0; a < idx.size(); ++a)
+      for (size_t b = 0; b < idx.size(); ++b) {
+        if (idx[a] < 0 || idx[b] < 0) continue;
+        t.emplace_back(idx[a], idx[b], value(a, b));  // zeros too: one pattern at every s
+        if (derivative) dt.emplace_back(idx[a], idx[b], change(a, b));
+      }
+  };
+  ForEachElement(net_, structure_, counts_, nullptr, s, 1.0, derivative,
+                 [&](const auto& value, const auto& change, int m) {
+                   scatter(MemberDofIndices(structure_, dofs_, m), value, change, m);
+                 });
+  const auto node_dofs = [&](int node) {
+    std::array<int, 6> idx;
+    for (int k = 0; k < 6; ++k) idx[k] = dofs_.node_dof[node][k];
+    return idx;
+  };
+  for (const NetworkBody<double>& b : structure_.bodies) {
+    const Matrix6<double> M = BodyMassMatrix(b);
+    scatter(node_dofs(b.node), Eigen::Matrix<Complex, 6, 6>(s * s * M.cast<Complex>()),
+            Eigen::Matrix<Complex, 6, 6>(2.0 * s * M.cast<Complex>()), 0);
+  }
+  for (const NetworkSpring<double>& sp : structure_.springs) {
+    Eigen::Matrix<Complex, 6, 6> v = Eigen::Matrix<Complex, 6, 6>::Zero(), d = v;
+    for (int k = 0; k < 6; ++k) v(k, k) = sp.k(k) + sp.c(k) * s, d(k, k) = sp.c(k);
+    scatter(node_dofs(sp.node), v, d, 0);
+  }
+  for (const NetworkDamper<double>& dp : structure_.dampers) {
+    const Eigen::Vector3d e =
+        (structure_.nodes[dp.node_b].x - structure_.nodes[dp.node_a].x).normalized();
+    Eigen::Matrix<double, 6, 6> E;
+    E << e * e.transpose(), -e * e.transpose(), -e * e.transpose(), e * e.transpose();
+    std::array<int, 6> idx;
+    for (int k = 0; k < 3; ++k)
+      idx[k] = dofs_.node_dof[dp.node_a][k], idx[3 + k] = dofs_.node_dof[dp.node_b][k];
+    scatter(idx, Eigen::Matrix<Complex, 6, 6>(dp.c * s * E.cast<Complex>()),
+            Eigen::Matrix<Complex, 6, 6>(dp.c * E.cast<Complex>()), 0);
+  }
+  Eigen::SparseMatrix<Complex> D(dofs_.n_dofs, dofs_.n_dofs);
+  D.setFromTriplets(t.begin(), t.end());
+  if (derivative) {
+    d_ds->resize(dofs_.n_dofs, dofs_.n_dofs);
+    d_ds->setFromTriplets(dt.begin(), dt.end());
+  }
+  return D;
+}
+
+Complex DampedOperator::ParameterForm(Complex s, const std::string& name, const Eigen::VectorXcd& x,
+                                      const Eigen::VectorXcd& y) const {
+  const Network<Dual> seeded_net = SeedParameters(net_, {name}, 1);
+  const Network<Dual> seeded = SubdivideNetwork(seeded_net, counts_);
+  const auto d0 = [](const Dual& v) {
+    return v.derivatives().size() > 0 ? v.derivatives()(0) : 0.0;
+  };
+  Complex sum = 0.0;
+  const auto form = [&](const auto& idx, const auto& change) {
+    for (size_t a = 0; a < idx.size(); ++a)
+      for (size_t b = 0; b < idx.size(); ++b)
+        if (idx[a] >= 0 && idx[b] >= 0) sum += y(idx[a]) * change(a, b) * x(idx[b]);
+  };
+  ForEachElement(net_, structure_, counts_, &seeded_net, s, 0.0, true,
+                 [&](const auto&, const auto& change, int m) {
+                   form(MemberDofIndices(structure_, dofs_, m), change);
+                 });
+  for (size_t i = 0; i < seeded.bodies.size(); ++i) {
+    const Matrix6<Dual> M = BodyMassMatrix(seeded.bodies[i]);
+    Eigen::Matrix<Complex, 6, 6> d;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) d(r, c) = s * s * d0(M(r, c));
+    std::array<int, 6> idx;
+    for (int k = 0; k < 6; ++k) idx[k] = dofs_.node_dof[seeded.bodies[i].node][k];
+    form(idx, d);
+  }
+  for (size_t i = 0; i < seeded.springs.size(); ++i) {
+    Eigen::Matrix<Complex, 6, 6> d = Eigen::Matrix<Complex, 6, 6>::Zero();
+    for (int k = 0; k < 6; ++k)
+      d(k, k) = d0(seeded.springs[i].k(k)) + s * d0(seeded.springs[i].c(k));
+    std::array<int, 6> idx;
+    for (int k = 0; k < 6; ++k) idx[k] = dofs_.node_dof[seeded.springs[i].node][k];
+    form(idx, d);
+  }
+  for (const NetworkDamper<Dual>& dp : seeded.dampers) {
+    const Vector3<Dual> v = seeded.nodes[dp.node_b].x - seeded.nodes[dp.node_a].x;
+    const Vector3<Dual> e = v / sqrt(v.dot(v));
+    Eigen::Matrix<Complex, 6, 6> d;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        const Complex term = s * d0(dp.c * e(r) * e(c));
+        d(r, c) = d(r + 3, c + 3) = term;
+        d(r, c + 3) = d(r + 3, c) = -term;
+      }
+    std::array<int, 6> idx;
+    for (int k = 0; k < 3; ++k)
+      idx[k] = dofs_.node_dof[dp.node_a][k], idx[3 + k] = dofs_.node_dof[dp.node_b][k];
+    form(idx, d);
+  }
+  return sum;
+}
+
+DampedOperator::Factorisation& DampedOperator::Factor(const Eigen::SparseMatrix<Complex>& D,
+                                                      bool* ok) const {
+  if (!factor_) factor_ = std::make_shared<Factorisation>(D);
+  *ok = factor_->Factor(D);
+  return *factor_;
+}
+
+bool DampedOperator::LogDeterminant(Complex s, Complex* log_det, Complex* d_log_det) const {
+  ++evaluations_;
+  bool ok = false;
+  Factorisation& f = Factor(Assemble(s), &ok);
+  if (!ok) return false;
+  *log_det = f.LogDet();
+  if (!std::isfinite(log_det->real()) || !std::isfinite(log_det->imag())) return false;
+  if (d_log_det == nullptr) return true;
+  // The slope by a forward difference of log det: h so small that h * slope is far below pi
+  // (the phase difference is unambiguous) and the difference's error negligible for the step
+  // control (relative 1e-7).
+  const double h = 1e-7 * std::max(std::abs(s), scale_);
+  const Complex l0 = *log_det;
+  Factor(Assemble(s + h), &ok);
+  if (!ok) return false;
+  const Complex l1 = f.LogDet();
+  *d_log_det = Complex(l1.real() - l0.real(), Wrap(l1.imag() - l0.imag())) / h;
+  return std::isfinite(d_log_det->real()) && std::isfinite(d_log_det->imag());
+}
+
+namespace {
+
+/// A point of a contour: s, log det D(s) and its derivative (d/ds log det D = tr D^-1 D').
+struct ContourPoint {
+  Complex s, log, slope;
+};
+
+bool Evaluate(const DampedOperator& op, Complex s, ContourPoint* p) {
+  p->s = s;
+  return op.LogDeterminant(s, &p->log, &p->slope);
+}
+
+/// The change of arg det D along the segment a -> b, the step h = b - a halved until the
+/// phase is resolved: |h d log det / ds| <= pi / 4 at both ends (a zero nearer than about 4 |h|
+/// makes it larger) and the phase change agrees with the trapezoidal rule on the slopes to
+/// pi / 8; false when a root lies on the segment (closer than the halving can resolve).
+bool PhaseChange(const DampedOperator& op, const ContourPoint& a, const ContourPoint& b, int depth,
+                 double* change) {
+  const Complex h = b.s - a.s;
+  const double dphase = Wrap(b.log.imag() - a.log.imag());
+  const double predicted = (0.5 * (a.slope + b.slope) * h).imag();
+  if (std::abs(a.slope * h) <= kPi / 4.0 && std::abs(b.slope * h) <= kPi / 4.0 &&
+      std::abs(dphase - predicted) <= kPi / 8.0) {
+    *change = dphase;
+    return true;
+  }
+  if (depth > 40) return false;
+  ContourPoint m;
+  if (!Evaluate(op, 0.5 * (a.s + b.s), &m)) return false;
+  double c1 = 0.0, c2 = 0.0;
+  if (!PhaseChange(op, a, m, depth + 1, &c1)) return false;
+  if (!PhaseChange(op, m, b, depth + 1, &c2)) return false;
+  *change = c1 + c2;
+  return true;
+}
+
+/// The winding number of det D along the closed polygon through `points`; false when a root
+/// lies on it.
+bool Winding(const DampedOperator& op, const std::vector<Complex>& points, int* winding) {
+  std::vector<ContourPoint> p(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!Evaluate(op, points[i], &p[i])) return false;
+  double total = 0.0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const size_t j = (i + 1) % points.size();
+    double c = 0.0;
+    if (!PhaseChange(op, p[i], p[j], 0, &c)) return false;
+    total += c;
+  }
+  const double turns = total / (2.0 * kPi);
+  *winding = static_cast<int>(std::lround(turns));
+  return std::abs(turns - *winding) < 1e-3;
+}
+
+/// The boundary of a box, counter-clockwise, `per_side` points per side.
+std::vector<Complex> BoxPath(double s0, double s1, double w0, double w1, int per_side) {
+  std::vector<Complex> p;
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s0 + (s1 - s0) * i / per_side, w0);
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s1, w0 + (w1 - w0) * i / per_side);
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s1 - (s1 - s0) * i / per_side, w1);
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s0, w1 - (w1 - w0) * i / per_side);
+  return p;
+}
+
+std::vector<Complex> CirclePath(Complex c, double r, int n) {
+  std::vector<Complex> p;
+  for (int i = 0; i < n; ++i) p.push_back(c + std::polar(r, 2.0 * kPi * i / n));
+  return p;
+}
+
+/// A fixed vector with every component nonzero (the inverse iteration's right-hand side).
+Eigen::VectorXcd Probe(int n) {
+  Eigen::VectorXcd b(n);
+  for (int i = 0; i < n; ++i)
+    b(i) = Complex(1.0 + 0.37 * std::sin(1.3 * i + 0.4), 0.21 * std::cos(0.7 * i));
+  return b;
+}
+
+struct NewtonResult {
+  bool converged = false;
+  Complex s;
+  Eigen::VectorXcd x;
+  double step = 0.0, rounding = 0.0;
+  Complex slope;  // x^T D' x
+};
+
+/// Newton on the Rayleigh functional from s0 (see the header), the vector by inverse iteration
+/// with D' times the last vector (x0, or a fixed probe), so that it follows the mode it starts
+/// from: x <- D(s)^-1 D'(s) x, s <- s - x^T D x / x^T D' x.
+NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd& x0 = {}) {
+  NewtonResult r;
+  r.s = s0;
+  Eigen::VectorXcd last = x0.size() == op.dofs().n_dofs ? x0 : Probe(op.dofs().n_dofs);
+  bool weighted = x0.size() == op.dofs().n_dofs;
+  for (int it = 0; it < 60; ++it) {
+    Eigen::SparseMatrix<Complex> dD;
+    const Eigen::SparseMatrix<Complex> D = op.Assemble(r.s, &dD);
+    bool ok = false;
+    DampedOperator::Factorisation& f = op.Factor(D, &ok);
+    if (!ok) {
+      r.converged = true;  // exactly singular: s is a root
+      return r;
+    }
+    Eigen::VectorXcd x = f.solve(weighted ? Eigen::VectorXcd(dD * last) : last);
+    weighted = true;
+    if (!x.allFinite()) {
+      r.converged = true;
+      return r;
+    }
+    Eigen::Index imax = 0;
+    x.cwiseAbs().maxCoeff(&imax);
+    x /= x(imax);
+    last = x;
+    const Complex num = x.transpose() * (D * x);
+    r.slope = x.transpose() * (dD * x);
+    if (r.slope == 0.0) return r;
+    const Complex step = -num / r.slope;
+    r.x = x;
+    r.step = std::abs(step);
+    r.s += step;
+    // The rounding of x^T D x: 4 eps |x|^T |D| |x| over the slope.
+    double absform = 0.0;
+    for (int k = 0; k < D.outerSize(); ++k)
+      for (Eigen::SparseMatrix<Complex>::InnerIterator itD(D, k); itD; ++itD)
+        absform += std::abs(x(itD.row())) * std::abs(itD.value()) * std::abs(x(itD.col()));
+    r.rounding = 4.0 * kEps * absform / std::abs(r.slope);
+    if (!std::isfinite(r.s.real()) || !std::isfinite(r.s.imag())) return r;
+    if (r.step <= 4.0 * kEps * std::abs(r.s) + r.rounding) {
+      r.converged = true;
+      return r;
+    }
+  }
+  return r;
+}
+
+bool Inside(const DampedRegion& g, Complex s) {
+  return s.real() > g.sigma_min && s.real() < g.sigma_max && std::abs(s.imag()) < g.omega_max;
+}
+
+}  // namespace
+
+namespace {
+
+/// The root near s polished on an operator cut for a small region around it (fewer, longer
+/// pieces: D's rounding relative to its slope is smaller there); the given result when that
+/// does not converge to the same root.
+NewtonResult Polish(const Network<double>& net, const NewtonResult& n, double scale) {
+  const double r = std::abs(n.s) + 1e-3 * scale;
+  const DampedRegion local{n.s.real() - 0.1 * r, n.s.real() + 0.1 * r,
+                           std::abs(n.s.imag()) + 0.1 * r};
+  try {
+    const DampedOperator op(net, local);
+    const NewtonResult p = Newton(op, n.s);
+    if (p.converged && std::abs(p.s - n.s) <= 1e-6 * std::abs(n.s) + 10.0 * (n.step + n.rounding) &&
+        p.x.size() == op.dofs().n_dofs)
+      return p;
+  } catch (const std::invalid_argument&) {
+  }
+  return n;
+}
+
+}  // namespace
+
+DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& requested) {
+  DampedRoots out;
+  DampedRegion region = requested;
+  for (const NetworkMember<double>& m : net.members)
+    if (m.section.eta > 0.0 && region.sigma_min <= -0.5 / m.section.eta) {
+      region.sigma_min = -0.5 / m.section.eta;
+      out.notes.push_back("Kelvin-Voigt singularity of member '" + m.name +
+                          "' at s = -1/eta = " + std::to_string(-1.0 / m.section.eta) +
+                          ": the region's left edge moved to sigma = " +
+                          std::to_string(region.sigma_min) + " (roots accumulate there)");
+    }
+  out.region = region;
+  const DampedOperator op(net, region);
+  const double scale = std::max(region.omega_max, region.sigma_max - region.sigma_min);
+  // The region's count (both half-planes); an edge through a root is moved out by 1 %.
+  int count = 0;
+  bool counted = false;
+  for (int attempt = 0; attempt < 4 && !counted; ++attempt) {
+    counted = Winding(
+        op, BoxPath(region.sigma_min, region.sigma_max, -region.omega_max, region.omega_max, 32),
+        &count);
+    if (!counted) {
+      region.sigma_min -= 0.01 * scale, region.sigma_max += 0.01 * scale;
+      region.omega_max *= 1.01;
+      out.region = region;
+    }
+  }
+  if (!counted) {
+    out.status = ComputationStatus::kNumericalIssue;
+    out.message =
+        "damped roots: the argument principle could not follow det D along the region's "
+        "boundary (a root on it, or det D lost to rounding there: a smaller region, e.g. sigma_min "
+        "nearer 0, may help)";
+    return out;
+  }
+  out.count = count;
+  std::vector<DampedRoot> roots;
+  const auto find = [&](Complex s, double tol) {
+    for (size_t i = 0; i < roots.size(); ++i)
+      if (std::abs(roots[i].s - s) <= tol) return static_cast<int>(i);
+    return -1;
+  };
+  // Adds a converged root (its conjugate if below the axis) unless known; returns its index.
+  const auto add = [&](NewtonResult n, int undamped, int multiplicity) {
+    if (n.s.imag() < 0.0) n.s = std::conj(n.s), n.x = n.x.conjugate();
+    if (std::abs(n.s.imag()) <= 1e-12 * std::abs(n.s)) n.s = Complex(n.s.real(), 0.0);
+    if (!Inside(region, n.s)) return -1;
+    const double tol = 1e-7 * std::max(std::abs(n.s), 1e-6 * scale) + 10.0 * (n.step + n.rounding);
+    if (find(n.s, tol) >= 0) return find(n.s, tol);
+    const NewtonResult p = Polish(net, n, scale);
+    DampedRoot r;
+    r.s = p.s;
+    r.x = p.x;
+    r.precision = p.step + p.rounding;
+    r.undamped = undamped;
+    r.multiplicity = multiplicity;
+    roots.push_back(r);
+    return static_cast<int>(roots.size()) - 1;
+  };
+  // Starting points: the undamped network's roots, continued as the damping ramps from 0 to 1
+  // (Newton at each step from the last; the step halved where Newton fails).
+  FrequencyRequest request;
+  request.max_omega = 1.2 * region.omega_max;
+  const FrequencyResult undamped = NetworkNaturalFrequencies(WithoutDamping(net), request);
+  for (double w : undamped.omega) out.undamped_hz.push_back(w / (2.0 * kPi));
+  std::vector<std::unique_ptr<DampedOperator>> ramp;
+  std::vector<double> ramp_t;
+  const auto operator_at = [&](double t) -> const DampedOperator& {
+    if (t >= 1.0) return op;
+    for (size_t i = 0; i < ramp_t.size(); ++i)
+      if (ramp_t[i] == t) return *ramp[i];
+    ramp_t.push_back(t);
+    ramp.push_back(std::make_unique<DampedOperator>(ScaledDamping(net, t), region));
+    return *ramp.back();
+  };
+  for (size_t k = 0; k < undamped.omega.size();) {
+    const int group = std::max(1, undamped.multiplicity[k]);
+    if (!(undamped.omega[k] > 0.0)) {
+      k += group;
+      continue;
+    }
+    Complex s(0.0, undamped.omega[k]);
+    // The undamped mode on these pieces: inverse iteration next to the root.
+    Eigen::VectorXcd x;
+    {
+      const DampedOperator& op0 = operator_at(0.0);
+      bool ok = false;
+      DampedOperator::Factorisation& f = op0.Factor(op0.Assemble(s * (1.0 + 1e-9)), &ok);
+      if (ok) x = f.solve(Probe(op0.dofs().n_dofs));
+      if (x.size() > 0 && x.allFinite())
+        x /= x.cwiseAbs().maxCoeff();
+      else
+        x.resize(0);
+    }
+    double t = 0.0, step = 0.25;
+    NewtonResult n;
+    bool lost = false;
+    while (t < 1.0 && !lost) {
+      const double next = std::min(1.0, t + step);
+      n = Newton(operator_at(next), s, x);
+      if (n.converged && std::abs(n.s - s) <= 0.5 * std::abs(s) + 0.05 * scale) {
+        s = n.s, t = next, x = n.x;
+        step = std::min(0.5, 2.0 * step);
+      } else if (step > 1.0 / 64.0) {
+        step *= 0.5;
+      } else {
+        lost = true;
+      }
+    }
+    if (!lost) add(n, static_cast<int>(k), group);
+    k += group;
+  }
+  // The real axis: sign changes of det D(sigma) (real there), bisected.
+  {
+    const int samples = 128;
+    std::vector<double> sig(samples + 1);
+    std::vector<Complex> logs(samples + 1);
+    std::vector<bool> ok(samples + 1);
+    for (int i = 0; i <= samples; ++i) {
+      sig[i] = region.sigma_min + (region.sigma_max - region.sigma_min) * i / samples;
+      ok[i] = op.LogDeterminant(Complex(sig[i], 0.0), &logs[i]);
+      if (!ok[i]) {
+        NewtonResult n = Newton(op, Complex(sig[i], 0.0));
+        n.s = Complex(sig[i], 0.0);
+        add(n, -1, 1);
+      }
+    }
+    const auto sign = [](Complex l) { return std::cos(l.imag()) >= 0.0 ? 1 : -1; };
+    for (int i = 0; i < samples; ++i) {
+      if (!ok[i] || !ok[i + 1] || sign(logs[i]) == sign(logs[i + 1])) continue;
+      double a = sig[i], b = sig[i + 1];
+      const int sa = sign(logs[i]);
+      for (int it = 0; it < 60 && b - a > 4.0 * kEps * std::max(std::abs(a), std::abs(b)); ++it) {
+        const double m = 0.5 * (a + b);
+        Complex lm;
+        if (!op.LogDeterminant(Complex(m, 0.0), &lm)) {
+          a = b = m;
+          break;
+        }
+        (sign(lm) == sa ? a : b) = m;
+      }
+      NewtonResult n = Newton(op, Complex(0.5 * (a + b), 0.0));
+      n.s = Complex(0.5 * (a + b), 0.0);
+      n.step = 0.5 * (b - a);
+      add(n, -1, 1);
+    }
+  }
+  const auto total = [&]() {
+    int found = 0;
+    for (const DampedRoot& r : roots) found += (r.s.imag() > 0.0 ? 2 : 1) * r.multiplicity;
+    return found;
+  };
+  out.found = total();
+  // The count does not close: multiplicities by small circles, then boxes of the upper
+  // half-region bisected while they hold more roots than found, Newton from the boxes left.
+  if (out.found != out.count) {
+    for (size_t i = 0; i < roots.size(); ++i) {
+      double r = 1e-4 * std::max(std::abs(roots[i].s), 1e-3 * scale);
+      for (size_t j = 0; j < roots.size(); ++j)
+        if (j != i) r = std::min(r, 0.3 * std::abs(roots[i].s - roots[j].s));
+      if (roots[i].s.imag() > 0.0) r = std::min(r, 0.3 * roots[i].s.imag());
+      int w = 0;
+      if (Winding(op, CirclePath(roots[i].s, r, 16), &w) && w >= 1) roots[i].multiplicity = w;
+    }
+    out.found = total();
+    struct Box {
+      double s0, s1, w0, w1;
+    };
+    std::vector<Box> boxes = {
+        {region.sigma_min, region.sigma_max, 0.0098 * region.omega_max, region.omega_max}};
+    int guard = 0;
+    while (!boxes.empty() && ++guard < 400 && out.found != out.count) {
+      const Box b = boxes.back();
+      boxes.pop_back();
+      int w = 0;
+      if (!Winding(op, BoxPath(b.s0, b.s1, b.w0, b.w1, 8), &w)) continue;
+      int inside = 0;
+      for (const DampedRoot& r : roots)
+        if (r.s.real() > b.s0 && r.s.real() < b.s1 && r.s.imag() > b.w0 && r.s.imag() < b.w1)
+          inside += r.multiplicity;
+      if (w <= inside) continue;
+      const NewtonResult n = Newton(op, Complex(0.5 * (b.s0 + b.s1), 0.5 * (b.w0 + b.w1)));
+      const size_t before = roots.size();
+      if (n.converged) add(n, -1, 1);
+      if (roots.size() > before) {
+        out.found = total();
+        boxes.push_back(b);  // look again: it may hold more
+        continue;
+      }
+      const double sm = b.s0 + 0.4913 * (b.s1 - b.s0), wm = b.w0 + 0.5087 * (b.w1 - b.w0);
+      boxes.push_back({b.s0, sm, b.w0, wm});
+      boxes.push_back({sm, b.s1, b.w0, wm});
+      boxes.push_back({b.s0, sm, wm, b.w1});
+      boxes.push_back({sm, b.s1, wm, b.w1});
+    }
+  }
+  // Each root's mode, frequency and damping ratio.
+  for (DampedRoot& r : roots) {
+    if (r.x.size() != op.dofs().n_dofs || !(r.x.cwiseAbs().maxCoeff() > 0.0)) {
+      const NewtonResult n = Newton(op, r.s + Complex(1e-9 * std::max(1.0, std::abs(r.s)), 0.0));
+      r.x = n.x;
+    }
+    r.hz = r.s.imag() / (2.0 * kPi);
+    r.zeta = std::abs(r.s) > 0.0 ? -r.s.real() / std::abs(r.s) : 0.0;
+    r.node_displacements = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(net.nodes.size()), 6);
+    for (size_t n = 0; n < net.nodes.size(); ++n)
+      for (int k = 0; k < 6; ++k) {
+        const int g = op.dofs().node_dof[n][k];
+        if (g >= 0 && g < r.x.size())
+          r.node_displacements(static_cast<Eigen::Index>(n), k) = r.x(g);
+      }
+    // Defective: a double root whose slope x^T D' x vanishes with its one mode.
+    if (r.multiplicity >= 2 && r.x.size() == op.dofs().n_dofs) {
+      Eigen::SparseMatrix<Complex> dD;
+      op.Assemble(r.s, &dD);
+      const Complex slope = r.x.transpose() * (dD * r.x);
+      r.defective = std::abs(slope) < 1e-6 * (dD * r.x).norm() * r.x.norm();
+    }
+  }
+  std::sort(roots.begin(), roots.end(),
+            [](const DampedRoot& a, const DampedRoot& b) { return std::abs(a.s) < std::abs(b.s); });
+  out.roots = roots;
+  out.evaluations = op.evaluations();
+  if (out.found != out.count) {
+    out.status = ComputationStatus::kNumericalIssue;
+    out.message = "damped roots: the argument principle counts " + std::to_string(out.count) +
+                  " roots in the region (both half-planes), " + std::to_string(out.found) +
+                  " were found (the real ones once, the others with their conjugates)";
+  }
+  return out;
+}
+
+Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
+                                       const std::vector<std::string>& names) {
+  const DampedOperator op(net, roots.region);
+  Eigen::MatrixXcd out(static_cast<Eigen::Index>(roots.roots.size()),
+                       static_cast<Eigen::Index>(names.size()));
+  for (size_t i = 0; i < roots.roots.size(); ++i) {
+    const DampedRoot& r = roots.roots[i];
+    if (r.defective || r.multiplicity != 1 || r.x.size() != op.dofs().n_dofs) {
+      out.row(static_cast<Eigen::Index>(i)).setConstant(Complex(kNaN, kNaN));
+      continue;
+    }
+    Eigen::SparseMatrix<Complex> dD;
+    op.Assemble(r.s, &dD);
+    const Complex slope = r.x.transpose() * (dD * r.x);
+    for (size_t j = 0; j < names.size(); ++j)
+      out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          -op.ParameterForm(r.s, names[j], r.x, r.x) / slope;
+  }
+  return out;
+}
+
+}  // namespace holzer

@@ -1,0 +1,142 @@
+// Complex roots of a damped network (seed 001, "Equations of Motion": "for the general case
+// which involves damping and/or control, the modal characteristics are given by the complex
+// roots s" of |A(sigma + j omega)| = 0). D(s) is the network's dynamic stiffness at the root
+// variable s (time factor e^(s t)): the members' exact stiffness with their viscous and
+// Kelvin-Voigt damping (core/network/damped_member.hpp), the bodies' s^2 M, the springs'
+// k + c s and the dampers' s c e e^T.
+//
+// Every root in a rectangle of the s-plane, never one missed:
+// - The region is sigma_min <= Re s <= sigma_max, |Im s| <= omega_max (the roots of a real
+//   network come in conjugate pairs; those with Im s >= 0 are reported). Its members are cut
+//   into pieces short enough that none has a pole anywhere in it (DampedWaveSize <= 2 on the
+//   region's boundary, where |k + lambda| and so the wave size are largest), so det D(s) is
+//   analytic there and the argument principle counts its zeros: the winding of det D along the
+//   boundary, followed by log det D (a sparse LU) and its slope tr(D^-1 D') with the step
+//   halved until the slope times the step is below pi / 4 at both ends and the phase change
+//   agrees with the slopes' trapezoidal rule (no aliasing past a nearby zero).
+// - Roots are found from the undamped network's Wittrick-Williams roots (s = i omega) by
+//   Newton steps on the Rayleigh functional, s <- s - x^T D x / x^T D' x with x from inverse
+//   iteration (quadratic for simple and semisimple roots); the real axis separately, by sign
+//   changes of det D(sigma), which is real there, refined by bisection; each root's
+//   multiplicity by the winding along a small circle around it.
+// - The count must close: roots found on the axis plus twice those above it (with
+//   multiplicity) equal the region's winding number; if not, boxes of the upper half-region
+//   are bisected while their winding exceeds the roots found in them, and Newton starts from
+//   the boxes left. A count that still does not close is a status with a message.
+// - Kelvin-Voigt damping puts an essential singularity at s = -1 / eta (EI (1 + eta s) = 0,
+//   where roots accumulate): the region's left edge is kept at half that distance from it,
+//   and the result says so.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <complex>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/network/damped_member.hpp"
+#include "core/network/network_assembly.hpp"
+#include "core/status.hpp"
+
+namespace holzer {
+
+/// sigma_min <= Re s <= sigma_max, |Im s| <= omega_max (rad/s).
+struct DampedRegion {
+  double sigma_min = 0.0, sigma_max = 0.0, omega_max = 0.0;
+};
+
+/// The region's default for roots up to omega_max: sigma from -omega_max (damping ratios up to
+/// 1 at |s| = omega_max, and every overdamped root above -omega_max) to +omega_max / 20 (so
+/// that an unstable root would show), its left edge moved right of every Kelvin-Voigt
+/// singularity (DampedNetworkRoots does this for a given region too).
+DampedRegion DefaultDampedRegion(double omega_max);
+
+/// D(s) of a network on its pieces for a region (the subdivision chosen once, so that D is one
+/// analytic function on the whole region).
+class DampedOperator {
+ public:
+  /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), a Timoshenko
+  /// plane or an appendage, or a region that is empty or not finite.
+  DampedOperator(const Network<double>& net, const DampedRegion& region);
+
+  const Network<double>& network() const { return net_; }
+  /// The pieces: member i cut into counts()[i] (SubdivideNetwork), and their DOFs.
+  const Network<double>& structure() const { return structure_; }
+  const NetworkDofMap& dofs() const { return dofs_; }
+  const std::vector<int>& counts() const { return counts_; }
+
+  /// D(s) on dofs(), and with d_ds given dD/ds.
+  Eigen::SparseMatrix<Complex> Assemble(Complex s,
+                                        Eigen::SparseMatrix<Complex>* d_ds = nullptr) const;
+  /// y^T (dD/dp) x for parameter `name` (any of network().ParameterNames(): a section
+  /// property, a node coordinate, a body's, spring's or damper's value) at s, from one pass
+  /// over the elements that depend on it (dual numbers in the parameter, the exponential's
+  /// Frechet derivative for the members).
+  Complex ParameterForm(Complex s, const std::string& name, const Eigen::VectorXcd& x,
+                        const Eigen::VectorXcd& y) const;
+
+  /// log det D(s) = log |det D| + i arg det D (arg in (-pi, pi]), and with d_log_det given its
+  /// derivative d/ds log det D = tr(D^-1 dD/ds); false when D(s) is singular to working
+  /// precision (s on a root).
+  bool LogDeterminant(Complex s, Complex* log_det, Complex* d_log_det = nullptr) const;
+  /// The number of evaluations of LogDeterminant so far.
+  int evaluations() const { return evaluations_; }
+
+  /// D factorised (sparse LU, its ordering computed once for D's pattern); *ok false when D
+  /// is singular to working precision.
+  class Factorisation;
+  Factorisation& Factor(const Eigen::SparseMatrix<Complex>& D, bool* ok) const;
+
+ private:
+  Network<double> net_, structure_;
+  NetworkDofMap dofs_;
+  std::vector<int> counts_;
+  double scale_ = 1.0;  ///< the region's size
+  mutable int evaluations_ = 0;
+  mutable std::shared_ptr<Factorisation> factor_;
+};
+
+/// One complex root (Im s >= 0) and its mode.
+struct DampedRoot {
+  Complex s;
+  double hz = 0.0;    ///< Im s / 2 pi
+  double zeta = 0.0;  ///< -Re s / |s| (1 for a real negative root)
+  int multiplicity = 1;
+  /// Two roots coalesced with one mode (a mode at its critical damping): no derivative.
+  bool defective = false;
+  /// |s - s_true| bound: the last Newton step and the rounding of D at the root.
+  double precision = 0.0;
+  /// The right null vector on the operator's dofs (the left one is its transpose: D is
+  /// complex symmetric), scaled so that its largest component is 1.
+  Eigen::VectorXcd x;
+  /// (ux, uy, uz, rx, ry, rz) of every node of the network (rows), complex.
+  Eigen::MatrixXcd node_displacements;
+  /// The undamped root it continues (index into DampedRoots::undamped_hz), or -1.
+  int undamped = -1;
+};
+
+struct DampedRoots {
+  ComputationStatus status = ComputationStatus::kSuccess;
+  std::string message;
+  DampedRegion region;
+  std::vector<std::string> notes;  ///< the region's adjustments (Kelvin-Voigt singularities)
+  /// The argument principle's count of roots in the whole region (both half-planes), and the
+  /// roots found there: on the real axis plus twice those above it, with multiplicity.
+  int count = 0;
+  int found = 0;
+  std::vector<DampedRoot> roots;    ///< Im s >= 0, by increasing |s|
+  std::vector<double> undamped_hz;  ///< the undamped network's roots used as starting points
+  int evaluations = 0;              ///< determinants evaluated (contours, axis, Newton)
+};
+
+/// The roots of net in region (DefaultDampedRegion when omega_max is given alone). Throws
+/// std::invalid_argument as DampedOperator does.
+DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& region);
+
+/// ds/dp of each root for each of `names` (DampedOperator::ParameterForm): -(x^T D_p x) /
+/// (x^T D_s x); NaN rows for defective or repeated roots (no derivative of their own).
+Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
+                                       const std::vector<std::string>& names);
+
+}  // namespace holzer

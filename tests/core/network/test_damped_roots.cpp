@@ -1,0 +1,219 @@
+// Damped members and the complex roots of damped networks (core/network/damped_member.hpp,
+// damped_network.hpp) against closed forms: the damped member at s = i omega is the undamped
+// member of member3d.hpp, its derivatives are central differences', a viscously damped beam's
+// roots are s = -c / 2m +- i sqrt(omega_n^2 - (c / 2m)^2), a Kelvin-Voigt beam's solve
+// s^2 + eta omega_n^2 s + omega_n^2 = 0, a mass on a spring and dashpot has its two roots, a
+// rod ending in its matched dashpot has none, and every count closes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "core/network/damped_network.hpp"
+#include "core/network/network_operator.hpp"
+
+namespace holzer {
+namespace {
+
+/// The roots x_n of cos x cosh x = -1 (a cantilever's omega_n = x_n^2 sqrt(EI / (m L^4))).
+constexpr double kCantileverX[] = {1.8751040687119611, 4.6940911329741745, 7.8547574382376126,
+                                   10.995540734875467, 14.137168391046471, 17.278759532088237};
+
+Section<double> TestSection() {
+  Section<double> s{2.0e6, 3.0e5, 1.5e4, 2.5e4, 2.7, 0.4};
+  s.F0 = -3000.0, s.kx = 1e4, s.Gy = 500.0, s.kz = 2e3, s.krz = 10.0;
+  return s;
+}
+
+TEST(DampedMember, AtImaginarySIsTheUndampedMember) {
+  // Bending with preload, Winkler and Pasternak foundations, the rods on theirs: K(i omega) of
+  // the exponential equals member3d's closed forms to rounding while the piece is short.
+  const Section<double> s = TestSection();
+  for (double L : {0.3, 1.0, 2.0})
+    for (double w : {0.0, 5.0, 50.0, 300.0, 900.0}) {
+      if (DampedWaveSize(s, L, Complex(0.0, w), kAllMotions) > 2.0) continue;
+      const Matrix12<double> real = LocalDynamicStiffness(s, L, w);
+      const Matrix12c K = DampedLocalStiffness(s, L, Complex(0.0, w), kAllMotions);
+      EXPECT_LT((K - real.cast<Complex>()).cwiseAbs().maxCoeff(),
+                1e-13 * real.cwiseAbs().maxCoeff())
+          << "L " << L << " omega " << w;
+    }
+}
+
+TEST(DampedMember, DerivativesAreCentralDifferences) {
+  Section<double> s = TestSection();
+  s.cx = 3.0, s.cz = 1.0, s.crz = 0.2, s.eta = 1e-3;
+  const double L = 1.3, h = 1e-4;
+  const Complex s0(-2.0, 40.0);
+  PieceDirection along_s;
+  along_s.s = 1.0;
+  PieceDirection mixed;
+  mixed.L = 1.0, mixed.section.EIx = 100.0, mixed.section.eta = 1e-4, mixed.section.cx = 0.5;
+  mixed.section.m = 0.1, mixed.section.GJ = 50.0;
+  const auto at = [&](double t) {
+    Section<double> q = s;
+    q.EIx += 100.0 * t, q.eta += 1e-4 * t, q.cx += 0.5 * t, q.m += 0.1 * t, q.GJ += 50.0 * t;
+    return DampedLocalStiffness(q, L + t, s0, kAllMotions);
+  };
+  Matrix12c dK;
+  DampedLocalStiffness(s, L, s0, kAllMotions, &along_s, &dK);
+  const Matrix12c fd_s = (DampedLocalStiffness(s, L, s0 + h, kAllMotions) -
+                          DampedLocalStiffness(s, L, s0 - h, kAllMotions)) /
+                         (2.0 * h);
+  EXPECT_LT((fd_s - dK).cwiseAbs().maxCoeff(), 1e-7 * dK.cwiseAbs().maxCoeff());
+  DampedLocalStiffness(s, L, s0, kAllMotions, &mixed, &dK);
+  const Matrix12c fd = (at(h) - at(-h)) / (2.0 * h);
+  EXPECT_LT((fd - dK).cwiseAbs().maxCoeff(), 1e-7 * dK.cwiseAbs().maxCoeff());
+}
+
+/// A cantilever along z, clamped at its root: EIx = 1, EIy = 2.3, m = 1, L = 1, and rods.
+Network<double> Cantilever() {
+  Network<double> net;
+  net.name = "cantilever";
+  net.nodes = {{"root", {0, 0, 0}}, {"tip", {0, 0, 1}}};
+  NetworkMember<double> m;
+  m.name = "beam", m.node_a = 0, m.node_b = 1;
+  m.section = Section<double>{50.0, 8.0, 1.0, 2.3, 1.0, 0.1};
+  m.ref = {1, 0, 0}, m.offset_a.setZero(), m.offset_b.setZero();
+  net.members = {m};
+  NetworkSupport support;
+  support.node = 0, support.fixed.fill(true);
+  net.supports = {support};
+  return net;
+}
+
+TEST(DampedRoots, ViscousBeamRootsAreTheClosedForm) {
+  // c = 3 per length on both bending planes: every bending mode s = -1.5 +- i sqrt(omega_n^2 -
+  // 2.25); the rods (no damping) stay on the imaginary axis. Region omega_max = 200.
+  Network<double> net = Cantilever();
+  net.members[0].section.cx = net.members[0].section.cy = 3.0;
+  const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(200.0));
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.count, r.found);
+  int bending = 0;
+  for (double EI : {1.0, 2.3})
+    for (double x : kCantileverX) {
+      const double wn = x * x * std::sqrt(EI);
+      if (wn >= 200.0) continue;
+      const Complex exact(-1.5, std::sqrt(wn * wn - 2.25));
+      double nearest = 1e300;
+      for (const DampedRoot& q : r.roots) nearest = std::min(nearest, std::abs(q.s - exact));
+      EXPECT_LT(nearest, 1e-12 * std::abs(exact)) << exact;
+      ++bending;
+    }
+  // The undamped rods: axial x = (2n - 1) pi / 2 sqrt(EA / m) / L, torsion with GJ / Ip.
+  int rods = 0;
+  for (const DampedRoot& q : r.roots)
+    if (std::abs(q.s.real()) < 1e-9 * std::abs(q.s)) ++rods;
+  EXPECT_EQ(static_cast<int>(r.roots.size()), bending + rods);
+  EXPECT_EQ(r.count, 2 * static_cast<int>(r.roots.size()));
+  for (const DampedRoot& q : r.roots) {
+    EXPECT_NEAR(q.zeta, -q.s.real() / std::abs(q.s), 1e-15);
+    EXPECT_LT(q.precision, 1e-11 * std::abs(q.s));
+  }
+}
+
+TEST(DampedRoots, KelvinVoigtBeamSolvesItsQuadratic) {
+  // EI (1 + eta s), eta = 2e-3: each bending mode's s^2 + eta omega_n^2 s + omega_n^2 = 0 (the
+  // mode shapes do not change: the stiffness is scaled by one factor in every member); modes
+  // above omega = 1 / eta are overdamped (two real roots), which the axis scan finds.
+  Network<double> net = Cantilever();
+  net.members[0].section.eta = 2e-3;
+  const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(120.0));
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  for (double EI : {1.0, 2.3})
+    for (double x : kCantileverX) {
+      const double wn = x * x * std::sqrt(EI);
+      if (wn >= 100.0) continue;
+      const double b = 2e-3 * wn * wn;
+      const Complex exact = (-b + std::sqrt(Complex(b * b - 4.0 * wn * wn))) / 2.0;
+      double nearest = 1e300;
+      for (const DampedRoot& q : r.roots) nearest = std::min(nearest, std::abs(q.s - exact));
+      EXPECT_LT(nearest, 1e-11 * std::abs(exact)) << exact;
+    }
+}
+
+/// A mass M on a massless rod of axial stiffness k (EA / L) with a dashpot c to the ground:
+/// the network solves uz only.
+Network<double> MassOnSpring(double k, double M, double c) {
+  Network<double> net;
+  net.name = "sdof";
+  net.solved = {false, false, true, false, false, false};
+  net.nodes = {{"ground", {0, 0, 0}}, {"mass", {0, 0, 1}}};
+  NetworkMember<double> m;
+  m.name = "spring", m.node_a = 0, m.node_b = 1;
+  m.section = Section<double>{k, 0.0, 0.0, 0.0, 0.0, 0.0};
+  m.ref = {1, 0, 0}, m.offset_a.setZero(), m.offset_b.setZero();
+  net.members = {m};
+  NetworkBody<double> body;
+  body.name = "mass", body.node = 1, body.m = M, body.c.setZero();
+  net.bodies = {body};
+  NetworkSpring<double> dashpot;
+  dashpot.name = "dashpot", dashpot.node = 1, dashpot.k.setZero(), dashpot.c.setZero();
+  dashpot.c(2) = c;
+  net.springs = {dashpot};
+  NetworkSupport support;
+  support.node = 0, support.fixed.fill(true);
+  net.supports = {support};
+  return net;
+}
+
+TEST(DampedRoots, OneDegreeOfFreedomUnderAndOverDamped) {
+  // M s^2 + c s + k = 0: k = 400, M = 1; c = 8 (zeta 0.2) gives a pair, c = 50 (zeta 1.25)
+  // two real roots, found on the axis.
+  for (double c : {8.0, 50.0}) {
+    const DampedRoots r =
+        DampedNetworkRoots(MassOnSpring(400.0, 1.0, c), DefaultDampedRegion(100.0));
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    EXPECT_EQ(r.count, 2) << c;
+    const Complex disc = std::sqrt(Complex(c * c - 1600.0));
+    for (const Complex exact : {(-c + disc) / 2.0, (-c - disc) / 2.0}) {
+      if (exact.imag() < 0.0) continue;
+      double nearest = 1e300;
+      for (const DampedRoot& q : r.roots) nearest = std::min(nearest, std::abs(q.s - exact));
+      EXPECT_LT(nearest, 1e-12 * std::abs(exact)) << "c " << c << " root " << exact;
+    }
+    if (c == 8.0) {
+      EXPECT_NEAR(r.roots.at(0).zeta, 0.2, 1e-14);
+    }
+  }
+}
+
+TEST(DampedRoots, ARodEndingInItsMatchedDashpotHasNoRoot) {
+  // EA u'' = m s^2 u, fixed at 0, EA u'(L) + c s u(L) = 0 with c = sqrt(EA m): the
+  // characteristic function is c s e^(gamma L), which has no zero: the wave is absorbed. The
+  // count says 0; the same rod with half that dashpot has roots (the count says so too).
+  const double EA = 4.0, m = 1.0;
+  for (const double c : {std::sqrt(EA * m), 0.5 * std::sqrt(EA * m)}) {
+    Network<double> net = MassOnSpring(EA, 0.0, c);
+    net.bodies.clear();
+    net.members[0].section.m = m;
+    // Not the default region: far left the rod's end stiffness and the dashpot cancel to
+    // e^(2 sigma L / a), below rounding at sigma = -40 (det D is noise there).
+    const DampedRoots r = DampedNetworkRoots(net, DampedRegion{-8.0, 2.0, 40.0});
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    if (c == std::sqrt(EA * m)) {
+      EXPECT_EQ(r.count, 0);
+      EXPECT_TRUE(r.roots.empty());
+    } else {
+      // sqrt(EA m) cosh(gamma L) + c sinh(gamma L) = 0, tanh(gamma L) = -2: gamma L =
+      // -(ln 3) / 2 + i pi (n + 1/2), s = gamma sqrt(EA / m): Re s = -ln 3 for every root.
+      EXPECT_GT(r.count, 0);
+      for (const DampedRoot& q : r.roots) EXPECT_NEAR(q.s.real(), -std::log(3.0), 1e-10) << q.s;
+    }
+  }
+}
+
+TEST(DampedRoots, TheUndampedSolverRefusesADampedModel) {
+  Network<double> net = Cantilever();
+  net.members[0].section.cx = 1.0;
+  try {
+    NetworkNaturalFrequencies(net, FrequencyRequest{3});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("holzer roots"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace holzer
