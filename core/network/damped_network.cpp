@@ -411,6 +411,7 @@ struct NewtonResult {
   Eigen::VectorXcd x;
   double step = 0.0, rounding = 0.0;
   Complex slope;  // x^T D' x
+  int iterations = 0;
 };
 
 /// Newton on the Rayleigh functional from s0 (see the header), the vector by inverse iteration
@@ -422,6 +423,7 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
   Eigen::VectorXcd last = x0.size() == op.dofs().n_dofs ? x0 : Probe(op.dofs().n_dofs);
   bool weighted = x0.size() == op.dofs().n_dofs;
   for (int it = 0; it < 60; ++it) {
+    r.iterations = it + 1;
     Eigen::SparseMatrix<Complex> dD;
     const Eigen::SparseMatrix<Complex> D = op.Assemble(r.s, &dD);
     bool ok = false;
@@ -488,7 +490,37 @@ NewtonResult Polish(const Network<double>& net, const NewtonResult& n, double sc
   return n;
 }
 
+/// A root's frequency, damping ratio and node displacements from its s and x (on op's dofs).
+void DescribeRoot(const DampedOperator& op, DampedRoot* r) {
+  const Network<double>& net = op.network();
+  r->hz = r->s.imag() / (2.0 * kPi);
+  r->zeta = std::abs(r->s) > 0.0 ? -r->s.real() / std::abs(r->s) : 0.0;
+  r->node_displacements = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(net.nodes.size()), 6);
+  for (size_t n = 0; n < net.nodes.size(); ++n)
+    for (int k = 0; k < 6; ++k) {
+      const int g = op.dofs().node_dof[n][k];
+      if (g >= 0 && g < r->x.size())
+        r->node_displacements(static_cast<Eigen::Index>(n), k) = r->x(g);
+    }
+}
+
 }  // namespace
+
+DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& region,
+                            const DampedRoot& near, ComputationStatus* status) {
+  const DampedOperator op(net, region);
+  const double scale = std::max(region.omega_max, region.sigma_max - region.sigma_min);
+  NewtonResult n =
+      Newton(op, near.s, near.x.size() == op.dofs().n_dofs ? near.x : Eigen::VectorXcd());
+  *status = n.converged ? ComputationStatus::kSuccess : ComputationStatus::kNoConvergence;
+  if (n.converged) n = Polish(net, n, scale);
+  DampedRoot r = near;
+  r.s = n.s;
+  if (n.x.size() == op.dofs().n_dofs) r.x = n.x;
+  r.precision = n.step + n.rounding;
+  DescribeRoot(op, &r);
+  return r;
+}
 
 DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& requested) {
   DampedRoots out;
@@ -546,6 +578,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     r.precision = p.step + p.rounding;
     r.undamped = undamped;
     r.multiplicity = multiplicity;
+    r.iterations = n.iterations;
     roots.push_back(r);
     return static_cast<int>(roots.size()) - 1;
   };
@@ -642,6 +675,26 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     for (const DampedRoot& r : roots) found += (r.s.imag() > 0.0 ? 2 : 1) * r.multiplicity;
     return found;
   };
+  // Defective roots: two roots coalesced with one mode (a mode at its critical damping), where
+  // the slope x^T D' x vanishes and Newton converges only linearly, to about sqrt(eps) of the
+  // root (a real one then shows a spurious imaginary part): their multiplicity by a small
+  // circle, and a root that close to the axis is put on it.
+  for (DampedRoot& r : roots) {
+    const bool near_axis = r.s.imag() != 0.0 && std::abs(r.s.imag()) < 1e-6 * std::abs(r.s);
+    if (r.iterations < 15 && !near_axis) continue;
+    int w = 0;
+    const double radius = 1e-4 * std::max(std::abs(r.s), 1e-3 * scale);
+    if (!Winding(op,
+                 CirclePath(Complex(r.s.real(), std::abs(r.s.imag()) < radius ? 0.0 : r.s.imag()),
+                            radius, 16),
+                 &w) ||
+        w < 2)
+      continue;
+    r.multiplicity = w;
+    r.defective = true;
+    if (std::abs(r.s.imag()) < radius) r.s = Complex(r.s.real(), 0.0);
+    r.precision = std::max(r.precision, std::sqrt(kEps) * std::abs(r.s));
+  }
   out.found = total();
   // The count does not close: multiplicities by small circles, then boxes of the upper
   // half-region bisected while they hold more roots than found, Newton from the boxes left.
@@ -688,26 +741,9 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   }
   // Each root's mode, frequency and damping ratio.
   for (DampedRoot& r : roots) {
-    if (r.x.size() != op.dofs().n_dofs || !(r.x.cwiseAbs().maxCoeff() > 0.0)) {
-      const NewtonResult n = Newton(op, r.s + Complex(1e-9 * std::max(1.0, std::abs(r.s)), 0.0));
-      r.x = n.x;
-    }
-    r.hz = r.s.imag() / (2.0 * kPi);
-    r.zeta = std::abs(r.s) > 0.0 ? -r.s.real() / std::abs(r.s) : 0.0;
-    r.node_displacements = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(net.nodes.size()), 6);
-    for (size_t n = 0; n < net.nodes.size(); ++n)
-      for (int k = 0; k < 6; ++k) {
-        const int g = op.dofs().node_dof[n][k];
-        if (g >= 0 && g < r.x.size())
-          r.node_displacements(static_cast<Eigen::Index>(n), k) = r.x(g);
-      }
-    // Defective: a double root whose slope x^T D' x vanishes with its one mode.
-    if (r.multiplicity >= 2 && r.x.size() == op.dofs().n_dofs) {
-      Eigen::SparseMatrix<Complex> dD;
-      op.Assemble(r.s, &dD);
-      const Complex slope = r.x.transpose() * (dD * r.x);
-      r.defective = std::abs(slope) < 1e-6 * (dD * r.x).norm() * r.x.norm();
-    }
+    if (r.x.size() != op.dofs().n_dofs || !(r.x.cwiseAbs().maxCoeff() > 0.0))
+      r.x = Newton(op, r.s + Complex(1e-9 * std::max(1.0, std::abs(r.s)), 0.0)).x;
+    DescribeRoot(op, &r);
   }
   std::sort(roots.begin(), roots.end(),
             [](const DampedRoot& a, const DampedRoot& b) { return std::abs(a.s) < std::abs(b.s); });

@@ -114,6 +114,9 @@ struct DampedRoot {
   Eigen::MatrixXcd node_displacements;
   /// The undamped root it continues (index into DampedRoots::undamped_hz), or -1.
   int undamped = -1;
+  /// Newton steps it took (quadratic convergence takes a few; a defective root converges
+  /// only linearly and takes many).
+  int iterations = 0;
 };
 
 struct DampedRoots {
@@ -133,6 +136,13 @@ struct DampedRoots {
 /// The roots of net in region (DefaultDampedRegion when omega_max is given alone). Throws
 /// std::invalid_argument as DampedOperator does.
 DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& region);
+
+/// The root of net next to `near` (a root of a nearby network: the same model before a
+/// parameter step, for finite differences and continuation): Newton from near.s with its
+/// mode, polished as DampedNetworkRoots does; *status kNoConvergence when Newton does not
+/// converge (the root returned is then the last iterate).
+DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& region,
+                            const DampedRoot& near, ComputationStatus* status);
 
 /// ds/dp of each root for each of `names` (DampedOperator::ParameterForm): -(x^T D_p x) /
 /// (x^T D_s x); NaN rows for defective or repeated roots (no derivative of their own).

@@ -217,3 +217,76 @@ TEST(DampedRoots, TheUndampedSolverRefusesADampedModel) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(DampedRoots, GradientsOfEveryParameterKindAreCentralDifferences) {
+  // A cantilever with viscous and Kelvin-Voigt damping, a tip body, a tip spring with a
+  // dashpot and a damper between the tip and a second node: ds/dp = -(x^T D_p x) / (x^T D_s x)
+  // against central differences of re-solved roots for a section stiffness, its mass, both
+  // damping kinds, the body's mass, the spring's dashpot, the damper and a node coordinate.
+  Network<double> net = Cantilever();
+  Section<double>& s = net.members[0].section;
+  s.cx = 0.8, s.cy = 1.1, s.crz = 0.05, s.cz = 2.0, s.eta = 1e-3;
+  net.nodes.push_back({"side", {0.3, 0.2, 0.6}});
+  NetworkMember<double> stub = net.members[0];
+  stub.name = "stub", stub.node_a = 0, stub.node_b = 2;
+  net.members.push_back(stub);
+  NetworkBody<double> body;
+  body.name = "tipmass", body.node = 1, body.m = 0.2, body.Jxx = body.Jyy = 0.01, body.Jzz = 0.02;
+  body.c.setZero();
+  net.bodies = {body};
+  NetworkSpring<double> spring;
+  spring.name = "mount", spring.node = 1, spring.k.setZero(), spring.c.setZero();
+  spring.k(0) = 3.0, spring.c(0) = 0.4, spring.c(4) = 0.01;
+  net.springs = {spring};
+  net.dampers = {NetworkDamper<double>{"strut", 1, 2, 0.7}};
+  const DampedRegion region{-60.0, 3.0, 60.0};
+  const DampedRoots r = DampedNetworkRoots(net, region);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  const std::vector<std::string> names = {"beam.EIx",  "beam.m",   "beam.cx", "beam.eta",
+                                          "tipmass.m", "mount.cx", "strut.c", "side.x",
+                                          "beam.GJ",   "mount.cry"};
+  const Eigen::MatrixXcd d = DampedRootDerivatives(net, r, names);
+  int compared = 0;
+  for (size_t j = 0; j < names.size(); ++j) {
+    const double p = net.Parameter(names[j]), h = 1e-5 * (p != 0.0 ? std::abs(p) : 1.0);
+    Network<double> up = net, down = net;
+    up.Parameter(names[j]) += h, down.Parameter(names[j]) -= h;
+    for (size_t i = 0; i < r.roots.size(); ++i) {
+      const DampedRoot& root = r.roots[i];
+      if (root.multiplicity != 1 || std::abs(root.s.imag()) < 1e-6) continue;
+      ComputationStatus su, sd;
+      const Complex fd = (RefineDampedRoot(up, r.region, root, &su).s -
+                          RefineDampedRoot(down, r.region, root, &sd).s) /
+                         (2.0 * h);
+      ASSERT_EQ(su, ComputationStatus::kSuccess);
+      ASSERT_EQ(sd, ComputationStatus::kSuccess);
+      const Complex exact = d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      // Relative to |s| / |p|: the units of an elasticity.
+      EXPECT_LT(std::abs(exact - fd), 1e-7 * std::abs(root.s) / (p != 0.0 ? std::abs(p) : 1.0))
+          << names[j] << " root " << root.s << " exact " << exact << " fd " << fd;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 40);
+}
+
+TEST(DampedRoots, CriticalDampingIsADefectiveRootWithoutDerivative) {
+  // M s^2 + c s + k with c = 2 sqrt(k M) = 40: s = -20 twice with one mode (defective): the
+  // count is 2, the root has multiplicity 2, is marked defective and has no derivative.
+  const Network<double> net = MassOnSpring(400.0, 1.0, 40.0);
+  const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(100.0));
+  EXPECT_EQ(r.count, 2);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  ASSERT_EQ(r.roots.size(), 1u);
+  EXPECT_NEAR(r.roots[0].s.real(), -20.0, 1e-6);
+  EXPECT_EQ(r.roots[0].multiplicity, 2);
+  EXPECT_TRUE(r.roots[0].defective);
+  const Eigen::MatrixXcd d = DampedRootDerivatives(net, r, {"dashpot.cz"});
+  EXPECT_TRUE(std::isnan(d(0, 0).real()));
+}
+
+}  // namespace
+}  // namespace holzer
