@@ -20,6 +20,7 @@
 #include "core/io/model_file.hpp"
 #include "core/io/network_file.hpp"
 #include "core/io/universal_file.hpp"
+#include "core/network/damped_network.hpp"
 #include "core/network/network_response.hpp"
 #include "core/network/planar_network.hpp"
 #include "core/response.hpp"
@@ -1210,6 +1211,141 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
   return success ? 0 : 1;
 }
 
+// --- holzer roots ----------------------------------------------------------------------------
+
+struct RootsOptions {
+  std::string region;  ///< SIGMA_MIN,SIGMA_MAX,OMEGA_MAX (rad/s)
+  double fmax_hz = 0.0;
+  std::vector<std::string> wrt;
+};
+
+/// holzer roots: every complex root of a (damped) model in a region of the s-plane
+/// (core/network/damped_network.hpp), with ds/dp and the damping ratio's derivative for the
+/// parameters matching --wrt.
+int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostream& out,
+             std::ostream& err) {
+  const LoadedModel model = LoadAnyModel(options);
+  const Network<double> net = model.network();
+  DampedRegion region;
+  if (!roots.region.empty()) {
+    std::vector<double> v;
+    std::stringstream in(roots.region);
+    for (std::string cell; std::getline(in, cell, ',');) {
+      try {
+        v.push_back(EvaluateArithmetic(Trim(cell)));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("--region " + roots.region + ": " + e.what());
+      }
+    }
+    if (v.size() != 3 || !(v[0] < v[1]) || !(v[2] > 0.0) || !std::isfinite(v[0]) ||
+        !std::isfinite(v[1]) || !std::isfinite(v[2]))
+      throw std::invalid_argument(
+          "--region: expected SIGMA_MIN,SIGMA_MAX,OMEGA_MAX (rad/s) with SIGMA_MIN < SIGMA_MAX "
+          "and OMEGA_MAX > 0, got '" +
+          roots.region + "'");
+    region = {v[0], v[1], v[2]};
+  } else if (roots.fmax_hz > 0.0 && std::isfinite(roots.fmax_hz)) {
+    region = DefaultDampedRegion(2.0 * M_PI * roots.fmax_hz);
+  } else {
+    throw std::invalid_argument(
+        "roots: expected --fmax HZ (> 0) or --region SIGMA_MIN,SIGMA_MAX,"
+        "OMEGA_MAX");
+  }
+  std::vector<std::string> names;
+  if (!roots.wrt.empty()) {
+    std::vector<std::string> patterns;
+    for (const std::string& w : roots.wrt) patterns.push_back(Trim(w));
+    try {
+      names = MatchParameters(net.ParameterNames(), patterns);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--wrt: ") + e.what());
+    }
+  }
+  const DampedRoots r = DampedNetworkRoots(net, region);
+  const Eigen::MatrixXcd d =
+      names.empty() ? Eigen::MatrixXcd(r.roots.size(), 0) : DampedRootDerivatives(net, r, names);
+  // d zeta = -(d Re |s| - Re d|s|) / |s|^2 with d|s| = (Re dRe + Im dIm) / |s|.
+  const auto d_zeta = [&](size_t i, size_t j) {
+    const Complex s = r.roots[i].s, ds = d(i, j);
+    const double a = std::abs(s), da = (s.real() * ds.real() + s.imag() * ds.imag()) / a;
+    return -(ds.real() * a - s.real() * da) / (a * a);
+  };
+  const bool success = r.status == ComputationStatus::kSuccess;
+  if (!success) err << "holzer roots: " << r.message << "\n";
+  const auto kind = [](const DampedRoot& q) { return q.kind.empty() ? std::string("-") : q.kind; };
+  if (options.format == "json") {
+    Json doc;
+    doc["model"] = model.name();
+    doc["status"] = ToString(r.status);
+    if (!success) doc["message"] = r.message;
+    doc["region"] = {{"sigma_min", r.region.sigma_min},
+                     {"sigma_max", r.region.sigma_max},
+                     {"omega_max", r.region.omega_max},
+                     {"count", r.count},
+                     {"found", r.found}};
+    doc["excluded"] = r.notes;
+    Json list = Json::array();
+    for (size_t i = 0; i < r.roots.size(); ++i) {
+      const DampedRoot& q = r.roots[i];
+      Json item = {{"n", i + 1},
+                   {"re", q.s.real()},
+                   {"im", q.s.imag()},
+                   {"hz", q.hz},
+                   {"abs", std::abs(q.s)},
+                   {"zeta", q.zeta},
+                   {"multiplicity", q.multiplicity},
+                   {"kind", kind(q)},
+                   {"defective", q.defective},
+                   {"precision", q.precision}};
+      if (!names.empty()) {
+        Json dre = Json::object(), dim = Json::object(), dz = Json::object();
+        for (size_t j = 0; j < names.size(); ++j) {
+          dre[names[j]] = Number(d(i, j).real());
+          dim[names[j]] = Number(d(i, j).imag());
+          dz[names[j]] = Number(d_zeta(i, j));
+        }
+        item["d_re"] = dre, item["d_im"] = dim, item["d_zeta"] = dz;
+      }
+      list.push_back(item);
+    }
+    doc["roots"] = list;
+    out << doc.dump(2) << "\n";
+  } else if (options.format == "csv") {
+    out << "n,re,im,hz,zeta,multiplicity,kind,defective,precision";
+    for (const std::string& n : names) out << ",d_re:" << n << ",d_im:" << n << ",d_zeta:" << n;
+    out << "\n";
+    for (size_t i = 0; i < r.roots.size(); ++i) {
+      const DampedRoot& q = r.roots[i];
+      out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{},{:.3g}", i + 1, q.s.real(),
+                         q.s.imag(), q.hz, q.zeta, q.multiplicity, kind(q),
+                         q.defective ? "yes" : "no", q.precision);
+      for (size_t j = 0; j < names.size(); ++j)
+        out << fmt::format(",{:.12g},{:.12g},{:.12g}", d(i, j).real(), d(i, j).imag(),
+                           d_zeta(i, j));
+      out << "\n";
+    }
+  } else {
+    out << fmt::format(
+        "model {}: roots in sigma [{:.6g}, {:.6g}] x |omega| <= {:.6g} rad/s: count {} (both "
+        "half-planes), found {}\n",
+        model.name(), r.region.sigma_min, r.region.sigma_max, r.region.omega_max, r.count, r.found);
+    for (const std::string& note : r.notes) out << "  " << note << "\n";
+    out << fmt::format("{:>4}  {:>16}  {:>16}  {:>12}  {:>10}  {:>4}  {:<10}  {}\n", "n", "Re s",
+                       "Im s (rad/s)", "Hz", "zeta", "mult", "kind", "precision");
+    for (size_t i = 0; i < r.roots.size(); ++i) {
+      const DampedRoot& q = r.roots[i];
+      out << fmt::format(
+          "{:>4}  {:>16.10g}  {:>16.10g}  {:>12.8g}  {:>10.6g}  {:>4}  {:<10}  {:.1e}{}\n", i + 1,
+          q.s.real(), q.s.imag(), q.hz, q.zeta, q.multiplicity, kind(q), q.precision,
+          q.defective ? "  defective: no derivative" : "");
+      for (size_t j = 0; j < names.size() && !q.defective; ++j)
+        out << fmt::format("        d/d {}: Re {:.8g}, Im {:.8g}, zeta {:.8g}\n", names[j],
+                           d(i, j).real(), d(i, j).imag(), d_zeta(i, j));
+    }
+  }
+  return success ? 0 : 1;
+}
+
 constexpr const char* kExitStatus =
     "Exit status: 0 success, 2 bad input (command line, model file, parameter name or value),\n"
     "1 the computation reported a non-success status.\n";
@@ -1249,6 +1385,32 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->allow_extra_args(false);
   modes_command->footer(
       "Example: holzer modes studies/models/cantilever.yaml --count 5 --wrt beam.EI,beam.m\n" +
+      std::string(kExitStatus));
+
+  ModelOptions roots_model;
+  RootsOptions roots;
+  CLI::App* roots_command = app.add_subcommand(
+      "roots",
+      "Complex roots s = sigma + i omega of a damped model in a region of the s-plane, every\n"
+      "one certified by the argument principle (damping ratio, multiplicity, defective roots),\n"
+      "optionally with ds/dp and d zeta/dp.");
+  AddModelOptions(*roots_command, roots_model);
+  CLI::Option* roots_fmax = roots_command->add_option(
+      "--fmax", roots.fmax_hz,
+      "roots with |Im s| below 2 pi HZ, in the default region sigma in [-2 pi HZ, 2 pi HZ / 20]");
+  roots_command
+      ->add_option("--region", roots.region,
+                   "SIGMA_MIN,SIGMA_MAX,OMEGA_MAX (rad/s): the rectangle sigma_min <= Re s <= "
+                   "sigma_max, |Im s| <= omega_max")
+      ->excludes(roots_fmax);
+  roots_command
+      ->add_option("--wrt", roots.wrt,
+                   "derivatives for the parameters matching these glob patterns (e.g. "
+                   "'beam*.c*,strut.c'); repeatable")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  roots_command->footer(
+      "Example: holzer roots studies/models/cantilever_damped.yaml --fmax 30 --wrt 'beam.c*'\n" +
       std::string(kExitStatus));
 
   ModelOptions response_model;
@@ -1425,10 +1587,10 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   std::vector<const char*> args(argv, argv + argc);
   if (args.empty()) args.push_back("holzer");
-  const std::set<std::string> subcommands = {"modes",     "params",   "response",
+  const std::set<std::string> subcommands = {"modes",     "roots",    "params",     "response",
                                              "influence", "estimate", "sensitivity"};
   if (args.size() > 1 && args[1][0] != '-' && !subcommands.count(args[1])) {
-    err << "holzer: expected a subcommand (modes, response, influence, params, estimate, "
+    err << "holzer: expected a subcommand (modes, roots, response, influence, params, estimate, "
            "sensitivity), got '"
         << args[1] << "'\nRun 'holzer --help' for the subcommands.\n";
     return 2;
@@ -1441,6 +1603,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   }
 
   const std::string command = modes_command->parsed()         ? "modes"
+                              : roots_command->parsed()       ? "roots"
                               : response_command->parsed()    ? "response"
                               : influence_command->parsed()   ? "influence"
                               : estimate_command->parsed()    ? "estimate"
@@ -1448,6 +1611,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                                                               : "params";
   try {
     if (modes_command->parsed()) return RunModes(modes_model, modes, out, err);
+    if (roots_command->parsed()) return RunRoots(roots_model, roots, out, err);
     if (response_command->parsed()) return RunResponse(response_model, response, out, err);
     if (influence_command->parsed()) return RunInfluence(influence_model, influence, out, err);
     if (estimate_command->parsed()) return RunEstimate(estimate, out, err);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
 
 namespace holzer {
@@ -147,7 +148,9 @@ DampedRegion DefaultDampedRegion(double omega_max) {
   return {-omega_max, omega_max / 20.0, omega_max};
 }
 
-DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& region) : net_(net) {
+DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& region,
+                               const std::vector<int>* counts)
+    : net_(net) {
   net.Validate();
   if (!net.tails.empty())
     throw std::invalid_argument(
@@ -172,11 +175,20 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
   const std::vector<Complex> samples = BoundarySamples(region);
   counts_.assign(net.members.size(), 1);
   for (size_t m = 0; m < net.members.size(); ++m) {
+    if (counts != nullptr) {
+      counts_ = *counts;
+      break;
+    }
     const MemberGeometry<double> g = Geometry(net, static_cast<int>(m));
     const MotionSet motions = SolvedMotions(net, static_cast<int>(m));
     double size = 0.0;
-    for (const Complex& s : samples)
-      size = std::max(size, DampedWaveSize(net.members[m].section, g.L, s, motions));
+    // With its damping and along the ramp to none (one discretisation serves the continuation).
+    for (const double t : {0.0, 0.5, 1.0}) {
+      Section<double> section = net.members[m].section;
+      for (double* v : {&section.cx, &section.cy, &section.cz, &section.crz, &section.eta}) *v *= t;
+      for (const Complex& s : samples)
+        size = std::max(size, DampedWaveSize(section, g.L, s, motions));
+    }
     const int n = static_cast<int>(std::ceil(size / kDampedPieceSize));
     if (n > kDampedMaxPieces)
       throw std::invalid_argument("damped roots: member '" + net.members[m].name + "' needs " +
@@ -428,16 +440,16 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
     const Eigen::SparseMatrix<Complex> D = op.Assemble(r.s, &dD);
     bool ok = false;
     DampedOperator::Factorisation& f = op.Factor(D, &ok);
-    if (!ok) {
-      r.converged = true;  // exactly singular: s is a root
+    Eigen::VectorXcd x;
+    if (ok) x = f.solve(weighted ? Eigen::VectorXcd(dD * last) : last);
+    if (!ok || !x.allFinite()) {
+      // Singular to working precision: a root if the last step was already small (the
+      // vector is then the last one), else a failure.
+      r.converged = it > 0 && r.step <= 1e-8 * std::abs(r.s);
+      r.x = last;
       return r;
     }
-    Eigen::VectorXcd x = f.solve(weighted ? Eigen::VectorXcd(dD * last) : last);
     weighted = true;
-    if (!x.allFinite()) {
-      r.converged = true;
-      return r;
-    }
     Eigen::Index imax = 0;
     x.cwiseAbs().maxCoeff(&imax);
     x /= x(imax);
@@ -586,7 +598,8 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   // (Newton at each step from the last; the step halved where Newton fails).
   FrequencyRequest request;
   request.max_omega = 1.2 * region.omega_max;
-  const FrequencyResult undamped = NetworkNaturalFrequencies(WithoutDamping(net), request);
+  const NetworkModes undamped_modes = ComputeNetworkModes(WithoutDamping(net), request);
+  const FrequencyResult& undamped = undamped_modes.frequencies;
   for (double w : undamped.omega) out.undamped_hz.push_back(w / (2.0 * kPi));
   std::vector<std::unique_ptr<DampedOperator>> ramp;
   std::vector<double> ramp_t;
@@ -595,7 +608,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     for (size_t i = 0; i < ramp_t.size(); ++i)
       if (ramp_t[i] == t) return *ramp[i];
     ramp_t.push_back(t);
-    ramp.push_back(std::make_unique<DampedOperator>(ScaledDamping(net, t), region));
+    ramp.push_back(std::make_unique<DampedOperator>(ScaledDamping(net, t), region, &op.counts()));
     return *ramp.back();
   };
   for (size_t k = 0; k < undamped.omega.size();) {
@@ -623,7 +636,12 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     while (t < 1.0 && !lost) {
       const double next = std::min(1.0, t + step);
       n = Newton(operator_at(next), s, x);
-      if (n.converged && std::abs(n.s - s) <= 0.5 * std::abs(s) + 0.05 * scale) {
+      // The same mode: its shape near the last one (MAC > 0.8; a nearby root's mode would
+      // be far from it), the root not far from the last.
+      const double mac = x.size() == n.x.size() && n.x.size() > 0
+                             ? std::norm(x.dot(n.x)) / (x.squaredNorm() * n.x.squaredNorm())
+                             : 1.0;
+      if (n.converged && mac > 0.8 && std::abs(n.s - s) <= 0.5 * std::abs(s) + 0.05 * scale) {
         s = n.s, t = next, x = n.x;
         step = std::min(0.5, 2.0 * step);
       } else if (step > 1.0 / 64.0) {
@@ -632,7 +650,11 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
         lost = true;
       }
     }
-    if (!lost) add(n, static_cast<int>(k), group);
+    if (!lost) {
+      const int i = add(n, static_cast<int>(k), group);
+      if (i >= 0 && k < undamped_modes.modes.size())
+        roots[i].kind = ToString(undamped_modes.modes[k].kind);
+    }
     k += group;
   }
   // The real axis: sign changes of det D(sigma) (real there), bisected.
@@ -667,7 +689,8 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
       NewtonResult n = Newton(op, Complex(0.5 * (a + b), 0.0));
       n.s = Complex(0.5 * (a + b), 0.0);
       n.step = 0.5 * (b - a);
-      add(n, -1, 1);
+      const int r = add(n, -1, 1);
+      if (r >= 0 && roots[r].kind.empty()) roots[r].kind = "real";
     }
   }
   const auto total = [&]() {

@@ -57,8 +57,11 @@ DampedRegion DefaultDampedRegion(double omega_max);
 class DampedOperator {
  public:
   /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), a Timoshenko
-  /// plane or an appendage, or a region that is empty or not finite.
-  DampedOperator(const Network<double>& net, const DampedRegion& region);
+  /// plane or an appendage, or a region that is empty or not finite. The pieces: enough for
+  /// the network and for it with its damping scaled down to 0 (ScaledDamping), or `counts`
+  /// when given (another operator's, so that vectors are shared).
+  DampedOperator(const Network<double>& net, const DampedRegion& region,
+                 const std::vector<int>* counts = nullptr);
 
   const Network<double>& network() const { return net_; }
   /// The pieces: member i cut into counts()[i] (SubdivideNetwork), and their DOFs.
@@ -112,8 +115,11 @@ struct DampedRoot {
   Eigen::VectorXcd x;
   /// (ux, uy, uz, rx, ry, rz) of every node of the network (rows), complex.
   Eigen::MatrixXcd node_displacements;
-  /// The undamped root it continues (index into DampedRoots::undamped_hz), or -1.
+  /// The undamped root it continues (index into DampedRoots::undamped_hz), or -1, and that
+  /// mode's kind (core/network/network_modes.hpp: "bending-x", ..., "rigid"); "real" for a
+  /// root found on the real axis alone, "" for one found by the box search.
   int undamped = -1;
+  std::string kind;
   /// Newton steps it took (quadratic convergence takes a few; a defective root converges
   /// only linearly and takes many).
   int iterations = 0;

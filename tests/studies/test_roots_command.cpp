@@ -1,0 +1,98 @@
+// holzer roots through RunHolzer: the viscously damped cantilever's roots and their
+// derivatives in JSON against the closed form (s = -c / 2m + i sqrt(omega_n^2 - (c / 2m)^2):
+// d Re s / dc = -1 / 2m), the CSV and table outputs, and exit 2 with a message for bad input.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/studies/run_driver.hpp"
+
+namespace holzer {
+namespace {
+
+using test::ModelPath;
+using test::RunDriver;
+using test::RunResult;
+
+std::string WriteModel(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("holzer_" + std::to_string(::getpid()) + "_" + name))
+                               .string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* const kViscousCantilever = R"(kind: network
+name: viscous
+nodes:
+  - {name: root, x: 0, y: 0, z: 0}
+  - {name: tip, x: 0, y: 0, z: 1}
+members:
+  - {name: beam, from: root, to: tip, EIx: 1, EIy: 2.3, EA: 50, GJ: 8, m: 1, Ip: 0.1,
+     cx: 3, cy: 3, ref: [1, 0, 0]}
+supports:
+  - {at: root, type: clamped}
+)";
+
+TEST(RootsCommand, ViscousCantileverRootsAndDerivativesInJson) {
+  const std::string path = WriteModel("viscous.yaml", kViscousCantilever);
+  const RunResult r =
+      RunDriver({"roots", path, "--fmax", "10", "--wrt", "beam.c*,beam.m", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc.at("region").at("count"), doc.at("region").at("found"));
+  int bending = 0;
+  for (const nlohmann::json& q : doc.at("roots")) {
+    const std::string kind = q.at("kind");
+    if (kind != "bending-x" && kind != "bending-y") continue;
+    ++bending;
+    EXPECT_NEAR(q.at("re").get<double>(), -1.5, 1e-10) << q;
+    EXPECT_NEAR(q.at("zeta").get<double>(),
+                1.5 / std::hypot(q.at("re").get<double>(), q.at("im").get<double>()), 1e-12);
+    // d Re s / dc of the plane's own damping is -1 / 2m; the other plane's is 0.
+    const std::string own = kind == "bending-x" ? "beam.cx" : "beam.cy";
+    const std::string other = kind == "bending-x" ? "beam.cy" : "beam.cx";
+    EXPECT_NEAR(q.at("d_re").at(own).get<double>(), -0.5, 1e-9) << q;
+    EXPECT_NEAR(q.at("d_re").at(other).get<double>(), 0.0, 1e-9) << q;
+    // |s|^2 = omega_n^2 ~ 1 / m: d|s|^2 / dm = -|s|^2 / m, and Re s = -c / 2m: d Re / dm = 1.5.
+    EXPECT_NEAR(q.at("d_re").at("beam.m").get<double>(), 1.5, 1e-9) << q;
+    EXPECT_FALSE(q.at("defective").get<bool>());
+  }
+  EXPECT_GE(bending, 4);
+  const RunResult csv = RunDriver({"roots", path, "--fmax", "10", "--format", "csv"});
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_EQ(csv.out.rfind("n,re,im,hz,zeta,multiplicity,kind,defective,precision\n", 0), 0u);
+  const RunResult table = RunDriver({"roots", path, "--fmax", "10"});
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("count"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
+TEST(RootsCommand, BadInputIsExitTwoWithAMessage) {
+  const std::string path = WriteModel("viscous_bad.yaml", kViscousCantilever);
+  const struct {
+    std::vector<std::string> args;
+    std::string message;
+  } cases[] = {
+      {{"roots", path}, "--fmax"},
+      {{"roots", path, "--region", "1,0,10"}, "SIGMA_MIN < SIGMA_MAX"},
+      {{"roots", path, "--region", "-1,1"}, "SIGMA_MIN,SIGMA_MAX,OMEGA_MAX"},
+      {{"roots", path, "--fmax", "10", "--wrt", "nothing.*"}, "--wrt"},
+      {{"modes", path}, "holzer roots"},
+      {{"roots", ModelPath("rail_tails.yaml"), "--fmax", "10"}, "tails"},
+  };
+  for (const auto& c : cases) {
+    const RunResult r = RunDriver(c.args);
+    EXPECT_EQ(r.code, 2) << c.args.back() << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace holzer
