@@ -93,3 +93,13 @@ add_executable(sensitivity_report sensitivity_report_main.cpp)
 target_link_libraries(sensitivity_report
   PRIVATE holzer_sensitivity_report holzer_command_line fmt::fmt holzer_warnings)
 install(TARGETS sensitivity_report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# damped_minimast: issue 15's complex roots of the Rayleigh-damped 3-D Mini-MAST.
+add_library(holzer_damped_minimast STATIC damped_minimast.cpp)
+target_include_directories(holzer_damped_minimast PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(holzer_damped_minimast
+  PUBLIC holzer::core PRIVATE holzer_command_line nlohmann_json::nlohmann_json fmt::fmt
+  holzer_warnings)
+add_executable(damped_minimast damped_minimast_main.cpp)
+target_link_libraries(damped_minimast PRIVATE holzer_damped_minimast holzer_warnings)
+install(TARGETS damped_minimast RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -657,6 +657,19 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     }
     k += group;
   }
+  // s = 0: a free structure's rigid-body modes (D(0) singular to rounding: each a double zero
+  // unless a dashpot to the ground damps it), their multiplicity by a small circle.
+  if (region.sigma_min < 0.0 && region.sigma_max > 0.0) {
+    int w = 0;
+    if (Winding(op, CirclePath(0.0, 1e-6 * scale, 16), &w) && w > 0) {
+      NewtonResult n;
+      n.s = 0.0;
+      n.converged = true;
+      n.x = Newton(op, Complex(1e-9 * scale, 0.0)).x;
+      const int r = add(n, -1, w);
+      if (r >= 0) roots[r].kind = "rigid";
+    }
+  }
   // The real axis: sign changes of det D(sigma) (real there), bisected.
   {
     const int samples = 128;

@@ -42,3 +42,6 @@ target_compile_definitions(test_estimation_file PRIVATE
 add_test(NAME SensitivityReportRendersInChromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:sensitivity_report>
           ${CMAKE_CURRENT_BINARY_DIR}/sensitivity_report_render)
+
+holzer_add_test(test_damped_minimast SOURCES test_damped_minimast.cpp
+  LIBS holzer_damped_minimast)
