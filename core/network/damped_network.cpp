@@ -71,6 +71,31 @@ std::vector<Complex> BoundarySamples(const DampedRegion& r) {
   return out;
 }
 
+/// A * B for a complex A and a real B (no complex products of B's zeros and reals).
+Eigen::Matrix<Complex, 12, 12> RealProduct(const Eigen::Matrix<Complex, 12, 12>& A,
+                                           const Matrix12<double>& B) {
+  const Matrix12<double> re = A.real() * B, im = A.imag() * B;
+  Eigen::Matrix<Complex, 12, 12> out;
+  out.real() = re;
+  out.imag() = im;
+  return out;
+}
+
+/// T^T K T for a member's block-diagonal transformation T = blockdiag(E_a, E_b) (real) and
+/// complex K: four 6x6 blocks, in real arithmetic on K's two parts.
+Eigen::Matrix<Complex, 12, 12> Congruence(const Matrix12<double>& T,
+                                          const Eigen::Matrix<Complex, 12, 12>& K) {
+  const Matrix6<double> E[2] = {T.topLeftCorner<6, 6>(), T.bottomRightCorner<6, 6>()};
+  Eigen::Matrix<Complex, 12, 12> out;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const Eigen::Matrix<Complex, 6, 6> Kab = K.block<6, 6>(6 * a, 6 * b);
+      out.block<6, 6>(6 * a, 6 * b).real() = E[a].transpose() * Kab.real() * E[b];
+      out.block<6, 6>(6 * a, 6 * b).imag() = E[a].transpose() * Kab.imag() * E[b];
+    }
+  return out;
+}
+
 /// The element matrices of D(s) on the network's pieces, with their derivative in one
 /// direction: s (seeded null, ds = 1) or a parameter (seeded: the network on dual numbers of
 /// one direction). A member's pieces are equal (SubdivideNetwork): each has the member's frame
@@ -127,11 +152,13 @@ void ForEachElement(const Network<double>& net, const Network<double>& structure
           dT.topLeftCorner<6, 6>() = EndTransformation(dg.R, pm.offset_a, 0.0);
           dT.bottomRightCorner<6, 6>() = EndTransformation(dg.R, pm.offset_b, 0.0);
         }
-        const Eigen::Matrix<Complex, 12, 12> Tc = Tm.cast<Complex>();
-        value = Tc.transpose() * K * Tc;
+        value = Congruence(Tm, K);
         if (derivative) {
-          const Eigen::Matrix<Complex, 12, 12> dTc = dT.cast<Complex>();
-          change = Tc.transpose() * dK * Tc + dTc.transpose() * K * Tc + Tc.transpose() * K * dTc;
+          change = Congruence(Tm, dK);
+          if (seeded != nullptr) {
+            const Eigen::Matrix<Complex, 12, 12> KT = RealProduct(K, Tm);
+            change += RealProduct(KT.transpose(), dT).transpose() + RealProduct(KT.transpose(), dT);
+          }
         } else {
           change.setZero();
         }

@@ -14,6 +14,7 @@ endfunction()
 
 holzer_add_benchmark(bench_frequencies SOURCES bench_frequencies.cpp LIBS holzer::ad)
 holzer_add_benchmark(bench_network SOURCES bench_network.cpp
-  LIBS holzer::ad holzer::optim holzer_minimast_estimation holzer_sensitivity_report)
+  LIBS holzer::ad holzer::optim holzer_minimast_estimation holzer_sensitivity_report
+  holzer_damped_minimast)
 holzer_add_benchmark(bench_transition_zone SOURCES bench_transition_zone.cpp
   LIBS holzer_transition_zone)

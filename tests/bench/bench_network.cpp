@@ -9,6 +9,12 @@
 //                               (132 solves), the tip's two receptances, the HTML, JSON, CSV
 //                               and VTK text built in memory (the study's options; goal: under
 //                               2 s)
+//   BM_ClampedMiniMast3D        the clamped Mini-MAST's modes below 100 Hz (undamped)
+//   BM_DampedMiniMast3D         the same with Rayleigh damping (the study damped_minimast):
+//                               every complex root below 100 Hz, certified (issue 15's goal:
+//                               within 3 x the undamped solve)
+//   BM_DampedMiniMast3DGradients  the same plus ds/dp of every simple root for all 121
+//                               parameters (goal: <= 2 x the roots alone)
 //   BM_TrussFrequencies/BAYS    first 10 roots of SpaceTrussTower(BAYS) (12 members per bay);
 //                               counter per_root (CPU seconds per root)
 //   BM_TrussGradients/BAYS      the same with modes and gradients in 10 parameters
@@ -33,6 +39,7 @@
 #include "ad/network_response_gradients.hpp"
 #include "core/network/reference_networks.hpp"
 #include "optim/network_estimation.hpp"
+#include "studies/damped_minimast.hpp"
 #include "studies/minimast_estimation.hpp"
 #include "studies/network_vtk.hpp"
 #include "studies/sensitivity_report.hpp"
@@ -87,6 +94,30 @@ void BM_SensitivityReport(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SensitivityReport)->Unit(benchmark::kMillisecond);
+
+void BM_ClampedMiniMast3D(benchmark::State& state) {
+  const Network<double> net = ClampedMiniMastNetwork();
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeNetworkModes(net, Below100Hz()));
+}
+BENCHMARK(BM_ClampedMiniMast3D)->Unit(benchmark::kMillisecond);
+
+void BM_DampedMiniMast3D(benchmark::State& state) {
+  const Network<double> net = studies::DampedMiniMast({});
+  for (auto _ : state)
+    benchmark::DoNotOptimize(DampedNetworkRoots(net, DefaultDampedRegion(2.0 * M_PI * 100.0)));
+}
+BENCHMARK(BM_DampedMiniMast3D)->Unit(benchmark::kMillisecond);
+
+void BM_DampedMiniMast3DGradients(benchmark::State& state) {
+  const Network<double> net = studies::DampedMiniMast({});
+  const std::vector<std::string> names = net.ParameterNames();
+  for (auto _ : state) {
+    const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(2.0 * M_PI * 100.0));
+    benchmark::DoNotOptimize(DampedRootDerivatives(net, r, names));
+  }
+  state.counters["parameters"] = static_cast<double>(names.size());
+}
+BENCHMARK(BM_DampedMiniMast3DGradients)->Unit(benchmark::kMillisecond);
 
 std::vector<std::string> TrussParameters(const Network<double>& net) {
   std::vector<std::string> names;
@@ -206,6 +237,8 @@ int main(int argc, char** argv) {
   };
   std::printf("\ngradient-to-value ratios (CPU time):\n");
   ratio("BM_MiniMast3DGradients", "BM_MiniMast3D");
+  ratio("BM_DampedMiniMast3D", "BM_ClampedMiniMast3D");
+  ratio("BM_DampedMiniMast3DGradients", "BM_DampedMiniMast3D");
   ratio("BM_TrussGradients/5", "BM_TrussFrequencies/5");
   ratio("BM_TrussGradients/25", "BM_TrussFrequencies/25");
   ratio("BM_EstimationJacobian/0", "BM_EstimationResiduals/0");
