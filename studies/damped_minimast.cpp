@@ -93,21 +93,32 @@ int RunDampedMiniMast(int argc, const char* const* argv, std::ostream& out, std:
   for (size_t i = 0; i < r.roots.size(); ++i) {
     const DampedRoot& q = r.roots[i];
     const double a = std::abs(q.s);
-    const auto d_zeta = [&](int j) {
-      const Complex ds = d(static_cast<Eigen::Index>(i), j);
+    const auto zeta_rate = [&](Complex ds) {
       const double da = (q.s.real() * ds.real() + q.s.imag() * ds.imag()) / a;
       return -(ds.real() * a - q.s.real() * da) / (a * a);
     };
+    const auto d_zeta = [&](int j) { return zeta_rate(d(static_cast<Eigen::Index>(i), j)); };
+    // A repeated pair: the rates of the branches each parameter splits off.
+    const Eigen::MatrixXcd branches = q.multiplicity > 1 && !q.defective
+                                          ? DampedRepeatedRootDerivatives(net, r, i, names)
+                                          : Eigen::MatrixXcd();
     // Classical damping: |s| is the undamped omega_n and zeta its Rayleigh value.
     const double rayleigh = alpha / (2.0 * a) + beta * a / 2.0;
     if (classical) worst = std::max(worst, std::abs(q.zeta - rayleigh));
     out << fmt::format("{:>3}  {:>12.8g}  {:>10.6g}  {:>9.1e}  {:<10} {:>4}  ", i + 1, q.hz, q.zeta,
                        q.precision, q.kind.empty() ? "-" : q.kind, q.multiplicity);
     if (classical) out << fmt::format("{:+.1e}  ", q.zeta - rayleigh);
-    if (q.multiplicity == 1 && !q.defective)
+    if (q.multiplicity == 1 && !q.defective) {
       out << fmt::format("{:+.5g}, {:+.5g}\n", d_zeta(0), d_zeta(1));
-    else
-      out << "(repeated: no derivative of its own)\n";
+    } else if (branches.size() > 0) {
+      out << "branches:";
+      for (Eigen::Index k = 0; k < branches.rows(); ++k)
+        out << fmt::format(" ({:+.5g}, {:+.5g})", zeta_rate(branches(k, 0)),
+                           zeta_rate(branches(k, 1)));
+      out << "\n";
+    } else {
+      out << "(defective: no derivative)\n";
+    }
     nlohmann::json item = {{"re", q.s.real()},
                            {"im", q.s.imag()},
                            {"hz", q.hz},
@@ -119,6 +130,15 @@ int RunDampedMiniMast(int argc, const char* const* argv, std::ostream& out, std:
       nlohmann::json dz = nlohmann::json::object();
       for (size_t j = 0; j < names.size(); ++j) dz[names[j]] = d_zeta(static_cast<int>(j));
       item["d_zeta"] = dz;
+    } else if (branches.size() > 0) {
+      nlohmann::json dz = nlohmann::json::object();
+      for (size_t j = 0; j < names.size(); ++j) {
+        nlohmann::json rates = nlohmann::json::array();
+        for (Eigen::Index k = 0; k < branches.rows(); ++k)
+          rates.push_back(zeta_rate(branches(k, static_cast<Eigen::Index>(j))));
+        dz[names[j]] = rates;
+      }
+      item["d_zeta_branches"] = dz;
     }
     roots.push_back(item);
   }

@@ -1265,11 +1265,16 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
   const Eigen::MatrixXcd d =
       names.empty() ? Eigen::MatrixXcd(r.roots.size(), 0) : DampedRootDerivatives(net, r, names);
   // d zeta = -(d Re |s| - Re d|s|) / |s|^2 with d|s| = (Re dRe + Im dIm) / |s|.
-  const auto d_zeta = [&](size_t i, size_t j) {
-    const Complex s = r.roots[i].s, ds = d(i, j);
+  // A repeated root's derivatives: per parameter the rates of the branches it splits off.
+  std::vector<Eigen::MatrixXcd> branches(r.roots.size());
+  for (size_t i = 0; i < r.roots.size() && !names.empty(); ++i)
+    if (r.roots[i].multiplicity > 1 && !r.roots[i].defective)
+      branches[i] = DampedRepeatedRootDerivatives(net, r, i, names);
+  const auto zeta_rate = [](Complex s, Complex ds) {
     const double a = std::abs(s), da = (s.real() * ds.real() + s.imag() * ds.imag()) / a;
     return -(ds.real() * a - s.real() * da) / (a * a);
   };
+  const auto d_zeta = [&](size_t i, size_t j) { return zeta_rate(r.roots[i].s, d(i, j)); };
   const bool success = r.status == ComputationStatus::kSuccess;
   if (!success) err << "holzer roots: " << r.message << "\n";
   const auto kind = [](const DampedRoot& q) { return q.kind.empty() ? std::string("-") : q.kind; };
@@ -1305,6 +1310,20 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
           dz[names[j]] = Number(d_zeta(i, j));
         }
         item["d_re"] = dre, item["d_im"] = dim, item["d_zeta"] = dz;
+        if (branches[i].size() > 0) {
+          // Directional derivatives: the branches' rates, by increasing Im.
+          Json bre = Json::object(), bim = Json::object(), bz = Json::object();
+          for (size_t j = 0; j < names.size(); ++j) {
+            Json a = Json::array(), b = Json::array(), c = Json::array();
+            for (Eigen::Index k = 0; k < branches[i].rows(); ++k) {
+              const Complex mu = branches[i](k, static_cast<Eigen::Index>(j));
+              a.push_back(Number(mu.real())), b.push_back(Number(mu.imag()));
+              c.push_back(Number(zeta_rate(q.s, mu)));
+            }
+            bre[names[j]] = a, bim[names[j]] = b, bz[names[j]] = c;
+          }
+          item["d_re_branches"] = bre, item["d_im_branches"] = bim, item["d_zeta_branches"] = bz;
+        }
       }
       list.push_back(item);
     }
@@ -1338,9 +1357,20 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
           "{:>4}  {:>16.10g}  {:>16.10g}  {:>12.8g}  {:>10.6g}  {:>4}  {:<10}  {:.1e}{}\n", i + 1,
           q.s.real(), q.s.imag(), q.hz, q.zeta, q.multiplicity, kind(q), q.precision,
           q.defective ? "  defective: no derivative" : "");
-      for (size_t j = 0; j < names.size() && !q.defective; ++j)
-        out << fmt::format("        d/d {}: Re {:.8g}, Im {:.8g}, zeta {:.8g}\n", names[j],
-                           d(i, j).real(), d(i, j).imag(), d_zeta(i, j));
+      for (size_t j = 0; j < names.size() && !q.defective; ++j) {
+        if (branches[i].size() == 0) {
+          out << fmt::format("        d/d {}: Re {:.8g}, Im {:.8g}, zeta {:.8g}\n", names[j],
+                             d(i, j).real(), d(i, j).imag(), d_zeta(i, j));
+          continue;
+        }
+        out << fmt::format("        d/d {} (branches):", names[j]);
+        for (Eigen::Index k = 0; k < branches[i].rows(); ++k) {
+          const Complex mu = branches[i](k, static_cast<Eigen::Index>(j));
+          out << fmt::format(" Re {:.8g}, Im {:.8g}, zeta {:.8g};", mu.real(), mu.imag(),
+                             zeta_rate(q.s, mu));
+        }
+        out << "\n";
+      }
     }
   }
   return success ? 0 : 1;

@@ -1,6 +1,8 @@
 #include "core/network/damped_network.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -470,9 +472,10 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
     Eigen::VectorXcd x;
     if (ok) x = f.solve(weighted ? Eigen::VectorXcd(dD * last) : last);
     if (!ok || !x.allFinite()) {
-      // Singular to working precision: a root if the last step was already small (the
-      // vector is then the last one), else a failure.
-      r.converged = it > 0 && r.step <= 1e-8 * std::abs(r.s);
+      // Singular to working precision: a root where Newton starts (an undamped motion's root
+      // is exact) or after a small last step (the vector is then the last one), else a
+      // failure.
+      r.converged = it == 0 || r.step <= 1e-8 * std::abs(r.s);
       r.x = last;
       return r;
     }
@@ -598,9 +601,13 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   }
   out.count = count;
   std::vector<DampedRoot> roots;
-  const auto find = [&](Complex s, double tol) {
+  // A known root within the two roots' combined precision (and a few units of rounding):
+  // roots farther apart than that are distinct, however close.
+  const auto find = [&](Complex s, double precision) {
     for (size_t i = 0; i < roots.size(); ++i)
-      if (std::abs(roots[i].s - s) <= tol) return static_cast<int>(i);
+      if (std::abs(roots[i].s - s) <=
+          10.0 * (precision + roots[i].precision) + 1e-13 * std::max(std::abs(s), 1e-6 * scale))
+        return static_cast<int>(i);
     return -1;
   };
   // Adds a converged root (its conjugate if below the axis) unless known; returns its index.
@@ -608,12 +615,19 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     if (n.s.imag() < 0.0) n.s = std::conj(n.s), n.x = n.x.conjugate();
     if (std::abs(n.s.imag()) <= 1e-12 * std::abs(n.s)) n.s = Complex(n.s.real(), 0.0);
     if (!Inside(region, n.s)) return -1;
-    const double tol = 1e-7 * std::max(std::abs(n.s), 1e-6 * scale) + 10.0 * (n.step + n.rounding);
-    if (find(n.s, tol) >= 0) return find(n.s, tol);
+    if (const int j = find(n.s, n.step + n.rounding); j >= 0) {
+      // The same root again: another of its modes (a semisimple repeated root) when the
+      // vectors are independent.
+      const Eigen::VectorXcd& y = roots[j].x;
+      if (y.size() == n.x.size() && n.x.size() > 0 &&
+          std::norm(y.dot(n.x)) < 0.5 * y.squaredNorm() * n.x.squaredNorm())
+        roots[j].multiplicity += multiplicity;
+      return j;
+    }
     const NewtonResult p = Polish(net, n, scale);
     DampedRoot r;
     r.s = p.s;
-    r.x = p.x;
+    r.x = n.x;  // on op's pieces (the polish's are others)
     r.precision = p.step + p.rounding;
     r.undamped = undamped;
     r.multiplicity = multiplicity;
@@ -644,43 +658,69 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
       k += group;
       continue;
     }
-    Complex s(0.0, undamped.omega[k]);
-    // The undamped mode on these pieces: inverse iteration next to the root.
-    Eigen::VectorXcd x;
+    // The undamped root's modes on these pieces (inverse subspace iteration next to it); for
+    // a repeated root the basis that the damping splits (degenerate perturbation: the
+    // eigenvectors of the pencil (X^T D_t X) v = mu (X^T D_s X) v, D_t the change of D with the
+    // damping's scale t), so that each branch is followed from its own mode.
+    const Complex s0(0.0, undamped.omega[k]);
+    std::vector<Eigen::VectorXcd> seeds;
     {
       const DampedOperator& op0 = operator_at(0.0);
+      const int nd = op0.dofs().n_dofs;
       bool ok = false;
-      DampedOperator::Factorisation& f = op0.Factor(op0.Assemble(s * (1.0 + 1e-9)), &ok);
-      if (ok) x = f.solve(Probe(op0.dofs().n_dofs));
-      if (x.size() > 0 && x.allFinite())
-        x /= x.cwiseAbs().maxCoeff();
-      else
-        x.resize(0);
-    }
-    double t = 0.0, step = 0.25;
-    NewtonResult n;
-    bool lost = false;
-    while (t < 1.0 && !lost) {
-      const double next = std::min(1.0, t + step);
-      n = Newton(operator_at(next), s, x);
-      // The same mode: its shape near the last one (MAC > 0.8; a nearby root's mode would
-      // be far from it), the root not far from the last.
-      const double mac = x.size() == n.x.size() && n.x.size() > 0
-                             ? std::norm(x.dot(n.x)) / (x.squaredNorm() * n.x.squaredNorm())
-                             : 1.0;
-      if (n.converged && mac > 0.8 && std::abs(n.s - s) <= 0.5 * std::abs(s) + 0.05 * scale) {
-        s = n.s, t = next, x = n.x;
-        step = std::min(0.5, 2.0 * step);
-      } else if (step > 1.0 / 64.0) {
-        step *= 0.5;
-      } else {
-        lost = true;
+      DampedOperator::Factorisation& f = op0.Factor(op0.Assemble(s0 * (1.0 + 1e-9)), &ok);
+      if (ok) {
+        Eigen::MatrixXcd X(nd, group);
+        for (int g = 0; g < group; ++g) {
+          Eigen::VectorXcd b = Probe(nd);
+          for (int q = 0; q < nd; ++q) b(q) *= std::polar(1.0, 0.9 * g * q);
+          X.col(g) = f.solve(b);
+        }
+        for (int g = 0; g < group; ++g) X.col(g) = f.solve(Eigen::VectorXcd(X.col(g)));
+        if (group > 1) {
+          X = Eigen::HouseholderQR<Eigen::MatrixXcd>(X).householderQ() *
+              Eigen::MatrixXcd::Identity(nd, group);
+          const double dt = 1e-3;
+          Eigen::SparseMatrix<Complex> dD;
+          const Eigen::SparseMatrix<Complex> D0 = op0.Assemble(s0, &dD);
+          const Eigen::SparseMatrix<Complex> Dt = (operator_at(dt).Assemble(s0) - D0) / dt;
+          const Eigen::MatrixXcd A = X.transpose() * (Dt * X), B = X.transpose() * (dD * X);
+          const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(
+              Eigen::MatrixXcd(Eigen::PartialPivLU<Eigen::MatrixXcd>(B).solve(A)));
+          if (eig.info() == Eigen::Success) X = X * eig.eigenvectors();
+        }
+        for (int g = 0; g < group; ++g)
+          if (X.col(g).allFinite()) seeds.push_back(X.col(g) / X.col(g).cwiseAbs().maxCoeff());
       }
     }
-    if (!lost) {
-      const int i = add(n, static_cast<int>(k), group);
-      if (i >= 0 && k < undamped_modes.modes.size())
-        roots[i].kind = ToString(undamped_modes.modes[k].kind);
+    for (const Eigen::VectorXcd& seed : seeds) {
+      Complex s = s0;
+      Eigen::VectorXcd x = seed;
+      double t = 0.0, step = 0.25;
+      NewtonResult n;
+      bool lost = false;
+      while (t < 1.0 && !lost) {
+        const double next = std::min(1.0, t + step);
+        n = Newton(operator_at(next), s, x);
+        // The same mode: its shape near the last one (MAC > 0.8; a nearby root's mode would
+        // be far from it), the root not far from the last.
+        const double mac = x.size() == n.x.size() && n.x.size() > 0
+                               ? std::norm(x.dot(n.x)) / (x.squaredNorm() * n.x.squaredNorm())
+                               : 1.0;
+        if (n.converged && mac > 0.8 && std::abs(n.s - s) <= 0.5 * std::abs(s) + 0.05 * scale) {
+          s = n.s, t = next, x = n.x;
+          step = std::min(0.5, 2.0 * step);
+        } else if (step > 1.0 / 64.0) {
+          step *= 0.5;
+        } else {
+          lost = true;
+        }
+      }
+      if (!lost) {
+        const int i = add(n, static_cast<int>(k), 1);
+        if (i >= 0 && k < undamped_modes.modes.size())
+          roots[i].kind = ToString(undamped_modes.modes[k].kind);
+      }
     }
     k += group;
   }
@@ -838,6 +878,49 @@ Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedR
     for (size_t j = 0; j < names.size(); ++j)
       out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
           -op.ParameterForm(r.s, names[j], r.x, r.x) / slope;
+  }
+  return out;
+}
+
+Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
+                                               size_t i, const std::vector<std::string>& names) {
+  const DampedRoot& r = roots.roots.at(i);
+  const int m = r.multiplicity;
+  Eigen::MatrixXcd out =
+      Eigen::MatrixXcd::Constant(m, static_cast<Eigen::Index>(names.size()), Complex(kNaN, kNaN));
+  if (r.defective) return out;
+  const DampedOperator op(net, roots.region);
+  const int n = op.dofs().n_dofs;
+  // The null space: inverse subspace iteration next to the root (its m eigenvalues are then
+  // the smallest by far), orthonormalised.
+  const Complex shifted = r.s + 1e-9 * std::max(std::abs(r.s), 1.0);
+  bool ok = false;
+  DampedOperator::Factorisation& f = op.Factor(op.Assemble(shifted), &ok);
+  if (!ok) return out;
+  Eigen::MatrixXcd X(n, m);
+  for (int k = 0; k < m; ++k) {
+    Eigen::VectorXcd b = Probe(n);
+    for (int q = 0; q < n; ++q) b(q) *= std::polar(1.0, 0.9 * k * q);  // independent probes
+    X.col(k) = f.solve(b);
+  }
+  for (int k = 0; k < m; ++k) X.col(k) = f.solve(Eigen::VectorXcd(X.col(k)));
+  X = Eigen::HouseholderQR<Eigen::MatrixXcd>(X).householderQ() * Eigen::MatrixXcd::Identity(n, m);
+  Eigen::SparseMatrix<Complex> dD;
+  op.Assemble(r.s, &dD);
+  const Eigen::MatrixXcd As = X.transpose() * (dD * X);
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(As);
+  for (size_t j = 0; j < names.size(); ++j) {
+    Eigen::MatrixXcd Ap(m, m);
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b)
+        Ap(a, b) =
+            op.ParameterForm(r.s, names[j], Eigen::VectorXcd(X.col(b)), Eigen::VectorXcd(X.col(a)));
+    const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(Eigen::MatrixXcd(-lu.solve(Ap)));
+    std::vector<Complex> mu(eig.eigenvalues().data(), eig.eigenvalues().data() + m);
+    std::sort(mu.begin(), mu.end(), [](const Complex& a, const Complex& b) {
+      return a.imag() != b.imag() ? a.imag() < b.imag() : a.real() < b.real();
+    });
+    for (int k = 0; k < m; ++k) out(k, static_cast<Eigen::Index>(j)) = mu[k];
   }
   return out;
 }

@@ -155,4 +155,12 @@ DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& regi
 Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
                                        const std::vector<std::string>& names);
 
+/// The directional derivatives of repeated root i (multiplicity m, semisimple: m modes): per
+/// parameter the rates ds/dp of the m branches a change of that parameter alone splits off,
+/// the eigenvalues mu of the small pencil (X^T D_p X) v = -mu (X^T D_s X) v on a basis X of
+/// the root's modes (rows by increasing Im, then Re; NaN for a defective root, which has none).
+Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net,
+                                               const DampedRoots& roots, size_t i,
+                                               const std::vector<std::string>& names);
+
 }  // namespace holzer

@@ -5,6 +5,7 @@
 // value); every count closes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -55,6 +56,55 @@ TEST(DampedMiniMast, ATipDamperSplitsTheFirstBendingPair) {
   // One of the pair keeps the Rayleigh value (the y plane, which the dashpot does not see).
   EXPECT_NEAR(std::min(a.zeta, b.zeta), rayleigh, 1e-6);
   EXPECT_GT(std::max(a.zeta, b.zeta), rayleigh + 1e-3);
+}
+
+TEST(DampedMiniMast, ARepeatedPairHasTheBranchRatesOfItsSplit) {
+  // The first bending pair (x and y planes, equal sections): beam1.cx damps the x plane only,
+  // so it splits the pair into a branch moving at the x mode's rate and one that stays; the
+  // directional derivatives are those rates, as central differences of the split roots say.
+  studies::DampedMiniMastOptions o;
+  o.fmax_hz = 1.0;
+  const Network<double> net = studies::DampedMiniMast(o);
+  const DampedRegion region = DefaultDampedRegion(2.0 * M_PI * o.fmax_hz);
+  const DampedRoots r = DampedNetworkRoots(net, region);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  ASSERT_EQ(r.roots.size(), 1u);
+  ASSERT_EQ(r.roots[0].multiplicity, 2);
+  const std::vector<std::string> names = {"beam1.cx", "beam1.eta", "beam2.EIy"};
+  const Eigen::MatrixXcd mu = DampedRepeatedRootDerivatives(net, r, 0, names);
+  for (size_t j = 0; j < names.size(); ++j) {
+    const double p = net.Parameter(names[j]), h = 1e-6 * std::abs(p);
+    Network<double> up = net, down = net;
+    up.Parameter(names[j]) += h, down.Parameter(names[j]) -= h;
+    const DampedRoots ru = DampedNetworkRoots(up, region), rd = DampedNetworkRoots(down, region);
+    ASSERT_EQ(ru.status, ComputationStatus::kSuccess) << ru.message;
+    ASSERT_EQ(rd.status, ComputationStatus::kSuccess) << rd.message;
+    // The branches in the pencil's order (Im, then Re), paired across the two sides.
+    std::vector<Complex> a, b;
+    for (const DampedRoot& q : ru.roots)
+      for (int k = 0; k < q.multiplicity; ++k) a.push_back(q.s);
+    for (const DampedRoot& q : rd.roots)
+      for (int k = 0; k < q.multiplicity; ++k) b.push_back(q.s);
+    ASSERT_EQ(a.size(), 2u);
+    ASSERT_EQ(b.size(), 2u);
+    const auto order = [](const Complex& x, const Complex& y) {
+      return x.imag() != y.imag() ? x.imag() < y.imag() : x.real() < y.real();
+    };
+    std::sort(a.begin(), a.end(), order);
+    std::sort(b.begin(), b.end(), order);
+    // A rate that lowers Im s on the + side raises it on the - side: pair the + side's k-th
+    // branch with the - side's branch of the opposite order when the rates' Im parts differ.
+    for (int k = 0; k < 2; ++k) {
+      const Complex fd_same = (a[k] - b[k]) / (2.0 * h), fd_swap = (a[k] - b[1 - k]) / (2.0 * h);
+      const Complex exact = mu(k, static_cast<Eigen::Index>(j));
+      const double tol = 1e-5 * std::abs(r.roots[0].s) / std::abs(p);
+      EXPECT_LT(std::min(std::abs(fd_same - exact), std::abs(fd_swap - exact)), tol)
+          << names[j] << " branch " << k << " exact " << exact << " fd " << fd_same << " / "
+          << fd_swap;
+    }
+  }
+  // beam1.cx: one branch (the y plane) does not move.
+  EXPECT_LT(std::min(std::abs(mu(0, 0)), std::abs(mu(1, 0))), 1e-9 * std::abs(mu(0, 0) + mu(1, 0)));
 }
 
 TEST(DampedMiniMast, TheStudyRunsAndRejectsBadOptions) {
