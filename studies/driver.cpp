@@ -402,8 +402,21 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
     at.push_back(ParseNetworkPlace(net, a, "--at"));
     if (at.back().node < 0) points.push_back(at.back().point);
   }
-  const NetworkPointResponse r =
-      NetworkResponseAtPoints(net, response.omega, node_loads, member_loads, points, distributed);
+  NetworkPointResponse r;
+  if (const std::string damping = FirstDamping(net); !damping.empty() && response.omega > 0.0) {
+    // A damped model: D(i omega) u = F in complex arithmetic, at nodes.
+    if (!member_loads.empty() || !distributed.empty() || !points.empty())
+      throw std::invalid_argument(
+          "the model is damped (" + damping +
+          "): its harmonic response is computed for node loads at nodes only (loads and "
+          "outputs on members are not provided yet for damped models)");
+    const NetworkResponse d = DampedHarmonicResponse(net, response.omega, node_loads);
+    r.status = d.status, r.message = d.message, r.complex = true;
+    r.node_displacements = d.node_displacements;
+    r.node_displacements_imag = d.node_displacements_imag;
+  } else {
+    r = NetworkResponseAtPoints(net, response.omega, node_loads, member_loads, points, distributed);
+  }
   if (r.status != ComputationStatus::kSuccess) {
     err << "holzer response: " << ToString(r.status) << ": " << r.message << "\n";
     return 1;
@@ -505,7 +518,9 @@ int RunNetworkResponse(const ModelOptions& options, const ResponseOptions& respo
   out << fmt::format("network {} ({}), {} response at omega = {:g} rad/s{}\n", net.name,
                      UnitsText(net.units), response.omega == 0.0 ? "static" : "harmonic",
                      response.omega,
-                     complex ? " (above a tail's cut-off: complex, radiating)" : "");
+                     !complex                    ? ""
+                     : FirstDamping(net).empty() ? " (above a tail's cut-off: complex, radiating)"
+                                                 : " (damped: complex)");
   auto header = [&](const char* const* names) {
     out << fmt::format("{:>16}", "point");
     for (int k = 0; k < 6; ++k)

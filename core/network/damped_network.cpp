@@ -882,6 +882,49 @@ Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedR
   return out;
 }
 
+NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
+                                       const std::vector<NodeLoad>& loads) {
+  if (!(omega > 0.0) || !std::isfinite(omega))
+    throw std::invalid_argument("network '" + net.name + "': damped response at omega = " +
+                                std::to_string(omega) + ", expected a finite omega > 0 (rad/s)");
+  for (const NodeLoad& l : loads)
+    if (l.node < 0 || l.node >= static_cast<int>(net.nodes.size()))
+      throw std::invalid_argument("network '" + net.name + "': a load on node index " +
+                                  std::to_string(l.node) + ", which does not exist");
+  // A thin region around i omega: its pieces are those D(i omega) needs.
+  const DampedOperator op(net, DampedRegion{-0.01 * omega, 0.01 * omega, omega});
+  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(op.dofs().n_dofs);
+  for (const NodeLoad& l : loads)
+    for (int k = 0; k < 6; ++k) {
+      const int g = op.dofs().node_dof[l.node][k];
+      if (g >= 0) f(g) += l.load(k);
+    }
+  NetworkResponse out;
+  out.complex = true;
+  out.node_displacements = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(net.nodes.size()), 6);
+  out.node_displacements_imag = out.node_displacements;
+  const Eigen::SparseMatrix<Complex> D = op.Assemble(Complex(0.0, omega));
+  bool ok = false;
+  DampedOperator::Factorisation& lu = op.Factor(D, &ok);
+  const Eigen::VectorXcd u = ok ? Eigen::VectorXcd(lu.solve(f)) : Eigen::VectorXcd();
+  const double residual = ok && f.norm() > 0.0 ? (D * u - f).norm() / f.norm() : 0.0;
+  if (!ok || !u.allFinite() || !(residual <= 1e-8)) {
+    out.status = ComputationStatus::kNumericalIssue;
+    out.message = "network '" + net.name + "': D(i omega) is singular at omega = " +
+                  std::to_string(omega) + " rad/s (an undamped root; residual " +
+                  std::to_string(residual) + ")";
+    return out;
+  }
+  for (size_t n = 0; n < net.nodes.size(); ++n)
+    for (int k = 0; k < 6; ++k) {
+      const int g = op.dofs().node_dof[n][k];
+      if (g < 0) continue;
+      out.node_displacements(static_cast<Eigen::Index>(n), k) = u(g).real();
+      out.node_displacements_imag(static_cast<Eigen::Index>(n), k) = u(g).imag();
+    }
+  return out;
+}
+
 Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
                                                size_t i, const std::vector<std::string>& names) {
   const DampedRoot& r = roots.roots.at(i);

@@ -37,6 +37,7 @@
 
 #include "core/network/damped_member.hpp"
 #include "core/network/network_assembly.hpp"
+#include "core/network/network_response.hpp"
 #include "core/status.hpp"
 
 namespace holzer {
@@ -154,6 +155,15 @@ DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& regi
 /// (x^T D_s x); NaN rows for defective or repeated roots (no derivative of their own).
 Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
                                        const std::vector<std::string>& names);
+
+/// The harmonic response of a (damped) network at omega > 0 to node loads F cos(omega t): the
+/// complex amplitudes u (time factor e^(i omega t)) of D(i omega) u = F, every member exact at
+/// i omega with its damping; node_displacements and node_displacements_imag hold Re u and Im u
+/// (complex true). kNumericalIssue when D(i omega) is singular (an undamped root). Throws
+/// std::invalid_argument as DampedOperator does and for omega <= 0 or a load on a node that
+/// does not exist.
+NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
+                                       const std::vector<NodeLoad>& loads);
 
 /// The directional derivatives of repeated root i (multiplicity m, semisimple: m modes): per
 /// parameter the rates ds/dp of the m branches a change of that parameter alone splits off,

@@ -346,6 +346,10 @@ NetworkResponseSolver::NetworkResponseSolver(const Network<double>& net, double 
   if (!(omega >= 0.0) || !std::isfinite(omega))
     throw std::invalid_argument("network '" + net.name + "': response at omega = " +
                                 std::to_string(omega) + ", expected a finite omega >= 0 (rad/s)");
+  if (const std::string damping = FirstDamping(net); omega > 0.0 && !damping.empty())
+    throw std::invalid_argument("network '" + net.name + "' is damped (" + damping +
+                                "): its harmonic response is complex (DampedHarmonicResponse, "
+                                "core/network/damped_network.hpp; node loads and node outputs)");
   if (omega == 0.0) {
     const int rigid = NetworkRigidBodyModeCount(net);
     if (rigid > 0)

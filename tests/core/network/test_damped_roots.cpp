@@ -290,3 +290,55 @@ TEST(DampedRoots, CriticalDampingIsADefectiveRootWithoutDerivative) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(DampedResponse, MassSpringDashpotIsTheClosedForm) {
+  // u = F / (k - M omega^2 + i c omega) for k = 400, M = 1, c = 8 at three frequencies.
+  const Network<double> net = MassOnSpring(400.0, 1.0, 8.0);
+  for (double w : {5.0, 20.0, 60.0}) {
+    NodeLoad load;
+    load.node = 1;
+    load.load(2) = 3.0;
+    const NetworkResponse r = DampedHarmonicResponse(net, w, {load});
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    const Complex exact = 3.0 / Complex(400.0 - w * w, 8.0 * w);
+    const Complex u(r.node_displacements(1, 2), r.node_displacements_imag(1, 2));
+    EXPECT_LT(std::abs(u - exact), 1e-14 * std::abs(exact)) << w;
+  }
+}
+
+TEST(DampedResponse, UndampedItIsTheRealResponseAndItIsReciprocal) {
+  // Without damping D(i omega) = K(omega): the real solver's response to 1e-12; with damping
+  // D is complex symmetric, so the response at b to a force at a equals the response at a to
+  // the same force at b (Maxwell-Betti) to rounding; the real solver refuses a damped model.
+  Network<double> net = Cantilever();
+  net.nodes.push_back({"side", {0.3, 0.2, 0.6}});
+  NetworkMember<double> stub = net.members[0];
+  stub.name = "stub", stub.node_a = 0, stub.node_b = 2;
+  net.members.push_back(stub);
+  NodeLoad at_tip, at_side;
+  at_tip.node = 1, at_tip.load(0) = 1.0;
+  at_side.node = 2, at_side.load(1) = 1.0;
+  const double w = 7.3;
+  const NetworkResponse real = NetworkHarmonicResponse(net, w, {at_tip});
+  const NetworkResponse complex = DampedHarmonicResponse(net, w, {at_tip});
+  ASSERT_EQ(complex.status, ComputationStatus::kSuccess) << complex.message;
+  EXPECT_LT((complex.node_displacements - real.node_displacements).cwiseAbs().maxCoeff(),
+            1e-12 * real.node_displacements.cwiseAbs().maxCoeff());
+  EXPECT_LT(complex.node_displacements_imag.cwiseAbs().maxCoeff(),
+            1e-12 * real.node_displacements.cwiseAbs().maxCoeff());
+  net.members[0].section.cx = 0.8, net.members[0].section.eta = 2e-3;
+  net.dampers = {NetworkDamper<double>{"strut", 1, 2, 0.7}};
+  const NetworkResponse a = DampedHarmonicResponse(net, w, {at_tip});
+  const NetworkResponse b = DampedHarmonicResponse(net, w, {at_side});
+  const Complex ab(a.node_displacements(2, 1), a.node_displacements_imag(2, 1));
+  const Complex ba(b.node_displacements(1, 0), b.node_displacements_imag(1, 0));
+  EXPECT_GT(std::abs(ab.imag()), 1e-6 * std::abs(ab));  // damped: not in phase
+  EXPECT_LT(std::abs(ab - ba), 1e-12 * std::abs(ab));
+  EXPECT_THROW(NetworkHarmonicResponse(net, w, {at_tip}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace holzer
