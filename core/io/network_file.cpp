@@ -117,7 +117,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
         {"kx", &s.kx},           {"ky", &s.ky},       {"kz", &s.kz},
         {"krz", &s.krz},         {"Gx", &s.Gx},       {"Gy", &s.Gy},
         {"cx", &s.cx},           {"cy", &s.cy},       {"cz", &s.cz},
-        {"crz", &s.crz},         {"eta", &s.eta}};
+        {"crz", &s.crz},         {"eta", &s.eta},     {"gamma", &s.gamma}};
     for (const auto& [key, field] : keys) *field = Optional(item, key, 0.0);
     return s;
   };
@@ -139,8 +139,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     std::vector<std::string> allowed = {"name", "from", "to"};
     allowed.insert(allowed.end(), section.begin(), section.end());
     for (const char* k :
-         {"ref", "offset_from", "offset_to", "F0", "kGAx", "kGAy", "rIx", "rIy", "phi_a", "omega_a",
-          "phi_t", "omega_t", "kx", "ky", "kz", "krz", "Gx", "Gy", "cx", "cy", "cz", "crz", "eta"})
+         {"ref",   "offset_from", "offset_to", "F0",      "kGAx", "kGAy", "rIx", "rIy",
+          "phi_a", "omega_a",     "phi_t",     "omega_t", "kx",   "ky",   "kz",  "krz",
+          "Gx",    "Gy",          "cx",        "cy",      "cz",   "crz",  "eta", "gamma"})
       allowed.push_back(k);
     item.CheckKeys(allowed, "for a network member");
     for (const std::string& k : required)

@@ -31,6 +31,8 @@
 //       cz: 0, crz: 0          #   x, y, of the axial and the torsional motion (>= 0)
 //       eta: 0                 # optional Kelvin-Voigt retardation time of every stiffness
 //                              #   (EI -> EI (1 + eta s); >= 0). Damped: `holzer roots`
+//       gamma: 0               # optional hysteretic loss factor of every stiffness (EI (1 + i
+//                              #   gamma)): frequency responses only (not causal)
 //   bodies:                    # optional rigid bodies and lumped masses
 //     - name: tip
 //       at: bay18              # a node
@@ -57,7 +59,7 @@
 //     - at: other
 //       fix: [ux, uy, rz]      # or: the held DOFs among ux, uy, uz, rx, ry, rz
 // Numbers may be arithmetic ("66.24*10/18"), as in planar files. Parameters for --set/--wrt:
-// NODE.x|y|z, MEMBER.EA|GJ|EIx|EIy|m|Ip|...|cx|cy|cz|crz|eta, BODY.m|Jxx|...|cx|cy|cz,
+// NODE.x|y|z, MEMBER.EA|GJ|EIx|EIy|m|Ip|...|cx|cy|cz|crz|eta|gamma, BODY.m|Jxx|...|cx|cy|cz,
 // SPRING.kx|...|krz|cx|...|crz, DAMPER.c, TAIL.EA|...|krz (the member's names).
 #pragma once
 

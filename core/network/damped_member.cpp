@@ -59,6 +59,7 @@ struct MotionJets {
   Jet S;        // EI or EA, GJ
   Jet inertia;  // m or Ip
   Jet k, N, c, eta;
+  Jet gamma = {};
 };
 MotionJets JetsOf(const Section<double>& s, const Section<double>& ds, MemberMotion motion) {
   switch (motion) {
@@ -80,10 +81,11 @@ MotionJets JetsOf(const Section<double>& s, const Section<double>& ds, MemberMot
   return {};
 }
 
-/// The motion's stiffness with its damping, S (1 + eta s), and its inertia and damping
-/// term k + mu s^2 + c s.
+/// The motion's stiffness with its damping, S (1 + eta s + i gamma sgn Im s), and its inertia
+/// and damping term k + mu s^2 + c s.
 void MotionCoefficients(const MotionJets& j, Jet s, Jet* S_s, Jet* load) {
-  *S_s = j.S * (Real(1.0, 0.0) + j.eta * s);
+  const double sign = s.v.imag() > 0.0 ? 1.0 : (s.v.imag() < 0.0 ? -1.0 : 0.0);
+  *S_s = j.S * (Real(1.0, 0.0) + j.eta * s + Jet{Complex(0.0, sign), 0.0} * j.gamma);
   *load = j.k + j.inertia * s * s + j.c * s;
 }
 
@@ -155,6 +157,7 @@ Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex
   const bool with = direction != nullptr && derivative != nullptr;
   const Section<double> none{};
   const Section<double>& ds = with ? direction->section : none;
+  const Jet gamma = Real(section.gamma, ds.gamma);
   const Jet Lj = Real(L, with ? direction->L : 0.0);
   const Jet sj{s, with ? direction->s : Complex(0.0)};
   Matrix12c K = Matrix12c::Zero();
@@ -163,7 +166,8 @@ Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex
     if (!motions[p]) continue;
     const auto motion = static_cast<MemberMotion>(p);
     const MotionDofs sel = MotionSelection(motion);
-    const MotionJets j = JetsOf(section, ds, motion);
+    MotionJets j = JetsOf(section, ds, motion);
+    j.gamma = gamma;
     Eigen::Matrix<Complex, 4, 4> v = Eigen::Matrix<Complex, 4, 4>::Zero(), d = v;
     if (IsRodMotion(motion)) {
       const MatrixJet<2> b = RodBlock(j, Lj, sj, with);

@@ -6,7 +6,8 @@
 // Each motion is a first-order system along the member in dimensionless form (xi = z / L), its
 // transfer matrix the exponential of a constant matrix (own derivation from the equations of
 // core/axial_beam.hpp and member3d.hpp with omega^2 -> -s^2 and the damping terms):
-//   bending, EI_s w'''' - N w'' + (k + lambda) w = 0, EI_s = EI (1 + eta s), N = F0 + G,
+//   bending, EI_s w'''' - N w'' + (k + lambda) w = 0, EI_s = EI (1 + eta s + i gamma sgn Im s)
+//     (gamma hysteretic, on the imaginary axis only), N = F0 + G,
 //     lambda = m s^2 + c s (c = cx or cy): state (w, L w', L^2 M / EI_s, L^3 V / EI_s) with
 //     M = EI_s w'', V = EI_s w''' - N w', A = [0 1 0 0; 0 0 1 0; 0 n 0 1; -q 0 0 0],
 //     n = N L^2 / EI_s, q = (k + lambda) L^4 / EI_s; end forces (V(0), -M(0), -V(L), M(L));

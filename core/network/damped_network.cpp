@@ -178,9 +178,16 @@ DampedRegion DefaultDampedRegion(double omega_max) {
 }
 
 DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& region,
-                               const std::vector<int>* counts)
+                               const std::vector<int>* counts, bool for_response)
     : net_(net) {
   net.Validate();
+  if (!for_response)
+    for (const NetworkMember<double>& m : net.members)
+      if (m.section.gamma > 0.0)
+        throw std::invalid_argument(
+            "member '" + m.name +
+            "' has hysteretic damping (gamma): it is not causal, so its roots and transient "
+            "responses are not defined; compute frequency responses (holzer response --omega)");
   if (!net.tails.empty())
     throw std::invalid_argument(
         "model '" + net.name + "' has semi-infinite members (tails, e.g. '" +
@@ -892,7 +899,7 @@ NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
       throw std::invalid_argument("network '" + net.name + "': a load on node index " +
                                   std::to_string(l.node) + ", which does not exist");
   // A thin region around i omega: its pieces are those D(i omega) needs.
-  const DampedOperator op(net, DampedRegion{-0.01 * omega, 0.01 * omega, omega});
+  const DampedOperator op(net, DampedRegion{-0.01 * omega, 0.01 * omega, omega}, nullptr, true);
   Eigen::VectorXcd f = Eigen::VectorXcd::Zero(op.dofs().n_dofs);
   for (const NodeLoad& l : loads)
     for (int k = 0; k < 6; ++k) {
@@ -910,9 +917,9 @@ NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
   const double residual = ok && f.norm() > 0.0 ? (D * u - f).norm() / f.norm() : 0.0;
   if (!ok || !u.allFinite() || !(residual <= 1e-8)) {
     out.status = ComputationStatus::kNumericalIssue;
-    out.message = "network '" + net.name + "': D(i omega) is singular at omega = " +
-                  std::to_string(omega) + " rad/s (an undamped root; residual " +
-                  std::to_string(residual) + ")";
+    out.message = "network '" + net.name +
+                  "': D(i omega) is singular at omega = " + std::to_string(omega) +
+                  " rad/s (an undamped root; residual " + std::to_string(residual) + ")";
     return out;
   }
   for (size_t n = 0; n < net.nodes.size(); ++n)

@@ -60,9 +60,11 @@ class DampedOperator {
   /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), a Timoshenko
   /// plane or an appendage, or a region that is empty or not finite. The pieces: enough for
   /// the network and for it with its damping scaled down to 0 (ScaledDamping), or `counts`
-  /// when given (another operator's, so that vectors are shared).
+  /// when given (another operator's, so that vectors are shared). Hysteretic damping (a
+  /// member's gamma > 0) is not causal: refused unless for_response (D on the imaginary axis
+  /// only, DampedHarmonicResponse).
   DampedOperator(const Network<double>& net, const DampedRegion& region,
-                 const std::vector<int>* counts = nullptr);
+                 const std::vector<int>* counts = nullptr, bool for_response = false);
 
   const Network<double>& network() const { return net_; }
   /// The pieces: member i cut into counts()[i] (SubdivideNetwork), and their DOFs.
@@ -169,8 +171,7 @@ NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
 /// parameter the rates ds/dp of the m branches a change of that parameter alone splits off,
 /// the eigenvalues mu of the small pencil (X^T D_p X) v = -mu (X^T D_s X) v on a basis X of
 /// the root's modes (rows by increasing Im, then Re; NaN for a defective root, which has none).
-Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net,
-                                               const DampedRoots& roots, size_t i,
-                                               const std::vector<std::string>& names);
+Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
+                                               size_t i, const std::vector<std::string>& names);
 
 }  // namespace holzer

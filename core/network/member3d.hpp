@@ -80,6 +80,9 @@ struct Section {
   T cz = T(0.0);
   T crz = T(0.0);
   T eta = T(0.0);
+  /// Hysteretic loss factor gamma >= 0 of every stiffness, EI (1 + i gamma sgn omega): not
+  /// causal, so for frequency responses only (roots and transients refuse it).
+  T gamma = T(0.0);
 };
 
 /// The section on scalar U, every property converted by f (e.g. ScalarCast<U>, or to Dual
@@ -89,7 +92,7 @@ Section<U> MapSection(const Section<T>& s, F&& f) {
   return {f(s.EA),      f(s.GJ),   f(s.EIx), f(s.EIy), f(s.m),     f(s.Ip),      f(s.F0),
           f(s.kGAx),    f(s.kGAy), f(s.rIx), f(s.rIy), f(s.phi_a), f(s.omega_a), f(s.phi_t),
           f(s.omega_t), f(s.kx),   f(s.ky),  f(s.kz),  f(s.krz),   f(s.Gx),      f(s.Gy),
-          f(s.cx),      f(s.cy),   f(s.cz),  f(s.crz), f(s.eta)};
+          f(s.cx),      f(s.cy),   f(s.cz),  f(s.crz), f(s.eta),   f(s.gamma)};
 }
 
 /// True when no property of the section carries a derivative (IsConstant, core/scalars.hpp).

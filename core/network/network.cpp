@@ -23,7 +23,7 @@ const char* const kNodeFields[] = {"x", "y", "z"};
 const char* const kMemberFields[] = {"EA",      "GJ",   "EIx", "EIy", "m",     "Ip",      "F0",
                                      "kGAx",    "kGAy", "rIx", "rIy", "phi_a", "omega_a", "phi_t",
                                      "omega_t", "kx",   "ky",  "kz",  "krz",   "Gx",      "Gy",
-                                     "cx",      "cy",   "cz",  "crz", "eta"};
+                                     "cx",      "cy",   "cz",  "crz", "eta",   "gamma"};
 constexpr int kMemberFieldCount = sizeof(kMemberFields) / sizeof(kMemberFields[0]);
 const char* const kBodyFields[] = {"m", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz", "cx", "cy", "cz"};
 const char* const kSpringFields[] = {"kx", "ky", "kz", "krx", "kry", "krz",
@@ -40,7 +40,7 @@ T* Field(Network<T>& net, int kind, int index, int field) {
       T* f[] = {&s.EA,      &s.GJ,   &s.EIx, &s.EIy, &s.m,     &s.Ip,      &s.F0,
                 &s.kGAx,    &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t,
                 &s.omega_t, &s.kx,   &s.ky,  &s.kz,  &s.krz,   &s.Gx,      &s.Gy,
-                &s.cx,      &s.cy,   &s.cz,  &s.crz, &s.eta};
+                &s.cx,      &s.cy,   &s.cz,  &s.crz, &s.eta,   &s.gamma};
       static_assert(sizeof(f) / sizeof(f[0]) == kMemberFieldCount);
       return f[field];
     }
@@ -237,10 +237,10 @@ void Network<T>::Validate() const {
     }
     // m = 0 or Ip = 0: a massless member, exact as its static stiffness in those motions.
     const std::pair<const char*, T> non_negative[] = {
-        {"m", s.m},     {"Ip", s.Ip},   {"kGAx", s.kGAx}, {"kGAy", s.kGAy}, {"rIx", s.rIx},
-        {"rIy", s.rIy}, {"kx", s.kx},   {"ky", s.ky},     {"kz", s.kz},     {"krz", s.krz},
-        {"Gx", s.Gx},   {"Gy", s.Gy},   {"cx", s.cx},     {"cy", s.cy},     {"cz", s.cz},
-        {"crz", s.crz}, {"eta", s.eta}};
+        {"m", s.m},     {"Ip", s.Ip},   {"kGAx", s.kGAx},  {"kGAy", s.kGAy}, {"rIx", s.rIx},
+        {"rIy", s.rIy}, {"kx", s.kx},   {"ky", s.ky},      {"kz", s.kz},     {"krz", s.krz},
+        {"Gx", s.Gx},   {"Gy", s.Gy},   {"cx", s.cx},      {"cy", s.cy},     {"cz", s.cz},
+        {"crz", s.crz}, {"eta", s.eta}, {"gamma", s.gamma}};
     for (const auto& [key, v] : non_negative)
       if (!(Value(v) >= 0.0) || !finite(v))
         fail(where + ": expected " + key + " >= 0 (finite), got " + std::to_string(Value(v)));
@@ -322,8 +322,9 @@ void Network<T>::Validate() const {
     if (!(Value(d.c) >= 0.0) || !finite(d.c)) fail(where + ": expected c >= 0 (finite)");
     const Vector3<T> e = nodes[d.node_b].x - nodes[d.node_a].x;
     if (!(std::sqrt(Value(e.dot(e))) > 0.0))
-      fail(where + ": expected its two nodes at distinct positions (it acts along the line "
-                   "between them)");
+      fail(where +
+           ": expected its two nodes at distinct positions (it acts along the line "
+           "between them)");
   }
   for (size_t i = 0; i < tails.size(); ++i) {
     const NetworkTail<T>& t = tails[i];
@@ -379,7 +380,8 @@ void Network<T>::Validate() const {
                                  {"cy", s.cy},
                                  {"cz", s.cz},
                                  {"crz", s.crz},
-                                 {"eta", s.eta}})
+                                 {"eta", s.eta},
+                                 {"gamma", s.gamma}})
       if (Value(v) != 0.0)
         fail(where + ": " + key +
              " is not provided on a tail (an Euler-Bernoulli member on Winkler foundations "
@@ -421,8 +423,9 @@ Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::
 std::string FirstDamping(const Network<double>& net) {
   for (const NetworkMember<double>& m : net.members) {
     const Section<double>& s = m.section;
-    const std::pair<const char*, double> fields[] = {
-        {"cx", s.cx}, {"cy", s.cy}, {"cz", s.cz}, {"crz", s.crz}, {"eta", s.eta}};
+    const std::pair<const char*, double> fields[] = {{"cx", s.cx},   {"cy", s.cy},
+                                                     {"cz", s.cz},   {"crz", s.crz},
+                                                     {"eta", s.eta}, {"gamma", s.gamma}};
     for (const auto& [key, v] : fields)
       if (v != 0.0) return "member '" + m.name + "' (" + key + ")";
   }
@@ -437,7 +440,8 @@ std::string FirstDamping(const Network<double>& net) {
 Network<double> ScaledDamping(const Network<double>& net, double t) {
   Network<double> out = net;
   for (NetworkMember<double>& m : out.members)
-    for (double* v : {&m.section.cx, &m.section.cy, &m.section.cz, &m.section.crz, &m.section.eta})
+    for (double* v : {&m.section.cx, &m.section.cy, &m.section.cz, &m.section.crz, &m.section.eta,
+                      &m.section.gamma})
       *v *= t;
   for (NetworkSpring<double>& s : out.springs) s.c *= t;
   for (NetworkDamper<double>& d : out.dampers) d.c *= t;

@@ -62,7 +62,7 @@ template <class T>
 struct NetworkSpring {
   std::string name;
   int node = -1;
-  Vector6<T> k;                          ///< (kx, ky, kz, krx, kry, krz)
+  Vector6<T> k;                                 ///< (kx, ky, kz, krx, kry, krz)
   Vector6<T> c = Vector6<T>::Constant(T(0.0));  ///< (cx, cy, cz, crx, cry, crz)
 };
 
@@ -401,7 +401,9 @@ std::string FirstDamping(const Network<double>& net);
 /// The network with every damping property times t: 0 gives its undamped counterpart (the
 /// continuation of core/network/damped_network.hpp ramps t from 0 to 1).
 Network<double> ScaledDamping(const Network<double>& net, double t);
-inline Network<double> WithoutDamping(const Network<double>& net) { return ScaledDamping(net, 0.0); }
+inline Network<double> WithoutDamping(const Network<double>& net) {
+  return ScaledDamping(net, 0.0);
+}
 
 /// SeedParameters on net as a NetworkSeeder.
 NetworkSeeder OwnParameters(const Network<double>& net);

@@ -342,3 +342,31 @@ TEST(DampedResponse, UndampedItIsTheRealResponseAndItIsReciprocal) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(DampedResponse, HystereticDampingForResponsesOnly) {
+  // A massless rod of stiffness k (1 + i gamma) with a mass M: u = F / (k (1 + i gamma) -
+  // M omega^2) at positive frequencies; roots refuse it (not causal).
+  Network<double> net = MassOnSpring(400.0, 1.0, 0.0);
+  net.members[0].section.gamma = 0.05;
+  NodeLoad load;
+  load.node = 1, load.load(2) = 1.0;
+  for (double w : {10.0, 19.0, 30.0}) {
+    const NetworkResponse r = DampedHarmonicResponse(net, w, {load});
+    ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+    const Complex exact = 1.0 / (400.0 * Complex(1.0, 0.05) - w * w);
+    const Complex u(r.node_displacements(1, 2), r.node_displacements_imag(1, 2));
+    EXPECT_LT(std::abs(u - exact), 1e-13 * std::abs(exact)) << w;
+  }
+  try {
+    DampedNetworkRoots(net, DefaultDampedRegion(50.0));
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not causal"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace holzer
