@@ -1316,7 +1316,17 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
                    {"multiplicity", q.multiplicity},
                    {"kind", kind(q)},
                    {"defective", q.defective},
-                   {"precision", q.precision}};
+                   {"precision", q.precision},
+                   {"mac_undamped", Number(q.mac_undamped)}};
+      // The mode (largest component 1): per node its six complex components as [re, im].
+      Json shape = Json::object();
+      for (Eigen::Index n = 0; n < q.node_displacements.rows(); ++n) {
+        Json row = Json::array();
+        for (int k = 0; k < 6; ++k)
+          row.push_back({q.node_displacements(n, k).real(), q.node_displacements(n, k).imag()});
+        shape[net.nodes[static_cast<size_t>(n)].name] = row;
+      }
+      item["shape"] = shape;
       if (!names.empty()) {
         Json dre = Json::object(), dim = Json::object(), dz = Json::object();
         for (size_t j = 0; j < names.size(); ++j) {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/network/mode_correlation.hpp"
 #include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
 
@@ -453,6 +454,21 @@ Eigen::VectorXcd Probe(int n) {
   return b;
 }
 
+/// The rounding bound of a root at s with mode x: 4 eps |x|^T |D| |x| / |x^T D' x| (the
+/// uncertainty of x^T D x over its slope; large next to a coalescence, where the slope
+/// vanishes). 0 without a mode.
+double RoundingBound(const DampedOperator& op, Complex s, const Eigen::VectorXcd& x) {
+  if (x.size() != op.dofs().n_dofs) return 0.0;
+  Eigen::SparseMatrix<Complex> dD;
+  const Eigen::SparseMatrix<Complex> D = op.Assemble(s, &dD);
+  double form = 0.0;
+  for (int k = 0; k < D.outerSize(); ++k)
+    for (Eigen::SparseMatrix<Complex>::InnerIterator it(D, k); it; ++it)
+      form += std::abs(x(it.row())) * std::abs(it.value()) * std::abs(x(it.col()));
+  const double slope = std::abs(Complex(x.transpose() * (dD * x)));
+  return slope > 0.0 ? 4.0 * kEps * form / slope : std::numeric_limits<double>::infinity();
+}
+
 struct NewtonResult {
   bool converged = false;
   Complex s;
@@ -484,6 +500,7 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
       // failure.
       r.converged = it == 0 || r.step <= 1e-8 * std::abs(r.s);
       r.x = last;
+      if (it == 0) r.rounding = RoundingBound(op, r.s, r.x);
       return r;
     }
     weighted = true;
@@ -511,6 +528,19 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
     }
   }
   return r;
+}
+
+/// The mode of a root at s: one inverse iteration next to it, largest component 1 (empty if
+/// D cannot be factorised there).
+Eigen::VectorXcd NullVector(const DampedOperator& op, Complex s) {
+  bool ok = false;
+  DampedOperator::Factorisation& f =
+      op.Factor(op.Assemble(s + 1e-10 * std::max(std::abs(s), 1.0)), &ok);
+  if (!ok) return {};
+  Eigen::VectorXcd x = f.solve(Probe(op.dofs().n_dofs));
+  x = f.solve(Eigen::VectorXcd(x));
+  if (!x.allFinite() || !(x.cwiseAbs().maxCoeff() > 0.0)) return {};
+  return x / x.cwiseAbs().maxCoeff();
 }
 
 bool Inside(const DampedRegion& g, Complex s) {
@@ -622,7 +652,10 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     if (n.s.imag() < 0.0) n.s = std::conj(n.s), n.x = n.x.conjugate();
     if (std::abs(n.s.imag()) <= 1e-12 * std::abs(n.s)) n.s = Complex(n.s.real(), 0.0);
     if (!Inside(region, n.s)) return -1;
-    if (const int j = find(n.s, n.step + n.rounding); j >= 0) {
+    // How far this root may be from a known one and still be it: its step and the rounding
+    // of D at it (a bisected root's bracket is tighter than what D can tell apart).
+    const double uncertainty = n.step + std::max(n.rounding, RoundingBound(op, n.s, n.x));
+    if (const int j = find(n.s, uncertainty); j >= 0) {
       // The same root again: another of its modes (a semisimple repeated root) when the
       // vectors are independent.
       const Eigen::VectorXcd& y = roots[j].x;
@@ -631,7 +664,9 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
         roots[j].multiplicity += multiplicity;
       return j;
     }
-    const NewtonResult p = Polish(net, n, scale);
+    NewtonResult p = Polish(net, n, scale);
+    if (n.s.imag() == 0.0 || std::abs(p.s.imag()) <= 1e-12 * std::abs(p.s))
+      p.s = Complex(p.s.real(), 0.0);  // a real root stays on the axis
     DampedRoot r;
     r.s = p.s;
     r.x = n.x;  // on op's pieces (the polish's are others)
@@ -744,18 +779,20 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
       if (r >= 0) roots[r].kind = "rigid";
     }
   }
-  // The real axis: sign changes of det D(sigma) (real there), bisected.
-  {
-    const int samples = 128;
+  // The real axis: sign changes of det D(sigma) (real there) on `samples` points of [lo, hi],
+  // bisected.
+  const auto scan_axis = [&](double lo, double hi, int samples) {
     std::vector<double> sig(samples + 1);
     std::vector<Complex> logs(samples + 1);
     std::vector<bool> ok(samples + 1);
     for (int i = 0; i <= samples; ++i) {
-      sig[i] = region.sigma_min + (region.sigma_max - region.sigma_min) * i / samples;
+      sig[i] = lo + (hi - lo) * i / samples;
       ok[i] = op.LogDeterminant(Complex(sig[i], 0.0), &logs[i]);
       if (!ok[i]) {
-        NewtonResult n = Newton(op, Complex(sig[i], 0.0));
+        NewtonResult n;
         n.s = Complex(sig[i], 0.0);
+        n.converged = true;
+        n.x = NullVector(op, n.s);
         add(n, -1, 1);
       }
     }
@@ -773,13 +810,18 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
         }
         (sign(lm) == sa ? a : b) = m;
       }
-      NewtonResult n = Newton(op, Complex(0.5 * (a + b), 0.0));
+      // The root bisected to rounding; its mode by inverse iteration next to it (Newton from
+      // here could wander to another root's vector).
+      NewtonResult n;
       n.s = Complex(0.5 * (a + b), 0.0);
       n.step = 0.5 * (b - a);
+      n.converged = true;
+      n.x = NullVector(op, n.s);
       const int r = add(n, -1, 1);
       if (r >= 0 && roots[r].kind.empty()) roots[r].kind = "real";
     }
-  }
+  };
+  scan_axis(region.sigma_min, region.sigma_max, 128);
   const auto total = [&]() {
     int found = 0;
     for (const DampedRoot& r : roots) found += (r.s.imag() > 0.0 ? 2 : 1) * r.multiplicity;
@@ -809,6 +851,17 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   // The count does not close: multiplicities by small circles, then boxes of the upper
   // half-region bisected while they hold more roots than found, Newton from the boxes left.
   if (out.found != out.count) {
+    // Real roots closer together than the axis scan's spacing (near a critical damping): the
+    // axis next to each real root, finely.
+    const std::vector<DampedRoot> known = roots;
+    for (const DampedRoot& q : known) {
+      if (q.s.imag() != 0.0) continue;
+      for (const double level : {1.0, 1e-2, 1e-4}) {
+        const double h = level * (region.sigma_max - region.sigma_min) / 128.0;
+        scan_axis(std::max(region.sigma_min, q.s.real() - h),
+                  std::min(region.sigma_max, q.s.real() + h), 64);
+      }
+    }
     for (size_t i = 0; i < roots.size(); ++i) {
       double r = 1e-4 * std::max(std::abs(roots[i].s), 1e-3 * scale);
       for (size_t j = 0; j < roots.size(); ++j)
@@ -849,11 +902,30 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
       boxes.push_back({sm, b.s1, wm, b.w1});
     }
   }
-  // Each root's mode, frequency and damping ratio.
+  // Each root's mode, frequency and damping ratio, and the MAC of its mode with the undamped
+  // mode it continues (node translations and rotations times the extent, MacVector).
+  const double extent = NetworkExtent(net);
   for (DampedRoot& r : roots) {
     if (r.x.size() != op.dofs().n_dofs || !(r.x.cwiseAbs().maxCoeff() > 0.0))
       r.x = Newton(op, r.s + Complex(1e-9 * std::max(1.0, std::abs(r.s)), 0.0)).x;
     DescribeRoot(op, &r);
+    if (r.undamped < 0 || r.undamped >= static_cast<int>(undamped_modes.modes.size())) continue;
+    // A repeated undamped root: the MAC with its modes' subspace (the share of the mode in
+    // their span), as any combination of them is one of its modes.
+    const int first = r.undamped;
+    const int group = std::max(1, undamped_modes.modes[first].multiplicity);
+    const Eigen::Index size = 6 * r.node_displacements.rows();
+    Eigen::MatrixXd Phi(size, group);
+    for (int g = 0; g < group && first + g < static_cast<int>(undamped_modes.modes.size()); ++g)
+      Phi.col(g) = MacVector(undamped_modes.modes[first + g], extent);
+    Eigen::VectorXcd v(size);
+    for (Eigen::Index n = 0; n < r.node_displacements.rows(); ++n)
+      for (int k = 0; k < 6; ++k)
+        v(6 * n + k) = r.node_displacements(n, k) * (k < 3 ? 1.0 : extent);
+    const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Phi).householderQ() *
+                              Eigen::MatrixXd::Identity(size, group);
+    if (v.squaredNorm() > 0.0 && Phi.allFinite())
+      r.mac_undamped = (Q.transpose().cast<Complex>() * v).squaredNorm() / v.squaredNorm();
   }
   std::sort(roots.begin(), roots.end(),
             [](const DampedRoot& a, const DampedRoot& b) { return std::abs(a.s) < std::abs(b.s); });

@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <complex>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -123,6 +124,10 @@ struct DampedRoot {
   /// root found on the real axis alone, "" for one found by the box search.
   int undamped = -1;
   std::string kind;
+  /// The MAC of this mode with that undamped mode (node translations and rotations times the
+  /// network's extent; 1: the damping leaves the shape real and unchanged; for a repeated
+  /// undamped root, with the span of its modes), NaN without one.
+  double mac_undamped = std::numeric_limits<double>::quiet_NaN();
   /// Newton steps it took (quadratic convergence takes a few; a defective root converges
   /// only linearly and takes many).
   int iterations = 0;

@@ -13,7 +13,7 @@
 //   BM_DampedMiniMast3D         the same with Rayleigh damping (the study damped_minimast):
 //                               every complex root below 100 Hz, certified (issue 15's goal:
 //                               within 3 x the undamped solve)
-//   BM_DampedMiniMast3DGradients  the same plus ds/dp of every simple root for all 121
+//   BM_DampedMiniMast3DGradients  the same plus ds/dp of every simple root for all 107
 //                               parameters (goal: <= 2 x the roots alone)
 //   BM_TrussFrequencies/BAYS    first 10 roots of SpaceTrussTower(BAYS) (12 members per bay);
 //                               counter per_root (CPU seconds per root)

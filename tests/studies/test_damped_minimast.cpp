@@ -36,6 +36,8 @@ TEST(DampedMiniMast, RayleighDampingIsClassicalRootByRoot) {
       if (std::abs(w - std::abs(q.s)) < std::abs(wn - std::abs(q.s))) wn = w;
     EXPECT_NEAR(std::abs(q.s), wn, 1e-10 * wn);
     EXPECT_NEAR(q.zeta, alpha / (2.0 * wn) + beta * wn / 2.0, 1e-12) << q.s;
+    // Classical damping keeps every mode's (real) shape.
+    EXPECT_NEAR(q.mac_undamped, 1.0, 1e-9) << q.s;
   }
 }
 

@@ -370,3 +370,59 @@ TEST(DampedResponse, HystereticDampingForResponsesOnly) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+/// The cantilever with a dashpot c along x at its tip.
+Network<double> CantileverWithTipDashpot(double c) {
+  Network<double> net = Cantilever();
+  NetworkSpring<double> d;
+  d.name = "dashpot", d.node = 1, d.k.setZero(), d.c.setZero();
+  d.c(0) = c;
+  net.springs = {d};
+  return net;
+}
+
+TEST(DampedRoots, ATipDashpotSweptThroughCriticalMakesModeOneOverdamped) {
+  // As c grows the first x-bending pair moves to the real axis, coalesces there (a defective
+  // double root at the critical c*) and splits into two real roots. Every count closes on the
+  // way; c* is bisected on whether the pair is still complex, and next to it the two roots are
+  // within sqrt(eps) of each other, found as one root of multiplicity 2 or as two.
+  const DampedRegion region{-20.0, 1.0, 20.0};
+  const auto lowest = [&](double c, DampedRoots* out) {
+    *out = DampedNetworkRoots(CantileverWithTipDashpot(c), region);
+    EXPECT_EQ(out->status, ComputationStatus::kSuccess) << "c " << c << ": " << out->message;
+    EXPECT_EQ(out->count, out->found) << c;
+    std::vector<const DampedRoot*> mode1;
+    for (const DampedRoot& q : out->roots)
+      if ((q.kind == "bending-x" || q.kind == "real") && std::abs(q.s) < 10.0) mode1.push_back(&q);
+    return mode1;
+  };
+  DampedRoots r;
+  const auto below = lowest(1.0, &r);
+  ASSERT_EQ(below.size(), 1u);
+  EXPECT_GT(below[0]->s.imag(), 1.0);  // underdamped
+  const auto above = lowest(2.0, &r);
+  ASSERT_EQ(above.size(), 2u);  // overdamped: two real roots
+  for (const DampedRoot* q : above) EXPECT_EQ(q->s.imag(), 0.0);
+  double a = 1.0, b = 2.0;
+  for (int it = 0; it < 44; ++it) {
+    const double c = 0.5 * (a + b);
+    const auto m = lowest(c, &r);
+    const bool complex = m.size() == 1 && m[0]->s.imag() > 0.0 && m[0]->multiplicity == 1;
+    (complex ? a : b) = c;
+  }
+  const auto at = lowest(b, &r);
+  int multiplicity = 0;
+  for (const DampedRoot* q : at) multiplicity += q->multiplicity;
+  EXPECT_EQ(multiplicity, 2) << "c* = " << b;
+  if (at.size() == 2) {
+    EXPECT_LT(std::abs(at[0]->s - at[1]->s), 1e-5 * std::abs(at[0]->s));
+  } else if (at.size() == 1) {
+    EXPECT_TRUE(at[0]->defective);
+  }
+}
+
+}  // namespace
+}  // namespace holzer
