@@ -1,5 +1,6 @@
 #include "core/network/damped_member.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <stdexcept>
 #include <string>
@@ -60,6 +61,7 @@ struct MotionJets {
   Jet inertia;  // m or Ip
   Jet k, N, c, eta;
   Jet gamma = {};
+  Jet kGA = {}, rI = {};  // a Timoshenko plane's shear stiffness and rotary inertia
 };
 MotionJets JetsOf(const Section<double>& s, const Section<double>& ds, MemberMotion motion) {
   switch (motion) {
@@ -89,6 +91,20 @@ void MotionCoefficients(const MotionJets& j, Jet s, Jet* S_s, Jet* load) {
   *load = j.k + j.inertia * s * s + j.c * s;
 }
 
+/// The end displacements (w_a, theta_a, w_b, theta_b) of a bending state z(0) = (w, L theta,
+/// ...), Euler's or Timoshenko's (theta = psi): P z(0) with z(1) = Phi z(0).
+MatrixJet<4> BendingEndDisplacements(const MatrixJet<4>& Phi, Jet L) {
+  const Jet one_over_L = Real(1.0, 0.0) / L;
+  MatrixJet<4> P;
+  P.v.setZero(), P.d.setZero();
+  P.v(0, 0) = 1.0;
+  P.v(1, 1) = one_over_L.v, P.d(1, 1) = one_over_L.d;
+  P.v.row(2) = Phi.v.row(0), P.d.row(2) = Phi.d.row(0);
+  P.v.row(3) = Phi.v.row(1) * one_over_L.v;
+  P.d.row(3) = Phi.d.row(1) * one_over_L.v + Phi.v.row(1) * one_over_L.d;
+  return P;
+}
+
 /// The bending block (4x4: w_a, theta_a, w_b, theta_b) of the header's state.
 MatrixJet<4> BendingBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
   Jet EI_s, load;
@@ -101,18 +117,46 @@ MatrixJet<4> BendingBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
   A.v(2, 1) = n.v, A.d(2, 1) = n.d;
   A.v(3, 0) = -q.v, A.d(3, 0) = -q.d;
   const MatrixJet<4> Phi = Exponential(A, derivative);
-  const Jet one_over_L = Real(1.0, 0.0) / L;
   const Jet f3 = EI_s / L3, f2 = EI_s / L2;
-  MatrixJet<4> P, Q;
-  P.v.setZero(), P.d.setZero(), Q.v.setZero(), Q.d.setZero();
-  P.v(0, 0) = 1.0;
-  P.v(1, 1) = one_over_L.v, P.d(1, 1) = one_over_L.d;
-  P.v.row(2) = Phi.v.row(0), P.d.row(2) = Phi.d.row(0);
-  P.v.row(3) = Phi.v.row(1) * one_over_L.v;
-  P.d.row(3) = Phi.d.row(1) * one_over_L.v + Phi.v.row(1) * one_over_L.d;
+  const MatrixJet<4> P = BendingEndDisplacements(Phi, L);
+  MatrixJet<4> Q;
+  Q.v.setZero(), Q.d.setZero();
   Q.v(0, 3) = f3.v, Q.d(0, 3) = f3.d;
   Q.v(1, 2) = -f2.v, Q.d(1, 2) = -f2.d;
   Q.v.row(2) = -f3.v * Phi.v.row(3), Q.d.row(2) = -(f3.d * Phi.v.row(3) + f3.v * Phi.d.row(3));
+  Q.v.row(3) = f2.v * Phi.v.row(2), Q.d.row(3) = f2.d * Phi.v.row(2) + f2.v * Phi.d.row(2);
+  return Stiffness(P, Q);
+}
+
+/// The Timoshenko bending block (4x4: w_a, psi_a, w_b, psi_b; the node rotation is the
+/// section's psi): EI_s psi'' + kGA_s (w' - psi) - rI s^2 psi = 0, kGA_s (w' - psi)' =
+/// (m s^2 + c s) w, with kGA_s damped as EI_s (own derivation from core/timoshenko_beam.hpp with
+/// omega^2 -> -s^2). State (w, L psi, L^2 M / EI_s, L^3 Q / EI_s), M = EI_s psi', Q = kGA_s (w' -
+/// psi): A = [0 1 0 g; 0 0 1 0; 0 r 0 -1; q 0 0 0] with g = EI_s / (kGA_s L^2), r = rI s^2 L^2 /
+/// EI_s, q = (m s^2 + c s) L^4 / EI_s; end forces (-Q(0), -M(0), Q(L), M(L)).
+MatrixJet<4> TimoshenkoBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
+  Jet EI_s, load;
+  MotionCoefficients(j, s, &EI_s, &load);
+  MotionJets shear = j;
+  shear.S = j.kGA;
+  Jet kGA_s, unused;
+  MotionCoefficients(shear, s, &kGA_s, &unused);
+  const Jet L2 = L * L, L3 = L2 * L, L4 = L2 * L2;
+  const Jet q = load * L4 / EI_s, g = EI_s / (kGA_s * L2), r = j.rI * s * s * L2 / EI_s;
+  MatrixJet<4> A;
+  A.v.setZero(), A.d.setZero();
+  A.v(0, 1) = A.v(1, 2) = 1.0, A.v(2, 3) = -1.0;
+  A.v(0, 3) = g.v, A.d(0, 3) = g.d;
+  A.v(2, 1) = r.v, A.d(2, 1) = r.d;
+  A.v(3, 0) = q.v, A.d(3, 0) = q.d;
+  const MatrixJet<4> Phi = Exponential(A, derivative);
+  const Jet f3 = EI_s / L3, f2 = EI_s / L2;
+  const MatrixJet<4> P = BendingEndDisplacements(Phi, L);
+  MatrixJet<4> Q;
+  Q.v.setZero(), Q.d.setZero();
+  Q.v(0, 3) = -f3.v, Q.d(0, 3) = -f3.d;
+  Q.v(1, 2) = -f2.v, Q.d(1, 2) = -f2.d;
+  Q.v.row(2) = f3.v * Phi.v.row(3), Q.d.row(2) = f3.d * Phi.v.row(3) + f3.v * Phi.d.row(3);
   Q.v.row(3) = f2.v * Phi.v.row(2), Q.d.row(3) = f2.d * Phi.v.row(2) + f2.v * Phi.d.row(2);
   return Stiffness(P, Q);
 }
@@ -136,12 +180,7 @@ MatrixJet<2> RodBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
 }
 
 void CheckProvided(const Section<double>& s, const MotionSet& motions) {
-  const bool bending_x = motions[static_cast<int>(MemberMotion::kBendingX)];
-  const bool bending_y = motions[static_cast<int>(MemberMotion::kBendingY)];
-  if ((bending_x && s.kGAx > 0.0) || (bending_y && s.kGAy > 0.0))
-    throw std::invalid_argument(
-        "complex roots of a Timoshenko member (kGAx / kGAy > 0) are not provided yet: the damped "
-        "member is Euler-Bernoulli");
+  (void)motions;
   if (s.omega_a > 0.0 || s.omega_t > 0.0)
     throw std::invalid_argument(
         "complex roots of a member with an appendage (omega_a / omega_t > 0) are not provided "
@@ -173,7 +212,13 @@ Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex
       const MatrixJet<2> b = RodBlock(j, Lj, sj, with);
       v.topLeftCorner<2, 2>() = b.v, d.topLeftCorner<2, 2>() = b.d;
     } else {
-      const MatrixJet<4> b = BendingBlock(j, Lj, sj, with);
+      const bool timoshenko = IsTimoshenko(PlaneOf(section, motion).kGA);
+      if (timoshenko) {
+        const BendingPlane<double> p = PlaneOf(section, motion), dp = PlaneOf(ds, motion);
+        j.kGA = Real(p.kGA, dp.kGA), j.rI = Real(p.rI, dp.rI);
+      }
+      const MatrixJet<4> b =
+          timoshenko ? TimoshenkoBlock(j, Lj, sj, with) : BendingBlock(j, Lj, sj, with);
       v = b.v, d = b.d;
     }
     for (int r = 0; r < sel.size; ++r)
@@ -197,6 +242,19 @@ double DampedWaveSize(const Section<double>& section, double L, Complex s,
     MotionCoefficients(JetsOf(section, none, motion), Jet{s, 0.0}, &S_s, &load);
     if (IsRodMotion(motion)) {
       size = std::max(size, std::sqrt(std::abs(load.v * L * L / S_s.v)));
+    } else if (IsTimoshenko(PlaneOf(section, motion).kGA)) {
+      // The spectral radius of the Timoshenko state matrix (TimoshenkoBlock).
+      const BendingPlane<double> p = PlaneOf(section, motion);
+      const Complex EI_s = S_s.v, kGA_s = p.kGA * EI_s / p.EI;
+      Eigen::Matrix<Complex, 4, 4> A = Eigen::Matrix<Complex, 4, 4>::Zero();
+      A(0, 1) = A(1, 2) = 1.0, A(2, 3) = -1.0;
+      A(0, 3) = EI_s / (kGA_s * L * L);
+      A(2, 1) = p.rI * s * s * L * L / EI_s;
+      A(3, 0) = load.v * std::pow(L, 4) / EI_s;
+      size = std::max(size, Eigen::ComplexEigenSolver<Eigen::Matrix<Complex, 4, 4>>(A, false)
+                                .eigenvalues()
+                                .cwiseAbs()
+                                .maxCoeff());
     } else {
       const double q = std::abs(load.v * std::pow(L, 4) / S_s.v);
       const double n = std::abs(JetsOf(section, none, motion).N.v * L * L / S_s.v);

@@ -22,8 +22,10 @@
 // s, of the section's properties and of the length) come from the exponential's Frechet
 // derivative, exp([A E; 0 A]) = [exp(A) L(A, E); 0 exp(A)], exact to rounding.
 //
-// Not provided (refused with a message by DampedLocalStiffness): Timoshenko planes, appendages
-// (their absorbers' poles on the imaginary axis make roots accumulate there).
+// Timoshenko planes (kGA > 0): TimoshenkoBlock in the .cpp, the state (w, L psi, L^2 M / EI_s,
+// L^3 Q / EI_s) with kGA damped as EI is. Not provided (refused with a message by
+// DampedLocalStiffness): appendages (their absorbers' poles on the imaginary axis make roots
+// accumulate there).
 #pragma once
 
 #include <Eigen/Core>
@@ -46,13 +48,14 @@ struct PieceDirection {
 
 /// The piece's local 12x12 dynamic stiffness at s (the layout of LocalDynamicStiffness) of its
 /// solved motions, and with direction and derivative given, its derivative in that direction.
-/// Throws std::invalid_argument for a Timoshenko plane or an appendage among them.
+/// Throws std::invalid_argument for an appendage.
 Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex s,
                                const MotionSet& motions, const PieceDirection* direction = nullptr,
                                Matrix12c* derivative = nullptr);
 
 /// The largest dimensionless wave size of the piece's solved motions at s: for bending sqrt
-/// of the largest |p| with p^2 - n p - q = 0, for rods |x|. A piece whose size is at most 2
+/// of the largest |p| with p^2 - n p - q = 0 (Timoshenko: its state matrix's spectral radius),
+/// for rods |x|. A piece whose size is at most 2
 /// has no pole at s (see above).
 double DampedWaveSize(const Section<double>& section, double L, Complex s,
                       const MotionSet& motions);

@@ -58,8 +58,8 @@ DampedRegion DefaultDampedRegion(double omega_max);
 /// analytic function on the whole region).
 class DampedOperator {
  public:
-  /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), a Timoshenko
-  /// plane or an appendage, or a region that is empty or not finite. The pieces: enough for
+  /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), an appendage,
+  /// or a region that is empty or not finite. The pieces: enough for
   /// the network and for it with its damping scaled down to 0 (ScaledDamping), or `counts`
   /// when given (another operator's, so that vectors are shared). Hysteretic damping (a
   /// member's gamma > 0) is not causal: refused unless for_response (D on the imaginary axis

@@ -426,3 +426,46 @@ TEST(DampedRoots, ATipDashpotSweptThroughCriticalMakesModeOneOverdamped) {
 
 }  // namespace
 }  // namespace holzer
+
+namespace holzer {
+namespace {
+
+TEST(DampedMember, TimoshenkoAtImaginarySIsTheUndampedMember) {
+  Section<double> s{2.0e6, 3.0e5, 1.5e4, 2.5e4, 2.7, 0.4};
+  s.kGAx = 4e5, s.rIx = 0.02, s.kGAy = 9e5, s.rIy = 0.05;
+  for (double L : {0.3, 1.0})
+    for (double w : {0.0, 5.0, 50.0, 300.0}) {
+      const Matrix12<double> real = LocalDynamicStiffness(s, L, w);
+      const Matrix12c K = DampedLocalStiffness(s, L, Complex(0.0, w), kAllMotions);
+      EXPECT_LT((K - real.cast<Complex>()).cwiseAbs().maxCoeff(),
+                1e-13 * real.cwiseAbs().maxCoeff())
+          << "L " << L << " omega " << w;
+    }
+}
+
+TEST(DampedRoots, KelvinVoigtTimoshenkoBeamSolvesItsQuadratic) {
+  // Kelvin-Voigt damping scales every stiffness (EI and kGA) by 1 + eta s: each undamped
+  // Timoshenko mode omega_n (shear and rotary inertia) becomes s^2 + eta omega_n^2 s +
+  // omega_n^2 = 0 exactly.
+  Network<double> net = Cantilever();
+  Section<double>& s = net.members[0].section;
+  s.kGAx = 30.0, s.rIx = 0.004, s.kGAy = 60.0, s.rIy = 0.004;
+  FrequencyRequest request;
+  request.max_omega = 80.0;
+  const FrequencyResult undamped = NetworkNaturalFrequencies(net, request);
+  s.eta = 2e-3;
+  const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(80.0));
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  ASSERT_GT(undamped.omega.size(), 4u);
+  for (double wn : undamped.omega) {
+    if (wn >= 78.0) continue;
+    const double b = 2e-3 * wn * wn;
+    const Complex exact = (-b + std::sqrt(Complex(b * b - 4.0 * wn * wn))) / 2.0;
+    double nearest = 1e300;
+    for (const DampedRoot& q : r.roots) nearest = std::min(nearest, std::abs(q.s - exact));
+    EXPECT_LT(nearest, 1e-10 * std::abs(exact)) << exact;
+  }
+}
+
+}  // namespace
+}  // namespace holzer
