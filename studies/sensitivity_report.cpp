@@ -235,6 +235,42 @@ void WriteTestCorrelationHtml(const SensitivityReport& r, std::ostream& out) {
   }
 }
 
+/// A damped model's complex roots: per root its frequency, damping ratio and the three largest
+/// normalised sensitivities of the damping ratio (p / zeta) d zeta / dp.
+void WriteDampedRootsHtml(const SensitivityReport& r, std::ostream& out) {
+  const FrequencySensitivities& s = r.s;
+  out << "<h2>Damped roots</h2>\n<p>The model is damped (" << EscapeXml(r.damping)
+      << "): the sections above are its undamped counterpart's. Its complex roots s = &sigma; + "
+         "i&omega; with Im s &ge; 0 below the highest frequency reported, every one certified "
+         "by the argument principle (count "
+      << r.damped.count << ", found " << r.damped.found << ", both half-planes"
+      << (r.damped.status == ComputationStatus::kSuccess ? "" : ": " + EscapeXml(r.damped.message))
+      << "), with the three largest elasticities of the damping ratio (p / &zeta;) "
+         "d&zeta;/dp (none for a repeated or defective root).</p>\n"
+      << "<table><tr><th>n</th><th>Hz</th><th>&zeta;</th><th>mult</th><th class=\"l\">kind</th>"
+         "<th>precision</th><th class=\"l\">largest &zeta; elasticities</th></tr>\n";
+  for (size_t i = 0; i < r.damped.roots.size(); ++i) {
+    const DampedRoot& q = r.damped.roots[i];
+    std::vector<std::pair<double, int>> e;
+    for (size_t j = 0; j < s.names.size(); ++j) {
+      const double d = r.d_zeta(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      if (std::isfinite(d) && s.values(j) != 0.0 && q.zeta != 0.0)
+        e.emplace_back(s.values(j) / q.zeta * d, static_cast<int>(j));
+    }
+    std::sort(e.begin(), e.end(),
+              [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+    std::string top;
+    for (size_t k = 0; k < std::min<size_t>(3, e.size()); ++k)
+      top += fmt::format("{} {:+.3f}; ", EscapeXml(s.names[e[k].second]), e[k].first);
+    out << fmt::format(
+        "<tr><td>{}</td><td>{:.8g}</td><td>{:.5g}</td><td>{}</td><td class=\"l\">{}</td>"
+        "<td>{:.1e}</td><td class=\"l\">{}</td></tr>\n",
+        i + 1, q.hz, q.zeta, q.multiplicity, EscapeXml(q.kind.empty() ? "-" : q.kind), q.precision,
+        top);
+  }
+  out << "</table>\n";
+}
+
 /// True when mode i shows in channel c: a residue above 1e-10 of the channel's largest (the
 /// others are zero but for rounding: modes that the input or output does not see).
 bool Excited(const TransferPeaks& t, size_t c, size_t i) {
@@ -319,6 +355,10 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
   report.source = options.source;
   report.shape_labels = options.shape_labels;
   report.network = model.network();
+  // A damped model: the modes are its undamped counterpart's, its complex roots beside them.
+  report.damping = FirstDamping(report.network);
+  const Network<double> damped = report.network;
+  if (!report.damping.empty()) report.network = WithoutDamping(report.network);
   const std::vector<std::string> all = model.ParameterNames();
   ParameterSet p;
   p.names = options.wrt.empty() ? all : MatchParameters(all, options.wrt);
@@ -329,10 +369,27 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
     LoadedModel m = model;
     m.Parameter(name) = value;
     m.Validate();
-    return m.network();
+    return WithoutDamping(m.network());
   };
   report.s = NetworkFrequencySensitivities(report.network, options.request, p, options.sensitivity);
   report.identifiability = FrequencyFisherInformation(report.s, options.sensitivity.sigma);
+  if (!report.damping.empty()) {
+    double top = options.request.max_omega;
+    for (const NetworkMode& m : report.s.modes.modes) top = std::max(top, m.omega);
+    report.damped = DampedNetworkRoots(damped, DefaultDampedRegion(1.05 * top));
+    const Eigen::MatrixXcd ds = DampedRootDerivatives(damped, report.damped, p.names);
+    report.d_zeta =
+        Eigen::MatrixXd::Constant(ds.rows(), ds.cols(), std::numeric_limits<double>::quiet_NaN());
+    for (Eigen::Index i = 0; i < ds.rows(); ++i) {
+      const Complex s = report.damped.roots[i].s;
+      const double a = std::abs(s);
+      for (Eigen::Index j = 0; j < ds.cols(); ++j) {
+        const Complex d = ds(i, j);
+        const double da = (s.real() * d.real() + s.imag() * d.imag()) / a;
+        report.d_zeta(i, j) = -(d.real() * a - s.real() * da) / (a * a);
+      }
+    }
+  }
   if (options.compare) {
     const Network<double>& other = *options.compare;
     report.compare_model = other.name;
@@ -584,6 +641,34 @@ void WriteSensitivityJson(const SensitivityReport& r, std::ostream& out) {
     }
     doc["transfers"] = {{"zeta", t.zeta}, {"channels", channels}};
   }
+  if (!r.damping.empty()) {
+    Json roots = Json::array();
+    for (size_t i = 0; i < r.damped.roots.size(); ++i) {
+      const DampedRoot& q = r.damped.roots[i];
+      Json dz = Json::object(), e = Json::object();
+      for (size_t j = 0; j < s.names.size(); ++j) {
+        const double d = r.d_zeta(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+        dz[s.names[j]] = Number(d);
+        e[s.names[j]] =
+            Number(q.zeta != 0.0 && s.values(j) != 0.0 ? s.values(j) / q.zeta * d : std::nan(""));
+      }
+      roots.push_back({{"re", q.s.real()},
+                       {"im", q.s.imag()},
+                       {"hz", q.hz},
+                       {"zeta", q.zeta},
+                       {"multiplicity", q.multiplicity},
+                       {"kind", q.kind},
+                       {"defective", q.defective},
+                       {"precision", q.precision},
+                       {"d_zeta", dz},
+                       {"zeta_elasticity", e}});
+    }
+    doc["damped"] = {{"damping", r.damping},
+                     {"status", ToString(r.damped.status)},
+                     {"count", r.damped.count},
+                     {"found", r.damped.found},
+                     {"roots", roots}};
+  }
   doc["finite_differences"] = {{"compared", r.compared},
                                {"worst_agreement", r.worst_agreement},
                                {"solves", s.fd_solves},
@@ -658,6 +743,9 @@ void WriteSensitivityTable(const SensitivityReport& r, std::ostream& out) {
   out << fmt::format("model {} ({}): {} modes, {} parameters\n", r.model,
                      r.units.empty() ? "units not declared" : r.units, s.modes.modes.size(),
                      s.names.size());
+  if (!r.damping.empty())
+    out << "damped (" << r.damping
+        << "): the modes below are its undamped counterpart's; its complex roots follow them\n";
   out << fmt::format("{:>4}  {:>14}  {:<10}  largest elasticities (p / f) df/dp\n", "n", "Hz",
                      "kind");
   for (size_t i = 0; i < s.modes.modes.size(); ++i) {
@@ -677,6 +765,15 @@ void WriteSensitivityTable(const SensitivityReport& r, std::ostream& out) {
       "frequency test (sigma {:.3g} relative): Fisher information of {} modes in {} parameters, "
       "rank {}, condition {:.3g}\n",
       f.sigma, f.modes.size(), f.parameters.size(), f.rank, f.condition);
+  if (!r.damping.empty()) {
+    out << fmt::format("damped roots (count {}, found {}): n, Hz, zeta, multiplicity, kind\n",
+                       r.damped.count, r.damped.found);
+    for (size_t i = 0; i < r.damped.roots.size(); ++i) {
+      const DampedRoot& q = r.damped.roots[i];
+      out << fmt::format("{:>4}  {:>14.8g}  {:>10.5g}  {:>2}  {}\n", i + 1, q.hz, q.zeta,
+                         q.multiplicity, q.kind.empty() ? "-" : q.kind);
+    }
+  }
   for (size_t c = 0; c < r.transfer_labels.size(); ++c) {
     const TransferPeaks& t = r.transfers;
     out << fmt::format("receptance {} (zeta {:.3g}): mode, residue, single-mode peak at Hz\n",
@@ -822,6 +919,7 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
     }
     out << "</table>\n";
   }
+  if (!r.damping.empty()) WriteDampedRootsHtml(r, out);
   if (!r.transfer_labels.empty()) WriteTransferHtml(r, out);
   if (r.has_test) WriteTestCorrelationHtml(r, out);
   if (!r.compare_model.empty()) {

@@ -23,6 +23,7 @@
 #include "ad/network_sensitivity.hpp"
 #include "core/io/loaded_model.hpp"
 #include "core/io/measured_modes.hpp"
+#include "core/network/damped_network.hpp"
 #include "core/network/mode_correlation.hpp"
 
 namespace holzer {
@@ -86,6 +87,13 @@ struct SensitivityReport {
   /// The transfer-function peaks, when channels were given, and their labels.
   TransferPeaks transfers;
   std::vector<std::string> transfer_labels;
+  /// A damped model (FirstDamping): what damps it; the sections above are its undamped
+  /// counterpart's (WithoutDamping), and its complex roots up to the highest frequency
+  /// reported (DampedNetworkRoots, DefaultDampedRegion) with d zeta / dp per parameter (NaN
+  /// for repeated and defective roots) are here.
+  std::string damping;
+  DampedRoots damped;
+  Eigen::MatrixXd d_zeta;  ///< roots x parameters
 };
 
 /// The study sensitivity_report's options on the 3-D Mini-MAST network `net`

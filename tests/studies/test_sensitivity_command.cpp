@@ -463,6 +463,32 @@ TEST(SensitivityCommand, TipReceptancePeaksOfTheCantilever) {
   }
 }
 
+TEST(SensitivityCommand, ADampedModelsReportListsItsRootsAndTheirDampingSensitivities) {
+  // cantilever_damped: viscous cx = cy = 0.3 per length and Kelvin-Voigt eta = 1e-3 on a
+  // uniform beam are Rayleigh damping for the y plane (the tip dashpot acts along x): its
+  // roots have zeta = cy / (2 m |s|) + eta |s| / 2, and the two shares are the elasticities of
+  // zeta with respect to cy and eta (summing to 1).
+  const RunResult r =
+      RunDriver({"sensitivity", ModelPath("cantilever_damped.yaml"), "--fmax", "6", "--wrt",
+                 "beam.cy,beam.eta,beam.EIy", "--no-fd", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  const nlohmann::json& damped = doc.at("damped");
+  EXPECT_EQ(damped.at("count"), damped.at("found"));
+  int seen = 0;
+  for (const nlohmann::json& q : damped.at("roots")) {
+    if (q.at("kind") != "bending-y") continue;
+    ++seen;
+    const double a = std::hypot(q.at("re").get<double>(), q.at("im").get<double>());
+    const double viscous = 0.3 / (2.0 * a), kelvin = 1e-3 * a / 2.0;
+    EXPECT_NEAR(q.at("zeta").get<double>(), viscous + kelvin, 1e-12) << q;
+    const nlohmann::json& e = q.at("zeta_elasticity");
+    EXPECT_NEAR(e.at("beam.cy").get<double>(), viscous / (viscous + kelvin), 1e-8) << q;
+    EXPECT_NEAR(e.at("beam.eta").get<double>(), kelvin / (viscous + kelvin), 1e-8) << q;
+  }
+  EXPECT_GE(seen, 1);
+}
+
 TEST(SensitivityCommand, FiniteDifferencesOnAStatedSample) {
   // --fd-sample 2: the two parameters with the largest elasticities (beam.L, then one of
   // beam.EI and beam.m, all 1/2 in size) are differenced, four re-solves each; the rest stay
