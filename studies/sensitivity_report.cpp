@@ -235,6 +235,19 @@ void WriteTestCorrelationHtml(const SensitivityReport& r, std::ostream& out) {
   }
 }
 
+/// "NAME +0.500; ..." of the three entries (value, parameter) largest in magnitude, escaped
+/// for HTML, each value in `format`.
+std::string LargestThree(std::vector<std::pair<double, int>> e,
+                         const std::vector<std::string>& names, const char* format = "{:+.3f}") {
+  std::sort(e.begin(), e.end(),
+            [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+  std::string top;
+  for (size_t k = 0; k < std::min<size_t>(3, e.size()); ++k)
+    top +=
+        EscapeXml(names[e[k].second]) + " " + fmt::format(fmt::runtime(format), e[k].first) + "; ";
+  return top;
+}
+
 /// A damped model's complex roots: per root its frequency, damping ratio and the three largest
 /// normalised sensitivities of the damping ratio (p / zeta) d zeta / dp.
 void WriteDampedRootsHtml(const SensitivityReport& r, std::ostream& out) {
@@ -257,11 +270,7 @@ void WriteDampedRootsHtml(const SensitivityReport& r, std::ostream& out) {
       if (std::isfinite(d) && s.values(j) != 0.0 && q.zeta != 0.0)
         e.emplace_back(s.values(j) / q.zeta * d, static_cast<int>(j));
     }
-    std::sort(e.begin(), e.end(),
-              [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
-    std::string top;
-    for (size_t k = 0; k < std::min<size_t>(3, e.size()); ++k)
-      top += fmt::format("{} {:+.3f}; ", EscapeXml(s.names[e[k].second]), e[k].first);
+    const std::string top = LargestThree(e, s.names);
     out << fmt::format(
         "<tr><td>{}</td><td>{:.8g}</td><td>{:.5g}</td><td>{}</td><td class=\"l\">{}</td>"
         "<td>{:.1e}</td><td class=\"l\">{}</td></tr>\n",
@@ -317,11 +326,7 @@ void WriteTransferHtml(const SensitivityReport& r, std::ostream& out) {
           worst = std::isfinite(worst) ? std::max(worst, gap) : gap;
         }
       }
-      std::sort(e.begin(), e.end(),
-                [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
-      std::string top;
-      for (size_t k = 0; k < std::min<size_t>(3, e.size()); ++k)
-        top += fmt::format("{} {:+.3f}; ", EscapeXml(s.names[e[k].second]), e[k].first);
+      const std::string top = LargestThree(e, s.names);
       out << fmt::format(
           "<tr><td>{}</td><td>{:.8g}</td><td>{:.6g}</td><td>{:.6g}</td><td>{:.6g}</td><td>{}</td>"
           "<td class=\"l\">{}</td><td>{}</td></tr>\n",
@@ -907,11 +912,7 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
         if (std::isfinite(r.fd_statics(o, j)))
           worst = std::max(worst, std::abs(r.statics.d_values(o, j) - r.fd_statics(o, j)) * scale);
       }
-      std::sort(e.begin(), e.end(),
-                [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
-      std::string top;
-      for (size_t t = 0; t < std::min<size_t>(3, e.size()); ++t)
-        top += fmt::format("{} {:+.3f}; ", EscapeXml(s.names[e[t].second]), e[t].first);
+      const std::string top = LargestThree(e, s.names);
       out << fmt::format(
           "<tr><td class=\"l\">{}</td><td>{:.6g}</td><td class=\"l\">{}</td>"
           "<td>{:.1e}</td></tr>\n",
@@ -1008,11 +1009,7 @@ void WriteSensitivityHtml(const SensitivityReport& r, std::ostream& out) {
               if (std::isfinite(fd))
                 worst = std::max(worst, std::abs(g.d_values[k](q, j) - fd) * scale / top);
             }
-            std::sort(e.begin(), e.end(), [](const auto& a, const auto& b) {
-              return std::abs(a.first) > std::abs(b.first);
-            });
-            for (size_t t = 0; t < std::min<size_t>(3, e.size()); ++t)
-              top3 += fmt::format("{} {:+.3g}; ", EscapeXml(s.names[e[t].second]), e[t].first);
+            top3 = LargestThree(e, s.names, "{:+.3g}");
             check = fmt::format("{:.1e}", worst);
           }
           out << fmt::format(
