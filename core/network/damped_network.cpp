@@ -397,7 +397,7 @@ bool PhaseChange(const DampedOperator& op, const ContourPoint& a, const ContourP
   const Complex h = b.s - a.s;
   const double dphase = Wrap(b.log.imag() - a.log.imag());
   const double predicted = (0.5 * (a.slope + b.slope) * h).imag();
-  if (std::abs(a.slope * h) <= kPi / 4.0 && std::abs(b.slope * h) <= kPi / 4.0 &&
+  if (std::abs(a.slope * h) <= kPi / 2.0 && std::abs(b.slope * h) <= kPi / 2.0 &&
       std::abs(dphase - predicted) <= kPi / 8.0) {
     *change = dphase;
     return true;
@@ -620,7 +620,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   bool counted = false;
   for (int attempt = 0; attempt < 4 && !counted; ++attempt) {
     counted = Winding(
-        op, BoxPath(region.sigma_min, region.sigma_max, -region.omega_max, region.omega_max, 32),
+        op, BoxPath(region.sigma_min, region.sigma_max, -region.omega_max, region.omega_max, 16),
         &count);
     if (!counted) {
       region.sigma_min -= 0.01 * scale, region.sigma_max += 0.01 * scale;
@@ -821,7 +821,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
       if (r >= 0 && roots[r].kind.empty()) roots[r].kind = "real";
     }
   };
-  scan_axis(region.sigma_min, region.sigma_max, 128);
+  scan_axis(region.sigma_min, region.sigma_max, 64);
   const auto total = [&]() {
     int found = 0;
     for (const DampedRoot& r : roots) found += (r.s.imag() > 0.0 ? 2 : 1) * r.multiplicity;
@@ -857,7 +857,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     for (const DampedRoot& q : known) {
       if (q.s.imag() != 0.0) continue;
       for (const double level : {1.0, 1e-2, 1e-4}) {
-        const double h = level * (region.sigma_max - region.sigma_min) / 128.0;
+        const double h = level * (region.sigma_max - region.sigma_min) / 64.0;
         scan_axis(std::max(region.sigma_min, q.s.real() - h),
                   std::min(region.sigma_max, q.s.real() + h), 64);
       }
