@@ -11,18 +11,25 @@
 //   into pieces short enough that none has a pole anywhere in it (DampedWaveSize <= 2 on the
 //   region's boundary, where |k + lambda| and so the wave size are largest), so det D(s) is
 //   analytic there and the argument principle counts its zeros: the winding of det D along the
-//   boundary, followed by log det D (a sparse LU) and its slope tr(D^-1 D') with the step
-//   halved until the slope times the step is below pi / 4 at both ends and the phase change
-//   agrees with the slopes' trapezoidal rule (no aliasing past a nearby zero).
-// - Roots are found from the undamped network's Wittrick-Williams roots (s = i omega) by
-//   Newton steps on the Rayleigh functional, s <- s - x^T D x / x^T D' x with x from inverse
-//   iteration (quadratic for simple and semisimple roots); the real axis separately, by sign
-//   changes of det D(sigma), which is real there, refined by bisection; each root's
-//   multiplicity by the winding along a small circle around it.
+//   boundary, followed by log det D (a sparse LU) and its slope d/ds log det D (= tr(D^-1 D'),
+//   taken by a forward difference of log det), the step halved until the slope times the step
+//   is below pi / 2 at both ends and the phase change agrees with the slopes' trapezoidal rule
+//   to pi / 8 (no aliasing past a nearby zero).
+// - Roots are found from the undamped network's Wittrick-Williams roots (s = i omega),
+//   continued as the damping ramps from 0 to 1: Newton steps on the Rayleigh functional,
+//   s <- s - x^T D x / x^T D' x with x <- D^-1 D' x (quadratic for simple and semisimple
+//   roots), a step accepted while the mode's MAC with the last stays above 0.8; a repeated
+//   undamped root from the basis the damping splits (the eigenvectors of the pencil of D's
+//   change with the damping scale), one branch per mode; each root polished on an operator cut
+//   for a small region around it. The real axis separately, by sign changes of det D(sigma),
+//   which is real there, refined by bisection; s = 0 (rigid modes) by a small circle.
 // - The count must close: roots found on the axis plus twice those above it (with
-//   multiplicity) equal the region's winding number; if not, boxes of the upper half-region
-//   are bisected while their winding exceeds the roots found in them, and Newton starts from
-//   the boxes left. A count that still does not close is a status with a message.
+//   multiplicity) equal the region's winding number; if not, the axis next to each real root
+//   is scanned finely, multiplicities are taken by small circles, boxes of the upper
+//   half-region are bisected while their winding exceeds the roots found in them and Newton
+//   starts from the boxes left. A count that still does not close is a status with a message.
+//   Roots farther apart than their combined precision (with D's rounding bound) are distinct;
+//   a root Newton reaches only linearly with multiplicity 2 is defective (no derivative).
 // - Kelvin-Voigt damping puts an essential singularity at s = -1 / eta (EI (1 + eta s) = 0,
 //   where roots accumulate): the region's left edge is kept at half that distance from it,
 //   and the result says so.
@@ -84,8 +91,9 @@ class DampedOperator {
                         const Eigen::VectorXcd& y) const;
 
   /// log det D(s) = log |det D| + i arg det D (arg in (-pi, pi]), and with d_log_det given its
-  /// derivative d/ds log det D = tr(D^-1 dD/ds); false when D(s) is singular to working
-  /// precision (s on a root).
+  /// derivative d/ds log det D (= tr(D^-1 dD/ds), by a forward difference of log det at a step
+  /// 1e-7 of the region's size); false when D(s) is singular to working precision (s on a
+  /// root).
   bool LogDeterminant(Complex s, Complex* log_det, Complex* d_log_det = nullptr) const;
   /// The number of evaluations of LogDeterminant so far.
   int evaluations() const { return evaluations_; }
