@@ -1384,8 +1384,13 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
           q.defective ? "  defective: no derivative" : "");
       for (size_t j = 0; j < names.size() && !q.defective; ++j) {
         if (branches[i].size() == 0) {
+          // A rate below rounding in elasticity units (|p ds/dp| < 1e-12 |s|: a parameter
+          // that does not reach this mode) is printed as 0 (JSON and CSV keep the numbers).
+          const double p = std::abs(net.Parameter(names[j]));
+          const bool none = std::abs(d(i, j)) * (p > 0.0 ? p : 1.0) < 1e-12 * std::abs(q.s);
           out << fmt::format("        d/d {}: Re {:.8g}, Im {:.8g}, zeta {:.8g}\n", names[j],
-                             d(i, j).real(), d(i, j).imag(), d_zeta(i, j));
+                             none ? 0.0 : d(i, j).real(), none ? 0.0 : d(i, j).imag(),
+                             none ? 0.0 : d_zeta(i, j));
           continue;
         }
         out << fmt::format("        d/d {} (branches):", names[j]);
