@@ -457,16 +457,38 @@ Eigen::VectorXcd Probe(int n) {
 /// The rounding bound of a root at s with mode x: 4 eps |x|^T |D| |x| / |x^T D' x| (the
 /// uncertainty of x^T D x over its slope; large next to a coalescence, where the slope
 /// vanishes). 0 without a mode.
-double RoundingBound(const DampedOperator& op, Complex s, const Eigen::VectorXcd& x) {
-  if (x.size() != op.dofs().n_dofs) return 0.0;
-  Eigen::SparseMatrix<Complex> dD;
-  const Eigen::SparseMatrix<Complex> D = op.Assemble(s, &dD);
+double RoundingBound(const Eigen::SparseMatrix<Complex>& D, const Eigen::SparseMatrix<Complex>& dD,
+                     const Eigen::VectorXcd& x) {
   double form = 0.0;
   for (int k = 0; k < D.outerSize(); ++k)
     for (Eigen::SparseMatrix<Complex>::InnerIterator it(D, k); it; ++it)
       form += std::abs(x(it.row())) * std::abs(it.value()) * std::abs(x(it.col()));
   const double slope = std::abs(Complex(x.transpose() * (dD * x)));
   return slope > 0.0 ? 4.0 * kEps * form / slope : std::numeric_limits<double>::infinity();
+}
+double RoundingBound(const DampedOperator& op, Complex s, const Eigen::VectorXcd& x) {
+  if (x.size() != op.dofs().n_dofs) return 0.0;
+  Eigen::SparseMatrix<Complex> dD;
+  const Eigen::SparseMatrix<Complex> D = op.Assemble(s, &dD);
+  return RoundingBound(D, dD, x);
+}
+
+/// m vectors near the null space of D at a root next to `shifted` (inverse subspace
+/// iteration there: two solves from m independent probes, the root's eigenvalues then the
+/// smallest by far); empty when D cannot be factorised at `shifted`.
+Eigen::MatrixXcd NullBasis(const DampedOperator& op, Complex shifted, int m) {
+  const int n = op.dofs().n_dofs;
+  bool ok = false;
+  DampedOperator::Factorisation& f = op.Factor(op.Assemble(shifted), &ok);
+  if (!ok) return {};
+  Eigen::MatrixXcd X(n, m);
+  for (int k = 0; k < m; ++k) {
+    Eigen::VectorXcd b = Probe(n);
+    for (int q = 0; q < n; ++q) b(q) *= std::polar(1.0, 0.9 * k * q);  // independent probes
+    X.col(k) = f.solve(b);
+  }
+  for (int k = 0; k < m; ++k) X.col(k) = f.solve(Eigen::VectorXcd(X.col(k)));
+  return X;
 }
 
 struct NewtonResult {
@@ -515,12 +537,7 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
     r.x = x;
     r.step = std::abs(step);
     r.s += step;
-    // The rounding of x^T D x: 4 eps |x|^T |D| |x| over the slope.
-    double absform = 0.0;
-    for (int k = 0; k < D.outerSize(); ++k)
-      for (Eigen::SparseMatrix<Complex>::InnerIterator itD(D, k); itD; ++itD)
-        absform += std::abs(x(itD.row())) * std::abs(itD.value()) * std::abs(x(itD.col()));
-    r.rounding = 4.0 * kEps * absform / std::abs(r.slope);
+    r.rounding = RoundingBound(D, dD, x);  // of x^T D x over the slope
     if (!std::isfinite(r.s.real()) || !std::isfinite(r.s.imag())) return r;
     if (r.step <= 4.0 * kEps * std::abs(r.s) + r.rounding) {
       r.converged = true;
@@ -533,12 +550,9 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
 /// The mode of a root at s: one inverse iteration next to it, largest component 1 (empty if
 /// D cannot be factorised there).
 Eigen::VectorXcd NullVector(const DampedOperator& op, Complex s) {
-  bool ok = false;
-  DampedOperator::Factorisation& f =
-      op.Factor(op.Assemble(s + 1e-10 * std::max(std::abs(s), 1.0)), &ok);
-  if (!ok) return {};
-  Eigen::VectorXcd x = f.solve(Probe(op.dofs().n_dofs));
-  x = f.solve(Eigen::VectorXcd(x));
+  const Eigen::MatrixXcd X = NullBasis(op, s + 1e-10 * std::max(std::abs(s), 1.0), 1);
+  if (X.size() == 0) return {};
+  const Eigen::VectorXcd x = X.col(0);
   if (!x.allFinite() || !(x.cwiseAbs().maxCoeff() > 0.0)) return {};
   return x / x.cwiseAbs().maxCoeff();
 }
@@ -575,12 +589,10 @@ void DescribeRoot(const DampedOperator& op, DampedRoot* r) {
   r->hz = r->s.imag() / (2.0 * kPi);
   r->zeta = std::abs(r->s) > 0.0 ? -r->s.real() / std::abs(r->s) : 0.0;
   r->node_displacements = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(net.nodes.size()), 6);
+  if (r->x.size() != op.dofs().n_dofs) return;
   for (size_t n = 0; n < net.nodes.size(); ++n)
-    for (int k = 0; k < 6; ++k) {
-      const int g = op.dofs().node_dof[n][k];
-      if (g >= 0 && g < r->x.size())
-        r->node_displacements(static_cast<Eigen::Index>(n), k) = r->x(g);
-    }
+    r->node_displacements.row(static_cast<Eigen::Index>(n)) =
+        NodeDisplacements(op.dofs(), static_cast<int>(n), r->x).transpose();
 }
 
 }  // namespace
@@ -709,16 +721,8 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     {
       const DampedOperator& op0 = operator_at(0.0);
       const int nd = op0.dofs().n_dofs;
-      bool ok = false;
-      DampedOperator::Factorisation& f = op0.Factor(op0.Assemble(s0 * (1.0 + 1e-9)), &ok);
-      if (ok) {
-        Eigen::MatrixXcd X(nd, group);
-        for (int g = 0; g < group; ++g) {
-          Eigen::VectorXcd b = Probe(nd);
-          for (int q = 0; q < nd; ++q) b(q) *= std::polar(1.0, 0.9 * g * q);
-          X.col(g) = f.solve(b);
-        }
-        for (int g = 0; g < group; ++g) X.col(g) = f.solve(Eigen::VectorXcd(X.col(g)));
+      Eigen::MatrixXcd X = NullBasis(op0, s0 * (1.0 + 1e-9), group);
+      if (X.size() > 0) {
         if (group > 1) {
           X = Eigen::HouseholderQR<Eigen::MatrixXcd>(X).householderQ() *
               Eigen::MatrixXcd::Identity(nd, group);
@@ -966,18 +970,9 @@ NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
   if (!(omega > 0.0) || !std::isfinite(omega))
     throw std::invalid_argument("network '" + net.name + "': damped response at omega = " +
                                 std::to_string(omega) + ", expected a finite omega > 0 (rad/s)");
-  for (const NodeLoad& l : loads)
-    if (l.node < 0 || l.node >= static_cast<int>(net.nodes.size()))
-      throw std::invalid_argument("network '" + net.name + "': a load on node index " +
-                                  std::to_string(l.node) + ", which does not exist");
   // A thin region around i omega: its pieces are those D(i omega) needs.
   const DampedOperator op(net, DampedRegion{-0.01 * omega, 0.01 * omega, omega}, nullptr, true);
-  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(op.dofs().n_dofs);
-  for (const NodeLoad& l : loads)
-    for (int k = 0; k < 6; ++k) {
-      const int g = op.dofs().node_dof[l.node][k];
-      if (g >= 0) f(g) += l.load(k);
-    }
+  const Eigen::VectorXcd f = NetworkLoadVector(op.structure(), op.dofs(), loads).cast<Complex>();
   NetworkResponse out;
   out.complex = true;
   out.node_displacements = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(net.nodes.size()), 6);
@@ -994,13 +989,11 @@ NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
                   " rad/s (an undamped root; residual " + std::to_string(residual) + ")";
     return out;
   }
-  for (size_t n = 0; n < net.nodes.size(); ++n)
-    for (int k = 0; k < 6; ++k) {
-      const int g = op.dofs().node_dof[n][k];
-      if (g < 0) continue;
-      out.node_displacements(static_cast<Eigen::Index>(n), k) = u(g).real();
-      out.node_displacements_imag(static_cast<Eigen::Index>(n), k) = u(g).imag();
-    }
+  for (size_t n = 0; n < net.nodes.size(); ++n) {
+    const Eigen::Matrix<Complex, 6, 1> d = NodeDisplacements(op.dofs(), static_cast<int>(n), u);
+    out.node_displacements.row(static_cast<Eigen::Index>(n)) = d.real().transpose();
+    out.node_displacements_imag.row(static_cast<Eigen::Index>(n)) = d.imag().transpose();
+  }
   return out;
 }
 
@@ -1015,17 +1008,8 @@ Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const
   const int n = op.dofs().n_dofs;
   // The null space: inverse subspace iteration next to the root (its m eigenvalues are then
   // the smallest by far), orthonormalised.
-  const Complex shifted = r.s + 1e-9 * std::max(std::abs(r.s), 1.0);
-  bool ok = false;
-  DampedOperator::Factorisation& f = op.Factor(op.Assemble(shifted), &ok);
-  if (!ok) return out;
-  Eigen::MatrixXcd X(n, m);
-  for (int k = 0; k < m; ++k) {
-    Eigen::VectorXcd b = Probe(n);
-    for (int q = 0; q < n; ++q) b(q) *= std::polar(1.0, 0.9 * k * q);  // independent probes
-    X.col(k) = f.solve(b);
-  }
-  for (int k = 0; k < m; ++k) X.col(k) = f.solve(Eigen::VectorXcd(X.col(k)));
+  Eigen::MatrixXcd X = NullBasis(op, r.s + 1e-9 * std::max(std::abs(r.s), 1.0), m);
+  if (X.size() == 0) return out;
   X = Eigen::HouseholderQR<Eigen::MatrixXcd>(X).householderQ() * Eigen::MatrixXcd::Identity(n, m);
   Eigen::SparseMatrix<Complex> dD;
   op.Assemble(r.s, &dD);

@@ -159,6 +159,13 @@ struct DampedRoots {
 /// std::invalid_argument as DampedOperator does.
 DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& region);
 
+/// The damping ratio's rate d zeta for a root s moving by ds (zeta = -Re s / |s|): -(dRe |s| -
+/// Re s d|s|) / |s|^2 with d|s| = (Re s dRe + Im s dIm) / |s|.
+inline double DampingRatioRate(Complex s, Complex ds) {
+  const double a = std::abs(s), da = (s.real() * ds.real() + s.imag() * ds.imag()) / a;
+  return -(ds.real() * a - s.real() * da) / (a * a);
+}
+
 /// The root of net next to `near` (a root of a nearby network: the same model before a
 /// parameter step, for finite differences and continuation): Newton from near.s with its
 /// mode, polished as DampedNetworkRoots does; *status kNoConvergence when Newton does not
@@ -175,8 +182,9 @@ Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedR
 /// complex amplitudes u (time factor e^(i omega t)) of D(i omega) u = F, every member exact at
 /// i omega with its damping; node_displacements and node_displacements_imag hold Re u and Im u
 /// (complex true). kNumericalIssue when D(i omega) is singular (an undamped root). Throws
-/// std::invalid_argument as DampedOperator does and for omega <= 0 or a load on a node that
-/// does not exist.
+/// std::invalid_argument as DampedOperator does, for omega <= 0 and for a load that
+/// NetworkLoadVector refuses (a node that does not exist, a value that is not finite, a DOF the
+/// network does not solve).
 NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
                                        const std::vector<NodeLoad>& loads);
 
