@@ -93,10 +93,7 @@ int RunDampedMiniMast(int argc, const char* const* argv, std::ostream& out, std:
   for (size_t i = 0; i < r.roots.size(); ++i) {
     const DampedRoot& q = r.roots[i];
     const double a = std::abs(q.s);
-    const auto zeta_rate = [&](Complex ds) {
-      const double da = (q.s.real() * ds.real() + q.s.imag() * ds.imag()) / a;
-      return -(ds.real() * a - q.s.real() * da) / (a * a);
-    };
+    const auto zeta_rate = [&](Complex ds) { return DampingRatioRate(q.s, ds); };
     const auto d_zeta = [&](int j) { return zeta_rate(d(static_cast<Eigen::Index>(i), j)); };
     // A repeated pair: the rates of the branches each parameter splits off.
     const Eigen::MatrixXcd branches = q.multiplicity > 1 && !q.defective

@@ -1243,21 +1243,11 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
   const Network<double> net = model.network();
   DampedRegion region;
   if (!roots.region.empty()) {
-    std::vector<double> v;
-    std::stringstream in(roots.region);
-    for (std::string cell; std::getline(in, cell, ',');) {
-      try {
-        v.push_back(EvaluateArithmetic(Trim(cell)));
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument("--region " + roots.region + ": " + e.what());
-      }
-    }
-    if (v.size() != 3 || !(v[0] < v[1]) || !(v[2] > 0.0) || !std::isfinite(v[0]) ||
-        !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    const std::string expected = "--region: expected SIGMA_MIN,SIGMA_MAX,OMEGA_MAX (rad/s)";
+    const Eigen::Vector3d v = ParseComponents(roots.region, roots.region, "--region", expected);
+    if (!(v[0] < v[1]) || !(v[2] > 0.0) || !v.allFinite())
       throw std::invalid_argument(
-          "--region: expected SIGMA_MIN,SIGMA_MAX,OMEGA_MAX (rad/s) with SIGMA_MIN < SIGMA_MAX "
-          "and OMEGA_MAX > 0, got '" +
-          roots.region + "'");
+          expected + " with SIGMA_MIN < SIGMA_MAX and OMEGA_MAX > 0, got '" + roots.region + "'");
     region = {v[0], v[1], v[2]};
   } else if (roots.fmax_hz > 0.0 && std::isfinite(roots.fmax_hz)) {
     region = DefaultDampedRegion(2.0 * M_PI * roots.fmax_hz);
@@ -1285,11 +1275,7 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
   for (size_t i = 0; i < r.roots.size() && !names.empty(); ++i)
     if (r.roots[i].multiplicity > 1 && !r.roots[i].defective)
       branches[i] = DampedRepeatedRootDerivatives(net, r, i, names);
-  const auto zeta_rate = [](Complex s, Complex ds) {
-    const double a = std::abs(s), da = (s.real() * ds.real() + s.imag() * ds.imag()) / a;
-    return -(ds.real() * a - s.real() * da) / (a * a);
-  };
-  const auto d_zeta = [&](size_t i, size_t j) { return zeta_rate(r.roots[i].s, d(i, j)); };
+  const auto d_zeta = [&](size_t i, size_t j) { return DampingRatioRate(r.roots[i].s, d(i, j)); };
   const bool success = r.status == ComputationStatus::kSuccess;
   if (!success) err << "holzer roots: " << r.message << "\n";
   const auto kind = [](const DampedRoot& q) { return q.kind.empty() ? std::string("-") : q.kind; };
@@ -1343,7 +1329,7 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
             for (Eigen::Index k = 0; k < branches[i].rows(); ++k) {
               const Complex mu = branches[i](k, static_cast<Eigen::Index>(j));
               a.push_back(Number(mu.real())), b.push_back(Number(mu.imag()));
-              c.push_back(Number(zeta_rate(q.s, mu)));
+              c.push_back(Number(DampingRatioRate(q.s, mu)));
             }
             bre[names[j]] = a, bim[names[j]] = b, bz[names[j]] = c;
           }
@@ -1397,7 +1383,7 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
         for (Eigen::Index k = 0; k < branches[i].rows(); ++k) {
           const Complex mu = branches[i](k, static_cast<Eigen::Index>(j));
           out << fmt::format(" Re {:.8g}, Im {:.8g}, zeta {:.8g};", mu.real(), mu.imag(),
-                             zeta_rate(q.s, mu));
+                             DampingRatioRate(q.s, mu));
         }
         out << "\n";
       }

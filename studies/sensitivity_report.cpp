@@ -385,15 +385,9 @@ SensitivityReport BuildSensitivityReport(const LoadedModel& model,
     const Eigen::MatrixXcd ds = DampedRootDerivatives(damped, report.damped, p.names);
     report.d_zeta =
         Eigen::MatrixXd::Constant(ds.rows(), ds.cols(), std::numeric_limits<double>::quiet_NaN());
-    for (Eigen::Index i = 0; i < ds.rows(); ++i) {
-      const Complex s = report.damped.roots[i].s;
-      const double a = std::abs(s);
-      for (Eigen::Index j = 0; j < ds.cols(); ++j) {
-        const Complex d = ds(i, j);
-        const double da = (s.real() * d.real() + s.imag() * d.imag()) / a;
-        report.d_zeta(i, j) = -(d.real() * a - s.real() * da) / (a * a);
-      }
-    }
+    for (Eigen::Index i = 0; i < ds.rows(); ++i)
+      for (Eigen::Index j = 0; j < ds.cols(); ++j)
+        report.d_zeta(i, j) = DampingRatioRate(report.damped.roots[i].s, ds(i, j));
   }
   if (options.compare) {
     const Network<double>& other = *options.compare;
