@@ -235,11 +235,11 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
   }
   structure_ = SubdivideNetwork(net, counts_);
   dofs_ = NumberNetworkDofs(structure_);
-  // Fail early on what the damped member does not provide.
-  for (size_t m = 0; m < structure_.members.size(); ++m)
-    DampedLocalStiffness(structure_.members[m].section, Geometry(structure_, static_cast<int>(m)).L,
-                         Complex(0.0, region.omega_max),
-                         SolvedMotions(structure_, static_cast<int>(m)));
+  // Fail early on what the damped member does not provide: once per member (its pieces share
+  // its section).
+  for (size_t m = 0; m < net.members.size(); ++m)
+    DampedLocalStiffness(net.members[m].section, Geometry(net, static_cast<int>(m)).L / counts_[m],
+                         Complex(0.0, region.omega_max), SolvedMotions(net, static_cast<int>(m)));
 }
 
 Eigen::SparseMatrix<Complex> DampedOperator::Assemble(Complex s,
