@@ -109,15 +109,16 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
   auto section_of = [&](const MapView& item) {
     Section<double> s{};
     const std::pair<const char*, double*> keys[] = {
-        {"EA", &s.EA},           {"GJ", &s.GJ},       {"EIx", &s.EIx},
-        {"EIy", &s.EIy},         {"m", &s.m},         {"Ip", &s.Ip},
-        {"F0", &s.F0},           {"kGAx", &s.kGAx},   {"kGAy", &s.kGAy},
-        {"rIx", &s.rIx},         {"rIy", &s.rIy},     {"phi_a", &s.phi_a},
-        {"omega_a", &s.omega_a}, {"phi_t", &s.phi_t}, {"omega_t", &s.omega_t},
-        {"kx", &s.kx},           {"ky", &s.ky},       {"kz", &s.kz},
-        {"krz", &s.krz},         {"Gx", &s.Gx},       {"Gy", &s.Gy},
-        {"cx", &s.cx},           {"cy", &s.cy},       {"cz", &s.cz},
-        {"crz", &s.crz},         {"eta", &s.eta},     {"gamma", &s.gamma}};
+        {"EA", &s.EA},           {"GJ", &s.GJ},        {"EIx", &s.EIx},
+        {"EIy", &s.EIy},         {"m", &s.m},          {"Ip", &s.Ip},
+        {"F0", &s.F0},           {"kGAx", &s.kGAx},    {"kGAy", &s.kGAy},
+        {"rIx", &s.rIx},         {"rIy", &s.rIy},      {"phi_a", &s.phi_a},
+        {"omega_a", &s.omega_a}, {"phi_t", &s.phi_t},  {"omega_t", &s.omega_t},
+        {"kx", &s.kx},           {"ky", &s.ky},        {"kz", &s.kz},
+        {"krz", &s.krz},         {"Gx", &s.Gx},        {"Gy", &s.Gy},
+        {"cx", &s.cx},           {"cy", &s.cy},        {"cz", &s.cz},
+        {"crz", &s.crz},         {"eta", &s.eta},      {"gamma", &s.gamma},
+        {"zeta_a", &s.zeta_a},   {"zeta_t", &s.zeta_t}};
     for (const auto& [key, field] : keys) *field = Optional(item, key, 0.0);
     return s;
   };
@@ -139,9 +140,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     std::vector<std::string> allowed = {"name", "from", "to"};
     allowed.insert(allowed.end(), section.begin(), section.end());
     for (const char* k :
-         {"ref",   "offset_from", "offset_to", "F0",      "kGAx", "kGAy", "rIx", "rIy",
-          "phi_a", "omega_a",     "phi_t",     "omega_t", "kx",   "ky",   "kz",  "krz",
-          "Gx",    "Gy",          "cx",        "cy",      "cz",   "crz",  "eta", "gamma"})
+         {"ref",     "offset_from", "offset_to", "F0",  "kGAx", "kGAy",  "rIx",    "rIy",   "phi_a",
+          "omega_a", "phi_t",       "omega_t",   "kx",  "ky",   "kz",    "krz",    "Gx",    "Gy",
+          "cx",      "cy",          "cz",        "crz", "eta",  "gamma", "zeta_a", "zeta_t"})
       allowed.push_back(k);
     item.CheckKeys(allowed, "for a network member");
     for (const std::string& k : required)

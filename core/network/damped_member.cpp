@@ -2,7 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <stdexcept>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -63,22 +62,41 @@ struct MotionJets {
   Jet gamma = {};
   Jet kGA = {}, rI = {};  // a Timoshenko plane's shear stiffness and rotary inertia
 };
-MotionJets JetsOf(const Section<double>& s, const Section<double>& ds, MemberMotion motion) {
+/// The appendage's factor on the inertia at s: 1 - phi + phi (omega^2 + 2 zeta omega s) / (s^2 +
+/// 2 zeta omega s + omega^2) (own derivation: an absorber of mass dM on a spring dM omega^2 and a
+/// dashpot 2 zeta omega dM, driven by the member's displacement u, moves as y = u (omega^2 + 2 zeta
+/// omega s) / (s^2 + 2 zeta omega s + omega^2) and pushes on the member with -dM s^2 y; at s = i w,
+/// zeta = 0 it is EffectiveSection's 1 - phi + phi / (1 - w^2 / omega^2)); 1 without absorbers.
+Jet DampedAbsorberFactor(Jet phi, Jet omega, Jet zeta, Jet s) {
+  if (omega.v == 0.0) return Real(1.0, 0.0);
+  const Jet two_zeta_omega = Real(2.0, 0.0) * zeta * omega, omega2 = omega * omega;
+  const Jet spring = omega2 + two_zeta_omega * s;
+  return Real(1.0, 0.0) + Real(-1.0, 0.0) * phi + phi * spring / (s * s + spring);
+}
+
+MotionJets JetsOf(const Section<double>& s, const Section<double>& ds, MemberMotion motion,
+                  Jet sj) {
+  const Jet translation = DampedAbsorberFactor(Real(s.phi_a, ds.phi_a), Real(s.omega_a, ds.omega_a),
+                                               Real(s.zeta_a, ds.zeta_a), sj);
   switch (motion) {
     case MemberMotion::kBendingX:
-      return {Real(s.EIx, ds.EIx), Real(s.m, ds.m),
+      return {Real(s.EIx, ds.EIx), Real(s.m, ds.m) * translation,
               Real(s.kx, ds.kx),   Real(s.F0 + s.Gx, ds.F0 + ds.Gx),
               Real(s.cx, ds.cx),   Real(s.eta, ds.eta)};
     case MemberMotion::kBendingY:
-      return {Real(s.EIy, ds.EIy), Real(s.m, ds.m),
+      return {Real(s.EIy, ds.EIy), Real(s.m, ds.m) * translation,
               Real(s.ky, ds.ky),   Real(s.F0 + s.Gy, ds.F0 + ds.Gy),
               Real(s.cy, ds.cy),   Real(s.eta, ds.eta)};
     case MemberMotion::kAxial:
-      return {Real(s.EA, ds.EA), Real(s.m, ds.m),   Real(s.kz, ds.kz),
-              Real(0.0, 0.0),    Real(s.cz, ds.cz), Real(s.eta, ds.eta)};
-    case MemberMotion::kTorsion:
-      return {Real(s.GJ, ds.GJ), Real(s.Ip, ds.Ip),   Real(s.krz, ds.krz),
-              Real(0.0, 0.0),    Real(s.crz, ds.crz), Real(s.eta, ds.eta)};
+      return {Real(s.EA, ds.EA), Real(s.m, ds.m) * translation,
+              Real(s.kz, ds.kz), Real(0.0, 0.0),
+              Real(s.cz, ds.cz), Real(s.eta, ds.eta)};
+    case MemberMotion::kTorsion: {
+      const Jet rotation = DampedAbsorberFactor(
+          Real(s.phi_t, ds.phi_t), Real(s.omega_t, ds.omega_t), Real(s.zeta_t, ds.zeta_t), sj);
+      return {Real(s.GJ, ds.GJ), Real(s.Ip, ds.Ip) * rotation, Real(s.krz, ds.krz),
+              Real(0.0, 0.0),    Real(s.crz, ds.crz),          Real(s.eta, ds.eta)};
+    }
   }
   return {};
 }
@@ -179,20 +197,11 @@ MatrixJet<2> RodBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
   return Stiffness(P, Q);
 }
 
-void CheckProvided(const Section<double>& s, const MotionSet& motions) {
-  (void)motions;
-  if (s.omega_a > 0.0 || s.omega_t > 0.0)
-    throw std::invalid_argument(
-        "complex roots of a member with an appendage (omega_a / omega_t > 0) are not provided "
-        "yet: its absorbers' poles lie on the imaginary axis, where the roots accumulate");
-}
-
 }  // namespace
 
 Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex s,
                                const MotionSet& motions, const PieceDirection* direction,
                                Matrix12c* derivative) {
-  CheckProvided(section, motions);
   const bool with = direction != nullptr && derivative != nullptr;
   const Section<double> none{};
   const Section<double>& ds = with ? direction->section : none;
@@ -205,7 +214,7 @@ Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex
     if (!motions[p]) continue;
     const auto motion = static_cast<MemberMotion>(p);
     const MotionDofs sel = MotionSelection(motion);
-    MotionJets j = JetsOf(section, ds, motion);
+    MotionJets j = JetsOf(section, ds, motion, sj);
     j.gamma = gamma;
     Eigen::Matrix<Complex, 4, 4> v = Eigen::Matrix<Complex, 4, 4>::Zero(), d = v;
     if (IsRodMotion(motion)) {
@@ -239,7 +248,8 @@ double DampedWaveSize(const Section<double>& section, double L, Complex s,
     if (!motions[p]) continue;
     const auto motion = static_cast<MemberMotion>(p);
     Jet S_s, load;
-    MotionCoefficients(JetsOf(section, none, motion), Jet{s, 0.0}, &S_s, &load);
+    const MotionJets j = JetsOf(section, none, motion, Jet{s, 0.0});
+    MotionCoefficients(j, Jet{s, 0.0}, &S_s, &load);
     if (IsRodMotion(motion)) {
       size = std::max(size, std::sqrt(std::abs(load.v * L * L / S_s.v)));
     } else if (IsTimoshenko(PlaneOf(section, motion).kGA)) {
@@ -257,7 +267,7 @@ double DampedWaveSize(const Section<double>& section, double L, Complex s,
                                 .maxCoeff());
     } else {
       const double q = std::abs(load.v * std::pow(L, 4) / S_s.v);
-      const double n = std::abs(JetsOf(section, none, motion).N.v * L * L / S_s.v);
+      const double n = std::abs(j.N.v * L * L / S_s.v);
       size = std::max(size, std::sqrt(0.5 * (n + std::sqrt(n * n + 4.0 * q))));
     }
   }

@@ -23,9 +23,11 @@
 // derivative, exp([A E; 0 A]) = [exp(A) L(A, E); 0 exp(A)], exact to rounding.
 //
 // Timoshenko planes (kGA > 0): TimoshenkoBlock in the .cpp, the state (w, L psi, L^2 M / EI_s,
-// L^3 Q / EI_s) with kGA damped as EI is. Not provided (refused with a message by
-// DampedLocalStiffness): appendages (their absorbers' poles on the imaginary axis make roots
-// accumulate there).
+// L^3 Q / EI_s) with kGA damped as EI is. Appendages (member3d.hpp's EffectiveSection) with
+// their absorbers' damping zeta_a, zeta_t: the inertia m (Ip) becomes m times 1 - phi + phi
+// (omega^2 + 2 zeta omega s) / (s^2 + 2 zeta omega s + omega^2), with poles at the absorbers' own
+// roots s = omega (-zeta +- i sqrt(1 - zeta^2)), where the member's roots accumulate (the
+// network's roots exclude a small square around each: core/network/damped_network.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -48,7 +50,6 @@ struct PieceDirection {
 
 /// The piece's local 12x12 dynamic stiffness at s (the layout of LocalDynamicStiffness) of its
 /// solved motions, and with direction and derivative given, its derivative in that direction.
-/// Throws std::invalid_argument for an appendage.
 Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex s,
                                const MotionSet& motions, const PieceDirection* direction = nullptr,
                                Matrix12c* derivative = nullptr);

@@ -6,6 +6,7 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -59,6 +60,22 @@ double Wrap(double phase) {
   while (phase > kPi) phase -= 2.0 * kPi;
   while (phase <= -kPi) phase += 2.0 * kPi;
   return phase;
+}
+
+/// The boundary of a box, counter-clockwise, `per_side` points per side.
+std::vector<Complex> BoxPath(double s0, double s1, double w0, double w1, int per_side) {
+  std::vector<Complex> p;
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s0 + (s1 - s0) * i / per_side, w0);
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s1, w0 + (w1 - w0) * i / per_side);
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s1 - (s1 - s0) * i / per_side, w1);
+  for (int i = 0; i < per_side; ++i) p.emplace_back(s0, w1 - (w1 - w0) * i / per_side);
+  return p;
+}
+
+/// True when the square (or its conjugate) meets the region.
+bool Meets(const DampedExclusion& e, const DampedRegion& r) {
+  const double h = e.half_width, re = e.center.real(), im = e.center.imag();
+  return im - h < r.omega_max && re + h > r.sigma_min && re - h < r.sigma_max;
 }
 
 /// Points on the region's boundary (corners and 8 per edge).
@@ -178,6 +195,46 @@ DampedRegion DefaultDampedRegion(double omega_max) {
   return {-omega_max, omega_max / 20.0, omega_max};
 }
 
+std::vector<DampedExclusion> AbsorberExclusions(const Network<double>& net, double relative) {
+  std::vector<DampedExclusion> out;
+  std::vector<std::pair<double, double>> keys;
+  std::vector<std::vector<std::string>> owners;
+  for (const NetworkMember<double>& m : net.members) {
+    const Section<double>& s = m.section;
+    for (auto [omega, zeta] : {std::pair{s.omega_a, s.zeta_a}, std::pair{s.omega_t, s.zeta_t}}) {
+      if (!(omega > 0.0)) continue;
+      size_t k = 0;
+      while (k < keys.size() && keys[k] != std::pair{omega, zeta}) ++k;
+      if (k == keys.size()) keys.emplace_back(omega, zeta), owners.emplace_back();
+      if (owners[k].empty() || owners[k].back() != m.name) owners[k].push_back(m.name);
+    }
+  }
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const auto [omega, zeta] = keys[k];
+    DampedExclusion e;
+    e.center = omega * Complex(-zeta, std::sqrt(1.0 - zeta * zeta));
+    e.half_width = relative * omega;
+    std::string members;
+    for (const std::string& name : owners[k])
+      members += (members.empty() ? "'" : ", '") + name + "'";
+    char text[160];
+    std::snprintf(text, sizeof(text), " (omega = %.6g rad/s, zeta = %.6g)", omega, zeta);
+    e.what =
+        "absorbers of member" + std::string(owners[k].size() > 1 ? "s " : " ") + members + text;
+    out.push_back(e);
+  }
+  return out;
+}
+
+bool Excluded(const std::vector<DampedExclusion>& squares, Complex s) {
+  for (const DampedExclusion& e : squares)
+    for (const Complex c : {e.center, std::conj(e.center)})
+      if (std::abs(s.real() - c.real()) <= e.half_width &&
+          std::abs(s.imag() - c.imag()) <= e.half_width)
+        return true;
+  return false;
+}
+
 DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& region,
                                const std::vector<int>* counts, bool for_response)
     : net_(net) {
@@ -209,24 +266,36 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
           std::to_string(-1.0 / m.section.eta) + " of member '" + m.name +
           "': keep sigma_min to its right");
   scale_ = std::max(region.omega_max, region.sigma_max - region.sigma_min);
-  const std::vector<Complex> samples = BoundarySamples(region);
+  // The largest wave size of each member on the boundaries (the region's, and for roots its
+  // absorbers' squares': D is analytic between them, so that is where the size is largest),
+  // with the damping and along the ramp to none (one discretisation serves the continuation).
+  std::vector<double> sizes(net.members.size(), 0.0);
+  for (const double t : {0.0, 0.5, 1.0}) {
+    if (counts != nullptr) break;
+    const Network<double> scaled = ScaledDamping(net, t);
+    std::vector<Complex> samples = BoundarySamples(region);
+    if (!for_response)
+      for (const DampedExclusion& e : AbsorberExclusions(scaled, region.exclusion)) {
+        if (!Meets(e, region)) continue;
+        for (const Complex c : {e.center, std::conj(e.center)})
+          for (const Complex& s : BoxPath(c.real() - e.half_width, c.real() + e.half_width,
+                                          c.imag() - e.half_width, c.imag() + e.half_width, 4))
+            samples.push_back(s);
+      }
+    for (size_t m = 0; m < net.members.size(); ++m) {
+      const double L = Geometry(net, static_cast<int>(m)).L;
+      const MotionSet motions = SolvedMotions(net, static_cast<int>(m));
+      for (const Complex& s : samples)
+        sizes[m] = std::max(sizes[m], DampedWaveSize(scaled.members[m].section, L, s, motions));
+    }
+  }
   counts_.assign(net.members.size(), 1);
   for (size_t m = 0; m < net.members.size(); ++m) {
     if (counts != nullptr) {
       counts_ = *counts;
       break;
     }
-    const MemberGeometry<double> g = Geometry(net, static_cast<int>(m));
-    const MotionSet motions = SolvedMotions(net, static_cast<int>(m));
-    double size = 0.0;
-    // With its damping and along the ramp to none (one discretisation serves the continuation).
-    for (const double t : {0.0, 0.5, 1.0}) {
-      Section<double> section = net.members[m].section;
-      for (double* v : {&section.cx, &section.cy, &section.cz, &section.crz, &section.eta}) *v *= t;
-      for (const Complex& s : samples)
-        size = std::max(size, DampedWaveSize(section, g.L, s, motions));
-    }
-    const int n = static_cast<int>(std::ceil(size / kDampedPieceSize));
+    const int n = static_cast<int>(std::ceil(sizes[m] / kDampedPieceSize));
     if (n > kDampedMaxPieces)
       throw std::invalid_argument("damped roots: member '" + net.members[m].name + "' needs " +
                                   std::to_string(n) + " pieces for this region (at most " +
@@ -235,11 +304,6 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
   }
   structure_ = SubdivideNetwork(net, counts_);
   dofs_ = NumberNetworkDofs(structure_);
-  // Fail early on what the damped member does not provide: once per member (its pieces share
-  // its section).
-  for (size_t m = 0; m < net.members.size(); ++m)
-    DampedLocalStiffness(net.members[m].section, Geometry(net, static_cast<int>(m)).L / counts_[m],
-                         Complex(0.0, region.omega_max), SolvedMotions(net, static_cast<int>(m)));
 }
 
 Eigen::SparseMatrix<Complex> DampedOperator::Assemble(Complex s,
@@ -430,16 +494,6 @@ bool Winding(const DampedOperator& op, const std::vector<Complex>& points, int* 
   return std::abs(turns - *winding) < 1e-3;
 }
 
-/// The boundary of a box, counter-clockwise, `per_side` points per side.
-std::vector<Complex> BoxPath(double s0, double s1, double w0, double w1, int per_side) {
-  std::vector<Complex> p;
-  for (int i = 0; i < per_side; ++i) p.emplace_back(s0 + (s1 - s0) * i / per_side, w0);
-  for (int i = 0; i < per_side; ++i) p.emplace_back(s1, w0 + (w1 - w0) * i / per_side);
-  for (int i = 0; i < per_side; ++i) p.emplace_back(s1 - (s1 - s0) * i / per_side, w1);
-  for (int i = 0; i < per_side; ++i) p.emplace_back(s0, w1 - (w1 - w0) * i / per_side);
-  return p;
-}
-
 std::vector<Complex> CirclePath(Complex c, double r, int n) {
   std::vector<Complex> p;
   for (int i = 0; i < n; ++i) p.push_back(c + std::polar(r, 2.0 * kPi * i / n));
@@ -613,9 +667,72 @@ DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& regi
   return r;
 }
 
+namespace {
+
+/// The squares of the absorbers' roots that meet the region, the region widened (and its
+/// top raised) so that none crosses its boundary: a square is either inside or outside it,
+/// and no root asked for is dropped. Notes what moved.
+std::vector<DampedExclusion> CutSquares(const Network<double>& net, DampedRegion* region,
+                                        std::vector<std::string>* notes) {
+  std::vector<DampedExclusion> inside;
+  for (const DampedExclusion& e : AbsorberExclusions(net, region->exclusion)) {
+    if (!Meets(e, *region)) continue;
+    const double h = e.half_width, re = e.center.real(), im = e.center.imag();
+    if (!(im - h > 0.0))
+      throw std::invalid_argument("damped roots: the " + e.what +
+                                  " have their root at Im s = " + std::to_string(im) +
+                                  ", within the square of half-width " + std::to_string(h) +
+                                  " left out around it from the real axis: give a smaller "
+                                  "exclusion or absorbers farther from critical damping");
+    const DampedRegion before = *region;
+    if (im + h >= region->omega_max) region->omega_max = im + 2.0 * h;
+    if (re - h <= region->sigma_min) region->sigma_min = re - 2.0 * h;
+    if (re + h >= region->sigma_max) region->sigma_max = re + 2.0 * h;
+    if (region->omega_max != before.omega_max || region->sigma_min != before.sigma_min ||
+        region->sigma_max != before.sigma_max)
+      notes->push_back("the region grew to sigma " + std::to_string(region->sigma_min) + " .. " +
+                       std::to_string(region->sigma_max) + ", omega_max " +
+                       std::to_string(region->omega_max) + " to hold the square of the " + e.what);
+    inside.push_back(e);
+  }
+  return inside;
+}
+
+/// The undamped network's roots and modes below omega_top, in the windows between its
+/// appendages' frequencies (a band of relative half-width `relative` left out around each:
+/// the roots accumulate there, and the continuation's squares hold them).
+NetworkModes UndampedStarts(const Network<double>& net, double omega_top, double relative) {
+  const Network<double> undamped = WithoutDamping(net);
+  std::vector<double> edges = {0.0};
+  for (const double w : AppendageFrequencies(undamped))
+    if (w * (1.0 - relative) < omega_top)
+      edges.push_back(w * (1.0 - relative)), edges.push_back(w * (1.0 + relative));
+  edges.push_back(omega_top);
+  NetworkModes all;
+  for (size_t i = 0; i + 1 < edges.size(); i += 2) {
+    if (!(edges[i + 1] > edges[i])) continue;
+    FrequencyRequest request;
+    request.min_omega = edges[i], request.max_omega = edges[i + 1];
+    const NetworkModes w = ComputeNetworkModes(undamped, request);
+    FrequencyResult& f = all.frequencies;
+    f.omega.insert(f.omega.end(), w.frequencies.omega.begin(), w.frequencies.omega.end());
+    f.multiplicity.insert(f.multiplicity.end(), w.frequencies.multiplicity.begin(),
+                          w.frequencies.multiplicity.end());
+    all.modes.insert(all.modes.end(), w.modes.begin(), w.modes.end());
+  }
+  return all;
+}
+
+}  // namespace
+
 DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& requested) {
   DampedRoots out;
   DampedRegion region = requested;
+  if (!(region.exclusion > 0.0 && region.exclusion < 0.5))
+    throw std::invalid_argument(
+        "damped roots: expected the absorbers' exclusion 0 < e < 0.5 (a "
+        "fraction of |s_a|), got " +
+        std::to_string(region.exclusion));
   for (const NetworkMember<double>& m : net.members)
     if (m.section.eta > 0.0 && region.sigma_min <= -0.5 / m.section.eta) {
       region.sigma_min = -0.5 / m.section.eta;
@@ -624,6 +741,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
                           ": the region's left edge moved to sigma = " +
                           std::to_string(region.sigma_min) + " (roots accumulate there)");
     }
+  out.excluded = CutSquares(net, &region, &out.notes);
   out.region = region;
   const DampedOperator op(net, region);
   const double scale = std::max(region.omega_max, region.sigma_max - region.sigma_min);
@@ -640,12 +758,30 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
       out.region = region;
     }
   }
+  // Less the squares' (each with its conjugate's, equal: det D(conj s) = conj det D(s)); a
+  // square whose boundary det D cannot be followed on (a root on it) grown by 10 %.
+  for (DampedExclusion& e : out.excluded) {
+    bool done = false;
+    for (int attempt = 0; attempt < 4 && counted && !done; ++attempt) {
+      const Complex c = e.center;
+      int w = 0;
+      done = Winding(op,
+                     BoxPath(c.real() - e.half_width, c.real() + e.half_width,
+                             c.imag() - e.half_width, c.imag() + e.half_width, 8),
+                     &w);
+      if (done)
+        count -= 2 * w;
+      else
+        e.half_width *= 1.1;
+    }
+    counted = counted && done;
+  }
   if (!counted) {
     out.status = ComputationStatus::kNumericalIssue;
     out.message =
         "damped roots: the argument principle could not follow det D along the region's "
-        "boundary (a root on it, or det D lost to rounding there: a smaller region, e.g. sigma_min "
-        "nearer 0, may help)";
+        "boundary or an absorbers' square (a root on it, or det D lost to rounding there: a "
+        "smaller region, e.g. sigma_min nearer 0, may help)";
     return out;
   }
   out.count = count;
@@ -663,7 +799,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   const auto add = [&](NewtonResult n, int undamped, int multiplicity) {
     if (n.s.imag() < 0.0) n.s = std::conj(n.s), n.x = n.x.conjugate();
     if (std::abs(n.s.imag()) <= 1e-12 * std::abs(n.s)) n.s = Complex(n.s.real(), 0.0);
-    if (!Inside(region, n.s)) return -1;
+    if (!Inside(region, n.s) || Excluded(out.excluded, n.s)) return -1;
     // How far this root may be from a known one and still be it: its step and the rounding
     // of D at it (a bisected root's bracket is tighter than what D can tell apart).
     const double uncertainty = n.step + std::max(n.rounding, RoundingBound(op, n.s, n.x));
@@ -691,9 +827,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   };
   // Starting points: the undamped network's roots, continued as the damping ramps from 0 to 1
   // (Newton at each step from the last; the step halved where Newton fails).
-  FrequencyRequest request;
-  request.max_omega = 1.2 * region.omega_max;
-  const NetworkModes undamped_modes = ComputeNetworkModes(WithoutDamping(net), request);
+  const NetworkModes undamped_modes = UndampedStarts(net, 1.2 * region.omega_max, region.exclusion);
   const FrequencyResult& undamped = undamped_modes.frequencies;
   for (double w : undamped.omega) out.undamped_hz.push_back(w / (2.0 * kPi));
   std::vector<std::unique_ptr<DampedOperator>> ramp;
@@ -884,6 +1018,21 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     while (!boxes.empty() && ++guard < 400 && out.found != out.count) {
       const Box b = boxes.back();
       boxes.pop_back();
+      // A box that meets a square: the parts of it outside the square instead.
+      bool cut = false;
+      for (const DampedExclusion& e : out.excluded) {
+        const double q0 = e.center.real() - e.half_width, q1 = e.center.real() + e.half_width;
+        const double p0 = e.center.imag() - e.half_width, p1 = e.center.imag() + e.half_width;
+        if (q1 <= b.s0 || q0 >= b.s1 || p1 <= b.w0 || p0 >= b.w1) continue;
+        const double m0 = std::max(b.s0, q0), m1 = std::min(b.s1, q1);
+        if (q0 > b.s0) boxes.push_back({b.s0, q0, b.w0, b.w1});
+        if (q1 < b.s1) boxes.push_back({q1, b.s1, b.w0, b.w1});
+        if (p0 > b.w0) boxes.push_back({m0, m1, b.w0, p0});
+        if (p1 < b.w1) boxes.push_back({m0, m1, p1, b.w1});
+        cut = true;
+        break;
+      }
+      if (cut) continue;
       int w = 0;
       if (!Winding(op, BoxPath(b.s0, b.s1, b.w0, b.w1, 8), &w)) continue;
       int inside = 0;
@@ -934,6 +1083,11 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   std::sort(roots.begin(), roots.end(),
             [](const DampedRoot& a, const DampedRoot& b) { return std::abs(a.s) < std::abs(b.s); });
   out.roots = roots;
+  for (DampedExclusion& e : out.excluded)
+    for (const DampedRoot& r : roots)
+      if (std::abs(r.s.real() - e.center.real()) <= 4.0 * e.half_width &&
+          std::abs(r.s.imag() - e.center.imag()) <= 4.0 * e.half_width)
+        ++e.roots_near;
   out.evaluations = op.evaluations();
   if (out.found != out.count) {
     out.status = ComputationStatus::kNumericalIssue;
@@ -998,11 +1152,17 @@ NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
 }
 
 Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
-                                               size_t i, const std::vector<std::string>& names) {
+                                               size_t i, const std::vector<std::string>& names,
+                                               const Eigen::MatrixXd* directions) {
   const DampedRoot& r = roots.roots.at(i);
   const int m = r.multiplicity;
-  Eigen::MatrixXcd out =
-      Eigen::MatrixXcd::Constant(m, static_cast<Eigen::Index>(names.size()), Complex(kNaN, kNaN));
+  if (directions != nullptr && directions->rows() != static_cast<Eigen::Index>(names.size()))
+    throw std::invalid_argument(
+        "DampedRepeatedRootDerivatives: " + std::to_string(directions->rows()) +
+        " direction rows for " + std::to_string(names.size()) + " parameters");
+  const Eigen::Index columns =
+      directions != nullptr ? directions->cols() : static_cast<Eigen::Index>(names.size());
+  Eigen::MatrixXcd out = Eigen::MatrixXcd::Constant(m, columns, Complex(kNaN, kNaN));
   if (r.defective) return out;
   const DampedOperator op(net, roots.region);
   const int n = op.dofs().n_dofs;
@@ -1015,18 +1175,26 @@ Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const
   op.Assemble(r.s, &dD);
   const Eigen::MatrixXcd As = X.transpose() * (dD * X);
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(As);
-  for (size_t j = 0; j < names.size(); ++j) {
-    Eigen::MatrixXcd Ap(m, m);
+  // Y^T D_p X per parameter; a direction's is their combination (linear in the change).
+  std::vector<Eigen::MatrixXcd> forms(names.size(), Eigen::MatrixXcd(m, m));
+  for (size_t j = 0; j < names.size(); ++j)
     for (int a = 0; a < m; ++a)
       for (int b = 0; b < m; ++b)
-        Ap(a, b) =
+        forms[j](a, b) =
             op.ParameterForm(r.s, names[j], Eigen::VectorXcd(X.col(b)), Eigen::VectorXcd(X.col(a)));
+  for (Eigen::Index c = 0; c < columns; ++c) {
+    Eigen::MatrixXcd Ap = Eigen::MatrixXcd::Zero(m, m);
+    for (size_t j = 0; j < names.size(); ++j) {
+      const double w = directions != nullptr ? (*directions)(static_cast<Eigen::Index>(j), c)
+                                             : (static_cast<Eigen::Index>(j) == c ? 1.0 : 0.0);
+      if (w != 0.0) Ap += w * forms[j];
+    }
     const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(Eigen::MatrixXcd(-lu.solve(Ap)));
     std::vector<Complex> mu(eig.eigenvalues().data(), eig.eigenvalues().data() + m);
     std::sort(mu.begin(), mu.end(), [](const Complex& a, const Complex& b) {
       return a.imag() != b.imag() ? a.imag() < b.imag() : a.real() < b.real();
     });
-    for (int k = 0; k < m; ++k) out(k, static_cast<Eigen::Index>(j)) = mu[k];
+    for (int k = 0; k < m; ++k) out(k, c) = mu[k];
   }
   return out;
 }

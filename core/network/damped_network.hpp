@@ -33,6 +33,13 @@
 // - Kelvin-Voigt damping puts an essential singularity at s = -1 / eta (EI (1 + eta s) = 0,
 //   where roots accumulate): the region's left edge is kept at half that distance from it,
 //   and the result says so.
+// - An appendage's absorbers put a pole of the inertia at their own roots s_a = omega_a (-zeta_a
+//   +- i sqrt(1 - zeta_a^2)), where the member's roots accumulate (infinitely many, ever closer
+//   to s_a): a square around s_a and one around its conjugate are left out of the region
+//   (DampedExclusion), the count is the region's winding less the squares', the continuation
+//   starts from the undamped roots outside the squares' frequency bands, the box search cuts
+//   the squares out of its boxes, and the result lists each square with the roots found next
+//   to it.
 #pragma once
 
 #include <Eigen/Core>
@@ -50,10 +57,29 @@
 
 namespace holzer {
 
-/// sigma_min <= Re s <= sigma_max, |Im s| <= omega_max (rad/s).
+/// sigma_min <= Re s <= sigma_max, |Im s| <= omega_max (rad/s), less a square of half-width
+/// `exclusion` |s_a| around each absorber root s_a (DampedExclusion).
 struct DampedRegion {
   double sigma_min = 0.0, sigma_max = 0.0, omega_max = 0.0;
+  double exclusion = 0.01;
 };
+
+/// A square of the s-plane left out of a region, around a pole of D(s) where roots accumulate
+/// (an appendage's absorbers' root, Im center > 0; its conjugate's square is left out too):
+/// |Re (s - center)| <= half_width and |Im (s - center)| <= half_width.
+struct DampedExclusion {
+  Complex center;
+  double half_width = 0.0;
+  std::string what;  ///< e.g. "absorbers of member 'beam1' (omega_a = 94.25 rad/s, zeta_a = 0.02)"
+  int roots_near = 0;  ///< roots found outside it within 4 half-widths of its center
+};
+
+/// The absorbers' roots of net's appendages (one square per distinct omega and zeta, naming
+/// the members that carry them), half-width `relative` times |s_a| = omega.
+std::vector<DampedExclusion> AbsorberExclusions(const Network<double>& net, double relative);
+
+/// True when s lies in one of the squares or in its conjugate.
+bool Excluded(const std::vector<DampedExclusion>& squares, Complex s);
 
 /// The region's default for roots up to omega_max: sigma from -omega_max (damping ratios up to
 /// 1 at |s| = omega_max, and every overdamped root above -omega_max) to +omega_max / 20 (so
@@ -65,10 +91,11 @@ DampedRegion DefaultDampedRegion(double omega_max);
 /// analytic function on the whole region).
 class DampedOperator {
  public:
-  /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), an appendage,
-  /// or a region that is empty or not finite. The pieces: enough for
-  /// the network and for it with its damping scaled down to 0 (ScaledDamping), or `counts`
-  /// when given (another operator's, so that vectors are shared). Hysteretic damping (a
+  /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), or a region
+  /// that is empty or not finite. The pieces: enough for the network and for it with its
+  /// damping scaled down to 0 (ScaledDamping) on the region's boundary and the boundaries of
+  /// its absorbers' squares, or `counts` when given (another operator's, so that vectors are
+  /// shared). Hysteretic damping (a
   /// member's gamma > 0) is not causal: refused unless for_response (D on the imaginary axis
   /// only, DampedHarmonicResponse).
   DampedOperator(const Network<double>& net, const DampedRegion& region,
@@ -145,7 +172,8 @@ struct DampedRoots {
   ComputationStatus status = ComputationStatus::kSuccess;
   std::string message;
   DampedRegion region;
-  std::vector<std::string> notes;  ///< the region's adjustments (Kelvin-Voigt singularities)
+  std::vector<std::string> notes;         ///< the region's adjustments (Kelvin-Voigt singularities)
+  std::vector<DampedExclusion> excluded;  ///< the squares left out (appendages' absorbers)
   /// The argument principle's count of roots in the whole region (both half-planes), and the
   /// roots found there: on the real axis plus twice those above it, with multiplicity.
   int count = 0;
@@ -192,7 +220,10 @@ NetworkResponse DampedHarmonicResponse(const Network<double>& net, double omega,
 /// parameter the rates ds/dp of the m branches a change of that parameter alone splits off,
 /// the eigenvalues mu of the small pencil (X^T D_p X) v = -mu (X^T D_s X) v on a basis X of
 /// the root's modes (rows by increasing Im, then Re; NaN for a defective root, which has none).
+/// With `directions` (names.size() x k) the rates along each of its columns instead, a combined
+/// change sum_j c_j dp_j (whose branches are not the sums of single parameters' branches).
 Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
-                                               size_t i, const std::vector<std::string>& names);
+                                               size_t i, const std::vector<std::string>& names,
+                                               const Eigen::MatrixXd* directions = nullptr);
 
 }  // namespace holzer

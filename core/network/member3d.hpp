@@ -83,16 +83,23 @@ struct Section {
   /// Hysteretic loss factor gamma >= 0 of every stiffness, EI (1 + i gamma sgn omega): not
   /// causal, so for frequency responses only (roots and transients refuse it).
   T gamma = T(0.0);
+  /// The appendage absorbers' damping ratios (of phi_a, omega_a and of phi_t, omega_t), each
+  /// 0 <= zeta < 1: a dashpot 2 zeta omega_a dM beside each absorber's spring, so that
+  /// m_eff(s) = m (1 - phi_a + phi_a (omega_a^2 + 2 zeta_a omega_a s) / (s^2 + 2 zeta_a omega_a s
+  /// + omega_a^2)) (DampedAbsorberFactor, core/network/damped_member.cpp).
+  T zeta_a = T(0.0);
+  T zeta_t = T(0.0);
 };
 
 /// The section on scalar U, every property converted by f (e.g. ScalarCast<U>, or to Dual
 /// constants of a given derivative length).
 template <class U, class T, class F>
 Section<U> MapSection(const Section<T>& s, F&& f) {
-  return {f(s.EA),      f(s.GJ),   f(s.EIx), f(s.EIy), f(s.m),     f(s.Ip),      f(s.F0),
-          f(s.kGAx),    f(s.kGAy), f(s.rIx), f(s.rIy), f(s.phi_a), f(s.omega_a), f(s.phi_t),
-          f(s.omega_t), f(s.kx),   f(s.ky),  f(s.kz),  f(s.krz),   f(s.Gx),      f(s.Gy),
-          f(s.cx),      f(s.cy),   f(s.cz),  f(s.crz), f(s.eta),   f(s.gamma)};
+  return {f(s.EA),      f(s.GJ),    f(s.EIx),     f(s.EIy),    f(s.m),     f(s.Ip),
+          f(s.F0),      f(s.kGAx),  f(s.kGAy),    f(s.rIx),    f(s.rIy),   f(s.phi_a),
+          f(s.omega_a), f(s.phi_t), f(s.omega_t), f(s.kx),     f(s.ky),    f(s.kz),
+          f(s.krz),     f(s.Gx),    f(s.Gy),      f(s.cx),     f(s.cy),    f(s.cz),
+          f(s.crz),     f(s.eta),   f(s.gamma),   f(s.zeta_a), f(s.zeta_t)};
 }
 
 /// True when no property of the section carries a derivative (IsConstant, core/scalars.hpp).

@@ -20,10 +20,10 @@ struct NamedScalar {
 };
 
 const char* const kNodeFields[] = {"x", "y", "z"};
-const char* const kMemberFields[] = {"EA",      "GJ",   "EIx", "EIy", "m",     "Ip",      "F0",
-                                     "kGAx",    "kGAy", "rIx", "rIy", "phi_a", "omega_a", "phi_t",
-                                     "omega_t", "kx",   "ky",  "kz",  "krz",   "Gx",      "Gy",
-                                     "cx",      "cy",   "cz",  "crz", "eta",   "gamma"};
+const char* const kMemberFields[] = {
+    "EA",  "GJ",    "EIx",     "EIy",   "m",       "Ip",  "F0",    "kGAx",   "kGAy",  "rIx",
+    "rIy", "phi_a", "omega_a", "phi_t", "omega_t", "kx",  "ky",    "kz",     "krz",   "Gx",
+    "Gy",  "cx",    "cy",      "cz",    "crz",     "eta", "gamma", "zeta_a", "zeta_t"};
 constexpr int kMemberFieldCount = sizeof(kMemberFields) / sizeof(kMemberFields[0]);
 const char* const kBodyFields[] = {"m", "Jxx", "Jyy", "Jzz", "Jxy", "Jxz", "Jyz", "cx", "cy", "cz"};
 const char* const kSpringFields[] = {"kx", "ky", "kz", "krx", "kry", "krz",
@@ -37,10 +37,10 @@ T* Field(Network<T>& net, int kind, int index, int field) {
     case 1:
     case 4: {
       Section<T>& s = kind == 1 ? net.members[index].section : net.tails[index].section;
-      T* f[] = {&s.EA,      &s.GJ,   &s.EIx, &s.EIy, &s.m,     &s.Ip,      &s.F0,
-                &s.kGAx,    &s.kGAy, &s.rIx, &s.rIy, &s.phi_a, &s.omega_a, &s.phi_t,
-                &s.omega_t, &s.kx,   &s.ky,  &s.kz,  &s.krz,   &s.Gx,      &s.Gy,
-                &s.cx,      &s.cy,   &s.cz,  &s.crz, &s.eta,   &s.gamma};
+      T* f[] = {&s.EA,   &s.GJ,  &s.EIx,   &s.EIy,    &s.m,       &s.Ip,    &s.F0,      &s.kGAx,
+                &s.kGAy, &s.rIx, &s.rIy,   &s.phi_a,  &s.omega_a, &s.phi_t, &s.omega_t, &s.kx,
+                &s.ky,   &s.kz,  &s.krz,   &s.Gx,     &s.Gy,      &s.cx,    &s.cy,      &s.cz,
+                &s.crz,  &s.eta, &s.gamma, &s.zeta_a, &s.zeta_t};
       static_assert(sizeof(f) / sizeof(f[0]) == kMemberFieldCount);
       return f[field];
     }
@@ -256,6 +256,14 @@ void Network<T>::Validate() const {
       if (Value(phi) > 0.0 && !(Value(omega) > 0.0))
         fail(where + ": an appendage (" + pn + " > 0) needs its natural frequency " + on + " > 0");
     }
+    for (auto [zeta, omega, zn, on] : {std::tuple{s.zeta_a, s.omega_a, "zeta_a", "omega_a"},
+                                       std::tuple{s.zeta_t, s.omega_t, "zeta_t", "omega_t"}}) {
+      if (!(Value(zeta) >= 0.0 && Value(zeta) < 1.0))
+        fail(where + ": expected the absorbers' damping ratio 0 <= " + zn +
+             " < 1 (overdamped absorbers are not provided), got " + std::to_string(Value(zeta)));
+      if (Value(zeta) > 0.0 && !(Value(omega) > 0.0))
+        fail(where + ": absorber damping " + zn + " > 0 needs an appendage (" + on + " > 0)");
+    }
     if ((Value(s.rIx) > 0.0 && !(Value(s.kGAx) > 0.0)) ||
         (Value(s.rIy) > 0.0 && !(Value(s.kGAy) > 0.0)))
       fail(where +
@@ -381,7 +389,9 @@ void Network<T>::Validate() const {
                                  {"cz", s.cz},
                                  {"crz", s.crz},
                                  {"eta", s.eta},
-                                 {"gamma", s.gamma}})
+                                 {"gamma", s.gamma},
+                                 {"zeta_a", s.zeta_a},
+                                 {"zeta_t", s.zeta_t}})
       if (Value(v) != 0.0)
         fail(where + ": " + key +
              " is not provided on a tail (an Euler-Bernoulli member on Winkler foundations "
@@ -423,9 +433,9 @@ Network<Dual> SeedParameters(const Network<double>& net, const std::vector<std::
 std::string FirstDamping(const Network<double>& net) {
   for (const NetworkMember<double>& m : net.members) {
     const Section<double>& s = m.section;
-    const std::pair<const char*, double> fields[] = {{"cx", s.cx},   {"cy", s.cy},
-                                                     {"cz", s.cz},   {"crz", s.crz},
-                                                     {"eta", s.eta}, {"gamma", s.gamma}};
+    const std::pair<const char*, double> fields[] = {
+        {"cx", s.cx},   {"cy", s.cy},       {"cz", s.cz},         {"crz", s.crz},
+        {"eta", s.eta}, {"gamma", s.gamma}, {"zeta_a", s.zeta_a}, {"zeta_t", s.zeta_t}};
     for (const auto& [key, v] : fields)
       if (v != 0.0) return "member '" + m.name + "' (" + key + ")";
   }
@@ -441,7 +451,7 @@ Network<double> ScaledDamping(const Network<double>& net, double t) {
   Network<double> out = net;
   for (NetworkMember<double>& m : out.members)
     for (double* v : {&m.section.cx, &m.section.cy, &m.section.cz, &m.section.crz, &m.section.eta,
-                      &m.section.gamma})
+                      &m.section.gamma, &m.section.zeta_a, &m.section.zeta_t})
       *v *= t;
   for (NetworkSpring<double>& s : out.springs) s.c *= t;
   for (NetworkDamper<double>& d : out.dampers) d.c *= t;

@@ -117,8 +117,8 @@ TEST(SensitivityCommand, OutputWritesASelfContainedPageAndTheTables) {
   const std::string csv = ReadFile(dir / "report.csv");
   const size_t modes = doc.at("modes").size(), parameters = doc.at("parameters").size();
   EXPECT_GT(modes, 10u);
-  // 9 node coordinates, 2 members x 27 section properties (6 of them damping), 3 bodies x 10.
-  EXPECT_EQ(parameters, 93u);
+  // 9 node coordinates, 2 members x 29 section properties (8 of them damping), 3 bodies x 10.
+  EXPECT_EQ(parameters, 97u);
   // CSV: a header and one row per mode and parameter.
   EXPECT_EQ(static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n')), 1 + modes * parameters);
   // HTML: every figure inline (a heat map, the MAC, a drawing per mode, a tornado per mode

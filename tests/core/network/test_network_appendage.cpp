@@ -2,9 +2,12 @@
 // against closed forms: a simply supported member has, per wavenumber k = n pi / L and motion,
 // one root below the absorber frequency omega_a (acoustic) and one above the band gap
 // (optical); roots accumulate at omega_a, so frequencies are asked for in windows on either
-// side of it.
+// side of it. With the absorbers damped (zeta_a, zeta_t) each wavenumber's two branches are the
+// roots of a quartic in s; they accumulate at the absorbers' own roots, which the damped roots
+// leave out in small squares.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -12,6 +15,7 @@
 #include <vector>
 
 #include "ad/network_gradients.hpp"
+#include "core/network/damped_network.hpp"
 #include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
 
@@ -237,6 +241,195 @@ TEST(NetworkAppendage, GradientsOfBothBranchesAgreeWithTheClosedForm) {
       EXPECT_NEAR(g.d_omega(0, static_cast<int>(j)), fd, 1e-7 * std::abs(fd) + 1e-12)
           << names[j] << (upper_branch ? " (optical)" : " (acoustic)");
     }
+  }
+}
+
+// ---- damped absorbers (core/network/damped_member.hpp, damped_network.hpp) ----
+
+/// The roots s (Im s > 0) of one wavenumber and motion with damped absorbers: m_eff(s) s^2 + E
+/// inertia = 0 with m_eff = inertia (1 - phi + phi (a + b s) / (s^2 + b s + a)), a = omega_0^2,
+/// b = 2 zeta omega_0, is (1 - phi) s^4 + b s^3 + (a + E) s^2 + E b s + E a = 0 (own
+/// derivation; zeta = 0 gives AppendageRoots with lambda = -s^2): the companion matrix's
+/// eigenvalues, polished by Newton on the quartic.
+std::vector<Complex> DampedAppendageRoots(double E, double phi, double omega_0, double zeta) {
+  const double a = omega_0 * omega_0, b = 2.0 * zeta * omega_0;
+  const double c[5] = {E * a, E * b, a + E, b, 1.0 - phi};  // c[k] s^k
+  Eigen::Matrix4d companion = Eigen::Matrix4d::Zero();
+  for (int k = 0; k < 4; ++k) companion(0, k) = -c[3 - k] / c[4];
+  for (int k = 1; k < 4; ++k) companion(k, k - 1) = 1.0;
+  std::vector<Complex> out;
+  for (Complex s : Eigen::EigenSolver<Eigen::Matrix4d>(companion).eigenvalues()) {
+    for (int it = 0; it < 3; ++it) {
+      Complex p = c[4], dp = 0.0;
+      for (int k = 3; k >= 0; --k) dp = dp * s + p, p = p * s + c[k];
+      s -= p / dp;
+    }
+    if (s.imag() > 0.0) out.push_back(s);
+  }
+  return out;
+}
+
+/// EulerSection with damped absorbers: zeta_a = 0.05 on the translations' (omega_a = 20) and
+/// zeta_t = 0.08 on the torsion's (the same omega, so a second square of its own).
+Section<double> DampedAbsorberSection() {
+  Section<double> s = EulerSection();
+  s.zeta_a = 0.05, s.zeta_t = 0.08;
+  return s;
+}
+
+TEST(DampedAppendage, DampedMemberAtImaginarySIsTheUndampedAppendageMember) {
+  // zeta = 0 at s = i omega: member3d's stiffness of EffectiveSection(omega) on both sides of
+  // omega_a, to rounding; with zeta > 0 its derivatives in phi_a, omega_a, zeta_a, zeta_t and s
+  // are central differences'.
+  Section<double> s = EulerSection();
+  for (double w : {3.0, 12.0, 19.0, 21.5, 40.0}) {
+    // A piece as long as its waves allow (DampedWaveSize <= 2, about 1.9).
+    const double L = 1.9 / DampedWaveSize(s, 1.0, Complex(0.0, w), kAllMotions);
+    const Matrix12<double> real = LocalDynamicStiffness(s, L, w);
+    const Matrix12c K = DampedLocalStiffness(s, L, Complex(0.0, w), kAllMotions);
+    EXPECT_LT((K - real.cast<Complex>()).cwiseAbs().maxCoeff(), 1e-13 * real.cwiseAbs().maxCoeff())
+        << "omega " << w;
+  }
+  s = DampedAbsorberSection();
+  const double L = 0.4, h = 1e-6;
+  const Complex s0(-1.5, 18.0);
+  PieceDirection d;
+  d.s = 0.3, d.section.phi_a = 0.1, d.section.omega_a = 2.0, d.section.zeta_a = 0.04;
+  d.section.zeta_t = 0.02, d.section.phi_t = 0.05, d.section.omega_t = -1.0;
+  const auto at = [&](double t) {
+    Section<double> q = s;
+    q.phi_a += 0.1 * t, q.omega_a += 2.0 * t, q.zeta_a += 0.04 * t;
+    q.zeta_t += 0.02 * t, q.phi_t += 0.05 * t, q.omega_t -= t;
+    return DampedLocalStiffness(q, L, s0 + 0.3 * t, kAllMotions);
+  };
+  Matrix12c dK;
+  DampedLocalStiffness(s, L, s0, kAllMotions, &d, &dK);
+  const Matrix12c fd = (at(h) - at(-h)) / (2.0 * h);
+  EXPECT_LT((fd - dK).cwiseAbs().maxCoeff(), 1e-7 * dK.cwiseAbs().maxCoeff());
+}
+
+TEST(DampedAppendage, SimplySupportedRootsAreTheQuarticsOutsideTheSquares) {
+  // Every motion and wavenumber k = n pi / L has the quartic's two roots above the axis; those
+  // of large n crowd at the absorbers' roots s_a = omega_a (-zeta + i sqrt(1 - zeta^2)), inside
+  // the two squares (half-width 1 % of |s_a|). Every closed-form root in the region and outside
+  // the squares (51 of them) is found, to 2e-12 relative, and no other.
+  const Section<double> s = DampedAbsorberSection();
+  const Network<double> net = SimplySupported(s);
+  const DampedRegion region = DefaultDampedRegion(45.0);
+  const DampedRoots r = DampedNetworkRoots(net, region);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.count, r.found);
+  ASSERT_EQ(r.excluded.size(), 2u);
+  std::vector<Complex> expected;
+  struct Motion {
+    double stiffness, inertia;
+    int power;
+    double phi, omega_0, zeta;
+  };
+  const Motion motions[] = {{s.EIx, s.m, 4, s.phi_a, s.omega_a, s.zeta_a},
+                            {s.EIy, s.m, 4, s.phi_a, s.omega_a, s.zeta_a},
+                            {s.EA, s.m, 2, s.phi_a, s.omega_a, s.zeta_a},
+                            {s.GJ, s.Ip, 2, s.phi_t, s.omega_t, s.zeta_t}};
+  for (const Motion& motion : motions)
+    for (int n = 1; n < 2000; ++n) {
+      const double k = n * M_PI / kL;
+      const double E = motion.stiffness * std::pow(k, motion.power) / motion.inertia;
+      for (const Complex root : DampedAppendageRoots(E, motion.phi, motion.omega_0, motion.zeta))
+        if (root.real() > r.region.sigma_min && root.real() < r.region.sigma_max &&
+            root.imag() < r.region.omega_max && !Excluded(r.excluded, root))
+          expected.push_back(root);
+    }
+  EXPECT_GT(expected.size(), 40u);
+  ASSERT_EQ(r.roots.size(), expected.size());
+  for (const Complex& e : expected) {
+    double nearest = 1e300;
+    for (const DampedRoot& q : r.roots) nearest = std::min(nearest, std::abs(q.s - e));
+    EXPECT_LT(nearest, 2e-12 * std::abs(e)) << "closed form " << e;  // measured: 4.3e-13
+  }
+  for (const DampedExclusion& e : r.excluded) {
+    EXPECT_NEAR(std::abs(e.center), 20.0, 1e-12);
+    EXPECT_NE(e.what.find("'beam'"), std::string::npos) << e.what;
+    EXPECT_GT(e.roots_near, 0) << e.what;
+  }
+}
+
+TEST(DampedAppendage, GradientsOfTheAbsorbersAreCentralDifferences) {
+  // ds/dp = -(x^T D_p x) / (x^T D_s x) for the absorbers' fraction, frequency and damping
+  // ratios against central differences of re-solved roots, on both branches.
+  const Network<double> net = SimplySupported(DampedAbsorberSection());
+  const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(30.0));
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  const std::vector<std::string> names = {"beam.phi_a", "beam.omega_a", "beam.zeta_a",
+                                          "beam.zeta_t", "beam.EIx"};
+  const Eigen::MatrixXcd d = DampedRootDerivatives(net, r, names);
+  int compared = 0;
+  for (size_t j = 0; j < names.size(); ++j) {
+    const double p = net.Parameter(names[j]), h = 1e-5 * std::abs(p);
+    Network<double> up = net, down = net;
+    up.Parameter(names[j]) += h, down.Parameter(names[j]) -= h;
+    for (size_t i = 0; i < r.roots.size(); ++i) {
+      const DampedRoot& root = r.roots[i];
+      if (root.multiplicity != 1) continue;
+      ComputationStatus su, sd;
+      const Complex fd = (RefineDampedRoot(up, r.region, root, &su).s -
+                          RefineDampedRoot(down, r.region, root, &sd).s) /
+                         (2.0 * h);
+      ASSERT_EQ(su, ComputationStatus::kSuccess);
+      ASSERT_EQ(sd, ComputationStatus::kSuccess);
+      const Complex exact = d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      EXPECT_LT(std::abs(exact - fd), 1e-7 * std::abs(root.s) / std::abs(p))
+          << names[j] << " root " << root.s << " exact " << exact << " fd " << fd;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 40);
+}
+
+TEST(DampedAppendage, UndampedAbsorbersRespondAsTheRealSolverAndDampedOnesAbsorb) {
+  // zeta = 0: D(i omega) u = F is the real solver's response on both sides of omega_a; damped
+  // absorbers turn the response at omega_a finite and out of phase.
+  Network<double> net = SimplySupported(EulerSection());
+  net.nodes.push_back({"mid", Eigen::Vector3d(0.0, 0.0, 0.5 * kL)});
+  NetworkMember<double> half = net.members[0];
+  net.members[0].node_b = 2, net.members[0].name = "left";
+  half.node_a = 2, half.name = "right";
+  net.members.push_back(half);
+  NodeLoad load;
+  load.node = 2, load.load(0) = 1.0, load.load(5) = 0.3;
+  for (double w : {7.0, 18.5, 23.0}) {
+    const NetworkResponse real = NetworkHarmonicResponse(net, w, {load});
+    const NetworkResponse complex = DampedHarmonicResponse(net, w, {load});
+    ASSERT_EQ(complex.status, ComputationStatus::kSuccess) << complex.message;
+    const double size = real.node_displacements.cwiseAbs().maxCoeff();
+    EXPECT_LT((complex.node_displacements - real.node_displacements).cwiseAbs().maxCoeff(),
+              1e-12 * size)
+        << w;
+    EXPECT_LT(complex.node_displacements_imag.cwiseAbs().maxCoeff(), 1e-12 * size) << w;
+  }
+  for (NetworkMember<double>& m : net.members) m.section.zeta_a = m.section.zeta_t = 0.05;
+  const NetworkResponse at = DampedHarmonicResponse(net, 20.0, {load});
+  ASSERT_EQ(at.status, ComputationStatus::kSuccess) << at.message;
+  EXPECT_TRUE(at.node_displacements.allFinite());
+  EXPECT_GT(std::abs(at.node_displacements_imag(2, 0)),
+            1e-3 * std::abs(at.node_displacements(2, 0)));
+}
+
+TEST(DampedAppendage, FileChecksTheAbsorbersDampingRatio) {
+  Network<double> net = SimplySupported(DampedAbsorberSection());
+  net.members[0].section.zeta_a = 1.0;
+  EXPECT_THROW(net.Validate(), std::invalid_argument);
+  net.members[0].section.zeta_a = -0.1;
+  EXPECT_THROW(net.Validate(), std::invalid_argument);
+  net.members[0].section.zeta_a = 0.1, net.members[0].section.omega_a = 0.0;
+  net.members[0].section.phi_a = 0.0;
+  EXPECT_THROW(net.Validate(), std::invalid_argument);
+  // The undamped solver refuses damped absorbers, naming them.
+  Network<double> damped = SimplySupported(DampedAbsorberSection());
+  try {
+    Window(damped, 0.0, 10.0);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("zeta_a"), std::string::npos) << e.what();
   }
 }
 
