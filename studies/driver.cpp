@@ -24,6 +24,7 @@
 #include "core/network/network_response.hpp"
 #include "core/network/planar_network.hpp"
 #include "core/response.hpp"
+#include "studies/damped_roots_json.hpp"
 #include "studies/estimate_command.hpp"
 #include "studies/sensitivity_report.hpp"
 
@@ -1231,6 +1232,7 @@ int RunSensitivity(const ModelOptions& options, const ModesOptions& modes,
 struct RootsOptions {
   std::string region;  ///< SIGMA_MIN,SIGMA_MAX,OMEGA_MAX (rad/s)
   double fmax_hz = 0.0;
+  double exclusion = 0.01;  ///< DampedRegion::exclusion
   std::vector<std::string> wrt;
 };
 
@@ -1256,6 +1258,10 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
         "roots: expected --fmax HZ (> 0) or --region SIGMA_MIN,SIGMA_MAX,"
         "OMEGA_MAX");
   }
+  if (!(roots.exclusion > 0.0 && roots.exclusion < 0.5))
+    throw std::invalid_argument("--exclude: expected a fraction 0 < F < 0.5 of |s_a|, got " +
+                                std::to_string(roots.exclusion));
+  region.exclusion = roots.exclusion;
   std::vector<std::string> names;
   if (!roots.wrt.empty()) {
     std::vector<std::string> patterns;
@@ -1289,7 +1295,8 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
                      {"omega_max", r.region.omega_max},
                      {"count", r.count},
                      {"found", r.found}};
-    doc["excluded"] = r.notes;
+    doc["excluded"] = studies::ExclusionsJson<Json>(r.excluded);
+    doc["notes"] = r.notes;
     Json list = Json::array();
     for (size_t i = 0; i < r.roots.size(); ++i) {
       const DampedRoot& q = r.roots[i];
@@ -1360,6 +1367,13 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
         "half-planes), found {}\n",
         model.name(), r.region.sigma_min, r.region.sigma_max, r.region.omega_max, r.count, r.found);
     for (const std::string& note : r.notes) out << "  " << note << "\n";
+    for (const DampedExclusion& e : r.excluded)
+      out << fmt::format(
+          "  left out: the square |Re, Im (s - s_a)| <= {:.3g} around s_a = {:.6g}{:+.6g}i and "
+          "its conjugate, the root of the {} (roots accumulate there); {} root{} found within 4 "
+          "half-widths of it\n",
+          e.half_width, e.center.real(), e.center.imag(), e.what, e.roots_near,
+          e.roots_near == 1 ? "" : "s");
     out << fmt::format("{:>4}  {:>16}  {:>16}  {:>12}  {:>10}  {:>4}  {:<10}  {}\n", "n", "Re s",
                        "Im s (rad/s)", "Hz", "zeta", "mult", "kind", "precision");
     for (size_t i = 0; i < r.roots.size(); ++i) {
@@ -1449,6 +1463,10 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                    "SIGMA_MIN,SIGMA_MAX,OMEGA_MAX (rad/s): the rectangle sigma_min <= Re s <= "
                    "sigma_max, |Im s| <= omega_max")
       ->excludes(roots_fmax);
+  roots_command->add_option(
+      "--exclude", roots.exclusion,
+      "half-width of the squares left out around appendage absorbers' roots s_a, where roots "
+      "accumulate, as a fraction of |s_a| (default 0.01)");
   roots_command
       ->add_option("--wrt", roots.wrt,
                    "derivatives for the parameters matching these glob patterns (e.g. "

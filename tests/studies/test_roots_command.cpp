@@ -73,6 +73,58 @@ TEST(RootsCommand, ViscousCantileverRootsAndDerivativesInJson) {
   std::filesystem::remove(path);
 }
 
+const char* const kAbsorberBeam = R"(kind: network
+name: absorbers
+nodes:
+  - {name: a, x: 0, y: 0, z: 0}
+  - {name: b, x: 0, y: 0, z: 2}
+members:
+  - {name: beam, from: a, to: b, EIx: 1, EIy: 2, EA: 50, GJ: 3, m: 1, Ip: 0.5, ref: [1, 1, 0],
+     phi_a: 0.3, omega_a: 20, zeta_a: 0.05}
+supports:
+  - {at: a, fix: [ux, uy, uz, rz]}
+  - {at: b, fix: [ux, uy, uz, rz]}
+)";
+
+TEST(RootsCommand, AbsorbersRootsAreLeftOutAndSaidSo) {
+  // The square around s_a = 20 (-0.05 + i sqrt(1 - 0.05^2)) in JSON and in the table; the
+  // roots found outside it with d/d zeta_a; --exclude widens it.
+  const std::string path = WriteModel("absorbers.yaml", kAbsorberBeam);
+  const RunResult r =
+      RunDriver({"roots", path, "--fmax", "5", "--wrt", "beam.zeta_a", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc.at("region").at("count"), doc.at("region").at("found"));
+  ASSERT_EQ(doc.at("excluded").size(), 1u) << doc.at("excluded");
+  const nlohmann::json& e = doc.at("excluded")[0];
+  EXPECT_NEAR(e.at("re").get<double>(), -1.0, 1e-12);
+  EXPECT_NEAR(e.at("im").get<double>(), 20.0 * std::sqrt(1.0 - 0.0025), 1e-12);
+  EXPECT_NEAR(e.at("half_width").get<double>(), 0.2, 1e-12);
+  EXPECT_NE(e.at("what").get<std::string>().find("beam"), std::string::npos);
+  EXPECT_GT(e.at("roots_near").get<int>(), 0);
+  EXPECT_GT(doc.at("roots").size(), 10u);
+  for (const nlohmann::json& q : doc.at("roots")) {
+    const double re = q.at("re"), im = q.at("im");
+    EXPECT_FALSE(std::abs(re + 1.0) <= 0.2 && std::abs(im - e.at("im").get<double>()) <= 0.2);
+    EXPECT_TRUE(q.at("d_re").contains("beam.zeta_a")) << q;
+  }
+  const RunResult wide = RunDriver({"roots", path, "--fmax", "5", "--exclude", "0.05"});
+  ASSERT_EQ(wide.code, 0) << wide.err;
+  EXPECT_NE(wide.out.find("left out: the square"), std::string::npos) << wide.out;
+  EXPECT_NE(wide.out.find("s_a = -1+19.975i"), std::string::npos) << wide.out;
+  const nlohmann::json w = nlohmann::json::parse(
+      RunDriver({"roots", path, "--fmax", "5", "--exclude", "0.05", "--format", "json"}).out);
+  // 5 % of |s_a| = 1, grown by 10 % steps where det D cannot be followed along it.
+  EXPECT_GE(w.at("excluded")[0].at("half_width").get<double>(), 1.0 - 1e-12);
+  EXPECT_LE(w.at("excluded")[0].at("half_width").get<double>(), 1.4);
+  for (const char* bad : {"0.5", "0", "nan"}) {
+    const RunResult b = RunDriver({"roots", path, "--fmax", "5", "--exclude", bad});
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_NE(b.err.find("--exclude"), std::string::npos) << b.err;
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(RootsCommand, BadInputIsExitTwoWithAMessage) {
   const std::string path = WriteModel("viscous_bad.yaml", kViscousCantilever);
   const struct {
