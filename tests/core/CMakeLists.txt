@@ -16,6 +16,7 @@ holzer_add_test(test_planar_model_network SOURCES network/test_planar_model_netw
 target_compile_definitions(test_planar_model_network PRIVATE
   HOLZER_MODELS_DIR="${PROJECT_SOURCE_DIR}/studies/models")
 holzer_add_test(test_network_appendage SOURCES network/test_network_appendage.cpp LIBS holzer::ad)
+holzer_add_test(test_damped_fe SOURCES network/test_damped_fe.cpp LIBS holzer::ad holzer_test_fe)
 # The 50-digit reference (Boost.Multiprecision, header-only from libboost-dev) at -O2: its
 # arithmetic is the test's own.
 find_package(Boost 1.74 REQUIRED)

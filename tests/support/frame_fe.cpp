@@ -271,25 +271,15 @@ FeMatrix6 FeBodyMassMatrix(const FeBody& body) {
   return m;
 }
 
-FeSystem FeAssemble(const FeModel& model) {
-  Validate(model);
-  FeSystem sys;
-  sys.positions = model.nodes;
-  // Interior nodes of each member, evenly spaced between its end points.
+Eigen::MatrixXd FeAssembleElements(const FeModel& model, const FeElementMatrix& element) {
+  // Interior nodes of each member after the model nodes, members in order.
+  int positions = static_cast<int>(model.nodes.size());
   std::vector<int> first_interior(model.members.size());
   for (std::size_t e = 0; e < model.members.size(); ++e) {
-    const FeMember& mb = model.members[e];
-    const Eigen::Vector3d pa = model.nodes[mb.a] + mb.offset_a;
-    const Eigen::Vector3d pb = model.nodes[mb.b] + mb.offset_b;
-    first_interior[e] = static_cast<int>(sys.positions.size());
-    for (int k = 1; k < mb.elements; ++k) {
-      sys.positions.push_back(pa + (pb - pa) * (static_cast<double>(k) / mb.elements));
-    }
+    first_interior[e] = positions;
+    positions += model.members[e].elements - 1;
   }
-  const int ndof = 6 * static_cast<int>(sys.positions.size());
-  sys.K = Eigen::MatrixXd::Zero(ndof, ndof);
-  sys.M = Eigen::MatrixXd::Zero(ndof, ndof);
-
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(6 * positions, 6 * positions);
   for (std::size_t e = 0; e < model.members.size(); ++e) {
     const FeMember& mb = model.members[e];
     const Eigen::Vector3d pa = model.nodes[mb.a] + mb.offset_a;
@@ -299,8 +289,7 @@ FeSystem FeAssemble(const FeModel& model) {
     // Local = T * global, T = blockdiag(R^T) x 4.
     FeMatrix12 T = FeMatrix12::Zero();
     for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = R.transpose();
-    const FeMatrix12 kg = T.transpose() * FeFrameElementStiffness(mb.s, l) * T;
-    const FeMatrix12 mg = T.transpose() * FeFrameElementMass(mb.s, l) * T;
+    const FeMatrix12 global = T.transpose() * element(static_cast<int>(e), l) * T;
     for (int k = 0; k < mb.elements; ++k) {
       const int na = k == 0 ? mb.a : first_interior[e] + k - 1;
       const int nb = k == mb.elements - 1 ? mb.b : first_interior[e] + k;
@@ -308,17 +297,32 @@ FeSystem FeAssemble(const FeModel& model) {
       FeMatrix12 A = FeMatrix12::Identity();
       if (k == 0) A.topLeftCorner<6, 6>() = FeRigidLink(mb.offset_a);
       if (k == mb.elements - 1) A.bottomRightCorner<6, 6>() = FeRigidLink(mb.offset_b);
-      const FeMatrix12 ke = A.transpose() * kg * A;
-      const FeMatrix12 me = A.transpose() * mg * A;
+      const FeMatrix12 ae = A.transpose() * global * A;
       const int base[2] = {6 * na, 6 * nb};
-      for (int i = 0; i < 2; ++i) {
-        for (int j = 0; j < 2; ++j) {
-          sys.K.block<6, 6>(base[i], base[j]) += ke.block<6, 6>(6 * i, 6 * j);
-          sys.M.block<6, 6>(base[i], base[j]) += me.block<6, 6>(6 * i, 6 * j);
-        }
-      }
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+          out.block<6, 6>(base[i], base[j]) += ae.block<6, 6>(6 * i, 6 * j);
     }
   }
+  return out;
+}
+
+FeSystem FeAssemble(const FeModel& model) {
+  Validate(model);
+  FeSystem sys;
+  sys.positions = model.nodes;
+  // Interior nodes of each member, evenly spaced between its end points.
+  for (const FeMember& mb : model.members) {
+    const Eigen::Vector3d pa = model.nodes[mb.a] + mb.offset_a;
+    const Eigen::Vector3d pb = model.nodes[mb.b] + mb.offset_b;
+    for (int k = 1; k < mb.elements; ++k)
+      sys.positions.push_back(pa + (pb - pa) * (static_cast<double>(k) / mb.elements));
+  }
+  const int ndof = 6 * static_cast<int>(sys.positions.size());
+  sys.K = FeAssembleElements(
+      model, [&model](int e, double l) { return FeFrameElementStiffness(model.members[e].s, l); });
+  sys.M = FeAssembleElements(
+      model, [&model](int e, double l) { return FeFrameElementMass(model.members[e].s, l); });
   for (const FeBody& b : model.bodies)
     sys.M.block<6, 6>(6 * b.node, 6 * b.node) += FeBodyMassMatrix(b);
   for (const FeSpring& s : model.springs) {

@@ -47,6 +47,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace holzer::test {
@@ -167,6 +168,16 @@ FeMatrix6 FeBodyMassMatrix(const FeBody& body);
 
 /// Meshes and assembles the model (validated; std::invalid_argument on bad data).
 FeSystem FeAssemble(const FeModel& model);
+
+/// A local 12x12 matrix of an element of length l of member `member` (its stiffness, its mass,
+/// or e.g. a damping matrix a test builds).
+using FeElementMatrix = std::function<FeMatrix12(int member, double l)>;
+
+/// The matrix over all 6 * FeSystem::positions DOFs (FeAssemble's numbering) of every member's
+/// elements: each element's local matrix turned to global axes (local = T global, T =
+/// blockdiag(R^T) x 4) and through the rigid end offsets at the member's ends; FeAssemble's K
+/// and M are this with FeFrameElementStiffness and FeFrameElementMass, plus springs and bodies.
+Eigen::MatrixXd FeAssembleElements(const FeModel& model, const FeElementMatrix& element);
 
 /// The lowest `count` natural frequencies and (with_shapes) mode shapes: supports eliminated,
 /// dense generalised eigenproblem K phi = omega^2 M phi solved by Eigen's
