@@ -2,7 +2,8 @@
 // so every complex root is s = -zeta_n omega_n + i omega_n sqrt(1 - zeta_n^2) with omega_n the
 // undamped root and zeta_n = alpha / 2 omega_n + beta omega_n / 2; a lateral tip dashpot
 // splits the first bending pair (the x plane gains damping, the y plane keeps its Rayleigh
-// value); every count closes.
+// value); with the damped absorbers (the study's default) the damping ratios' rates in the
+// study's two options are central differences of re-solved roots; every count closes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@ namespace {
 TEST(DampedMiniMast, RayleighDampingIsClassicalRootByRoot) {
   studies::DampedMiniMastOptions o;
   o.fmax_hz = 60.0;
+  o.absorber_phi = 0.0;
   double alpha = 0.0, beta = 0.0;
   const Network<double> net = studies::DampedMiniMast(o, &alpha, &beta);
   const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(2.0 * M_PI * o.fmax_hz));
@@ -45,6 +47,7 @@ TEST(DampedMiniMast, ATipDamperSplitsTheFirstBendingPair) {
   studies::DampedMiniMastOptions o;
   o.fmax_hz = 10.0;
   o.tip_damper = 0.5;  // lbf s / ft
+  o.absorber_phi = 0.0;
   double alpha = 0.0, beta = 0.0;
   const DampedRoots r = DampedNetworkRoots(studies::DampedMiniMast(o, &alpha, &beta),
                                            DefaultDampedRegion(2.0 * M_PI * o.fmax_hz));
@@ -109,11 +112,58 @@ TEST(DampedMiniMast, ARepeatedPairHasTheBranchRatesOfItsSplit) {
   EXPECT_LT(std::min(std::abs(mu(0, 0)), std::abs(mu(1, 0))), 1e-9 * std::abs(mu(0, 0) + mu(1, 0)));
 }
 
+TEST(DampedMiniMast, DampingRatioRatesInTheOptionsAreCentralDifferences) {
+  // d zeta_n / d zeta (Rayleigh) and d zeta_n / d zeta_a (absorbers) through the parameters'
+  // directions (DampingOptionDirections): against re-solved roots of the study's model with
+  // each option moved by +-h, root by root (a repeated pair stays repeated: both branches).
+  studies::DampedMiniMastOptions o;
+  o.fmax_hz = 20.0;
+  const Network<double> net = studies::DampedMiniMast(o);
+  const DampedRegion region = DefaultDampedRegion(2.0 * M_PI * o.fmax_hz);
+  const DampedRoots r = DampedNetworkRoots(net, region);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  ASSERT_EQ(r.excluded.size(), 1u);
+  const std::vector<std::string> names = studies::DampingParameters(net);
+  const Eigen::MatrixXd directions = studies::DampingOptionDirections(net, names, o.zeta);
+  const Eigen::MatrixXcd d = DampedRootDerivatives(net, r, names) * directions.cast<Complex>();
+  for (int option = 0; option < 2; ++option) {
+    const double h = 1e-5;
+    studies::DampedMiniMastOptions up = o, down = o;
+    (option == 0 ? up.zeta : up.absorber_zeta) += h;
+    (option == 0 ? down.zeta : down.absorber_zeta) -= h;
+    const DampedRoots ru = DampedNetworkRoots(studies::DampedMiniMast(up), region);
+    const DampedRoots rd = DampedNetworkRoots(studies::DampedMiniMast(down), region);
+    ASSERT_EQ(ru.roots.size(), r.roots.size());
+    ASSERT_EQ(rd.roots.size(), r.roots.size());
+    for (size_t i = 0; i < r.roots.size(); ++i) {
+      const DampedRoot& q = r.roots[i];
+      ASSERT_EQ(ru.roots[i].multiplicity, q.multiplicity);
+      const double fd = (ru.roots[i].zeta - rd.roots[i].zeta) / (2.0 * h);
+      const auto near = [&](double exact) {
+        EXPECT_NEAR(exact, fd, 1e-6 * std::abs(fd) + 1e-8)
+            << "option " << option << " root " << q.s << " exact " << exact << " fd " << fd;
+      };
+      if (q.multiplicity == 1) {
+        near(DampingRatioRate(q.s, d(static_cast<Eigen::Index>(i), option)));
+      } else {
+        const Eigen::MatrixXcd b = DampedRepeatedRootDerivatives(net, r, i, names, &directions);
+        for (Eigen::Index k = 0; k < b.rows(); ++k) near(DampingRatioRate(q.s, b(k, option)));
+      }
+    }
+  }
+}
+
 TEST(DampedMiniMast, TheStudyRunsAndRejectsBadOptions) {
   const char* argv[] = {"damped_minimast", "--fmax", "20", "--output", "damped_minimast_test"};
   std::ostringstream out, err;
   EXPECT_EQ(studies::RunDampedMiniMast(5, argv, out, err), 0) << err.str();
-  EXPECT_NE(out.str().find("largest |zeta - Rayleigh zeta(|s|)|"), std::string::npos);
+  EXPECT_NE(out.str().find("left out: |Re, Im (s - s_a)|"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("absorbers phi = 0.375 at 15 Hz"), std::string::npos) << out.str();
+  const char* classical[] = {
+      "damped_minimast", "--fmax", "20", "--absorber-phi", "0", "--output", "damped_minimast_test"};
+  std::ostringstream out1, err1;
+  EXPECT_EQ(studies::RunDampedMiniMast(7, classical, out1, err1), 0) << err1.str();
+  EXPECT_NE(out1.str().find("largest |zeta - Rayleigh zeta(|s|)|"), std::string::npos);
   const char* bad[] = {"damped_minimast", "--f1", "60", "--f2", "50"};
   std::ostringstream out2, err2;
   EXPECT_EQ(studies::RunDampedMiniMast(5, bad, out2, err2), 2);
