@@ -44,10 +44,12 @@ MatrixJet<N> Exponential(const MatrixJet<N>& A, bool derivative) {
   return out;
 }
 
-/// K = Q P^-1 and its derivative (Q P^-1)' = (Q' - K P') P^-1.
+/// K = Q P^-1 and its derivative (Q P^-1)' = (Q' - K P') P^-1; log det P added to *log_clamped
+/// (det P vanishes at the piece's clamped-clamped roots, K's poles).
 template <int N>
-MatrixJet<N> Stiffness(const MatrixJet<N>& P, const MatrixJet<N>& Q) {
+MatrixJet<N> Stiffness(const MatrixJet<N>& P, const MatrixJet<N>& Q, Complex* log_clamped) {
   const Eigen::PartialPivLU<Eigen::Matrix<Complex, N, N>> lu(P.v.transpose());
+  if (log_clamped != nullptr) *log_clamped += std::log(lu.determinant());
   MatrixJet<N> K;
   K.v = lu.solve(Q.v.transpose()).transpose();  // K P = Q
   K.d = lu.solve((Q.d - K.v * P.d).transpose()).transpose();
@@ -124,7 +126,8 @@ MatrixJet<4> BendingEndDisplacements(const MatrixJet<4>& Phi, Jet L) {
 }
 
 /// The bending block (4x4: w_a, theta_a, w_b, theta_b) of the header's state.
-MatrixJet<4> BendingBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
+MatrixJet<4> BendingBlock(const MotionJets& j, Jet L, Jet s, bool derivative,
+                          Complex* log_clamped) {
   Jet EI_s, load;
   MotionCoefficients(j, s, &EI_s, &load);
   const Jet L2 = L * L, L3 = L2 * L, L4 = L2 * L2;
@@ -143,7 +146,7 @@ MatrixJet<4> BendingBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
   Q.v(1, 2) = -f2.v, Q.d(1, 2) = -f2.d;
   Q.v.row(2) = -f3.v * Phi.v.row(3), Q.d.row(2) = -(f3.d * Phi.v.row(3) + f3.v * Phi.d.row(3));
   Q.v.row(3) = f2.v * Phi.v.row(2), Q.d.row(3) = f2.d * Phi.v.row(2) + f2.v * Phi.d.row(2);
-  return Stiffness(P, Q);
+  return Stiffness(P, Q, log_clamped);
 }
 
 /// The Timoshenko bending block (4x4: w_a, psi_a, w_b, psi_b; the node rotation is the
@@ -152,7 +155,8 @@ MatrixJet<4> BendingBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
 /// omega^2 -> -s^2). State (w, L psi, L^2 M / EI_s, L^3 Q / EI_s), M = EI_s psi', Q = kGA_s (w' -
 /// psi): A = [0 1 0 g; 0 0 1 0; 0 r 0 -1; q 0 0 0] with g = EI_s / (kGA_s L^2), r = rI s^2 L^2 /
 /// EI_s, q = (m s^2 + c s) L^4 / EI_s; end forces (-Q(0), -M(0), Q(L), M(L)).
-MatrixJet<4> TimoshenkoBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
+MatrixJet<4> TimoshenkoBlock(const MotionJets& j, Jet L, Jet s, bool derivative,
+                             Complex* log_clamped) {
   Jet EI_s, load;
   MotionCoefficients(j, s, &EI_s, &load);
   MotionJets shear = j;
@@ -176,11 +180,11 @@ MatrixJet<4> TimoshenkoBlock(const MotionJets& j, Jet L, Jet s, bool derivative)
   Q.v(1, 2) = -f2.v, Q.d(1, 2) = -f2.d;
   Q.v.row(2) = f3.v * Phi.v.row(3), Q.d.row(2) = f3.d * Phi.v.row(3) + f3.v * Phi.d.row(3);
   Q.v.row(3) = f2.v * Phi.v.row(2), Q.d.row(3) = f2.d * Phi.v.row(2) + f2.v * Phi.d.row(2);
-  return Stiffness(P, Q);
+  return Stiffness(P, Q, log_clamped);
 }
 
 /// The rod block (2x2: u_a, u_b).
-MatrixJet<2> RodBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
+MatrixJet<2> RodBlock(const MotionJets& j, Jet L, Jet s, bool derivative, Complex* log_clamped) {
   Jet S_s, load;
   MotionCoefficients(j, s, &S_s, &load);
   const Jet x2 = load * L * L / S_s;
@@ -194,14 +198,15 @@ MatrixJet<2> RodBlock(const MotionJets& j, Jet L, Jet s, bool derivative) {
   P.d << 0.0, 0.0, Phi.d(0, 0), Phi.d(0, 1);
   Q.v << 0.0, -e.v, e.v * Phi.v(1, 0), e.v * Phi.v(1, 1);
   Q.d << 0.0, -e.d, e.d * Phi.v(1, 0) + e.v * Phi.d(1, 0), e.d * Phi.v(1, 1) + e.v * Phi.d(1, 1);
-  return Stiffness(P, Q);
+  return Stiffness(P, Q, log_clamped);
 }
 
 }  // namespace
 
 Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex s,
                                const MotionSet& motions, const PieceDirection* direction,
-                               Matrix12c* derivative) {
+                               Matrix12c* derivative, Complex* log_clamped) {
+  if (log_clamped != nullptr) *log_clamped = 0.0;
   const bool with = direction != nullptr && derivative != nullptr;
   const Section<double> none{};
   const Section<double>& ds = with ? direction->section : none;
@@ -218,7 +223,7 @@ Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex
     j.gamma = gamma;
     Eigen::Matrix<Complex, 4, 4> v = Eigen::Matrix<Complex, 4, 4>::Zero(), d = v;
     if (IsRodMotion(motion)) {
-      const MatrixJet<2> b = RodBlock(j, Lj, sj, with);
+      const MatrixJet<2> b = RodBlock(j, Lj, sj, with, log_clamped);
       v.topLeftCorner<2, 2>() = b.v, d.topLeftCorner<2, 2>() = b.d;
     } else {
       const bool timoshenko = IsTimoshenko(PlaneOf(section, motion).kGA);
@@ -226,8 +231,8 @@ Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex
         const BendingPlane<double> p = PlaneOf(section, motion), dp = PlaneOf(ds, motion);
         j.kGA = Real(p.kGA, dp.kGA), j.rI = Real(p.rI, dp.rI);
       }
-      const MatrixJet<4> b =
-          timoshenko ? TimoshenkoBlock(j, Lj, sj, with) : BendingBlock(j, Lj, sj, with);
+      const MatrixJet<4> b = timoshenko ? TimoshenkoBlock(j, Lj, sj, with, log_clamped)
+                                        : BendingBlock(j, Lj, sj, with, log_clamped);
       v = b.v, d = b.d;
     }
     for (int r = 0; r < sel.size; ++r)

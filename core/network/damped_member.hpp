@@ -15,10 +15,11 @@
 //     c = cz or crz, k = kz or krz): state (u, L u'), A = [0 1; x^2 0], x^2 = (k + mu s^2 +
 //     c s) L^2 / S_s; end forces (-S_s u'(0), S_s u'(L)).
 // With Phi = exp(A) (Pade, scaling and squaring) the end displacements are P z(0) and the end
-// forces Q z(0), so K = Q P^-1. Pieces are kept short (DampedWaveSize <= 2: every exponential
-// below e^2 in size, and no clamped-clamped root of the piece, whose first lies at 4.73 for
-// bending and pi for rods, so K(s) has no pole: det of the assembled matrix is then entire on
-// the region and the argument principle counts its zeros). Derivatives in any direction (of
+// forces Q z(0), so K = Q P^-1, with poles at the zeros of det P (the piece's clamped-clamped
+// roots, the first at a wave size of 4.73 for bending and pi for rods): pieces are kept short
+// (DampedWaveSize at most 6 or 2, core/network/damped_network.hpp: the exponentials below e^6 in
+// size) and det P is returned beside K, so that the network's determinant can be freed of
+// those poles. Derivatives in any direction (of
 // s, of the section's properties and of the length) come from the exponential's Frechet
 // derivative, exp([A E; 0 A]) = [exp(A) L(A, E); 0 exp(A)], exact to rounding.
 //
@@ -50,9 +51,13 @@ struct PieceDirection {
 
 /// The piece's local 12x12 dynamic stiffness at s (the layout of LocalDynamicStiffness) of its
 /// solved motions, and with direction and derivative given, its derivative in that direction.
+/// With log_clamped given, the log of its clamped-end determinant there: the product over the
+/// solved motions of det P, an entire function of s (away from Kelvin-Voigt and absorber
+/// singularities) whose zeros are the piece's clamped-clamped roots, K's poles (each simple
+/// for one motion, K's residue there of rank 1), so that det D times it has no poles.
 Matrix12c DampedLocalStiffness(const Section<double>& section, double L, Complex s,
                                const MotionSet& motions, const PieceDirection* direction = nullptr,
-                               Matrix12c* derivative = nullptr);
+                               Matrix12c* derivative = nullptr, Complex* log_clamped = nullptr);
 
 /// The largest dimensionless wave size of the piece's solved motions at s: for bending sqrt
 /// of the largest |p| with p^2 - n p - q = 0 (Timoshenko: its state matrix's spectral radius),

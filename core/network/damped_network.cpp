@@ -23,8 +23,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-/// Pieces are cut until their wave size on the region's boundary is at most this.
-constexpr double kDampedPieceSize = 2.0;
 constexpr int kDampedMaxPieces = 512;
 
 }  // namespace
@@ -126,7 +124,8 @@ Eigen::Matrix<Complex, 12, 12> Congruence(const Matrix12<double>& T,
 template <class Add>
 void ForEachElement(const Network<double>& net, const Network<double>& structure,
                     const std::vector<int>& counts, const Network<Dual>* seeded, Complex s,
-                    Complex ds, bool derivative, Add add) {
+                    Complex ds, bool derivative, Add add, Complex* log_clamped = nullptr) {
+  if (log_clamped != nullptr) *log_clamped = 0.0;
   const auto d0 = [](const Dual& v) {
     return v.derivatives().size() > 0 ? v.derivatives()(0) : 0.0;
   };
@@ -156,8 +155,11 @@ void ForEachElement(const Network<double>& net, const Network<double>& structure
       dir.s = ds;
     }
     Matrix12c dK = Matrix12c::Zero();
-    const Matrix12c K = DampedLocalStiffness(
-        section, g.L / n, s, motions, derivative ? &dir : nullptr, derivative ? &dK : nullptr);
+    Complex log_piece = 0.0;
+    const Matrix12c K =
+        DampedLocalStiffness(section, g.L / n, s, motions, derivative ? &dir : nullptr,
+                             derivative ? &dK : nullptr, log_clamped ? &log_piece : nullptr);
+    if (log_clamped != nullptr) *log_clamped += static_cast<double>(n) * log_piece;
     // Each piece's transformation: the member's frame, its offsets at the member's ends only.
     Eigen::Matrix<Complex, 12, 12> value, change;
     int last_kind = -1;
@@ -236,7 +238,7 @@ bool Excluded(const std::vector<DampedExclusion>& squares, Complex s) {
 }
 
 DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& region,
-                               const std::vector<int>* counts, bool for_response)
+                               const std::vector<int>* counts, bool for_response, double piece_size)
     : net_(net) {
   net.Validate();
   if (!for_response)
@@ -295,7 +297,7 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
       counts_ = *counts;
       break;
     }
-    const int n = static_cast<int>(std::ceil(sizes[m] / kDampedPieceSize));
+    const int n = static_cast<int>(std::ceil(sizes[m] / piece_size));
     if (n > kDampedMaxPieces)
       throw std::invalid_argument("damped roots: member '" + net.members[m].name + "' needs " +
                                   std::to_string(n) + " pieces for this region (at most " +
@@ -306,8 +308,8 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
   dofs_ = NumberNetworkDofs(structure_);
 }
 
-Eigen::SparseMatrix<Complex> DampedOperator::Assemble(Complex s,
-                                                      Eigen::SparseMatrix<Complex>* d_ds) const {
+Eigen::SparseMatrix<Complex> DampedOperator::Assemble(Complex s, Eigen::SparseMatrix<Complex>* d_ds,
+                                                      Complex* log_clamped) const {
   const bool derivative = d_ds != nullptr;
   std::vector<Eigen::Triplet<Complex>> t, dt;
   t.reserve(144 * structure_.members.size() +
@@ -322,10 +324,12 @@ Eigen::SparseMatrix<Complex> DampedOperator::Assemble(Complex s,
         if (derivative) dt.emplace_back(idx[a], idx[b], change(a, b));
       }
   };
-  ForEachElement(net_, structure_, counts_, nullptr, s, 1.0, derivative,
-                 [&](const auto& value, const auto& change, int m) {
-                   scatter(MemberDofIndices(structure_, dofs_, m), value, change, m);
-                 });
+  ForEachElement(
+      net_, structure_, counts_, nullptr, s, 1.0, derivative,
+      [&](const auto& value, const auto& change, int m) {
+        scatter(MemberDofIndices(structure_, dofs_, m), value, change, m);
+      },
+      log_clamped);
   const auto node_dofs = [&](int node) {
     std::array<int, 6> idx;
     for (int k = 0; k < 6; ++k) idx[k] = dofs_.node_dof[node][k];
@@ -423,9 +427,10 @@ DampedOperator::Factorisation& DampedOperator::Factor(const Eigen::SparseMatrix<
 bool DampedOperator::LogDeterminant(Complex s, Complex* log_det, Complex* d_log_det) const {
   ++evaluations_;
   bool ok = false;
-  Factorisation& f = Factor(Assemble(s), &ok);
+  Complex log_clamped = 0.0;
+  Factorisation& f = Factor(Assemble(s, nullptr, &log_clamped), &ok);
   if (!ok) return false;
-  *log_det = f.LogDet();
+  *log_det = f.LogDet() + log_clamped;
   if (!std::isfinite(log_det->real()) || !std::isfinite(log_det->imag())) return false;
   if (d_log_det == nullptr) return true;
   // The slope by a forward difference of log det: h so small that h * slope is far below pi
@@ -433,9 +438,9 @@ bool DampedOperator::LogDeterminant(Complex s, Complex* log_det, Complex* d_log_
   // control (relative 1e-7).
   const double h = 1e-7 * std::max(std::abs(s), scale_);
   const Complex l0 = *log_det;
-  Factor(Assemble(s + h), &ok);
+  Factor(Assemble(s + h, nullptr, &log_clamped), &ok);
   if (!ok) return false;
-  const Complex l1 = f.LogDet();
+  const Complex l1 = f.LogDet() + log_clamped;
   *d_log_det = Complex(l1.real() - l0.real(), Wrap(l1.imag() - l0.imag())) / h;
   return std::isfinite(d_log_det->real()) && std::isfinite(d_log_det->imag());
 }
@@ -653,7 +658,9 @@ void DescribeRoot(const DampedOperator& op, DampedRoot* r) {
 
 DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& region,
                             const DampedRoot& near, ComputationStatus* status) {
-  const DampedOperator op(net, region);
+  // The pieces DampedNetworkRoots used, long ones first (near.x is on them).
+  DampedOperator op(net, region, nullptr, false, kLongPieceSize);
+  if (near.x.size() != op.dofs().n_dofs) op = DampedOperator(net, region);
   const double scale = std::max(region.omega_max, region.sigma_max - region.sigma_min);
   NewtonResult n =
       Newton(op, near.s, near.x.size() == op.dofs().n_dofs ? near.x : Eigen::VectorXcd());
@@ -723,9 +730,9 @@ NetworkModes UndampedStarts(const Network<double>& net, double omega_top, double
   return all;
 }
 
-}  // namespace
-
-DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& requested) {
+/// The search on pieces of wave size piece_size (see DampedNetworkRoots).
+DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requested,
+                        double piece_size) {
   DampedRoots out;
   DampedRegion region = requested;
   if (!(region.exclusion > 0.0 && region.exclusion < 0.5))
@@ -743,7 +750,8 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     }
   out.excluded = CutSquares(net, &region, &out.notes);
   out.region = region;
-  const DampedOperator op(net, region);
+  const DampedOperator op(net, region, nullptr, false, piece_size);
+  out.counts = op.counts();
   const double scale = std::max(region.omega_max, region.sigma_max - region.sigma_min);
   // The region's count (both half-planes); an edge through a root is moved out by 1 %.
   int count = 0;
@@ -795,6 +803,17 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
         return static_cast<int>(i);
     return -1;
   };
+  // Root i's multiplicity by the winding of a small circle around it (clear of the others and
+  // of the axis).
+  const auto multiplicity_by_circle = [&](size_t i) {
+    double r = 1e-4 * std::max(std::abs(roots[i].s), 1e-3 * scale);
+    for (size_t j = 0; j < roots.size(); ++j)
+      if (j != i) r = std::min(r, 0.3 * std::abs(roots[i].s - roots[j].s));
+    if (roots[i].s.imag() > 0.0) r = std::min(r, 0.3 * roots[i].s.imag());
+    int w = 0;
+    if (Winding(op, CirclePath(roots[i].s, r, 16), &w) && w >= 1) roots[i].multiplicity = w;
+  };
+  std::vector<int> recheck;
   // Adds a converged root (its conjugate if below the axis) unless known; returns its index.
   const auto add = [&](NewtonResult n, int undamped, int multiplicity) {
     if (n.s.imag() < 0.0) n.s = std::conj(n.s), n.x = n.x.conjugate();
@@ -806,10 +825,15 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     if (const int j = find(n.s, uncertainty); j >= 0) {
       // The same root again: another of its modes (a semisimple repeated root) when the
       // vectors are independent.
+      // vectors are independent; another branch of the same repeated undamped root reaching
+      // it with the same vector (inverse iteration at a double root tends to one of its
+      // modes) has its multiplicity taken by a small circle after the continuation.
       const Eigen::VectorXcd& y = roots[j].x;
       if (y.size() == n.x.size() && n.x.size() > 0 &&
           std::norm(y.dot(n.x)) < 0.5 * y.squaredNorm() * n.x.squaredNorm())
         roots[j].multiplicity += multiplicity;
+      else if (undamped >= 0 && roots[j].undamped == undamped)
+        recheck.push_back(j);
       return j;
     }
     NewtonResult p = Polish(net, n, scale);
@@ -904,6 +928,9 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
     }
     k += group;
   }
+  std::sort(recheck.begin(), recheck.end());
+  recheck.erase(std::unique(recheck.begin(), recheck.end()), recheck.end());
+  for (const int j : recheck) multiplicity_by_circle(static_cast<size_t>(j));
   // s = 0: a free structure's rigid-body modes (D(0) singular to rounding: each a double zero
   // unless a dashpot to the ground damps it), their multiplicity by a small circle.
   if (region.sigma_min < 0.0 && region.sigma_max > 0.0) {
@@ -1000,14 +1027,7 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
                   std::min(region.sigma_max, q.s.real() + h), 64);
       }
     }
-    for (size_t i = 0; i < roots.size(); ++i) {
-      double r = 1e-4 * std::max(std::abs(roots[i].s), 1e-3 * scale);
-      for (size_t j = 0; j < roots.size(); ++j)
-        if (j != i) r = std::min(r, 0.3 * std::abs(roots[i].s - roots[j].s));
-      if (roots[i].s.imag() > 0.0) r = std::min(r, 0.3 * roots[i].s.imag());
-      int w = 0;
-      if (Winding(op, CirclePath(roots[i].s, r, 16), &w) && w >= 1) roots[i].multiplicity = w;
-    }
+    for (size_t i = 0; i < roots.size(); ++i) multiplicity_by_circle(i);
     out.found = total();
     struct Box {
       double s0, s1, w0, w1;
@@ -1098,9 +1118,23 @@ DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& r
   return out;
 }
 
+}  // namespace
+
+DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& requested) {
+  // Long pieces first (fewer DOFs; their poles cancelled). A count that does not close there
+  // (e.g. a piece's clamped-clamped root that is also a root of the network, a zero of the
+  // cancelled determinant that D does not show) is searched again on pole-free pieces.
+  DampedRoots fast = SearchRoots(net, requested, kLongPieceSize);
+  if (fast.status == ComputationStatus::kSuccess) return fast;
+  DampedRoots out = SearchRoots(net, requested, kPoleFreePieceSize);
+  out.evaluations += fast.evaluations;
+  out.notes.push_back("searched again on pole-free pieces: on long pieces " + fast.message);
+  return out;
+}
+
 Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
                                        const std::vector<std::string>& names) {
-  const DampedOperator op(net, roots.region);
+  const DampedOperator op(net, roots.region, roots.counts.empty() ? nullptr : &roots.counts);
   Eigen::MatrixXcd out(static_cast<Eigen::Index>(roots.roots.size()),
                        static_cast<Eigen::Index>(names.size()));
   for (size_t i = 0; i < roots.roots.size(); ++i) {
@@ -1164,7 +1198,7 @@ Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const
       directions != nullptr ? directions->cols() : static_cast<Eigen::Index>(names.size());
   Eigen::MatrixXcd out = Eigen::MatrixXcd::Constant(m, columns, Complex(kNaN, kNaN));
   if (r.defective) return out;
-  const DampedOperator op(net, roots.region);
+  const DampedOperator op(net, roots.region, roots.counts.empty() ? nullptr : &roots.counts);
   const int n = op.dofs().n_dofs;
   // The null space: inverse subspace iteration next to the root (its m eigenvalues are then
   // the smallest by far), orthonormalised.

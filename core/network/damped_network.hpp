@@ -8,13 +8,17 @@
 // Every root in a rectangle of the s-plane, never one missed:
 // - The region is sigma_min <= Re s <= sigma_max, |Im s| <= omega_max (the roots of a real
 //   network come in conjugate pairs; those with Im s >= 0 are reported). Its members are cut
-//   into pieces short enough that none has a pole anywhere in it (DampedWaveSize <= 2 on the
-//   region's boundary, where |k + lambda| and so the wave size are largest), so det D(s) is
-//   analytic there and the argument principle counts its zeros: the winding of det D along the
-//   boundary, followed by log det D (a sparse LU) and its slope d/ds log det D (= tr(D^-1 D'),
-//   taken by a forward difference of log det), the step halved until the slope times the step
-//   is below pi / 2 at both ends and the phase change agrees with the slopes' trapezoidal rule
-//   to pi / 8 (no aliasing past a nearby zero).
+//   into pieces of wave size at most 6 on the region's boundary (where |k + lambda| and so the
+//   wave size are largest; kLongPieceSize): a piece's K(s) = Q P^-1 has poles at its
+//   clamped-clamped roots, the zeros of det P, each simple with a residue of rank 1, so F =
+//   det D times the pieces' det P is analytic on the region and its zeros are the network's
+//   roots. The argument principle counts them: the winding of F along the boundary, followed
+//   by log F (a sparse LU of D) and its slope d/ds log F (by a forward difference), the step
+//   halved until the slope times the step is below pi / 2 at both ends and the phase change
+//   agrees with the slopes' trapezoidal rule to pi / 8 (no aliasing past a nearby zero). A zero
+//   of F that is not a root of D (a piece's clamped-clamped root that is also a root of the
+//   network, its mode inside the piece) leaves the count open: the search is then repeated on
+//   pieces of wave size at most 2 (kPoleFreePieceSize), which have no poles in the region.
 // - Roots are found from the undamped network's Wittrick-Williams roots (s = i omega),
 //   continued as the damping ramps from 0 to 1: Newton steps on the Rayleigh functional,
 //   s <- s - x^T D x / x^T D' x with x <- D^-1 D' x (quadratic for simple and semisimple
@@ -87,8 +91,15 @@ bool Excluded(const std::vector<DampedExclusion>& squares, Complex s);
 /// singularity (DampedNetworkRoots does this for a given region too).
 DampedRegion DefaultDampedRegion(double omega_max);
 
+/// Pieces are cut until their wave size on the region's boundary is at most this: 2 keeps every
+/// piece's clamped-clamped roots out of the region (D analytic there), 6 gives fewer pieces,
+/// whose poles LogDeterminant cancels with their clamped-end determinants.
+inline constexpr double kPoleFreePieceSize = 2.0;
+inline constexpr double kLongPieceSize = 6.0;
+
 /// D(s) of a network on its pieces for a region (the subdivision chosen once, so that D is one
-/// analytic function on the whole region).
+/// meromorphic function on the whole region, and det D times its pieces' clamped-end
+/// determinants an analytic one).
 class DampedOperator {
  public:
   /// Throws std::invalid_argument on a bad network, tails (continuous spectrum), or a region
@@ -99,7 +110,8 @@ class DampedOperator {
   /// member's gamma > 0) is not causal: refused unless for_response (D on the imaginary axis
   /// only, DampedHarmonicResponse).
   DampedOperator(const Network<double>& net, const DampedRegion& region,
-                 const std::vector<int>* counts = nullptr, bool for_response = false);
+                 const std::vector<int>* counts = nullptr, bool for_response = false,
+                 double piece_size = kPoleFreePieceSize);
 
   const Network<double>& network() const { return net_; }
   /// The pieces: member i cut into counts()[i] (SubdivideNetwork), and their DOFs.
@@ -107,9 +119,10 @@ class DampedOperator {
   const NetworkDofMap& dofs() const { return dofs_; }
   const std::vector<int>& counts() const { return counts_; }
 
-  /// D(s) on dofs(), and with d_ds given dD/ds.
-  Eigen::SparseMatrix<Complex> Assemble(Complex s,
-                                        Eigen::SparseMatrix<Complex>* d_ds = nullptr) const;
+  /// D(s) on dofs(), and with d_ds given dD/ds, with log_clamped the log of the product of its
+  /// pieces' clamped-end determinants (DampedLocalStiffness).
+  Eigen::SparseMatrix<Complex> Assemble(Complex s, Eigen::SparseMatrix<Complex>* d_ds = nullptr,
+                                        Complex* log_clamped = nullptr) const;
   /// y^T (dD/dp) x for parameter `name` (any of network().ParameterNames(): a section
   /// property, a node coordinate, a body's, spring's or damper's value) at s, from one pass
   /// over the elements that depend on it (dual numbers in the parameter, the exponential's
@@ -117,8 +130,9 @@ class DampedOperator {
   Complex ParameterForm(Complex s, const std::string& name, const Eigen::VectorXcd& x,
                         const Eigen::VectorXcd& y) const;
 
-  /// log det D(s) = log |det D| + i arg det D (arg in (-pi, pi]), and with d_log_det given its
-  /// derivative d/ds log det D (= tr(D^-1 dD/ds), by a forward difference of log det at a step
+  /// log F(s) for F = det D(s) times the pieces' clamped-end determinants (analytic on the
+  /// region, its zeros the network's roots), log |F| + i arg F with arg taken modulo 2 pi, and
+  /// with d_log_det given its derivative d/ds log F (by a forward difference of log F at a step
   /// 1e-7 of the region's size); false when D(s) is singular to working precision (s on a
   /// root).
   bool LogDeterminant(Complex s, Complex* log_det, Complex* d_log_det = nullptr) const;
@@ -181,6 +195,7 @@ struct DampedRoots {
   std::vector<DampedRoot> roots;    ///< Im s >= 0, by increasing |s|
   std::vector<double> undamped_hz;  ///< the undamped network's roots used as starting points
   int evaluations = 0;              ///< determinants evaluated (contours, axis, Newton)
+  std::vector<int> counts;          ///< the pieces of each member the modes x are on
 };
 
 /// The roots of net in region (DefaultDampedRegion when omega_max is given alone). Throws

@@ -113,6 +113,37 @@ TEST(DampedRoots, ViscousBeamRootsAreTheClosedForm) {
   }
 }
 
+TEST(DampedRoots, AMemberBetweenTwoClampsIsSearchedAgainOnPoleFreePieces) {
+  // One member clamped at both ends: D has no unknowns, every root is a zero of the member's
+  // clamped-end determinant, which the long pieces' search cancels as a pole and cannot find
+  // in D; the search repeated on pole-free pieces finds each bending root s = -c / 2m +- i
+  // sqrt(omega_n^2 - (c / 2m)^2), omega_n = x_n^2 sqrt(EI / m L^4), cos x cosh x = 1.
+  Network<double> net = Cantilever();
+  NetworkSupport far;
+  far.node = 1, far.fixed.fill(true);
+  net.supports.push_back(far);
+  net.members[0].section.cx = net.members[0].section.cy = 3.0;
+  const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(70.0));
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.count, r.found);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.back().find("searched again on pole-free pieces"), std::string::npos)
+      << r.notes.back();
+  const double x[] = {4.7300407448627040, 7.8532046240958376};
+  int bending = 0;
+  for (double EI : {1.0, 2.3})
+    for (double xn : x) {
+      const double wn = xn * xn * std::sqrt(EI);
+      if (wn >= 70.0) continue;
+      const Complex exact(-1.5, std::sqrt(wn * wn - 2.25));
+      double nearest = 1e300;
+      for (const DampedRoot& q : r.roots) nearest = std::min(nearest, std::abs(q.s - exact));
+      EXPECT_LT(nearest, 1e-10 * std::abs(exact)) << "EI " << EI << " x " << xn;
+      ++bending;
+    }
+  EXPECT_EQ(bending, 3);
+}
+
 TEST(DampedRoots, KelvinVoigtBeamSolvesItsQuadratic) {
   // EI (1 + eta s), eta = 2e-3: each bending mode's s^2 + eta omega_n^2 s + omega_n^2 = 0 (the
   // mode shapes do not change: the stiffness is scaled by one factor in every member); modes
