@@ -10,10 +10,10 @@
 //                               and VTK text built in memory (the study's options; goal: under
 //                               2 s)
 //   BM_ClampedMiniMast3D        the clamped Mini-MAST's modes below 100 Hz (undamped)
-//   BM_DampedMiniMast3D         the same with Rayleigh damping (the study damped_minimast):
-//                               every complex root below 100 Hz, certified (issue 15's goal:
-//                               within 3 x the undamped solve)
-//   BM_DampedMiniMast3DGradients  the same plus ds/dp of every simple root for all 107
+//   BM_DampedMiniMast3D         the same with Rayleigh damping and damped absorbers (the study
+//                               damped_minimast): every complex root below 100 Hz, certified
+//                               (issue 15's goal: within 3 x the undamped solve)
+//   BM_DampedMiniMast3DGradients  the same plus ds/dp of every simple root for all 111
 //                               parameters (goal: <= 2 x the roots alone)
 //   BM_TrussFrequencies/BAYS    first 10 roots of SpaceTrussTower(BAYS) (12 members per bay);
 //                               counter per_root (CPU seconds per root)
