@@ -52,7 +52,7 @@ struct NetworkBody {
   int node = -1;
   T m = T(0.0);
   T Jxx = T(0.0), Jyy = T(0.0), Jzz = T(0.0), Jxy = T(0.0), Jxz = T(0.0), Jyz = T(0.0);
-  Vector3<T> c;  ///< c.g. offset from the node (global)
+  Vector3<T> c = Vector3<T>::Constant(T(0.0));  ///< c.g. offset from the node (global)
 };
 
 /// A point spring from a node to the ground: stiffness on each of its six DOFs (global axes),
@@ -62,7 +62,7 @@ template <class T>
 struct NetworkSpring {
   std::string name;
   int node = -1;
-  Vector6<T> k;                                 ///< (kx, ky, kz, krx, kry, krz)
+  Vector6<T> k = Vector6<T>::Constant(T(0.0));  ///< (kx, ky, kz, krx, kry, krz)
   Vector6<T> c = Vector6<T>::Constant(T(0.0));  ///< (cx, cy, cz, crx, cry, crz)
 };
 
