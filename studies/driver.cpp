@@ -1295,6 +1295,8 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
                      {"omega_max", r.region.omega_max},
                      {"count", r.count},
                      {"found", r.found}};
+    doc["unstable"] = r.unstable;
+    doc["marginal"] = r.marginal;
     doc["excluded"] = studies::ExclusionsJson<Json>(r.excluded);
     doc["notes"] = r.notes;
     Json list = Json::array();
@@ -1366,6 +1368,15 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
         "model {}: roots in sigma [{:.6g}, {:.6g}] x |omega| <= {:.6g} rad/s: count {} (both "
         "half-planes), found {}\n",
         model.name(), r.region.sigma_min, r.region.sigma_max, r.region.omega_max, r.count, r.found);
+    if (r.unstable > 0)
+      out << fmt::format("  UNSTABLE: {} root{} with Re s > 0\n", r.unstable,
+                         r.unstable == 1 ? "" : "s");
+    else if (!net.controllers.empty())
+      out << fmt::format("  stable in the region: no root with Re s > 0 below omega_max{}\n",
+                         r.marginal > 0 ? fmt::format(" ({} on the imaginary axis within their "
+                                                      "precision: undamped)",
+                                                      r.marginal)
+                                        : "");
     for (const std::string& note : r.notes) out << "  " << note << "\n";
     for (const DampedExclusion& e : r.excluded)
       out << fmt::format(

@@ -1,5 +1,6 @@
 #include "core/io/network_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -30,7 +31,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
                              const std::string& source_name) {
   const MapView top(source, root, Where{}, "a mapping of model keys");
   top.CheckKeys({"holzer", "kind", "name", "units", "solve", "nodes", "members", "bodies",
-                 "springs", "dampers", "tails", "supports"},
+                 "springs", "dampers", "tails", "supports", "actuators", "sensors", "controllers"},
                 "at the top of a network file");
   CheckVersionAndKind(source, top, "network");
   Network<double> net;
@@ -216,6 +217,86 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
       d.node_b = node_index(item, "to");
       d.c = item.Number("c");
       net.dampers.push_back(d);
+    }
+  }
+  if (top.Has("actuators")) {
+    const Where list = top.ValueWhere("actuators");
+    const std::vector<YAML::Node> items = ListOf(source, top, "actuators", "actuators");
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "actuators"),
+                         "an actuator (a mapping with name, at and force or torque)");
+      item.CheckKeys({"name", "at", "force", "torque"}, "for an actuator");
+      for (const char* k : {"name", "at"})
+        if (!item.Has(k)) item.Missing(k, "every actuator has name, at and force or torque");
+      if (item.Has("force") == item.Has("torque"))
+        source.Fail(item.where(),
+                    "expected exactly one of 'force' or 'torque' (its direction [x, y, z], "
+                    "global axes) for an actuator");
+      NetworkActuator a;
+      a.name = claim(item, "actuator");
+      a.node = node_index(item, "at");
+      a.torque = item.Has("torque");
+      a.direction = Vector(source, item, a.torque ? "torque" : "force");
+      net.actuators.push_back(a);
+    }
+  }
+  if (top.Has("sensors")) {
+    const Where list = top.ValueWhere("sensors");
+    const std::vector<YAML::Node> items = ListOf(source, top, "sensors", "sensors");
+    const char* const kinds[] = {"displacement", "velocity",         "acceleration",
+                                 "rotation",     "angular_velocity", "angular_acceleration"};
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "sensors"),
+                         "a sensor (a mapping with name, at, measures and direction)");
+      item.CheckKeys({"name", "at", "measures", "direction"}, "for a sensor");
+      for (const char* k : {"name", "at", "measures", "direction"})
+        if (!item.Has(k)) item.Missing(k, "every sensor has name, at, measures and direction");
+      NetworkSensor s;
+      s.name = claim(item, "sensor");
+      s.node = node_index(item, "at");
+      const std::string kind = item.String("measures", "what the sensor measures");
+      const auto* it = std::find(std::begin(kinds), std::end(kinds), kind);
+      if (it == std::end(kinds))
+        source.Fail(item.ValueWhere("measures"),
+                    "expected one of displacement, velocity, acceleration, rotation, "
+                    "angular_velocity, angular_acceleration, got '" +
+                        kind + "'");
+      const int k = static_cast<int>(it - std::begin(kinds));
+      s.rotation = k >= 3, s.derivative = k % 3;
+      s.direction = Vector(source, item, "direction");
+      net.sensors.push_back(s);
+    }
+  }
+  if (top.Has("controllers")) {
+    const Where list = top.ValueWhere("controllers");
+    const std::vector<YAML::Node> items = ListOf(source, top, "controllers", "controllers");
+    // An actuator's or sensor's index by its name at key.
+    const auto index_of = [&](const MapView& item, const char* key, const auto& list_of) {
+      const std::string name = item.Name(key, std::string("an ") + key + " name");
+      std::vector<std::string> names;
+      for (size_t j = 0; j < list_of.size(); ++j) {
+        if (list_of[j].name == name) return static_cast<int>(j);
+        names.push_back(list_of[j].name);
+      }
+      source.Fail(item.ValueWhere(key),
+                  std::string("expected one of the ") + key + "s " +
+                      (names.empty() ? std::string("(none given)") : JoinNames(names)) + ", got '" +
+                      name + "'");
+      return -1;
+    };
+    for (size_t i = 0; i < items.size(); ++i) {
+      const MapView item(source, items[i], ItemWhere(list, items[i], i, "controllers"),
+                         "a controller (a mapping with name, actuator, sensor and gain)");
+      item.CheckKeys({"name", "actuator", "sensor", "gain"},
+                     "for a controller (static output feedback u = -gain y)");
+      for (const char* k : {"name", "actuator", "sensor", "gain"})
+        if (!item.Has(k)) item.Missing(k, "every controller has name, actuator, sensor and gain");
+      NetworkController<double> c;
+      c.name = claim(item, "controller");
+      c.actuator = index_of(item, "actuator", net.actuators);
+      c.sensor = index_of(item, "sensor", net.sensors);
+      c.gain = item.Number("gain");
+      net.controllers.push_back(c);
     }
   }
   if (top.Has("tails")) {

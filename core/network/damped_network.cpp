@@ -191,6 +191,29 @@ void ForEachElement(const Network<double>& net, const Network<double>& structure
   }
 }
 
+/// Each controller's entries gain s^k b_i e_j of D (k the sensor's derivative, b and e the
+/// actuator's and sensor's unit directions on their nodes' translations or rotations):
+/// f(controller, row, col, b_i e_j, s^k, d/ds s^k) for every pair of DOFs the network solves
+/// (zeros too, so that D's pattern is the same at every s).
+template <class F>
+void ForEachLoopEntry(const Network<double>& net, const NetworkDofMap& dofs, Complex s, F&& f) {
+  for (size_t n = 0; n < net.controllers.size(); ++n) {
+    const NetworkController<double>& c = net.controllers[n];
+    const NetworkActuator& a = net.actuators[c.actuator];
+    const NetworkSensor& y = net.sensors[c.sensor];
+    const Eigen::Vector3d b = a.direction.normalized(), e = y.direction.normalized();
+    const int k = y.derivative;
+    const Complex sk = k == 0 ? Complex(1.0) : (k == 1 ? s : s * s);
+    const Complex dsk = k == 0 ? Complex(0.0) : (k == 1 ? Complex(1.0) : 2.0 * s);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int row = dofs.node_dof[a.node][(a.torque ? 3 : 0) + i];
+        const int col = dofs.node_dof[y.node][(y.rotation ? 3 : 0) + j];
+        if (row >= 0 && col >= 0) f(static_cast<int>(n), row, col, b(i) * e(j), sk, dsk);
+      }
+  }
+}
+
 }  // namespace
 
 DampedRegion DefaultDampedRegion(double omega_max) {
@@ -356,6 +379,12 @@ Eigen::SparseMatrix<Complex> DampedOperator::Assemble(Complex s, Eigen::SparseMa
     scatter(idx, Eigen::Matrix<Complex, 6, 6>(dp.c * s * E.cast<Complex>()),
             Eigen::Matrix<Complex, 6, 6>(dp.c * E.cast<Complex>()), 0);
   }
+  ForEachLoopEntry(structure_, dofs_, s,
+                   [&](int c, int row, int col, double w, Complex sk, Complex dsk) {
+                     const double gain = structure_.controllers[c].gain;
+                     t.emplace_back(row, col, gain * w * sk);
+                     if (derivative) dt.emplace_back(row, col, gain * w * dsk);
+                   });
   Eigen::SparseMatrix<Complex> D(dofs_.n_dofs, dofs_.n_dofs);
   D.setFromTriplets(t.begin(), t.end());
   if (derivative) {
@@ -399,6 +428,11 @@ Complex DampedOperator::ParameterForm(Complex s, const std::string& name, const 
     for (int k = 0; k < 6; ++k) idx[k] = dofs_.node_dof[seeded.springs[i].node][k];
     form(idx, d);
   }
+  ForEachLoopEntry(structure_, dofs_, s,
+                   [&](int c, int row, int col, double w, Complex sk, Complex) {
+                     const double dg = d0(seeded.controllers[c].gain);
+                     if (dg != 0.0) sum += y(row) * (dg * w) * sk * x(col);
+                   });
   for (const NetworkDamper<Dual>& dp : seeded.dampers) {
     const Vector3<Dual> v = seeded.nodes[dp.node_b].x - seeded.nodes[dp.node_a].x;
     const Vector3<Dual> e = v / sqrt(v.dot(v));
@@ -517,55 +551,63 @@ Eigen::VectorXcd Probe(int n) {
 /// uncertainty of x^T D x over its slope; large next to a coalescence, where the slope
 /// vanishes). 0 without a mode.
 double RoundingBound(const Eigen::SparseMatrix<Complex>& D, const Eigen::SparseMatrix<Complex>& dD,
-                     const Eigen::VectorXcd& x) {
+                     const Eigen::VectorXcd& x, const Eigen::VectorXcd& y) {
   double form = 0.0;
   for (int k = 0; k < D.outerSize(); ++k)
     for (Eigen::SparseMatrix<Complex>::InnerIterator it(D, k); it; ++it)
-      form += std::abs(x(it.row())) * std::abs(it.value()) * std::abs(x(it.col()));
-  const double slope = std::abs(Complex(x.transpose() * (dD * x)));
+      form += std::abs(y(it.row())) * std::abs(it.value()) * std::abs(x(it.col()));
+  const double slope = std::abs(Complex(y.transpose() * (dD * x)));
   return slope > 0.0 ? 4.0 * kEps * form / slope : std::numeric_limits<double>::infinity();
 }
-double RoundingBound(const DampedOperator& op, Complex s, const Eigen::VectorXcd& x) {
-  if (x.size() != op.dofs().n_dofs) return 0.0;
+double RoundingBound(const DampedOperator& op, Complex s, const Eigen::VectorXcd& x,
+                     const Eigen::VectorXcd& y) {
+  if (x.size() != op.dofs().n_dofs || y.size() != x.size()) return 0.0;
   Eigen::SparseMatrix<Complex> dD;
   const Eigen::SparseMatrix<Complex> D = op.Assemble(s, &dD);
-  return RoundingBound(D, dD, x);
+  return RoundingBound(D, dD, x, y);
 }
 
 /// m vectors near the null space of D at a root next to `shifted` (inverse subspace
 /// iteration there: two solves from m independent probes, the root's eigenvalues then the
-/// smallest by far); empty when D cannot be factorised at `shifted`.
-Eigen::MatrixXcd NullBasis(const DampedOperator& op, Complex shifted, int m) {
+/// smallest by far), of D^T with left; empty when D cannot be factorised at `shifted`.
+Eigen::MatrixXcd NullBasis(const DampedOperator& op, Complex shifted, int m, bool left = false) {
   const int n = op.dofs().n_dofs;
   bool ok = false;
   DampedOperator::Factorisation& f = op.Factor(op.Assemble(shifted), &ok);
   if (!ok) return {};
+  const auto solve = [&](const Eigen::VectorXcd& b) -> Eigen::VectorXcd {
+    return left ? Eigen::VectorXcd(f.transpose().solve(b)) : Eigen::VectorXcd(f.solve(b));
+  };
   Eigen::MatrixXcd X(n, m);
   for (int k = 0; k < m; ++k) {
     Eigen::VectorXcd b = Probe(n);
     for (int q = 0; q < n; ++q) b(q) *= std::polar(1.0, 0.9 * k * q);  // independent probes
-    X.col(k) = f.solve(b);
+    X.col(k) = solve(b);
   }
-  for (int k = 0; k < m; ++k) X.col(k) = f.solve(Eigen::VectorXcd(X.col(k)));
+  for (int k = 0; k < m; ++k) X.col(k) = solve(Eigen::VectorXcd(X.col(k)));
   return X;
 }
 
 struct NewtonResult {
   bool converged = false;
   Complex s;
-  Eigen::VectorXcd x;
+  Eigen::VectorXcd x, y;  // right and left vectors (y = x for a symmetric D)
   double step = 0.0, rounding = 0.0;
-  Complex slope;  // x^T D' x
+  Complex slope;  // y^T D' x
   int iterations = 0;
 };
 
 /// Newton on the Rayleigh functional from s0 (see the header), the vector by inverse iteration
 /// with D' times the last vector (x0, or a fixed probe), so that it follows the mode it starts
-/// from: x <- D(s)^-1 D'(s) x, s <- s - x^T D x / x^T D' x.
-NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd& x0 = {}) {
+/// from: x <- D(s)^-1 D'(s) x, s <- s - x^T D x / x^T D' x. For a D that is not symmetric (a
+/// loop) the two-sided functional: y <- D^-T D'^T y as well, s <- s - y^T D x / y^T D' x.
+NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd& x0 = {},
+                    const Eigen::VectorXcd& y0 = {}) {
   NewtonResult r;
   r.s = s0;
   Eigen::VectorXcd last = x0.size() == op.dofs().n_dofs ? x0 : Probe(op.dofs().n_dofs);
+  Eigen::VectorXcd last_y = y0.size() == last.size() ? y0 : last;
+  const bool symmetric = op.symmetric();
   bool weighted = x0.size() == op.dofs().n_dofs;
   for (int it = 0; it < 60; ++it) {
     r.iterations = it + 1;
@@ -580,23 +622,34 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
       // is exact) or after a small last step (the vector is then the last one), else a
       // failure.
       r.converged = it == 0 || r.step <= 1e-8 * std::abs(r.s);
-      r.x = last;
-      if (it == 0) r.rounding = RoundingBound(op, r.s, r.x);
+      r.x = last, r.y = last_y;
+      if (it == 0) r.rounding = RoundingBound(op, r.s, r.x, r.y);
       return r;
+    }
+    Eigen::VectorXcd y = x;
+    if (!symmetric) {
+      y = f.transpose().solve(weighted ? Eigen::VectorXcd(dD.transpose() * last_y) : last_y);
+      if (!y.allFinite()) return r;
     }
     weighted = true;
     Eigen::Index imax = 0;
     x.cwiseAbs().maxCoeff(&imax);
     x /= x(imax);
-    last = x;
-    const Complex num = x.transpose() * (D * x);
-    r.slope = x.transpose() * (dD * x);
+    if (!symmetric) {
+      y.cwiseAbs().maxCoeff(&imax);
+      y /= y(imax);
+    } else {
+      y = x;
+    }
+    last = x, last_y = y;
+    const Complex num = y.transpose() * (D * x);
+    r.slope = y.transpose() * (dD * x);
     if (r.slope == 0.0) return r;
     const Complex step = -num / r.slope;
-    r.x = x;
+    r.x = x, r.y = y;
     r.step = std::abs(step);
     r.s += step;
-    r.rounding = RoundingBound(D, dD, x);  // of x^T D x over the slope
+    r.rounding = RoundingBound(D, dD, x, y);  // of y^T D x over the slope
     if (!std::isfinite(r.s.real()) || !std::isfinite(r.s.imag())) return r;
     if (r.step <= 4.0 * kEps * std::abs(r.s) + r.rounding) {
       r.converged = true;
@@ -608,8 +661,8 @@ NewtonResult Newton(const DampedOperator& op, Complex s0, const Eigen::VectorXcd
 
 /// The mode of a root at s: one inverse iteration next to it, largest component 1 (empty if
 /// D cannot be factorised there).
-Eigen::VectorXcd NullVector(const DampedOperator& op, Complex s) {
-  const Eigen::MatrixXcd X = NullBasis(op, s + 1e-10 * std::max(std::abs(s), 1.0), 1);
+Eigen::VectorXcd NullVector(const DampedOperator& op, Complex s, bool left = false) {
+  const Eigen::MatrixXcd X = NullBasis(op, s + 1e-10 * std::max(std::abs(s), 1.0), 1, left);
   if (X.size() == 0) return {};
   const Eigen::VectorXcd x = X.col(0);
   if (!x.allFinite() || !(x.cwiseAbs().maxCoeff() > 0.0)) return {};
@@ -662,13 +715,14 @@ DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& regi
   DampedOperator op(net, region, nullptr, false, kLongPieceSize);
   if (near.x.size() != op.dofs().n_dofs) op = DampedOperator(net, region);
   const double scale = std::max(region.omega_max, region.sigma_max - region.sigma_min);
-  NewtonResult n =
-      Newton(op, near.s, near.x.size() == op.dofs().n_dofs ? near.x : Eigen::VectorXcd());
+  const bool on = near.x.size() == op.dofs().n_dofs;
+  NewtonResult n = Newton(op, near.s, on ? near.x : Eigen::VectorXcd(),
+                          on && near.y.size() == near.x.size() ? near.y : Eigen::VectorXcd());
   *status = n.converged ? ComputationStatus::kSuccess : ComputationStatus::kNoConvergence;
   if (n.converged) n = Polish(net, n, scale);
   DampedRoot r = near;
   r.s = n.s;
-  if (n.x.size() == op.dofs().n_dofs) r.x = n.x;
+  if (n.x.size() == op.dofs().n_dofs) r.x = n.x, r.y = n.y;
   r.precision = n.step + n.rounding;
   DescribeRoot(op, &r);
   return r;
@@ -821,7 +875,7 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
     if (!Inside(region, n.s) || Excluded(out.excluded, n.s)) return -1;
     // How far this root may be from a known one and still be it: its step and the rounding
     // of D at it (a bisected root's bracket is tighter than what D can tell apart).
-    const double uncertainty = n.step + std::max(n.rounding, RoundingBound(op, n.s, n.x));
+    const double uncertainty = n.step + std::max(n.rounding, RoundingBound(op, n.s, n.x, n.y));
     if (const int j = find(n.s, uncertainty); j >= 0) {
       // The same root again: another of its modes (a semisimple repeated root) when the
       // vectors are independent.
@@ -841,7 +895,7 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
       p.s = Complex(p.s.real(), 0.0);  // a real root stays on the axis
     DampedRoot r;
     r.s = p.s;
-    r.x = n.x;  // on op's pieces (the polish's are others)
+    r.x = n.x, r.y = n.y;  // on op's pieces (the polish's are others)
     r.precision = p.step + p.rounding;
     r.undamped = undamped;
     r.multiplicity = multiplicity;
@@ -939,7 +993,8 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
       NewtonResult n;
       n.s = 0.0;
       n.converged = true;
-      n.x = Newton(op, Complex(1e-9 * scale, 0.0)).x;
+      const NewtonResult near = Newton(op, Complex(1e-9 * scale, 0.0));
+      n.x = near.x, n.y = near.y;
       const int r = add(n, -1, w);
       if (r >= 0) roots[r].kind = "rigid";
     }
@@ -958,6 +1013,7 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
         n.s = Complex(sig[i], 0.0);
         n.converged = true;
         n.x = NullVector(op, n.s);
+        n.y = op.symmetric() ? n.x : NullVector(op, n.s, true);
         add(n, -1, 1);
       }
     }
@@ -982,6 +1038,7 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
       n.step = 0.5 * (b - a);
       n.converged = true;
       n.x = NullVector(op, n.s);
+      n.y = op.symmetric() ? n.x : NullVector(op, n.s, true);
       const int r = add(n, -1, 1);
       if (r >= 0 && roots[r].kind.empty()) roots[r].kind = "real";
     }
@@ -1079,8 +1136,10 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
   // mode it continues (node translations and rotations times the extent, MacVector).
   const double extent = NetworkExtent(net);
   for (DampedRoot& r : roots) {
-    if (r.x.size() != op.dofs().n_dofs || !(r.x.cwiseAbs().maxCoeff() > 0.0))
-      r.x = Newton(op, r.s + Complex(1e-9 * std::max(1.0, std::abs(r.s)), 0.0)).x;
+    if (r.x.size() != op.dofs().n_dofs || !(r.x.cwiseAbs().maxCoeff() > 0.0)) {
+      const NewtonResult near = Newton(op, r.s + Complex(1e-9 * std::max(1.0, std::abs(r.s)), 0.0));
+      r.x = near.x, r.y = near.y;
+    }
     DescribeRoot(op, &r);
     if (r.undamped < 0 || r.undamped >= static_cast<int>(undamped_modes.modes.size())) continue;
     // A repeated undamped root: the MAC with its modes' subspace (the share of the mode in
@@ -1103,6 +1162,15 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
   std::sort(roots.begin(), roots.end(),
             [](const DampedRoot& a, const DampedRoot& b) { return std::abs(a.s) < std::abs(b.s); });
   out.roots = roots;
+  // Stable, marginal (Re s within its precision of the imaginary axis) or unstable.
+  for (const DampedRoot& r : roots) {
+    const int n = (r.s.imag() > 0.0 ? 2 : 1) * r.multiplicity;
+    const double axis = std::max(r.precision, 1e-12 * std::abs(r.s));
+    if (r.s.real() > axis)
+      out.unstable += n;
+    else if (r.s.real() >= -axis)
+      out.marginal += n;
+  }
   for (DampedExclusion& e : out.excluded)
     for (const DampedRoot& r : roots)
       if (std::abs(r.s.real() - e.center.real()) <= 4.0 * e.half_width &&
@@ -1145,10 +1213,11 @@ Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedR
     }
     Eigen::SparseMatrix<Complex> dD;
     op.Assemble(r.s, &dD);
-    const Complex slope = r.x.transpose() * (dD * r.x);
+    const Eigen::VectorXcd& y = r.y.size() == r.x.size() ? r.y : r.x;
+    const Complex slope = y.transpose() * (dD * r.x);
     for (size_t j = 0; j < names.size(); ++j)
       out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-          -op.ParameterForm(r.s, names[j], r.x, r.x) / slope;
+          -op.ParameterForm(r.s, names[j], r.x, y) / slope;
   }
   return out;
 }
@@ -1205,9 +1274,16 @@ Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const
   Eigen::MatrixXcd X = NullBasis(op, r.s + 1e-9 * std::max(std::abs(r.s), 1.0), m);
   if (X.size() == 0) return out;
   X = Eigen::HouseholderQR<Eigen::MatrixXcd>(X).householderQ() * Eigen::MatrixXcd::Identity(n, m);
+  // The left null space (D^T's; X itself for a symmetric D).
+  Eigen::MatrixXcd Y = X;
+  if (!op.symmetric()) {
+    Y = NullBasis(op, r.s + 1e-9 * std::max(std::abs(r.s), 1.0), m, true);
+    if (Y.size() == 0) return out;
+    Y = Eigen::HouseholderQR<Eigen::MatrixXcd>(Y).householderQ() * Eigen::MatrixXcd::Identity(n, m);
+  }
   Eigen::SparseMatrix<Complex> dD;
   op.Assemble(r.s, &dD);
-  const Eigen::MatrixXcd As = X.transpose() * (dD * X);
+  const Eigen::MatrixXcd As = Y.transpose() * (dD * X);
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(As);
   // Y^T D_p X per parameter; a direction's is their combination (linear in the change).
   std::vector<Eigen::MatrixXcd> forms(names.size(), Eigen::MatrixXcd(m, m));
@@ -1215,7 +1291,7 @@ Eigen::MatrixXcd DampedRepeatedRootDerivatives(const Network<double>& net, const
     for (int a = 0; a < m; ++a)
       for (int b = 0; b < m; ++b)
         forms[j](a, b) =
-            op.ParameterForm(r.s, names[j], Eigen::VectorXcd(X.col(b)), Eigen::VectorXcd(X.col(a)));
+            op.ParameterForm(r.s, names[j], Eigen::VectorXcd(X.col(b)), Eigen::VectorXcd(Y.col(a)));
   for (Eigen::Index c = 0; c < columns; ++c) {
     Eigen::MatrixXcd Ap = Eigen::MatrixXcd::Zero(m, m);
     for (size_t j = 0; j < names.size(); ++j) {

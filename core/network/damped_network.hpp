@@ -118,6 +118,9 @@ class DampedOperator {
   const Network<double>& structure() const { return structure_; }
   const NetworkDofMap& dofs() const { return dofs_; }
   const std::vector<int>& counts() const { return counts_; }
+  /// True when D(s) is symmetric (no controllers: reciprocal elements only), so that its left
+  /// null vectors are its right ones.
+  bool symmetric() const { return net_.controllers.empty(); }
 
   /// D(s) on dofs(), and with d_ds given dD/ds, with log_clamped the log of the product of its
   /// pieces' clamped-end determinants (DampedLocalStiffness).
@@ -163,9 +166,10 @@ struct DampedRoot {
   bool defective = false;
   /// |s - s_true| bound: the last Newton step and the rounding of D at the root.
   double precision = 0.0;
-  /// The right null vector on the operator's dofs (the left one is its transpose: D is
-  /// complex symmetric), scaled so that its largest component is 1.
-  Eigen::VectorXcd x;
+  /// The right null vector on the operator's dofs (D x = 0), scaled so that its largest
+  /// component is 1, and the left one (y^T D = 0; x itself when D is complex symmetric, i.e.
+  /// without controllers), likewise.
+  Eigen::VectorXcd x, y;
   /// (ux, uy, uz, rx, ry, rz) of every node of the network (rows), complex.
   Eigen::MatrixXcd node_displacements;
   /// The undamped root it continues (index into DampedRoots::undamped_hz), or -1, and that
@@ -196,6 +200,10 @@ struct DampedRoots {
   std::vector<double> undamped_hz;  ///< the undamped network's roots used as starting points
   int evaluations = 0;              ///< determinants evaluated (contours, axis, Newton)
   std::vector<int> counts;          ///< the pieces of each member the modes x are on
+  /// The roots found with Re s > 0 beyond their precision (and 1e-12 |s|), and those within
+  /// it of the imaginary axis (undamped motions), both half-planes with multiplicity: the
+  /// verdict of a loop's stability in the region (above omega_max it says nothing).
+  int unstable = 0, marginal = 0;
 };
 
 /// The roots of net in region (DefaultDampedRegion when omega_max is given alone). Throws

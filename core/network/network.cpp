@@ -14,7 +14,7 @@ namespace {
 
 struct NamedScalar {
   std::string name;
-  int kind;  // 0 node, 1 member, 2 body, 3 spring, 4 tail, 5 damper
+  int kind;  // 0 node, 1 member, 2 body, 3 spring, 4 tail, 5 damper, 6 controller
   int index;
   int field;
 };
@@ -51,8 +51,10 @@ T* Field(Network<T>& net, int kind, int index, int field) {
     }
     case 3:
       return field < 6 ? &net.springs[index].k(field) : &net.springs[index].c(field - 6);
-    default:  // 5
+    case 5:
       return &net.dampers[index].c;
+    default:  // 6
+      return &net.controllers[index].gain;
   }
 }
 
@@ -76,6 +78,8 @@ std::vector<NamedScalar> AllParameters(const Network<T>& net) {
   for (size_t i = 0; i < net.tails.size(); ++i)
     for (int f = 0; f < kMemberFieldCount; ++f)
       out.push_back({net.tails[i].name + "." + kMemberFields[f], 4, static_cast<int>(i), f});
+  for (size_t i = 0; i < net.controllers.size(); ++i)
+    out.push_back({net.controllers[i].name + ".gain", 6, static_cast<int>(i), 0});
   return out;
 }
 
@@ -334,6 +338,37 @@ void Network<T>::Validate() const {
            ": expected its two nodes at distinct positions (it acts along the line "
            "between them)");
   }
+  // A point actuator's or sensor's direction: finite, nonzero, within the solved DOFs.
+  const auto point = [&](const std::string& where, int node, const Eigen::Vector3d& e,
+                         bool rotational) {
+    if (node < 0 || node >= n_nodes) fail(where + ": node index out of range");
+    if (!e.allFinite() || !(e.norm() > 0.0)) fail(where + ": expected a finite, nonzero direction");
+    for (int k = 0; k < 3; ++k)
+      if (e(k) != 0.0 && !solved[(rotational ? 3 : 0) + k])
+        fail(where + ": its direction has a component along " +
+             kNodeDofNames[(rotational ? 3 : 0) + k] + ", which this network does not solve");
+  };
+  for (const NetworkActuator& a : actuators) {
+    unique(a.name, "actuator");
+    point("actuator '" + a.name + "'", a.node, a.direction, a.torque);
+  }
+  for (const NetworkSensor& s : sensors) {
+    unique(s.name, "sensor");
+    point("sensor '" + s.name + "'", s.node, s.direction, s.rotation);
+    if (s.derivative < 0 || s.derivative > 2)
+      fail("sensor '" + s.name +
+           "': expected the derivative 0 (displacement), 1 (velocity) or 2 (acceleration), got " +
+           std::to_string(s.derivative));
+  }
+  for (const auto& c : controllers) {
+    unique(c.name, "controller");
+    const std::string where = "controller '" + c.name + "'";
+    if (c.actuator < 0 || c.actuator >= static_cast<int>(actuators.size()))
+      fail(where + ": actuator index out of range");
+    if (c.sensor < 0 || c.sensor >= static_cast<int>(sensors.size()))
+      fail(where + ": sensor index out of range");
+    if (!finite(c.gain)) fail(where + ": expected a finite gain");
+  }
   for (size_t i = 0; i < tails.size(); ++i) {
     const NetworkTail<T>& t = tails[i];
     unique(t.name, "tail");
@@ -444,6 +479,8 @@ std::string FirstDamping(const Network<double>& net) {
       if (s.c(k) != 0.0) return "spring '" + s.name + "' (" + kSpringFields[6 + k] + ")";
   for (const NetworkDamper<double>& d : net.dampers)
     if (d.c != 0.0) return "damper '" + d.name + "'";
+  for (const NetworkController<double>& c : net.controllers)
+    if (c.gain != 0.0) return "controller '" + c.name + "' (feedback)";
   return "";
 }
 
@@ -455,6 +492,7 @@ Network<double> ScaledDamping(const Network<double>& net, double t) {
       *v *= t;
   for (NetworkSpring<double>& s : out.springs) s.c *= t;
   for (NetworkDamper<double>& d : out.dampers) d.c *= t;
+  for (NetworkController<double>& c : out.controllers) c.gain *= t;
   return out;
 }
 

@@ -75,6 +75,37 @@ struct NetworkDamper {
   T c = T(0.0);
 };
 
+/// A point actuator at a node: the force u e on the node, or with torque the moment u e, for
+/// the input u and the unit vector e along `direction` (global axes).
+struct NetworkActuator {
+  std::string name;
+  int node = -1;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  bool torque = false;
+};
+
+/// A point sensor at a node: y = e . d^k/dt^k of the node's translation (with rotation, of its
+/// rotation) for the unit vector e along `direction` (global axes); k = derivative: 0
+/// displacement (rotation), 1 velocity (rate), 2 acceleration.
+struct NetworkSensor {
+  std::string name;
+  int node = -1;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  bool rotation = false;
+  int derivative = 0;
+};
+
+/// Static output feedback of one sensor on one actuator, u_actuator = -gain y_sensor (all of a
+/// network's controllers together: u = -G y); parameter NAME.gain. With time factor e^(s t) a
+/// controller adds gain s^k b c^T to the dynamic stiffness (b the actuator's, c the sensor's
+/// vector on the node DOFs): collocated rate feedback (b = c, k = 1) is a dashpot of that value.
+template <class T>
+struct NetworkController {
+  std::string name;
+  int actuator = -1, sensor = -1;
+  T gain = T(0.0);
+};
+
 /// A semi-infinite member (a tail, seed 002's infinite rail beyond a model) from a node along
 /// `direction` to infinity: uniform, Euler-Bernoulli in both bending planes on its Winkler
 /// foundations (EIx, EIy, m, kx, ky), with the axial and torsional rods (EA, m, kz; GJ, Ip,
@@ -119,6 +150,11 @@ struct Network {
   std::vector<NetworkSpring<T>> springs;
   std::vector<NetworkDamper<T>> dampers;
   std::vector<NetworkSupport> supports;
+  /// Actuators, sensors and the feedback between them (the loop: a network with controllers is
+  /// not self-adjoint, its roots complex).
+  std::vector<NetworkActuator> actuators;
+  std::vector<NetworkSensor> sensors;
+  std::vector<NetworkController<T>> controllers;
   /// Semi-infinite members: a network with tails has a continuous spectrum (no natural
   /// frequencies); its responses are real below the tails' cut-offs and complex above.
   std::vector<NetworkTail<T>> tails;
@@ -136,7 +172,7 @@ struct Network {
   /// All parameter names in model order: node x, y, z; member EA, GJ, EIx, EIy, m, Ip, F0,
   /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t, kx, ky, kz, krz, Gx, Gy, cx, cy, cz,
   /// crz, eta; body m, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry,
-  /// krz, cx, cy, cz, crx, cry, crz; damper c; tail: the member's.
+  /// krz, cx, cy, cz, crx, cry, crz; damper c; tail: the member's; controller gain.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
   T& Parameter(const std::string& parameter_name);
@@ -390,16 +426,21 @@ Network<T> WithoutMembers(const Network<T>& net) {
   out.supports = net.supports;
   out.tails = net.tails;
   out.solved = net.solved;
+  out.actuators = net.actuators;
+  out.sensors = net.sensors;
+  out.controllers = net.controllers;
   return out;
 }
 
 /// The first damping element of the network ("member 'beam' (cx)", "spring 'mount' (cz)",
-/// "damper 'strut'"), or "" when it has none: a damped network's roots are complex
-/// (core/network/damped_network.hpp), the undamped solver refuses it.
+/// "damper 'strut'", "controller 'loop' (feedback)"), or "" when it has none: a damped or
+/// controlled network's roots are complex (core/network/damped_network.hpp), the undamped
+/// solver refuses it.
 std::string FirstDamping(const Network<double>& net);
 
-/// The network with every damping property times t: 0 gives its undamped counterpart (the
-/// continuation of core/network/damped_network.hpp ramps t from 0 to 1).
+/// The network with every damping property and controller gain times t: 0 gives its undamped,
+/// open-loop counterpart (the continuation of core/network/damped_network.hpp ramps t from 0
+/// to 1).
 Network<double> ScaledDamping(const Network<double>& net, double t);
 inline Network<double> WithoutDamping(const Network<double>& net) {
   return ScaledDamping(net, 0.0);
@@ -446,6 +487,10 @@ Network<U> Network<T>::Cast() const {
   }
   for (const auto& d : dampers)
     out.dampers.push_back({d.name, d.node_a, d.node_b, ScalarCast<U>(d.c)});
+  out.actuators = actuators;
+  out.sensors = sensors;
+  for (const auto& c : controllers)
+    out.controllers.push_back({c.name, c.actuator, c.sensor, ScalarCast<U>(c.gain)});
   for (const auto& t : tails)
     out.tails.push_back({t.name, t.node, v3(t.direction),
                          MapSection<U>(t.section, [](const T& v) { return ScalarCast<U>(v); }),

@@ -125,6 +125,76 @@ TEST(RootsCommand, AbsorbersRootsAreLeftOutAndSaidSo) {
   std::filesystem::remove(path);
 }
 
+const char* const kTipLoop = R"(kind: network
+name: loop
+nodes:
+  - {name: root, x: 0, y: 0, z: 0}
+  - {name: tip, x: 0, y: 0, z: 1}
+members:
+  - {name: beam, from: root, to: tip, EIx: 1, EIy: 2.3, EA: 50, GJ: 8, m: 1, Ip: 0.1,
+     cy: 0.05, cz: 0.05, crz: 0.005, ref: [1, 0, 0]}
+supports:
+  - {at: root, type: clamped}
+actuators:
+  - {name: push, at: tip, force: [1, 0, 0]}
+  - {name: twist, at: tip, torque: [0, 0, 1]}
+sensors:
+  - {name: rate, at: tip, measures: velocity, direction: [1, 0, 0]}
+  - {name: spin, at: tip, measures: angular_velocity, direction: [0, 0, 1]}
+  - {name: offset, at: tip, measures: displacement, direction: [0, 1, 0]}
+controllers:
+  - {name: damp, actuator: push, sensor: rate, gain: 0.5}
+  - {name: spin_damp, actuator: twist, sensor: spin, gain: 0.02}
+)";
+
+TEST(RootsCommand, ControllersCloseTheLoopAndSayItIsStable) {
+  // Collocated rate loops: the tip dashpot's roots, all stable; d s / d gain in JSON; the
+  // table's verdict; bad loops exit 2 naming the key.
+  const std::string path = WriteModel("loop.yaml", kTipLoop);
+  const RunResult r = RunDriver(
+      {"roots", path, "--fmax", "5", "--wrt", "damp.gain,spin_damp.gain", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc.at("region").at("count"), doc.at("region").at("found"));
+  EXPECT_EQ(doc.at("unstable").get<int>(), 0);
+  int x_modes = 0;
+  for (const nlohmann::json& q : doc.at("roots")) {
+    EXPECT_LT(q.at("re").get<double>(), 0.0) << q;
+    if (q.at("kind") == "bending-x") {
+      ++x_modes;
+      // A dashpot at the tip only removes energy: more gain, more damping (from small gains).
+      EXPECT_LT(q.at("d_re").at("damp.gain").get<double>(), 0.0) << q;
+    }
+  }
+  EXPECT_GE(x_modes, 2);
+  const RunResult table = RunDriver({"roots", path, "--fmax", "5"});
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("stable in the region"), std::string::npos) << table.out;
+  const std::string text = kTipLoop;
+  const struct {
+    std::string from, to, message;
+  } bad[] = {
+      {"sensor: rate, gain", "sensor: nothing, gain", "expected one of the sensors"},
+      {"measures: velocity", "measures: speed", "expected one of displacement"},
+      {"force: [1, 0, 0]}", "force: [1, 0, 0], torque: [1, 0, 0]}", "exactly one of 'force'"},
+      {"gain: 0.5", "gain: .nan", "gain"},
+      {"direction: [0, 1, 0]", "direction: [0, 0, 0]", "nonzero direction"},
+  };
+  for (const auto& b : bad) {
+    std::string changed = text;
+    const size_t at = changed.find(b.from);
+    ASSERT_NE(at, std::string::npos) << b.from;
+    changed.replace(at, b.from.size(), b.to);
+    const std::string bad_path = WriteModel("loop_bad.yaml", changed);
+    const RunResult e = RunDriver({"roots", bad_path, "--fmax", "5"});
+    EXPECT_EQ(e.code, 2) << b.to << "\n" << e.out;
+    EXPECT_NE(e.err.find(b.message), std::string::npos) << e.err;
+    EXPECT_NE(e.err.find("loop_bad.yaml"), std::string::npos) << e.err;
+    std::filesystem::remove(bad_path);
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(RootsCommand, BadInputIsExitTwoWithAMessage) {
   const std::string path = WriteModel("viscous_bad.yaml", kViscousCantilever);
   const struct {

@@ -11,6 +11,7 @@
 
 #include "core/network/damped_network.hpp"
 #include "core/network/network_operator.hpp"
+#include "tests/support/damped_gradients.hpp"
 
 namespace holzer {
 namespace {
@@ -279,29 +280,7 @@ TEST(DampedRoots, GradientsOfEveryParameterKindAreCentralDifferences) {
   const std::vector<std::string> names = {"beam.EIx",  "beam.m",   "beam.cx", "beam.eta",
                                           "tipmass.m", "mount.cx", "strut.c", "side.x",
                                           "beam.GJ",   "mount.cry"};
-  const Eigen::MatrixXcd d = DampedRootDerivatives(net, r, names);
-  int compared = 0;
-  for (size_t j = 0; j < names.size(); ++j) {
-    const double p = net.Parameter(names[j]), h = 1e-5 * (p != 0.0 ? std::abs(p) : 1.0);
-    Network<double> up = net, down = net;
-    up.Parameter(names[j]) += h, down.Parameter(names[j]) -= h;
-    for (size_t i = 0; i < r.roots.size(); ++i) {
-      const DampedRoot& root = r.roots[i];
-      if (root.multiplicity != 1 || std::abs(root.s.imag()) < 1e-6) continue;
-      ComputationStatus su, sd;
-      const Complex fd = (RefineDampedRoot(up, r.region, root, &su).s -
-                          RefineDampedRoot(down, r.region, root, &sd).s) /
-                         (2.0 * h);
-      ASSERT_EQ(su, ComputationStatus::kSuccess);
-      ASSERT_EQ(sd, ComputationStatus::kSuccess);
-      const Complex exact = d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      // Relative to |s| / |p|: the units of an elasticity.
-      EXPECT_LT(std::abs(exact - fd), 1e-7 * std::abs(root.s) / (p != 0.0 ? std::abs(p) : 1.0))
-          << names[j] << " root " << root.s << " exact " << exact << " fd " << fd;
-      ++compared;
-    }
-  }
-  EXPECT_GT(compared, 40);
+  EXPECT_GT(test::ExpectRootGradientsAreCentralDifferences(net, r, names), 40);
 }
 
 TEST(DampedRoots, CriticalDampingIsADefectiveRootWithoutDerivative) {

@@ -18,6 +18,7 @@
 #include "core/network/damped_network.hpp"
 #include "core/network/network_modes.hpp"
 #include "core/network/network_operator.hpp"
+#include "tests/support/damped_gradients.hpp"
 
 namespace holzer {
 namespace {
@@ -361,28 +362,7 @@ TEST(DampedAppendage, GradientsOfTheAbsorbersAreCentralDifferences) {
   ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
   const std::vector<std::string> names = {"beam.phi_a", "beam.omega_a", "beam.zeta_a",
                                           "beam.zeta_t", "beam.EIx"};
-  const Eigen::MatrixXcd d = DampedRootDerivatives(net, r, names);
-  int compared = 0;
-  for (size_t j = 0; j < names.size(); ++j) {
-    const double p = net.Parameter(names[j]), h = 1e-5 * std::abs(p);
-    Network<double> up = net, down = net;
-    up.Parameter(names[j]) += h, down.Parameter(names[j]) -= h;
-    for (size_t i = 0; i < r.roots.size(); ++i) {
-      const DampedRoot& root = r.roots[i];
-      if (root.multiplicity != 1) continue;
-      ComputationStatus su, sd;
-      const Complex fd = (RefineDampedRoot(up, r.region, root, &su).s -
-                          RefineDampedRoot(down, r.region, root, &sd).s) /
-                         (2.0 * h);
-      ASSERT_EQ(su, ComputationStatus::kSuccess);
-      ASSERT_EQ(sd, ComputationStatus::kSuccess);
-      const Complex exact = d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      EXPECT_LT(std::abs(exact - fd), 1e-7 * std::abs(root.s) / std::abs(p))
-          << names[j] << " root " << root.s << " exact " << exact << " fd " << fd;
-      ++compared;
-    }
-  }
-  EXPECT_GT(compared, 40);
+  EXPECT_GT(test::ExpectRootGradientsAreCentralDifferences(net, r, names), 40);
 }
 
 TEST(DampedAppendage, UndampedAbsorbersRespondAsTheRealSolverAndDampedOnesAbsorb) {
