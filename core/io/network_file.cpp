@@ -287,8 +287,9 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
     for (size_t i = 0; i < items.size(); ++i) {
       const MapView item(source, items[i], ItemWhere(list, items[i], i, "controllers"),
                          "a controller (a mapping with name, actuator, sensor and gain)");
-      item.CheckKeys({"name", "actuator", "sensor", "gain"},
-                     "for a controller (static output feedback u = -gain y)");
+      item.CheckKeys({"name", "actuator", "sensor", "gain", "delay"},
+                     "for a controller (static output feedback u = -gain y, after an optional "
+                     "delay)");
       for (const char* k : {"name", "actuator", "sensor", "gain"})
         if (!item.Has(k)) item.Missing(k, "every controller has name, actuator, sensor and gain");
       NetworkController<double> c;
@@ -296,6 +297,7 @@ Network<double> BuildNetwork(const Source& source, const YAML::Node& root,
       c.actuator = index_of(item, "actuator", net.actuators);
       c.sensor = index_of(item, "sensor", net.sensors);
       c.gain = item.Number("gain");
+      c.tau = item.Has("delay") ? item.Number("delay") : 0.0;
       net.controllers.push_back(c);
     }
   }

@@ -191,10 +191,10 @@ void ForEachElement(const Network<double>& net, const Network<double>& structure
   }
 }
 
-/// Each controller's entries gain s^k b_i e_j of D (k the sensor's derivative, b and e the
-/// actuator's and sensor's unit directions on their nodes' translations or rotations):
-/// f(controller, row, col, b_i e_j, s^k, d/ds s^k) for every pair of DOFs the network solves
-/// (zeros too, so that D's pattern is the same at every s).
+/// Each controller's entries gain s^k e^(-s tau) b_i e_j of D (k the sensor's derivative, b and
+/// e the actuator's and sensor's unit directions on their nodes' translations or rotations):
+/// f(controller, row, col, b_i e_j, h, dh/ds) with h = s^k e^(-s tau) for every pair of DOFs
+/// the network solves (zeros too, so that D's pattern is the same at every s).
 template <class F>
 void ForEachLoopEntry(const Network<double>& net, const NetworkDofMap& dofs, Complex s, F&& f) {
   for (size_t n = 0; n < net.controllers.size(); ++n) {
@@ -203,8 +203,10 @@ void ForEachLoopEntry(const Network<double>& net, const NetworkDofMap& dofs, Com
     const NetworkSensor& y = net.sensors[c.sensor];
     const Eigen::Vector3d b = a.direction.normalized(), e = y.direction.normalized();
     const int k = y.derivative;
-    const Complex sk = k == 0 ? Complex(1.0) : (k == 1 ? s : s * s);
-    const Complex dsk = k == 0 ? Complex(0.0) : (k == 1 ? Complex(1.0) : 2.0 * s);
+    const Complex delay = c.tau > 0.0 ? std::exp(-s * c.tau) : Complex(1.0);
+    const Complex power = k == 0 ? Complex(1.0) : (k == 1 ? s : s * s);
+    const Complex dpower = k == 0 ? Complex(0.0) : (k == 1 ? Complex(1.0) : 2.0 * s);
+    const Complex sk = power * delay, dsk = (dpower - c.tau * power) * delay;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         const int row = dofs.node_dof[a.node][(a.torque ? 3 : 0) + i];
@@ -314,6 +316,9 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
         sizes[m] = std::max(sizes[m], DampedWaveSize(scaled.members[m].section, L, s, motions));
     }
   }
+  std::vector<bool> supported(net.nodes.size(), false);
+  for (const NetworkSupport& s : net.supports)
+    for (const bool held : s.fixed) supported[s.node] = supported[s.node] || held;
   counts_.assign(net.members.size(), 1);
   for (size_t m = 0; m < net.members.size(); ++m) {
     if (counts != nullptr) {
@@ -326,6 +331,12 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
                                   std::to_string(n) + " pieces for this region (at most " +
                                   std::to_string(kDampedMaxPieces) + "): reduce omega_max");
     counts_[m] = std::max(1, n);
+    // Long pieces: a member whose two ends are both supported is cut in two, so that no motion
+    // of it is held at both ends of one piece (its clamped-clamped roots, roots of the network
+    // that D would not show: a zero of F without a root of D, and the search again).
+    if (piece_size > kPoleFreePieceSize && counts_[m] == 1 && supported[net.members[m].node_a] &&
+        supported[net.members[m].node_b])
+      counts_[m] = 2;
   }
   structure_ = SubdivideNetwork(net, counts_);
   dofs_ = NumberNetworkDofs(structure_);
@@ -428,11 +439,14 @@ Complex DampedOperator::ParameterForm(Complex s, const std::string& name, const 
     for (int k = 0; k < 6; ++k) idx[k] = dofs_.node_dof[seeded.springs[i].node][k];
     form(idx, d);
   }
-  ForEachLoopEntry(structure_, dofs_, s,
-                   [&](int c, int row, int col, double w, Complex sk, Complex) {
-                     const double dg = d0(seeded.controllers[c].gain);
-                     if (dg != 0.0) sum += y(row) * (dg * w) * sk * x(col);
-                   });
+  ForEachLoopEntry(
+      structure_, dofs_, s, [&](int c, int row, int col, double w, Complex sk, Complex) {
+        // d/dp of gain h(s, tau): dgain h - gain s dtau h.
+        const double dg = d0(seeded.controllers[c].gain);
+        const double dtau = d0(seeded.controllers[c].tau);
+        if (dg != 0.0 || dtau != 0.0)
+          sum += y(row) * w * (dg - structure_.controllers[c].gain * s * dtau) * sk * x(col);
+      });
   for (const NetworkDamper<Dual>& dp : seeded.dampers) {
     const Vector3<Dual> v = seeded.nodes[dp.node_b].x - seeded.nodes[dp.node_a].x;
     const Vector3<Dual> e = v / sqrt(v.dot(v));
@@ -804,6 +818,14 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
     }
   out.excluded = CutSquares(net, &region, &out.notes);
   out.region = region;
+  for (const NetworkController<double>& c : net.controllers)
+    if (c.tau > 0.0 && c.gain != 0.0) {
+      out.notes.push_back("controller '" + c.name +
+                          "' is delayed: its loop's roots come in chains that may reach Re s > 0 "
+                          "above omega_max (neutral loops: rods, active struts, shear), so the "
+                          "verdict holds below omega_max only");
+      break;
+    }
   const DampedOperator op(net, region, nullptr, false, piece_size);
   out.counts = op.counts();
   const double scale = std::max(region.omega_max, region.sigma_max - region.sigma_min);
@@ -1190,8 +1212,9 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
 
 DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& requested) {
   // Long pieces first (fewer DOFs; their poles cancelled). A count that does not close there
-  // (e.g. a piece's clamped-clamped root that is also a root of the network, a zero of the
-  // cancelled determinant that D does not show) is searched again on pole-free pieces.
+  // is searched again on pole-free pieces: e.g. a piece's clamped-clamped root that is also a
+  // root of the network, a zero of the cancelled determinant that D does not show (an
+  // undamped rod whose mode has a node at every joint of its equal pieces).
   DampedRoots fast = SearchRoots(net, requested, kLongPieceSize);
   if (fast.status == ComputationStatus::kSuccess) return fast;
   DampedRoots out = SearchRoots(net, requested, kPoleFreePieceSize);

@@ -54,7 +54,7 @@ T* Field(Network<T>& net, int kind, int index, int field) {
     case 5:
       return &net.dampers[index].c;
     default:  // 6
-      return &net.controllers[index].gain;
+      return field == 0 ? &net.controllers[index].gain : &net.controllers[index].tau;
   }
 }
 
@@ -79,7 +79,9 @@ std::vector<NamedScalar> AllParameters(const Network<T>& net) {
     for (int f = 0; f < kMemberFieldCount; ++f)
       out.push_back({net.tails[i].name + "." + kMemberFields[f], 4, static_cast<int>(i), f});
   for (size_t i = 0; i < net.controllers.size(); ++i)
-    out.push_back({net.controllers[i].name + ".gain", 6, static_cast<int>(i), 0});
+    for (int f = 0; f < 2; ++f)
+      out.push_back(
+          {net.controllers[i].name + (f == 0 ? ".gain" : ".tau"), 6, static_cast<int>(i), f});
   return out;
 }
 
@@ -368,6 +370,8 @@ void Network<T>::Validate() const {
     if (c.sensor < 0 || c.sensor >= static_cast<int>(sensors.size()))
       fail(where + ": sensor index out of range");
     if (!finite(c.gain)) fail(where + ": expected a finite gain");
+    if (!(Value(c.tau) >= 0.0) || !finite(c.tau))
+      fail(where + ": expected a delay tau >= 0 (finite), got " + std::to_string(Value(c.tau)));
   }
   for (size_t i = 0; i < tails.size(); ++i) {
     const NetworkTail<T>& t = tails[i];

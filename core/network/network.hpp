@@ -95,15 +95,17 @@ struct NetworkSensor {
   int derivative = 0;
 };
 
-/// Static output feedback of one sensor on one actuator, u_actuator = -gain y_sensor (all of a
-/// network's controllers together: u = -G y); parameter NAME.gain. With time factor e^(s t) a
-/// controller adds gain s^k b c^T to the dynamic stiffness (b the actuator's, c the sensor's
-/// vector on the node DOFs): collocated rate feedback (b = c, k = 1) is a dashpot of that value.
+/// Static output feedback of one sensor on one actuator after an exact time delay tau >= 0,
+/// u_actuator(t) = -gain y_sensor(t - tau) (all of a network's controllers together: u = -G y);
+/// parameters NAME.gain, NAME.tau. With time factor e^(s t) a controller adds gain s^k
+/// e^(-s tau) b c^T to the dynamic stiffness (b the actuator's, c the sensor's vector on the
+/// node DOFs): collocated rate feedback (b = c, k = 1, tau = 0) is a dashpot of that value.
 template <class T>
 struct NetworkController {
   std::string name;
   int actuator = -1, sensor = -1;
   T gain = T(0.0);
+  T tau = T(0.0);
 };
 
 /// A semi-infinite member (a tail, seed 002's infinite rail beyond a model) from a node along
@@ -172,7 +174,7 @@ struct Network {
   /// All parameter names in model order: node x, y, z; member EA, GJ, EIx, EIy, m, Ip, F0,
   /// kGAx, kGAy, rIx, rIy, phi_a, omega_a, phi_t, omega_t, kx, ky, kz, krz, Gx, Gy, cx, cy, cz,
   /// crz, eta; body m, Jxx, Jyy, Jzz, Jxy, Jxz, Jyz, cx, cy, cz; spring kx, ky, kz, krx, kry,
-  /// krz, cx, cy, cz, crx, cry, crz; damper c; tail: the member's; controller gain.
+  /// krz, cx, cy, cz, crx, cry, crz; damper c; tail: the member's; controller gain, tau.
   std::vector<std::string> ParameterNames() const;
   /// The parameter called name; throws std::invalid_argument naming the known ones if absent.
   T& Parameter(const std::string& parameter_name);
@@ -490,7 +492,8 @@ Network<U> Network<T>::Cast() const {
   out.actuators = actuators;
   out.sensors = sensors;
   for (const auto& c : controllers)
-    out.controllers.push_back({c.name, c.actuator, c.sensor, ScalarCast<U>(c.gain)});
+    out.controllers.push_back(
+        {c.name, c.actuator, c.sensor, ScalarCast<U>(c.gain), ScalarCast<U>(c.tau)});
   for (const auto& t : tails)
     out.tails.push_back({t.name, t.node, v3(t.direction),
                          MapSection<U>(t.section, [](const T& v) { return ScalarCast<U>(v); }),

@@ -144,7 +144,7 @@ sensors:
   - {name: offset, at: tip, measures: displacement, direction: [0, 1, 0]}
 controllers:
   - {name: damp, actuator: push, sensor: rate, gain: 0.5}
-  - {name: spin_damp, actuator: twist, sensor: spin, gain: 0.02}
+  - {name: spin_damp, actuator: twist, sensor: spin, gain: 0.02, delay: 0.001}
 )";
 
 TEST(RootsCommand, ControllersCloseTheLoopAndSayItIsStable) {
@@ -157,6 +157,10 @@ TEST(RootsCommand, ControllersCloseTheLoopAndSayItIsStable) {
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc.at("region").at("count"), doc.at("region").at("found"));
   EXPECT_EQ(doc.at("unstable").get<int>(), 0);
+  ASSERT_FALSE(doc.at("notes").empty());
+  EXPECT_NE(doc.at("notes").back().get<std::string>().find("'spin_damp' is delayed"),
+            std::string::npos)
+      << doc.at("notes");
   int x_modes = 0;
   for (const nlohmann::json& q : doc.at("roots")) {
     EXPECT_LT(q.at("re").get<double>(), 0.0) << q;
@@ -178,6 +182,7 @@ TEST(RootsCommand, ControllersCloseTheLoopAndSayItIsStable) {
       {"measures: velocity", "measures: speed", "expected one of displacement"},
       {"force: [1, 0, 0]}", "force: [1, 0, 0], torque: [1, 0, 0]}", "exactly one of 'force'"},
       {"gain: 0.5", "gain: .nan", "gain"},
+      {"delay: 0.001", "delay: -1", "delay tau >= 0"},
       {"direction: [0, 1, 0]", "direction: [0, 0, 0]", "nonzero direction"},
   };
   for (const auto& b : bad) {

@@ -167,6 +167,77 @@ TEST(NetworkLoop, NonCollocatedLoopHasLeftVectorsAndExactGradients) {
   EXPECT_GT(test::ExpectRootGradientsAreCentralDifferences(net, r, names), 20);
 }
 
+TEST(NetworkLoop, DelayedRateFeedbackOfAMassIsItsCharacteristicEquation) {
+  // A mass M on a massless rod k with a dashpot c and delayed rate feedback g: f(s) = M s^2 +
+  // c s + k + g s e^(-s tau) = 0 (retarded: infinitely many roots, their chains going to Re s
+  // -> -infinity). The region's count against an independent argument principle of f on 4e5
+  // boundary points, every root a zero of f (Newton on f moves it by < 1e-11 |s|), the
+  // verdict and the note, and ds / d(gain, tau, mass) against central differences.
+  const double M = 1.0, k = 100.0, c = 0.2, g = 0.5, tau = 0.1;
+  Network<double> net;
+  net.name = "delayed";
+  net.solved = {false, false, true, false, false, false};
+  net.nodes = {{"ground", {0, 0, 0}}, {"mass", {0, 0, 1}}};
+  NetworkMember<double> rod;
+  rod.name = "rod", rod.node_a = 0, rod.node_b = 1;
+  rod.section = Section<double>{k, 0.0, 0.0, 0.0, 0.0, 0.0};
+  rod.ref = {1, 0, 0}, rod.offset_a.setZero(), rod.offset_b.setZero();
+  net.members = {rod};
+  NetworkBody<double> body;
+  body.name = "mass", body.node = 1, body.m = M;
+  net.bodies = {body};
+  NetworkSpring<double> dashpot;
+  dashpot.name = "dashpot", dashpot.node = 1, dashpot.c(2) = c;
+  net.springs = {dashpot};
+  NetworkSupport support;
+  support.node = 0, support.fixed.fill(true);
+  net.supports = {support};
+  net.actuators = {{"push", 1, Eigen::Vector3d::UnitZ(), false}};
+  net.sensors = {{"rate", 1, Eigen::Vector3d::UnitZ(), false, 1}};
+  net.controllers = {{"loop", 0, 0, g, tau}};
+  const DampedRegion region{-80.0, 5.0, 200.0};
+  const DampedRoots r = DampedNetworkRoots(net, region);
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.found, r.count);
+  EXPECT_EQ(r.unstable, 0);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.back().find("delayed"), std::string::npos) << r.notes.back();
+  const auto f = [&](Complex s) { return M * s * s + c * s + k + g * s * std::exp(-s * tau); };
+  const auto df = [&](Complex s) {
+    return 2.0 * M * s + c + g * (1.0 - s * tau) * std::exp(-s * tau);
+  };
+  // The independent count: the winding of f along the region's boundary.
+  const int n = 400000;
+  const Complex corners[] = {{region.sigma_min, -region.omega_max},
+                             {region.sigma_max, -region.omega_max},
+                             {region.sigma_max, region.omega_max},
+                             {region.sigma_min, region.omega_max}};
+  double phase = 0.0;
+  Complex last = f(corners[0]);
+  for (int side = 0; side < 4; ++side)
+    for (int i = 1; i <= n / 4; ++i) {
+      const Complex s = corners[side] + (corners[(side + 1) % 4] - corners[side]) * (4.0 * i / n);
+      const Complex v = f(s);
+      phase += std::arg(v / last);
+      last = v;
+    }
+  const int winding = static_cast<int>(std::lround(phase / (2.0 * M_PI)));
+  EXPECT_EQ(r.count, winding);
+  EXPECT_GT(winding, 6);
+  for (const DampedRoot& q : r.roots) {
+    Complex s = q.s;
+    for (int it = 0; it < 5; ++it) s -= f(s) / df(s);
+    EXPECT_LT(std::abs(s - q.s), 1e-11 * std::abs(q.s)) << q.s;
+  }
+  // Every root above the axis (the pair and the chain's), each in the three parameters.
+  const auto complex = std::count_if(r.roots.begin(), r.roots.end(),
+                                     [](const DampedRoot& q) { return q.s.imag() > 1e-6; });
+  EXPECT_GE(complex, 3);
+  EXPECT_EQ(
+      test::ExpectRootGradientsAreCentralDifferences(net, r, {"loop.gain", "loop.tau", "mass.m"}),
+      3 * complex);
+}
+
 TEST(NetworkLoop, TheUndampedSolverRefusesALoopAndBadLoopsAreRefused) {
   Network<double> net = Cantilever();
   for (NetworkMember<double>& m : net.members)
