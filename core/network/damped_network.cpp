@@ -325,18 +325,17 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
       counts_ = *counts;
       break;
     }
-    const int n = static_cast<int>(std::ceil(sizes[m] / piece_size));
+    // A member whose two ends are both supported keeps pole-free pieces: its motions held at
+    // both ends have roots of the network where its equal long pieces vibrate clamped-clamped
+    // (a node at every joint), zeros of F that D would not show.
+    const bool held = supported[net.members[m].node_a] && supported[net.members[m].node_b];
+    const int n = static_cast<int>(
+        std::ceil(sizes[m] / (held ? std::min(piece_size, kPoleFreePieceSize) : piece_size)));
     if (n > kDampedMaxPieces)
       throw std::invalid_argument("damped roots: member '" + net.members[m].name + "' needs " +
                                   std::to_string(n) + " pieces for this region (at most " +
                                   std::to_string(kDampedMaxPieces) + "): reduce omega_max");
     counts_[m] = std::max(1, n);
-    // Long pieces: a member whose two ends are both supported is cut in two, so that no motion
-    // of it is held at both ends of one piece (its clamped-clamped roots, roots of the network
-    // that D would not show: a zero of F without a root of D, and the search again).
-    if (piece_size > kPoleFreePieceSize && counts_[m] == 1 && supported[net.members[m].node_a] &&
-        supported[net.members[m].node_b])
-      counts_[m] = 2;
   }
   structure_ = SubdivideNetwork(net, counts_);
   dofs_ = NumberNetworkDofs(structure_);
@@ -1213,8 +1212,8 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
 DampedRoots DampedNetworkRoots(const Network<double>& net, const DampedRegion& requested) {
   // Long pieces first (fewer DOFs; their poles cancelled). A count that does not close there
   // is searched again on pole-free pieces: e.g. a piece's clamped-clamped root that is also a
-  // root of the network, a zero of the cancelled determinant that D does not show (an
-  // undamped rod whose mode has a node at every joint of its equal pieces).
+  // root of the network, a zero of the cancelled determinant that D does not show (a mode with
+  // a node at every joint of a member's equal pieces).
   DampedRoots fast = SearchRoots(net, requested, kLongPieceSize);
   if (fast.status == ComputationStatus::kSuccess) return fast;
   DampedRoots out = SearchRoots(net, requested, kPoleFreePieceSize);

@@ -20,7 +20,7 @@
 //   network, its mode inside the piece: an undamped rod's mode with a node at every joint of
 //   its equal pieces) leaves the count open: the search is then repeated on pieces of wave size
 //   at most 2 (kPoleFreePieceSize), which have no poles in the region. A member whose two ends
-//   are supported is cut in two at least.
+//   are supported has pole-free pieces from the start.
 // - Roots are found from the undamped network's Wittrick-Williams roots (s = i omega),
 //   continued as the damping ramps from 0 to 1: Newton steps on the Rayleigh functional,
 //   s <- s - x^T D x / x^T D' x with x <- D^-1 D' x (quadratic for simple and semisimple

@@ -114,11 +114,11 @@ TEST(DampedRoots, ViscousBeamRootsAreTheClosedForm) {
   }
 }
 
-TEST(DampedRoots, AMemberBetweenTwoClampsIsSearchedAgainOnPoleFreePieces) {
-  // One member clamped at both ends: D has no unknowns, every root is a zero of the member's
-  // clamped-end determinant, which the long pieces' search cancels as a pole and cannot find
-  // in D; the search repeated on pole-free pieces finds each bending root s = -c / 2m +- i
-  // sqrt(omega_n^2 - (c / 2m)^2), omega_n = x_n^2 sqrt(EI / m L^4), cos x cosh x = 1.
+TEST(DampedRoots, AMemberBetweenTwoClampsHasItsClampedRoots) {
+  // One member clamped at both ends: D has no unknowns, every root is one of the member's
+  // clamped-clamped roots, so the member has pole-free pieces (their joints carry the modes):
+  // each bending root s = -c / 2m +- i sqrt(omega_n^2 - (c / 2m)^2), omega_n = x_n^2 sqrt(EI /
+  // m L^4), cos x cosh x = 1.
   Network<double> net = Cantilever();
   NetworkSupport far;
   far.node = 1, far.fixed.fill(true);
@@ -127,9 +127,7 @@ TEST(DampedRoots, AMemberBetweenTwoClampsIsSearchedAgainOnPoleFreePieces) {
   const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(70.0));
   ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
   EXPECT_EQ(r.count, r.found);
-  ASSERT_FALSE(r.notes.empty());
-  EXPECT_NE(r.notes.back().find("searched again on pole-free pieces"), std::string::npos)
-      << r.notes.back();
+  EXPECT_TRUE(r.notes.empty());
   const double x[] = {4.7300407448627040, 7.8532046240958376};
   int bending = 0;
   for (double EI : {1.0, 2.3})
@@ -143,6 +141,49 @@ TEST(DampedRoots, AMemberBetweenTwoClampsIsSearchedAgainOnPoleFreePieces) {
       ++bending;
     }
   EXPECT_EQ(bending, 3);
+}
+
+TEST(DampedRoots, ANodeAtEveryJointIsSearchedAgainOnPoleFreePieces) {
+  // Two equal rods in a line between two clamps, free at the joint: the whole rod's even axial
+  // (and torsion) modes have a node at the joint, where each member vibrates clamped-clamped,
+  // a zero of the long pieces' cancelled determinant that D (the joint's DOFs) does not show.
+  // The count does not close there; the search on pole-free pieces finds every axial root of
+  // the rod of length 2 with viscous cz: s = -cz / 2m +- i sqrt(w_k^2 - (cz / 2m)^2), w_k =
+  // k pi / 2 sqrt(EA / m).
+  Network<double> net;
+  net.name = "rods";
+  net.nodes = {{"a", {0, 0, 0}}, {"joint", {0, 0, 1}}, {"b", {0, 0, 2}}};
+  for (int k = 0; k < 2; ++k) {
+    NetworkMember<double> m;
+    m.name = k == 0 ? "inner" : "outer";
+    m.node_a = k, m.node_b = k + 1;
+    m.section = Section<double>{50.0, 8.0, 100.0, 230.0, 1.0, 0.1};  // one long piece each
+    m.section.cx = m.section.cy = m.section.cz = 0.4, m.section.crz = 0.04;
+    m.ref = {1, 0, 0}, m.offset_a.setZero(), m.offset_b.setZero();
+    net.members.push_back(m);
+  }
+  for (int node : {0, 2}) {
+    NetworkSupport clamp;
+    clamp.node = node, clamp.fixed.fill(true);
+    net.supports.push_back(clamp);
+  }
+  const DampedRoots r = DampedNetworkRoots(net, DefaultDampedRegion(25.0));
+  ASSERT_EQ(r.status, ComputationStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.count, r.found);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.back().find("searched again on pole-free pieces"), std::string::npos)
+      << r.notes.back();
+  int axial = 0;
+  for (int k = 1; k < 10; ++k) {
+    const double wk = k * M_PI / 2.0 * std::sqrt(50.0);
+    if (wk >= 25.0) break;
+    const Complex exact(-0.2, std::sqrt(wk * wk - 0.04));
+    double nearest = 1e300;
+    for (const DampedRoot& q : r.roots) nearest = std::min(nearest, std::abs(q.s - exact));
+    EXPECT_LT(nearest, 1e-10 * std::abs(exact)) << "k " << k;
+    ++axial;
+  }
+  EXPECT_EQ(axial, 2);
 }
 
 TEST(DampedRoots, KelvinVoigtBeamSolvesItsQuadratic) {
