@@ -22,6 +22,7 @@
 #include "core/io/universal_file.hpp"
 #include "core/network/damped_network.hpp"
 #include "core/network/network_response.hpp"
+#include "core/network/network_transfer.hpp"
 #include "core/network/planar_network.hpp"
 #include "core/response.hpp"
 #include "studies/damped_roots_json.hpp"
@@ -1239,6 +1240,123 @@ struct RootsOptions {
 /// holzer roots: every complex root of a (damped) model in a region of the s-plane
 /// (core/network/damped_network.hpp), with ds/dp and the damping ratio's derivative for the
 /// parameters matching --wrt.
+// --- holzer frf ------------------------------------------------------------------------------
+
+/// The network's parameters matching the --wrt glob patterns (none without patterns).
+std::vector<std::string> WrtParameters(const Network<double>& net,
+                                       const std::vector<std::string>& wrt) {
+  if (wrt.empty()) return {};
+  std::vector<std::string> patterns;
+  for (const std::string& w : wrt) patterns.push_back(Trim(w));
+  try {
+    return MatchParameters(net.ParameterNames(), patterns);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--wrt: ") + e.what());
+  }
+}
+
+struct FrfOptions {
+  std::string from, to;
+  double fmin_hz = 0.0, fmax_hz = 0.0;
+  int points = 200;
+  bool open_loop = false;
+  std::vector<std::string> wrt;
+};
+
+/// holzer frf: the transfer function from an actuator to a sensor over a logarithmic band
+/// (core/network/network_transfer.hpp), the loop closed or open, with dG/dp for --wrt.
+int RunFrf(const ModelOptions& options, const FrfOptions& frf, std::ostream& out,
+           std::ostream& err) {
+  const LoadedModel model = LoadAnyModel(options);
+  const Network<double> net = model.network();
+  const auto index = [](const auto& list, const std::string& name, const char* option,
+                        const char* what) -> int {
+    std::string names;
+    for (size_t i = 0; i < list.size(); ++i) {
+      if (list[i].name == name) return static_cast<int>(i);
+      names += (i ? ", " : "") + list[i].name;
+    }
+    throw std::invalid_argument(std::string(option) + ": expected one of the model's " + what +
+                                " (" + (names.empty() ? std::string("none") : names) + "), got '" +
+                                name + "'");
+  };
+  const int a = index(net.actuators, frf.from, "--from", "actuators");
+  const int s = index(net.sensors, frf.to, "--to", "sensors");
+  if (!(frf.fmax_hz > 0.0) || !std::isfinite(frf.fmax_hz))
+    throw std::invalid_argument("--fmax: expected a frequency > 0 (Hz)");
+  const double fmin = frf.fmin_hz > 0.0 ? frf.fmin_hz : frf.fmax_hz / 100.0;
+  if (!std::isfinite(fmin) || !(fmin < frf.fmax_hz))
+    throw std::invalid_argument("--fmin: expected 0 < FMIN < FMAX (Hz), got " +
+                                std::to_string(frf.fmin_hz));
+  if (frf.points < 2 || frf.points > 100000)
+    throw std::invalid_argument("--points: expected 2 to 100000, got " +
+                                std::to_string(frf.points));
+  const std::vector<std::string> names = WrtParameters(net, frf.wrt);
+  std::vector<double> hz(static_cast<size_t>(frf.points)), omega(hz.size());
+  for (int i = 0; i < frf.points; ++i) {
+    hz[i] = fmin * std::pow(frf.fmax_hz / fmin, static_cast<double>(i) / (frf.points - 1));
+    omega[i] = 2.0 * M_PI * hz[i];
+  }
+  const NetworkTransfer t = NetworkTransferFunction(net, a, s, omega, frf.open_loop, names);
+  if (t.status != ComputationStatus::kSuccess) err << "holzer frf: " << t.message << "\n";
+  const char* loop = frf.open_loop || net.controllers.empty() ? "open" : "closed";
+  const auto phase = [](Complex g) { return std::arg(g) * 180.0 / M_PI; };
+  if (options.format == "json") {
+    Json doc;
+    doc["model"] = model.name();
+    doc["status"] = ToString(t.status);
+    if (t.status != ComputationStatus::kSuccess) doc["message"] = t.message;
+    doc["from"] = frf.from, doc["to"] = frf.to, doc["loop"] = loop;
+    Json points = Json::array();
+    for (size_t i = 0; i < hz.size(); ++i) {
+      const Complex g = t.value(static_cast<Eigen::Index>(i));
+      Json p = {{"hz", hz[i]},
+                {"re", Number(g.real())},
+                {"im", Number(g.imag())},
+                {"abs", Number(std::abs(g))},
+                {"phase_deg", Number(phase(g))}};
+      if (!names.empty()) {
+        Json re = Json::object(), im = Json::object();
+        for (size_t j = 0; j < names.size(); ++j) {
+          const Complex d =
+              t.derivatives(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+          re[names[j]] = Number(d.real()), im[names[j]] = Number(d.imag());
+        }
+        p["d_re"] = re, p["d_im"] = im;
+      }
+      points.push_back(p);
+    }
+    doc["points"] = points;
+    out << doc.dump(2) << "\n";
+  } else if (options.format == "csv") {
+    out << "hz,re,im,abs,phase_deg";
+    for (const std::string& n : names) out << ",d_re:" << n << ",d_im:" << n;
+    out << "\n";
+    for (size_t i = 0; i < hz.size(); ++i) {
+      const Complex g = t.value(static_cast<Eigen::Index>(i));
+      out << fmt::format("{:.12g},{:.17g},{:.17g},{:.17g},{:.12g}", hz[i], g.real(), g.imag(),
+                         std::abs(g), phase(g));
+      for (size_t j = 0; j < names.size(); ++j) {
+        const Complex d = t.derivatives(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+        out << fmt::format(",{:.12g},{:.12g}", d.real(), d.imag());
+      }
+      out << "\n";
+    }
+  } else {
+    out << fmt::format(
+        "model {}: transfer function {} -> {}, loop {}, {} points {:.6g} .. {:.6g} Hz\n",
+        model.name(), frf.from, frf.to, loop, frf.points, fmin, frf.fmax_hz);
+    out << fmt::format("{:>14}  {:>14}  {:>10}  {:>14}  {:>14}\n", "Hz", "|G|", "phase deg", "Re G",
+                       "Im G");
+    for (size_t i = 0; i < hz.size(); ++i) {
+      const Complex g = t.value(static_cast<Eigen::Index>(i));
+      out << fmt::format("{:>14.8g}  {:>14.8g}  {:>10.4f}  {:>14.8g}  {:>14.8g}\n", hz[i],
+                         std::abs(g), phase(g), g.real(), g.imag());
+    }
+  }
+  return t.status == ComputationStatus::kSuccess ? 0 : 1;
+}
+
 int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostream& out,
              std::ostream& err) {
   const LoadedModel model = LoadAnyModel(options);
@@ -1262,16 +1380,7 @@ int RunRoots(const ModelOptions& options, const RootsOptions& roots, std::ostrea
     throw std::invalid_argument("--exclude: expected a fraction 0 < F < 0.5 of |s_a|, got " +
                                 std::to_string(roots.exclusion));
   region.exclusion = roots.exclusion;
-  std::vector<std::string> names;
-  if (!roots.wrt.empty()) {
-    std::vector<std::string> patterns;
-    for (const std::string& w : roots.wrt) patterns.push_back(Trim(w));
-    try {
-      names = MatchParameters(net.ParameterNames(), patterns);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--wrt: ") + e.what());
-    }
-  }
+  const std::vector<std::string> names = WrtParameters(net, roots.wrt);
   const DampedRoots r = DampedNetworkRoots(net, region);
   const Eigen::MatrixXcd d =
       names.empty() ? Eigen::MatrixXcd(r.roots.size(), 0) : DampedRootDerivatives(net, r, names);
@@ -1488,6 +1597,29 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "Example: holzer roots studies/models/cantilever_damped.yaml --fmax 30 --wrt 'beam.c*'\n" +
       std::string(kExitStatus));
 
+  ModelOptions frf_model;
+  FrfOptions frf;
+  CLI::App* frf_command = app.add_subcommand(
+      "frf",
+      "Transfer function G(i omega) from an actuator to a sensor of a network file (force or\n"
+      "torque to displacement, velocity or acceleration), every member exact with its damping,\n"
+      "the loop of its controllers closed (or --open-loop), optionally with dG/dp.");
+  AddModelOptions(*frf_command, frf_model);
+  frf_command->add_option("--from", frf.from, "the actuator (its name)")->required();
+  frf_command->add_option("--to", frf.to, "the sensor (its name)")->required();
+  frf_command->add_option("--fmax", frf.fmax_hz, "highest frequency (Hz)")->required();
+  frf_command->add_option("--fmin", frf.fmin_hz, "lowest frequency (Hz; default FMAX / 100)");
+  frf_command->add_option("--points", frf.points, "logarithmically spaced points (default 200)");
+  frf_command->add_flag("--open-loop", frf.open_loop, "without the controllers");
+  frf_command
+      ->add_option("--wrt", frf.wrt,
+                   "derivatives for the parameters matching these glob patterns; repeatable")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  frf_command->footer(
+      "Example: holzer frf loop.yaml --from push --to rate --fmax 50 --format csv\n" +
+      std::string(kExitStatus));
+
   ModelOptions response_model;
   ResponseOptions response;
   CLI::App* response_command = app.add_subcommand(
@@ -1662,11 +1794,11 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   std::vector<const char*> args(argv, argv + argc);
   if (args.empty()) args.push_back("holzer");
-  const std::set<std::string> subcommands = {"modes",     "roots",    "params",     "response",
-                                             "influence", "estimate", "sensitivity"};
+  const std::set<std::string> subcommands = {"modes",     "roots",    "params",      "response",
+                                             "influence", "estimate", "sensitivity", "frf"};
   if (args.size() > 1 && args[1][0] != '-' && !subcommands.count(args[1])) {
-    err << "holzer: expected a subcommand (modes, roots, response, influence, params, estimate, "
-           "sensitivity), got '"
+    err << "holzer: expected a subcommand (modes, roots, frf, response, influence, params, "
+           "estimate, sensitivity), got '"
         << args[1] << "'\nRun 'holzer --help' for the subcommands.\n";
     return 2;
   }
@@ -1679,6 +1811,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   const std::string command = modes_command->parsed()         ? "modes"
                               : roots_command->parsed()       ? "roots"
+                              : frf_command->parsed()         ? "frf"
                               : response_command->parsed()    ? "response"
                               : influence_command->parsed()   ? "influence"
                               : estimate_command->parsed()    ? "estimate"
@@ -1687,6 +1820,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     if (modes_command->parsed()) return RunModes(modes_model, modes, out, err);
     if (roots_command->parsed()) return RunRoots(roots_model, roots, out, err);
+    if (frf_command->parsed()) return RunFrf(frf_model, frf, out, err);
     if (response_command->parsed()) return RunResponse(response_model, response, out, err);
     if (influence_command->parsed()) return RunInfluence(influence_model, influence, out, err);
     if (estimate_command->parsed()) return RunEstimate(estimate, out, err);

@@ -471,6 +471,16 @@ DampedOperator::Factorisation& DampedOperator::Factor(const Eigen::SparseMatrix<
   return *factor_;
 }
 
+bool DampedOperator::Solve(Complex s, const Eigen::VectorXcd& b, Eigen::VectorXcd* x,
+                           const Eigen::VectorXcd* c, Eigen::VectorXcd* z) const {
+  bool ok = false;
+  Factorisation& f = Factor(Assemble(s), &ok);
+  if (!ok) return false;
+  *x = f.solve(b);
+  if (c != nullptr && z != nullptr) *z = f.transpose().solve(*c);
+  return x->allFinite() && (z == nullptr || z->allFinite());
+}
+
 bool DampedOperator::LogDeterminant(Complex s, Complex* log_det, Complex* d_log_det) const {
   ++evaluations_;
   bool ok = false;

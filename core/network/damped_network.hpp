@@ -148,6 +148,10 @@ class DampedOperator {
   /// is singular to working precision.
   class Factorisation;
   Factorisation& Factor(const Eigen::SparseMatrix<Complex>& D, bool* ok) const;
+  /// D(s) x = b and, with c and z given, D(s)^T z = c, on one factorisation; false when D is
+  /// singular to working precision there or a solution is not finite.
+  bool Solve(Complex s, const Eigen::VectorXcd& b, Eigen::VectorXcd* x,
+             const Eigen::VectorXcd* c = nullptr, Eigen::VectorXcd* z = nullptr) const;
 
  private:
   Network<double> net_, structure_;

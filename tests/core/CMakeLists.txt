@@ -10,7 +10,7 @@ holzer_add_test(test_network
           network/test_network_foundation.cpp network/test_network_response.cpp
           network/test_plane_network.cpp network/test_network_tails.cpp
           network/test_network_chains.cpp network/test_damped_roots.cpp
-          network/test_network_loop.cpp
+          network/test_network_loop.cpp network/test_network_transfer.cpp
   LIBS holzer::ad holzer_test_fe)
 holzer_add_test(test_planar_model_network SOURCES network/test_planar_model_network.cpp
   LIBS holzer::ad holzer::io)

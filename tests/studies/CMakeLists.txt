@@ -1,7 +1,7 @@
 # tests for studies: model files (core/io) and the holzer driver, through RunHolzer.
 holzer_add_test(test_studies
   SOURCES test_model_file.cpp test_driver.cpp test_sensitivity_command.cpp
-    test_universal_file.cpp test_roots_command.cpp
+    test_universal_file.cpp test_roots_command.cpp test_frf_command.cpp
   LIBS holzer_driver holzer::io nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(test_studies PRIVATE
   HOLZER_MODELS_DIR="${PROJECT_SOURCE_DIR}/studies/models")

@@ -12,6 +12,7 @@
 #include "core/network/damped_network.hpp"
 #include "core/network/network_operator.hpp"
 #include "tests/support/damped_gradients.hpp"
+#include "tests/support/mass_on_spring.hpp"
 
 namespace holzer {
 namespace {
@@ -206,30 +207,7 @@ TEST(DampedRoots, KelvinVoigtBeamSolvesItsQuadratic) {
     }
 }
 
-/// A mass M on a massless rod of axial stiffness k (EA / L) with a dashpot c to the ground:
-/// the network solves uz only.
-Network<double> MassOnSpring(double k, double M, double c) {
-  Network<double> net;
-  net.name = "sdof";
-  net.solved = {false, false, true, false, false, false};
-  net.nodes = {{"ground", {0, 0, 0}}, {"mass", {0, 0, 1}}};
-  NetworkMember<double> m;
-  m.name = "spring", m.node_a = 0, m.node_b = 1;
-  m.section = Section<double>{k, 0.0, 0.0, 0.0, 0.0, 0.0};
-  m.ref = {1, 0, 0}, m.offset_a.setZero(), m.offset_b.setZero();
-  net.members = {m};
-  NetworkBody<double> body;
-  body.name = "mass", body.node = 1, body.m = M, body.c.setZero();
-  net.bodies = {body};
-  NetworkSpring<double> dashpot;
-  dashpot.name = "dashpot", dashpot.node = 1, dashpot.k.setZero(), dashpot.c.setZero();
-  dashpot.c(2) = c;
-  net.springs = {dashpot};
-  NetworkSupport support;
-  support.node = 0, support.fixed.fill(true);
-  net.supports = {support};
-  return net;
-}
+using test::MassOnSpring;
 
 TEST(DampedRoots, OneDegreeOfFreedomUnderAndOverDamped) {
   // M s^2 + c s + k = 0: k = 400, M = 1; c = 8 (zeta 0.2) gives a pair, c = 50 (zeta 1.25)

@@ -16,6 +16,7 @@
 #include "core/network/damped_network.hpp"
 #include "core/network/network_modes.hpp"
 #include "tests/support/damped_gradients.hpp"
+#include "tests/support/mass_on_spring.hpp"
 
 namespace holzer {
 namespace {
@@ -174,24 +175,7 @@ TEST(NetworkLoop, DelayedRateFeedbackOfAMassIsItsCharacteristicEquation) {
   // boundary points, every root a zero of f (Newton on f moves it by < 1e-11 |s|), the
   // verdict and the note, and ds / d(gain, tau, mass) against central differences.
   const double M = 1.0, k = 100.0, c = 0.2, g = 0.5, tau = 0.1;
-  Network<double> net;
-  net.name = "delayed";
-  net.solved = {false, false, true, false, false, false};
-  net.nodes = {{"ground", {0, 0, 0}}, {"mass", {0, 0, 1}}};
-  NetworkMember<double> rod;
-  rod.name = "rod", rod.node_a = 0, rod.node_b = 1;
-  rod.section = Section<double>{k, 0.0, 0.0, 0.0, 0.0, 0.0};
-  rod.ref = {1, 0, 0}, rod.offset_a.setZero(), rod.offset_b.setZero();
-  net.members = {rod};
-  NetworkBody<double> body;
-  body.name = "mass", body.node = 1, body.m = M;
-  net.bodies = {body};
-  NetworkSpring<double> dashpot;
-  dashpot.name = "dashpot", dashpot.node = 1, dashpot.c(2) = c;
-  net.springs = {dashpot};
-  NetworkSupport support;
-  support.node = 0, support.fixed.fill(true);
-  net.supports = {support};
+  Network<double> net = test::MassOnSpring(k, M, c);
   net.actuators = {{"push", 1, Eigen::Vector3d::UnitZ(), false}};
   net.sensors = {{"rate", 1, Eigen::Vector3d::UnitZ(), false, 1}};
   net.controllers = {{"loop", 0, 0, g, tau}};
