@@ -3,7 +3,8 @@
 // roots s" of |A(sigma + j omega)| = 0). D(s) is the network's dynamic stiffness at the root
 // variable s (time factor e^(s t)): the members' exact stiffness with their viscous and
 // Kelvin-Voigt damping (core/network/damped_member.hpp), the bodies' s^2 M, the springs'
-// k + c s and the dampers' s c e e^T.
+// k + c s, the dampers' s c e e^T and the controllers' gain s^k e^(-s tau) b c^T (a loop: D is
+// then not symmetric, and each root has a left null vector y beside its right one x).
 //
 // Every root in a rectangle of the s-plane, never one missed:
 // - The region is sigma_min <= Re s <= sigma_max, |Im s| <= omega_max (the roots of a real
@@ -22,13 +23,14 @@
 //   at most 2 (kPoleFreePieceSize), which have no poles in the region. A member whose two ends
 //   are supported has pole-free pieces from the start.
 // - Roots are found from the undamped network's Wittrick-Williams roots (s = i omega),
-//   continued as the damping ramps from 0 to 1: Newton steps on the Rayleigh functional,
-//   s <- s - x^T D x / x^T D' x with x <- D^-1 D' x (quadratic for simple and semisimple
-//   roots), a step accepted while the mode's MAC with the last stays above 0.8; a repeated
-//   undamped root from the basis the damping splits (the eigenvectors of the pencil of D's
-//   change with the damping scale), one branch per mode; each root polished on an operator cut
-//   for a small region around it. The real axis separately, by sign changes of det D(sigma),
-//   which is real there, refined by bisection; s = 0 (rigid modes) by a small circle.
+//   continued as the damping (and the loop's gains) ramps from 0 to 1: Newton steps on the
+//   Rayleigh functional, s <- s - y^T D x / y^T D' x with x <- D^-1 D' x, y <- D^-T D'^T y
+//   (y = x for a symmetric D; quadratic for simple and semisimple roots), a step accepted while the
+//   mode's MAC with the last stays above 0.8; a repeated undamped root from the basis the damping
+//   splits (the eigenvectors of the pencil of D's change with the damping scale), one branch per
+//   mode; each root polished on an operator cut for a small region around it. The real axis
+//   separately, by sign changes of det D(sigma), which is real there, refined by bisection; s = 0
+//   (rigid modes) by a small circle.
 // - The count must close: roots found on the axis plus twice those above it (with
 //   multiplicity) equal the region's winding number; if not, the axis next to each real root
 //   is scanned finely, multiplicities are taken by small circles, boxes of the upper
@@ -230,8 +232,8 @@ inline double DampingRatioRate(Complex s, Complex ds) {
 DampedRoot RefineDampedRoot(const Network<double>& net, const DampedRegion& region,
                             const DampedRoot& near, ComputationStatus* status);
 
-/// ds/dp of each root for each of `names` (DampedOperator::ParameterForm): -(x^T D_p x) /
-/// (x^T D_s x); NaN rows for defective or repeated roots (no derivative of their own).
+/// ds/dp of each root for each of `names` (DampedOperator::ParameterForm): -(y^T D_p x) /
+/// (y^T D_s x); NaN rows for defective or repeated roots (no derivative of their own).
 Eigen::MatrixXcd DampedRootDerivatives(const Network<double>& net, const DampedRoots& roots,
                                        const std::vector<std::string>& names);
 
