@@ -901,7 +901,7 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
   std::vector<int> recheck;
   // Adds a converged root (its conjugate if below the axis) unless known; returns its index.
   const auto add = [&](NewtonResult n, int undamped, int multiplicity) {
-    if (n.s.imag() < 0.0) n.s = std::conj(n.s), n.x = n.x.conjugate();
+    if (n.s.imag() < 0.0) n.s = std::conj(n.s), n.x = n.x.conjugate(), n.y = n.y.conjugate();
     if (std::abs(n.s.imag()) <= 1e-12 * std::abs(n.s)) n.s = Complex(n.s.real(), 0.0);
     if (!Inside(region, n.s) || Excluded(out.excluded, n.s)) return -1;
     // How far this root may be from a known one and still be it: its step and the rounding
@@ -909,7 +909,6 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
     const double uncertainty = n.step + std::max(n.rounding, RoundingBound(op, n.s, n.x, n.y));
     if (const int j = find(n.s, uncertainty); j >= 0) {
       // The same root again: another of its modes (a semisimple repeated root) when the
-      // vectors are independent.
       // vectors are independent; another branch of the same repeated undamped root reaching
       // it with the same vector (inverse iteration at a double root tends to one of its
       // modes) has its multiplicity taken by a small circle after the continuation.
