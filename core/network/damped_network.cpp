@@ -201,18 +201,16 @@ void ForEachLoopEntry(const Network<double>& net, const NetworkDofMap& dofs, Com
     const NetworkController<double>& c = net.controllers[n];
     const NetworkActuator& a = net.actuators[c.actuator];
     const NetworkSensor& y = net.sensors[c.sensor];
-    const Eigen::Vector3d b = a.direction.normalized(), e = y.direction.normalized();
+    const auto b = NodeDirectionDofs(dofs, a.node, a.direction, a.torque);
+    const auto e = NodeDirectionDofs(dofs, y.node, y.direction, y.rotation);
     const int k = y.derivative;
     const Complex delay = c.tau > 0.0 ? std::exp(-s * c.tau) : Complex(1.0);
     const Complex power = k == 0 ? Complex(1.0) : (k == 1 ? s : s * s);
     const Complex dpower = k == 0 ? Complex(0.0) : (k == 1 ? Complex(1.0) : 2.0 * s);
     const Complex sk = power * delay, dsk = (dpower - c.tau * power) * delay;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const int row = dofs.node_dof[a.node][(a.torque ? 3 : 0) + i];
-        const int col = dofs.node_dof[y.node][(y.rotation ? 3 : 0) + j];
-        if (row >= 0 && col >= 0) f(static_cast<int>(n), row, col, b(i) * e(j), sk, dsk);
-      }
+    for (const auto& [row, bi] : b)
+      for (const auto& [col, ej] : e)
+        if (row >= 0 && col >= 0) f(static_cast<int>(n), row, col, bi * ej, sk, dsk);
   }
 }
 

@@ -124,6 +124,17 @@ std::array<int, 12> MemberDofIndices(const Network<T>& net, const NetworkDofMap&
   return g;
 }
 
+/// A point actuator's or sensor's unit direction on its node's translations (or rotations): the
+/// three (global DOF, component) pairs, DOF -1 where the node is held there.
+inline std::array<std::pair<int, double>, 3> NodeDirectionDofs(const NetworkDofMap& dofs, int node,
+                                                               const Eigen::Vector3d& direction,
+                                                               bool rotational) {
+  const Eigen::Vector3d e = direction.normalized();
+  std::array<std::pair<int, double>, 3> out;
+  for (int k = 0; k < 3; ++k) out[k] = {dofs.node_dof[node][(rotational ? 3 : 0) + k], e(k)};
+  return out;
+}
+
 /// The 6 DOF values of node i from a global vector, or a column of a matrix (0 where held).
 template <class Vector>
 Eigen::Matrix<typename Vector::Scalar, 6, 1> NodeDisplacements(const NetworkDofMap& dofs, int node,

@@ -13,11 +13,8 @@ namespace {
 Eigen::VectorXcd PointVector(const NetworkDofMap& dofs, int node, const Eigen::Vector3d& direction,
                              bool rotational) {
   Eigen::VectorXcd v = Eigen::VectorXcd::Zero(dofs.n_dofs);
-  const Eigen::Vector3d e = direction.normalized();
-  for (int k = 0; k < 3; ++k) {
-    const int dof = dofs.node_dof[node][(rotational ? 3 : 0) + k];
-    if (dof >= 0) v(dof) = e(k);
-  }
+  for (const auto& [dof, e] : NodeDirectionDofs(dofs, node, direction, rotational))
+    if (dof >= 0) v(dof) = e;
   return v;
 }
 
