@@ -70,6 +70,11 @@ std::vector<Complex> BoxPath(double s0, double s1, double w0, double w1, int per
   return p;
 }
 
+/// The boundary of the square of half-width h around c (BoxPath).
+std::vector<Complex> SquarePath(Complex c, double h, int per_side) {
+  return BoxPath(c.real() - h, c.real() + h, c.imag() - h, c.imag() + h, per_side);
+}
+
 /// True when the square (or its conjugate) meets the region.
 bool Meets(const DampedExclusion& e, const DampedRegion& r) {
   const double h = e.half_width, re = e.center.real(), im = e.center.imag();
@@ -303,9 +308,7 @@ DampedOperator::DampedOperator(const Network<double>& net, const DampedRegion& r
       for (const DampedExclusion& e : AbsorberExclusions(scaled, region.exclusion)) {
         if (!Meets(e, region)) continue;
         for (const Complex c : {e.center, std::conj(e.center)})
-          for (const Complex& s : BoxPath(c.real() - e.half_width, c.real() + e.half_width,
-                                          c.imag() - e.half_width, c.imag() + e.half_width, 4))
-            samples.push_back(s);
+          for (const Complex& s : SquarePath(c, e.half_width, 4)) samples.push_back(s);
       }
     for (size_t m = 0; m < net.members.size(); ++m) {
       const double L = Geometry(net, static_cast<int>(m)).L;
@@ -854,12 +857,8 @@ DampedRoots SearchRoots(const Network<double>& net, const DampedRegion& requeste
   for (DampedExclusion& e : out.excluded) {
     bool done = false;
     for (int attempt = 0; attempt < 4 && counted && !done; ++attempt) {
-      const Complex c = e.center;
       int w = 0;
-      done = Winding(op,
-                     BoxPath(c.real() - e.half_width, c.real() + e.half_width,
-                             c.imag() - e.half_width, c.imag() + e.half_width, 8),
-                     &w);
+      done = Winding(op, SquarePath(e.center, e.half_width, 8), &w);
       if (done)
         count -= 2 * w;
       else
