@@ -117,6 +117,9 @@ int RunDampedMiniMast(int argc, const char* const* argv, std::ostream& out, std:
   directions.topRows(knobs.rows()) = knobs;
   const Eigen::MatrixXcd d = DampedRootDerivatives(net, r, names);
   const Eigen::MatrixXcd d_options = d * directions.cast<Complex>();
+  Eigen::MatrixXd parameters_and_options(directions.rows(), directions.rows() + directions.cols());
+  parameters_and_options << Eigen::MatrixXd::Identity(directions.rows(), directions.rows()),
+      directions;
   const bool classical = o.tip_damper == 0.0 && !absorbers;
   out << fmt::format(
       "Rayleigh damping alpha = {:.6g} 1/s, beta = {:.6g} s (zeta = {:.3g} at {:.4g} and {:.4g} "
@@ -147,13 +150,17 @@ int RunDampedMiniMast(int argc, const char* const* argv, std::ostream& out, std:
     const double a = std::abs(q.s);
     const auto zeta_rate = [&](Complex ds) { return DampingRatioRate(q.s, ds); };
     const auto d_zeta = [&](int j) { return zeta_rate(d(static_cast<Eigen::Index>(i), j)); };
-    // A repeated pair: the rates of the branches each parameter, and each option, splits off.
+    // A repeated pair: the rates of the branches each parameter, and each option, splits off
+    // (one pencil per direction, its forms computed once: the parameters' own directions,
+    // then the options').
     const bool repeated = q.multiplicity > 1 && !q.defective;
-    const Eigen::MatrixXcd branches =
-        repeated ? DampedRepeatedRootDerivatives(net, r, i, names) : Eigen::MatrixXcd();
-    const Eigen::MatrixXcd option_branches =
-        repeated ? DampedRepeatedRootDerivatives(net, r, i, names, &directions)
-                 : Eigen::MatrixXcd();
+    Eigen::MatrixXcd branches, option_branches;
+    if (repeated) {
+      const Eigen::MatrixXcd all =
+          DampedRepeatedRootDerivatives(net, r, i, names, &parameters_and_options);
+      branches = all.leftCols(directions.rows());
+      option_branches = all.rightCols(directions.cols());
+    }
     // Classical damping: |s| is the undamped omega_n and zeta its Rayleigh value.
     const double rayleigh = alpha / (2.0 * a) + beta * a / 2.0;
     if (classical) worst = std::max(worst, std::abs(q.zeta - rayleigh));
