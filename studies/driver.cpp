@@ -1285,7 +1285,7 @@ int RunFrf(const ModelOptions& options, const FrfOptions& frf, std::ostream& out
   if (!(frf.fmax_hz > 0.0) || !std::isfinite(frf.fmax_hz))
     throw std::invalid_argument("--fmax: expected a frequency > 0 (Hz)");
   const double fmin = frf.fmin_hz > 0.0 ? frf.fmin_hz : frf.fmax_hz / 100.0;
-  if (!std::isfinite(fmin) || !(fmin < frf.fmax_hz))
+  if (!(frf.fmin_hz >= 0.0) || !std::isfinite(fmin) || !(fmin < frf.fmax_hz))
     throw std::invalid_argument("--fmin: expected 0 < FMIN < FMAX (Hz), got " +
                                 std::to_string(frf.fmin_hz));
   if (frf.points < 2 || frf.points > 100000)

@@ -86,6 +86,8 @@ TEST(FrfCommand, MassSpringDashpotLoopClosedAndOpen) {
       {{"frf", path, "--from", "pull", "--to", "z", "--fmax", "10"}, "--from"},
       {{"frf", path, "--from", "push", "--to", "z", "--fmax", "-1"}, "--fmax"},
       {{"frf", path, "--from", "push", "--to", "z", "--fmax", "10", "--fmin", "20"}, "--fmin"},
+      {{"frf", path, "--from", "push", "--to", "z", "--fmax", "10", "--fmin", "-1"}, "--fmin"},
+      {{"frf", path, "--from", "push", "--to", "z", "--fmax", "10", "--fmin", "nan"}, "--fmin"},
       {{"frf", path, "--from", "push", "--to", "z", "--fmax", "10", "--points", "1"}, "--points"},
       {{"frf", path, "--from", "push", "--to", "z", "--fmax", "10", "--wrt", "no.*"}, "--wrt"},
   };
