@@ -3,7 +3,10 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -18,6 +21,22 @@ namespace test {
 inline std::string ModelPath(const std::string& file) {
   return std::string(HOLZER_MODELS_DIR) + "/" + file;
 }
+
+/// A model file written to the temporary directory for one test, removed afterwards.
+class TemporaryModel {
+ public:
+  TemporaryModel(const std::string& file, const std::string& text)
+      : path_((std::filesystem::temp_directory_path() /
+               ("holzer_test_" + std::to_string(::getpid()) + "_" + file))
+                  .string()) {
+    std::ofstream(path_) << text;
+  }
+  ~TemporaryModel() { std::filesystem::remove(path_); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
 
 /// Exit code and the text printed on stdout and stderr.
 struct RunResult {

@@ -29,6 +29,7 @@ using test::ModelPath;
 using test::RunDriver;
 using test::RunJson;
 using test::RunResult;
+using test::TemporaryModel;
 
 constexpr double kSetScaling = 1e-12;           // --set EI = 4 doubles every frequency
 constexpr double kScalingLaw = 1e-9;            // d hz / d EI = hz / (2 EI)
@@ -51,22 +52,6 @@ std::string Assignment(const std::string& name, double value) {
   std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return name + "=" + buffer;
 }
-
-/// A model file written to the temporary directory for one test, removed afterwards.
-class TemporaryModel {
- public:
-  TemporaryModel(const std::string& file, const std::string& text)
-      : path_((std::filesystem::temp_directory_path() /
-               ("holzer_test_" + std::to_string(::getpid()) + "_" + file))
-                  .string()) {
-    std::ofstream(path_) << text;
-  }
-  ~TemporaryModel() { std::filesystem::remove(path_); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 TEST(Driver, SetChangesTheModel) {
   const std::string model = ModelPath("cantilever.yaml");

@@ -2,12 +2,9 @@
 // displacement, against G = 1 / (k - M w^2 + i (c + g) w) closed and without g open, in JSON
 // and CSV, with dG/d gain = -i w G^2; bad requests are exit 2 naming the option.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <complex>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,6 +15,7 @@ namespace {
 
 using test::RunDriver;
 using test::RunResult;
+using test::TemporaryModel;
 
 const char* const kLoop = R"(kind: network
 name: sdof
@@ -42,16 +40,9 @@ controllers:
   - {name: loop, actuator: push, sensor: rate, gain: 3}
 )";
 
-std::string WriteModel(const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("holzer_" + std::to_string(::getpid()) + "_frf.yaml"))
-                               .string();
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(FrfCommand, MassSpringDashpotLoopClosedAndOpen) {
-  const std::string path = WriteModel(kLoop);
+  const TemporaryModel model("frf.yaml", kLoop);
+  const std::string& path = model.path();
   for (const bool open : {false, true}) {
     std::vector<std::string> args = {"frf",   path,        "--from",   "push",     "--to",
                                      "z",     "--fmax",    "10",       "--points", "7",
@@ -96,7 +87,6 @@ TEST(FrfCommand, MassSpringDashpotLoopClosedAndOpen) {
     EXPECT_EQ(e.code, 2) << b.message << "\n" << e.out;
     EXPECT_NE(e.err.find(b.message), std::string::npos) << e.err;
   }
-  std::filesystem::remove(path);
 }
 
 }  // namespace

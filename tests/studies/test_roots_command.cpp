@@ -2,11 +2,8 @@
 // derivatives in JSON against the closed form (s = -c / 2m + i sqrt(omega_n^2 - (c / 2m)^2):
 // d Re s / dc = -1 / 2m), the CSV and table outputs, and exit 2 with a message for bad input.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,14 +15,7 @@ namespace {
 using test::ModelPath;
 using test::RunDriver;
 using test::RunResult;
-
-std::string WriteModel(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("holzer_" + std::to_string(::getpid()) + "_" + name))
-                               .string();
-  std::ofstream(path) << text;
-  return path;
-}
+using test::TemporaryModel;
 
 const char* const kViscousCantilever = R"(kind: network
 name: viscous
@@ -40,7 +30,8 @@ supports:
 )";
 
 TEST(RootsCommand, ViscousCantileverRootsAndDerivativesInJson) {
-  const std::string path = WriteModel("viscous.yaml", kViscousCantilever);
+  const TemporaryModel model("viscous.yaml", kViscousCantilever);
+  const std::string& path = model.path();
   const RunResult r =
       RunDriver({"roots", path, "--fmax", "10", "--wrt", "beam.c*,beam.m", "--format", "json"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -70,7 +61,6 @@ TEST(RootsCommand, ViscousCantileverRootsAndDerivativesInJson) {
   const RunResult table = RunDriver({"roots", path, "--fmax", "10"});
   ASSERT_EQ(table.code, 0) << table.err;
   EXPECT_NE(table.out.find("count"), std::string::npos);
-  std::filesystem::remove(path);
 }
 
 const char* const kAbsorberBeam = R"(kind: network
@@ -89,7 +79,8 @@ supports:
 TEST(RootsCommand, AbsorbersRootsAreLeftOutAndSaidSo) {
   // The square around s_a = 20 (-0.05 + i sqrt(1 - 0.05^2)) in JSON and in the table; the
   // roots found outside it with d/d zeta_a; --exclude widens it.
-  const std::string path = WriteModel("absorbers.yaml", kAbsorberBeam);
+  const TemporaryModel model("absorbers.yaml", kAbsorberBeam);
+  const std::string& path = model.path();
   const RunResult r =
       RunDriver({"roots", path, "--fmax", "5", "--wrt", "beam.zeta_a", "--format", "json"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -122,7 +113,6 @@ TEST(RootsCommand, AbsorbersRootsAreLeftOutAndSaidSo) {
     EXPECT_EQ(b.code, 2) << bad;
     EXPECT_NE(b.err.find("--exclude"), std::string::npos) << b.err;
   }
-  std::filesystem::remove(path);
 }
 
 const char* const kTipLoop = R"(kind: network
@@ -150,7 +140,8 @@ controllers:
 TEST(RootsCommand, ControllersCloseTheLoopAndSayItIsStable) {
   // Collocated rate loops: the tip dashpot's roots, all stable; d s / d gain in JSON; the
   // table's verdict; bad loops exit 2 naming the key.
-  const std::string path = WriteModel("loop.yaml", kTipLoop);
+  const TemporaryModel model("loop.yaml", kTipLoop);
+  const std::string& path = model.path();
   const RunResult r = RunDriver(
       {"roots", path, "--fmax", "5", "--wrt", "damp.gain,spin_damp.gain", "--format", "json"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -190,18 +181,17 @@ TEST(RootsCommand, ControllersCloseTheLoopAndSayItIsStable) {
     const size_t at = changed.find(b.from);
     ASSERT_NE(at, std::string::npos) << b.from;
     changed.replace(at, b.from.size(), b.to);
-    const std::string bad_path = WriteModel("loop_bad.yaml", changed);
-    const RunResult e = RunDriver({"roots", bad_path, "--fmax", "5"});
+    const TemporaryModel bad_model("loop_bad.yaml", changed);
+    const RunResult e = RunDriver({"roots", bad_model.path(), "--fmax", "5"});
     EXPECT_EQ(e.code, 2) << b.to << "\n" << e.out;
     EXPECT_NE(e.err.find(b.message), std::string::npos) << e.err;
     EXPECT_NE(e.err.find("loop_bad.yaml"), std::string::npos) << e.err;
-    std::filesystem::remove(bad_path);
   }
-  std::filesystem::remove(path);
 }
 
 TEST(RootsCommand, BadInputIsExitTwoWithAMessage) {
-  const std::string path = WriteModel("viscous_bad.yaml", kViscousCantilever);
+  const TemporaryModel model("viscous_bad.yaml", kViscousCantilever);
+  const std::string& path = model.path();
   const struct {
     std::vector<std::string> args;
     std::string message;
@@ -218,7 +208,6 @@ TEST(RootsCommand, BadInputIsExitTwoWithAMessage) {
     EXPECT_EQ(r.code, 2) << c.args.back() << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
   }
-  std::filesystem::remove(path);
 }
 
 }  // namespace
